@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(tcva VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TCVA_BUILD_TESTS "build the GoogleTest suite" ON)
+
+# every dependency comes from a Debian 12 package (scripts/setup.sh installs them)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+# Bullet: module mode, its CONFIG files carry broken relative paths on Debian
+find_package(Bullet REQUIRED MODULE)
+find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# the git commit is recorded in run folders and dataset attributes
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE TCVA_GIT_COMMIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT TCVA_GIT_COMMIT)
+  set(TCVA_GIT_COMMIT unknown)
+endif()
+
+function(tcva_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(tcva_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(tcva_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(tcva_${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  target_compile_options(tcva_${name} PRIVATE -Wall -Wextra -Wpedantic)
+endfunction()
+
+add_subdirectory(schema)
+add_subdirectory(worldgen)
+add_subdirectory(physics)
+add_subdirectory(render)
+add_subdirectory(pipelines)
+
+if(TCVA_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,3 @@
+tcva_library(schema
+  SOURCES src/yaml_archive.cpp src/errors.cpp
+  PUBLIC yaml-cpp)

@@ -1,0 +1,197 @@
+#include "tcva/physics/vehicle_sim.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <algorithm>
+#include <cstring>
+
+#include "support/test_worlds.h"
+
+namespace tcva::physics {
+namespace {
+
+using tcva::testing::make_class;
+using tcva::testing::TestWorld;
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::vector<StepResult> drive(VehicleSim& sim, const Action& a, int steps) {
+  std::vector<StepResult> out;
+  for (int k = 0; k < steps; ++k) out.push_back(sim.step(a));
+  return out;
+}
+
+TEST(VehicleSim, ThrottleDrivesForwardAndSteerTurnsLeft) {
+  worldgen::World world = TestWorld{}.build();
+  VehicleSim sim(world, VehicleConfig{}, SimConfig{});
+  sim.reset({0, 0, 0});
+  auto r = drive(sim, {0, 1, false}, 12);
+  EXPECT_GT(r.back().pose.x, 5.0);
+  EXPECT_NEAR(r.back().pose.y, 0.0, 0.2);
+  EXPECT_GT(r.back().speed, 3.0);
+  drive(sim, {1, 0.5, false}, 6);
+  EXPECT_GT(sim.pose().yaw, 0.3) << "positive steer must turn left (counter-clockwise)";
+}
+
+TEST(VehicleSim, CruisesNearSixPointNineMetresPerSecondOnFirmGround) {
+  TestWorld tw;
+  tw.width = 120;
+  tw.x0 = -5;
+  worldgen::World world = tw.build();
+  VehicleSim sim(world, VehicleConfig{}, SimConfig{});
+  sim.reset({0, 0, 0});
+  auto r = drive(sim, {0, 1, false}, 60);  // 10 s
+  EXPECT_NEAR(r.back().speed, 6.9, 0.35);
+}
+
+// left wheels on ice, right wheels on dirt, climbing along +x
+TestWorld split_slope(double slope_deg) {
+  TestWorld tw;
+  tw.slope_deg = slope_deg;
+  tw.classes = {make_class("ice", 0.1), make_class("dirt", 0.9)};
+  tw.class_of = [](double, double y) { return y > 0 ? 0 : 1; };  // +y is the vehicle's left
+  return tw;
+}
+
+TEST(VehicleSim, OpenDifferentialStallsOnSplitFrictionSlopeWhileLockedClimbs) {
+  worldgen::World world = split_slope(10).build();
+  // a driver holds the heading uphill (a locked axle on split friction yaws
+  // towards the slippery side), the same controller for both differentials
+  auto climb = [&](bool lock) {
+    VehicleSim sim(world, VehicleConfig{}, SimConfig{});
+    sim.reset({0, 0, 0});
+    int slips = 0;
+    for (int k = 0; k < 36; ++k) {  // 6 s
+      double steer = std::clamp(-4.0 * sim.pose().yaw, -1.0, 1.0);
+      slips += sim.step({steer, 1, lock}).slip;
+    }
+    return std::make_pair(sim.pose().x, slips);
+  };
+  auto [open_x, open_slips] = climb(false);
+  auto [lock_x, lock_slips] = climb(true);
+  EXPECT_LT(open_x, 2.0) << "open differential should stall (or slide back)";
+  EXPECT_GT(open_slips, 20) << "open differential should spin the ice wheels";
+  EXPECT_GT(lock_x, 10.0) << "locked differential should climb";
+  EXPECT_LT(lock_slips, open_slips);
+}
+
+TEST(VehicleSim, SlipOnIceButNotOnDirtAtConstantThrottle) {
+  TestWorld tw;
+  tw.slope_deg = 8;
+  tw.width = 50;
+  tw.classes = {make_class("dirt", 0.9), make_class("ice", 0.1)};
+  tw.class_of = [](double x, double) { return x < 12 ? 0 : 1; };
+  worldgen::World world = tw.build();
+  VehicleSim sim(world, VehicleConfig{}, SimConfig{});
+  sim.reset({0, 0, 0});
+  int slip_on_dirt = 0, slip_on_ice = 0, steps_on_dirt = 0, steps_on_ice = 0;
+  for (int k = 0; k < 42; ++k) {
+    StepResult r = sim.step({0, 1, false});
+    if (k < 3) continue;  // the start, when the motor's full stall force meets an unloaded front axle
+    if (r.terrain == 0) {
+      ++steps_on_dirt;
+      slip_on_dirt += r.slip;
+    } else {
+      ++steps_on_ice;
+      slip_on_ice += r.slip;
+    }
+  }
+  ASSERT_GT(steps_on_dirt, 5);
+  ASSERT_GT(steps_on_ice, 3);
+  EXPECT_EQ(slip_on_dirt, 0);
+  EXPECT_GT(slip_on_ice, 0);
+}
+
+TEST(VehicleSim, RoughTerrainIsAtLeastTwiceAsTurbulentAsSmooth) {
+  auto mean_turbulence = [](double roughness) {
+    TestWorld tw;
+    tw.width = 80;
+    tw.classes = {make_class("ground", 0.9, roughness, 0.7)};
+    worldgen::World world = tw.build();
+    VehicleSim sim(world, VehicleConfig{}, SimConfig{});
+    sim.reset({0, 0, 0});
+    auto r = drive(sim, {0, 0.8, false}, 42);
+    double sum = 0, speed = 0;
+    for (int k = 12; k < 42; ++k) {
+      sum += r[k].turbulence;
+      speed += r[k].speed;
+    }
+    return std::make_pair(sum / 30, speed / 30);
+  };
+  auto [smooth, v_smooth] = mean_turbulence(0.0);
+  auto [rough, v_rough] = mean_turbulence(0.04);
+  EXPECT_GT(rough, 2 * smooth) << "smooth " << smooth << " rough " << rough;
+  EXPECT_NEAR(v_smooth, v_rough, 0.25 * v_smooth) << "compare at about the same speed";
+}
+
+TEST(VehicleSim, CollisionWithTreeAtTheStepOfContactAndNoneWhenPassing) {
+  auto run = [](double tree_y) {
+    TestWorld tw;
+    worldgen::Obstacle tree;
+    tree.kind = "tree";
+    tree.x = 12;
+    tree.y = tree_y;
+    tree.radius = 0.25;
+    tree.height = 4;
+    tw.obstacles = {tree};
+    worldgen::World world = tw.build();
+    VehicleSim sim(world, VehicleConfig{}, SimConfig{});
+    sim.reset({0, 0, 0});
+    return drive(sim, {0, 0.8, false}, 30);
+  };
+  const double front = VehicleConfig{}.length / 2, reach = 12 - 0.25 - front;
+  auto hit = run(0.0);
+  int first = -1;
+  for (const auto& r : hit)
+    if (r.collision) { first = r.step; break; }
+  ASSERT_GE(first, 1) << "driving into the tree must collide";
+  // contact happens during the step whose interval crosses the trunk surface
+  EXPECT_LT(hit[first - 1].pose.x, reach + 0.02);
+  EXPECT_GT(hit[first].pose.x + 0.1, reach - 0.3);
+  for (int k = 0; k < first - 1; ++k) EXPECT_FALSE(hit[k].collision) << "step " << k;
+  auto pass = run(3.0);
+  for (const auto& r : pass) EXPECT_FALSE(r.collision) << "step " << r.step;
+  EXPECT_GT(pass.back().pose.x, 14.0);
+}
+
+TEST(VehicleSim, SameWorldStartAndActionsGiveBitIdenticalTrajectories) {
+  TestWorld tw;
+  tw.classes = {make_class("dirt", 0.9, 0.03), make_class("ice", 0.1)};
+  tw.class_of = [](double x, double y) { return std::fmod(std::abs(x + y), 6.0) < 3 ? 0 : 1; };
+  worldgen::World world = tw.build();
+  auto run = [&]() {
+    VehicleSim sim(world, VehicleConfig{}, SimConfig{});
+    std::vector<StepResult> out;
+    for (int episode = 0; episode < 2; ++episode) {
+      sim.reset({0, 0, 0.1});
+      for (int k = 0; k < 40; ++k) out.push_back(sim.step({std::sin(k * 0.3), 0.9, (k / 7) % 2 == 1}));
+    }
+    return out;
+  };
+  auto a = run(), b = run();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(0, std::memcmp(&a[k].pose, &b[k].pose, sizeof(Pose))) << "step " << k;
+    EXPECT_EQ(a[k].turbulence, b[k].turbulence);
+    EXPECT_EQ(a[k].slip, b[k].slip);
+  }
+  // the second episode after a reset repeats the first exactly
+  EXPECT_EQ(0, std::memcmp(&a[0].pose, &a[40].pose, sizeof(Pose)));
+}
+
+TEST(VehicleSim, LockedDifferentialResistsTurning) {
+  worldgen::World world = TestWorld{}.build();
+  auto yaw_after_turn = [&](bool lock) {
+    VehicleSim sim(world, VehicleConfig{}, SimConfig{});
+    sim.reset({0, 0, 0});
+    drive(sim, {0.8, 0.5, lock}, 9);
+    return sim.pose().yaw;
+  };
+  double open = yaw_after_turn(false), locked = yaw_after_turn(true);
+  EXPECT_GT(open, 0.2);
+  EXPECT_LT(locked, open * 0.9) << "open " << open << " locked " << locked;
+}
+
+}  // namespace
+}  // namespace tcva::physics

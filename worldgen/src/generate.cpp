@@ -1,0 +1,304 @@
+#include "tcva/worldgen/generate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "tcva/worldgen/noise.h"
+#include "tcva/worldgen/rng.h"
+
+namespace tcva::worldgen {
+
+namespace {
+
+// independent random streams of one world seed
+enum Stream : std::uint64_t { kHills = 1, kClasses, kObjects, kScenery, kRoughness, kBig };
+
+Grid make_grid(double width, double depth, double cell, double x0, double y0) {
+  Grid g;
+  g.cell = cell;
+  g.nx = static_cast<int>(std::lround(width / cell)) + 1;
+  g.ny = static_cast<int>(std::lround(depth / cell)) + 1;
+  g.x0 = x0;
+  g.y0 = y0;
+  return g;
+}
+
+std::vector<float> noise_hills(const Grid& g, const HillsParams& p, std::uint64_t seed) {
+  std::vector<float> h(g.size());
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      double x = g.x0 + i * g.cell, y = g.y0 + j * g.cell;
+      h[g.index(i, j)] = static_cast<float>(p.amplitude * fbm(seed, x / p.wavelength, y / p.wavelength, p.octaves));
+    }
+  return h;
+}
+
+// blobs of K classes: one fractal field cut at the quantiles of the wanted area shares
+std::vector<std::uint8_t> quantile_patches(const Grid& g, int K, std::vector<double> fractions,
+                                           double wavelength, std::uint64_t seed) {
+  if (fractions.empty()) fractions.assign(K, 1.0 / K);
+  if (static_cast<int>(fractions.size()) != K) {
+    std::ostringstream s;
+    s << "fractions has " << fractions.size() << " values but " << K << " classes are defined";
+    throw std::invalid_argument(s.str());
+  }
+  double total = 0;
+  for (double f : fractions) total += f;
+  if (!(total > 0)) throw std::invalid_argument("fractions must not all be zero");
+  std::vector<float> field(g.size());
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      double x = g.x0 + i * g.cell, y = g.y0 + j * g.cell;
+      field[g.index(i, j)] = static_cast<float>(fbm(seed, x / wavelength, y / wavelength, 4));
+    }
+  std::vector<float> sorted = field;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<float> cut(K - 1);
+  double acc = 0;
+  for (int k = 0; k + 1 < K; ++k) {
+    acc += fractions[k] / total;
+    std::size_t idx = std::min(sorted.size() - 1, static_cast<std::size_t>(acc * sorted.size()));
+    cut[k] = sorted[idx];
+  }
+  std::vector<std::uint8_t> cls(g.size());
+  for (std::size_t n = 0; n < g.size(); ++n) {
+    int k = 0;
+    while (k < K - 1 && field[n] >= cut[k]) ++k;
+    cls[n] = static_cast<std::uint8_t>(k);
+  }
+  return cls;
+}
+
+// dart throwing: up to `count` points in the box, each at least `spacing` from the others
+std::vector<std::pair<double, double>> scatter(Rng& rng, int count, double x0, double x1, double y0, double y1,
+                                               double spacing,
+                                               const std::vector<std::pair<double, double>>& avoid = {}) {
+  std::vector<std::pair<double, double>> pts;
+  for (int tries = 0; static_cast<int>(pts.size()) < count && tries < count * 30; ++tries) {
+    double x = rng.uniform(x0, x1), y = rng.uniform(y0, y1);
+    bool ok = true;
+    for (const auto& p : pts)
+      if (std::hypot(p.first - x, p.second - y) < spacing) { ok = false; break; }
+    for (const auto& p : avoid)
+      if (ok && std::hypot(p.first - x, p.second - y) < spacing) ok = false;
+    if (ok) pts.emplace_back(x, y);
+  }
+  return pts;
+}
+
+Obstacle make_tree(Rng& rng, double x, double y) {
+  Obstacle o;
+  o.kind = "tree";
+  o.x = x;
+  o.y = y;
+  o.radius = rng.uniform(0.15, 0.32);
+  o.height = rng.uniform(3.0, 5.5);
+  o.canopy_radius = rng.uniform(1.4, 2.6);
+  o.shade = rng.uniform();
+  return o;
+}
+
+Obstacle make_rock(Rng& rng, double x, double y, double r_min, double r_max) {
+  Obstacle o;
+  o.kind = "rock";
+  o.x = x;
+  o.y = y;
+  o.radius = rng.uniform(r_min, r_max);
+  o.height = o.radius * rng.uniform(0.5, 0.9);
+  o.shade = rng.uniform();
+  return o;
+}
+
+SceneryObject make_scenery(Rng& rng, const std::string& kind, double x, double y) {
+  SceneryObject s;
+  s.kind = kind;
+  s.x = x;
+  s.y = y;
+  s.shade = rng.uniform();
+  if (kind == "foliage") {
+    s.rx = rng.uniform(0.5, 1.1);
+    s.ry = s.rx * rng.uniform(0.8, 1.2);
+    s.rz = s.rx * rng.uniform(0.6, 0.9);
+    s.z = s.rz * 0.5;
+  } else if (kind == "outcrop") {
+    s.rx = rng.uniform(2.0, 4.0);
+    s.ry = rng.uniform(2.0, 4.0);
+    s.rz = rng.uniform(1.5, 4.0);
+    s.z = s.rz * 0.3;
+  } else {  // canopy
+    s.rx = rng.uniform(2.5, 4.0);
+    s.ry = rng.uniform(2.5, 4.0);
+    s.rz = rng.uniform(1.0, 1.6);
+    s.z = 5.5;
+  }
+  return s;
+}
+
+int class_index(const std::vector<TerrainClass>& classes, const std::string& name) {
+  for (std::size_t k = 0; k < classes.size(); ++k)
+    if (classes[k].name == name) return static_cast<int>(k);
+  std::string names;
+  for (const auto& c : classes) names += (names.empty() ? "" : ", ") + c.name;
+  throw std::invalid_argument("trail.sections names class '" + name + "', which is not defined (classes: " + names + ")");
+}
+
+WorldData generate_trail(const WorldGenConfig& c) {
+  const TrailParams& p = c.trail;
+  if (p.sections.empty()) throw std::invalid_argument("trail.sections is empty");
+  WorldData w;
+  double half = p.width / 2 + p.margin;
+  w.grid = make_grid(p.length + 2 * p.end_margin, 2 * half, c.cell, -p.end_margin, -half);
+  const Grid& g = w.grid;
+  w.base_heights = noise_hills(g, c.hills, derive_seed(c.seed, kHills));
+  std::vector<int> section_class;
+  for (const auto& name : p.sections) section_class.push_back(class_index(c.classes, name));
+  const int n = static_cast<int>(section_class.size());
+  const double seg = p.length / n;
+  auto section_at = [&](double x) { return std::clamp(static_cast<int>(std::floor(x / seg)), 0, n - 1); };
+  w.class_map.resize(g.size());
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i)
+      w.class_map[g.index(i, j)] = static_cast<std::uint8_t>(section_class[section_at(g.x0 + i * g.cell)]);
+
+  // roadside scenery announces each section's class
+  Rng rng(derive_seed(c.seed, kObjects));
+  const double edge = p.width / 2;
+  for (int s = 0; s < n; ++s) {
+    const std::string& kind = c.classes[section_class[s]].scenery;
+    double xa = s * seg, xb = (s + 1) * seg;
+    for (int side : {-1, 1}) {
+      if (kind == "forest") {
+        int trees = static_cast<int>(seg * (p.margin - 2.5) / (p.tree_spacing * p.tree_spacing));
+        for (auto [x, y] : scatter(rng, trees, xa + 0.5, xb - 0.5, edge + 1.5, half - 1.0, p.tree_spacing * 0.6))
+          w.obstacles.push_back(make_tree(rng, x, side * y));
+        for (double x = xa + rng.uniform(0, p.canopy_spacing); x < xb; x += p.canopy_spacing * rng.uniform(0.7, 1.3)) {
+          SceneryObject o = make_scenery(rng, "canopy", x, side * (edge + rng.uniform(-1.5, 2.5)));
+          o.z = p.canopy_height + rng.uniform(-0.5, 1.0);
+          w.scenery.push_back(o);
+        }
+        for (double x = xa + rng.uniform(0, p.foliage_spacing); x < xb; x += p.foliage_spacing * rng.uniform(0.6, 1.4))
+          w.scenery.push_back(make_scenery(rng, "foliage", x, side * (edge + rng.uniform(0.8, 5.0))));
+      } else if (kind == "rocky") {
+        for (double x = xa + rng.uniform(0, p.outcrop_spacing); x < xb - 1; x += p.outcrop_spacing * rng.uniform(0.7, 1.3))
+          w.scenery.push_back(make_scenery(rng, "outcrop", x, side * (edge + rng.uniform(5.0, std::max(5.5, p.margin - 4)))));
+        for (double x = xa + rng.uniform(0, 12); x < xb - 1; x += 12 * rng.uniform(0.7, 1.3))
+          w.obstacles.push_back(make_rock(rng, x, side * (edge + rng.uniform(2.5, 4.0)), 0.4, 0.8));
+      }
+    }
+  }
+  w.spawn.shape = "rect";
+  w.spawn.cx = p.length / 2;
+  w.spawn.cy = 0;
+  w.spawn.half_x = std::max(0.0, p.length / 2 - 5);
+  w.spawn.half_y = std::max(0.0, edge - 3);
+  w.spawn.heading = "fixed";
+  w.spawn.yaw_deg = 0;
+  w.spawn.yaw_spread_deg = 25;
+  w.spawn.both_ways = true;
+  w.bounds = Bounds{-p.end_margin + 2, p.length + p.end_margin - 2, -(edge + 2), edge + 2};
+  return w;
+}
+
+void scatter_scenery(WorldData& w, const WorldGenConfig& c, Rng& rng, double foliage_density,
+                     double outcrop_density, double correlation) {
+  const Grid& g = w.grid;
+  double hectares = g.width() * g.depth() / 1e4;
+  int foliage = static_cast<int>(foliage_density * hectares), outcrops = static_cast<int>(outcrop_density * hectares);
+  int total = foliage + outcrops;
+  double p_foliage = total > 0 ? static_cast<double>(foliage) / total : 0;
+  for (int k = 0; k < total; ++k) {
+    double x = rng.uniform(g.x0 + 2, g.x_max() - 2), y = rng.uniform(g.y0 + 2, g.y_max() - 2);
+    const std::string& pref = c.classes[w.class_map[g.index(static_cast<int>(std::lround((x - g.x0) / g.cell)),
+                                                            static_cast<int>(std::lround((y - g.y0) / g.cell)))]]
+                                  .scenery;
+    std::string kind = rng.uniform() < p_foliage ? "foliage" : "outcrop";
+    if (pref != "none" && rng.uniform() < correlation) kind = pref == "forest" ? "foliage" : "outcrop";
+    w.scenery.push_back(make_scenery(rng, kind, x, y));
+  }
+}
+
+WorldData generate_patches(const WorldGenConfig& c) {
+  const PatchesParams& p = c.patches;
+  WorldData w;
+  w.grid = make_grid(p.size, p.size, c.cell, -p.size / 2, -p.size / 2);
+  const Grid& g = w.grid;
+  w.base_heights = noise_hills(g, c.hills, derive_seed(c.seed, kHills));
+  w.class_map = quantile_patches(g, static_cast<int>(c.classes.size()), p.fractions, p.patch_wavelength,
+                                 derive_seed(c.seed, kClasses));
+  Rng rng(derive_seed(c.seed, kObjects));
+  double hectares = p.size * p.size / 1e4, lo = g.x0 + 3, hi = g.x_max() - 3;
+  auto trees = scatter(rng, static_cast<int>(p.tree_density * hectares), lo, hi, lo, hi, 4.0);
+  for (auto [x, y] : trees) w.obstacles.push_back(make_tree(rng, x, y));
+  for (auto [x, y] : scatter(rng, static_cast<int>(p.rock_density * hectares), lo, hi, lo, hi, 4.0, trees))
+    w.obstacles.push_back(make_rock(rng, x, y, 0.4, 1.2));
+  Rng srng(derive_seed(c.seed, kScenery));
+  scatter_scenery(w, c, srng, p.foliage_density, p.outcrop_density, p.scenery_correlation);
+  w.spawn.shape = "rect";
+  w.spawn.half_x = w.spawn.half_y = p.size / 2 - 12;
+  w.spawn.heading = "random";
+  w.spawn.clearance = 3.0;
+  return w;
+}
+
+WorldData generate_hill(const WorldGenConfig& c) {
+  const HillParams& p = c.hill;
+  if (p.rock_radius_min > p.rock_radius_max)
+    throw std::invalid_argument("hill.rock_radius_min exceeds hill.rock_radius_max");
+  if (p.spawn_r_min > p.spawn_r_max) throw std::invalid_argument("hill.spawn_r_min exceeds hill.spawn_r_max");
+  if (p.spawn_r_max > p.size / 2 - 3) {
+    std::ostringstream s;
+    s << "hill.spawn_r_max " << p.spawn_r_max << " leaves the world of half size " << p.size / 2;
+    throw std::invalid_argument(s.str());
+  }
+  WorldData w;
+  w.grid = make_grid(p.size, p.size, c.cell, -p.size / 2, -p.size / 2);
+  const Grid& g = w.grid;
+  w.base_heights = noise_hills(g, c.hills, derive_seed(c.seed, kHills));
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      double x = g.x0 + i * g.cell, y = g.y0 + j * g.cell;
+      w.base_heights[g.index(i, j)] += static_cast<float>(p.height * std::exp(-(x * x + y * y) / (2 * p.radius * p.radius)));
+    }
+  w.class_map = quantile_patches(g, static_cast<int>(c.classes.size()), p.fractions, p.patch_wavelength,
+                                 derive_seed(c.seed, kClasses));
+  Rng rng(derive_seed(c.seed, kObjects));
+  double hectares = p.size * p.size / 1e4, lo = g.x0 + 3, hi = g.x_max() - 3;
+  // keep the hill top clear so the goal is reachable
+  std::vector<std::pair<double, double>> top{{0.0, 0.0}};
+  auto trees = scatter(rng, static_cast<int>(p.tree_density * hectares), lo, hi, lo, hi, 5.0, top);
+  for (auto [x, y] : trees) w.obstacles.push_back(make_tree(rng, x, y));
+  trees.push_back({0.0, 0.0});
+  for (auto [x, y] : scatter(rng, static_cast<int>(p.rock_density * hectares), lo, hi, lo, hi, 5.0, trees))
+    w.obstacles.push_back(make_rock(rng, x, y, p.rock_radius_min, p.rock_radius_max));
+  Rng srng(derive_seed(c.seed, kScenery));
+  scatter_scenery(w, c, srng, 15, 2, 0);
+  w.goal = Goal{0, 0, 4};
+  w.spawn.shape = "ring";
+  w.spawn.r_min = p.spawn_r_min;
+  w.spawn.r_max = p.spawn_r_max;
+  w.spawn.heading = "toward_centre";
+  w.spawn.yaw_spread_deg = 30;
+  w.spawn.clearance = 3.0;
+  return w;
+}
+
+}  // namespace
+
+World generate(const WorldGenConfig& c, const std::string& id) {
+  if (c.classes.empty()) throw std::invalid_argument("world '" + id + "': no terrain classes defined");
+  WorldData w;
+  if (c.generator == "trail") w = generate_trail(c);
+  else if (c.generator == "patches") w = generate_patches(c);
+  else if (c.generator == "hill") w = generate_hill(c);
+  else throw std::invalid_argument("unknown generator '" + c.generator + "'");
+  w.id = id;
+  w.seed = c.seed;
+  w.generator = c.generator;
+  w.classes = c.classes;
+  w.roughness_seed = derive_seed(c.seed, kRoughness);
+  return World(std::move(w));
+}
+
+}  // namespace tcva::worldgen
