@@ -11,3 +11,7 @@ endfunction()
 tcva_test(physics_tests
   SOURCES physics/drivetrain_test.cpp physics/vehicle_sim_test.cpp
   LIBS tcva_physics)
+
+tcva_test(render_tests
+  SOURCES render/renderer_test.cpp
+  LIBS tcva_render)

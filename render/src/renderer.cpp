@@ -1,0 +1,612 @@
+#define GL_GLEXT_PROTOTYPES 1
+#include "tcva/render/renderer.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "egl_context.h"
+#include "ground_texture.h"
+#include "shaders.h"
+
+namespace tcva::render {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+GLuint compile(GLenum kind, const char* src) {
+  GLuint s = glCreateShader(kind);
+  glShaderSource(s, 1, &src, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("GLSL compile error: ") + log);
+  }
+  return s;
+}
+
+GLuint link_program(const char* vs, const char* fs) {
+  GLuint p = glCreateProgram();
+  GLuint a = compile(GL_VERTEX_SHADER, vs), b = compile(GL_FRAGMENT_SHADER, fs);
+  glAttachShader(p, a);
+  glAttachShader(p, b);
+  glLinkProgram(p);
+  glDeleteShader(a);
+  glDeleteShader(b);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetProgramInfoLog(p, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("GLSL link error: ") + log);
+  }
+  return p;
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  return s;
+}
+
+struct Vertex {
+  float p[3];
+  float n[3];
+};
+
+// a unit mesh: sphere (radius 1) or cylinder (radius 1, z in [-1, 1])
+struct MeshData {
+  std::vector<Vertex> vertices;
+  std::vector<std::uint32_t> indices;
+};
+
+MeshData make_sphere(int rings, int segments) {
+  MeshData m;
+  for (int r = 0; r <= rings; ++r) {
+    double th = kPi * r / rings;
+    for (int s = 0; s <= segments; ++s) {
+      double ph = 2 * kPi * s / segments;
+      float x = static_cast<float>(std::sin(th) * std::cos(ph)), y = static_cast<float>(std::sin(th) * std::sin(ph)),
+            z = static_cast<float>(std::cos(th));
+      m.vertices.push_back({{x, y, z}, {x, y, z}});
+    }
+  }
+  for (int r = 0; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      std::uint32_t a = r * (segments + 1) + s, b = a + segments + 1;
+      m.indices.insert(m.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
+    }
+  return m;
+}
+
+MeshData make_cylinder(int segments) {
+  MeshData m;
+  for (int s = 0; s <= segments; ++s) {
+    double ph = 2 * kPi * s / segments;
+    float x = static_cast<float>(std::cos(ph)), y = static_cast<float>(std::sin(ph));
+    m.vertices.push_back({{x, y, -1}, {x, y, 0}});
+    m.vertices.push_back({{x, y, 1}, {x, y, 0}});
+  }
+  for (int s = 0; s < segments; ++s) {
+    std::uint32_t a = 2 * s;
+    m.indices.insert(m.indices.end(), {a, a + 2, a + 1, a + 1, a + 2, a + 3});
+  }
+  return m;
+}
+
+enum MeshKind { kSphereNear = 0, kSphereMid, kSphereFar, kCylinder, kMeshKinds };
+
+struct Instance {
+  float model[12];  // rows of the 3x4 model matrix
+  float tint[4];
+  Eigen::Vector3d centre;
+  double radius;    // bounding sphere
+  bool sphere;      // near/far sphere meshes, else cylinder
+};
+
+struct GpuMesh {
+  GLuint vao = 0, vbo = 0, ibo = 0, instance_vbo = 0;
+  GLsizei index_count = 0;
+  long triangles = 0;
+};
+
+struct Chunk {
+  Eigen::Vector3d lo, hi;                  // bounding box
+  std::vector<GLsizei> offsets, counts;    // per LOD, into the terrain index buffer (bytes, indices)
+};
+
+std::array<float, 3> to3(const std::array<double, 3>& a) {
+  return {static_cast<float>(a[0]), static_cast<float>(a[1]), static_cast<float>(a[2])};
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  const worldgen::World& world;
+  Camera camera;
+  RenderConfig config;
+  EglContext egl;
+  GLuint fbo = 0, color_rb = 0, depth_rb = 0;
+  GLuint sky_program = 0, terrain_program = 0, object_program = 0, sky_vao = 0;
+  GLuint terrain_vao = 0, terrain_vbo = 0, terrain_ibo = 0, class_texture = 0, pattern_texture = 0;
+  std::vector<Chunk> chunks;
+  GpuMesh meshes[kMeshKinds];
+  std::vector<Instance> instances;
+  std::vector<Marker> markers;
+  FrameStats stats;
+  // per-frame scratch
+  std::vector<float> batch[kMeshKinds];
+  std::vector<const GLvoid*> draw_offsets;
+  std::vector<GLsizei> draw_counts;
+
+  Impl(const worldgen::World& w, const CameraConfig& cam, const RenderConfig& cfg)
+      : world(w), camera(cam), config(cfg), egl(cfg.threads) {
+    if (world.classes().size() > 16) throw std::invalid_argument("the renderer supports at most 16 terrain classes");
+    int c = config.chunk_cells;
+    if (c & (c - 1)) throw std::invalid_argument("render.chunk_cells must be a power of two, is " + std::to_string(c));
+    make_framebuffer();
+    sky_program = link_program(shaders::kSkyVertex, shaders::kSkyFragment);
+    std::string terrain_fs = replace_all(shaders::kTerrainFragment, "FEATURES_PER_TILE", std::to_string(kFeaturesPerTile) + ".0");
+    terrain_program = link_program(shaders::kTerrainVertex, terrain_fs.c_str());
+    object_program = link_program(shaders::kObjectVertex, shaders::kObjectFragment);
+    glGenVertexArrays(1, &sky_vao);
+    build_terrain();
+    meshes[kSphereNear] = upload_mesh(make_sphere(10, 16));
+    meshes[kSphereMid] = upload_mesh(make_sphere(5, 8));
+    meshes[kSphereFar] = upload_mesh(make_sphere(3, 5));
+    meshes[kCylinder] = upload_mesh(make_cylinder(10));
+    build_instances();
+  }
+
+  ~Impl() {
+    egl.make_current();
+    for (auto& m : meshes) {
+      glDeleteBuffers(1, &m.vbo);
+      glDeleteBuffers(1, &m.ibo);
+      glDeleteBuffers(1, &m.instance_vbo);
+      glDeleteVertexArrays(1, &m.vao);
+    }
+    glDeleteBuffers(1, &terrain_vbo);
+    glDeleteBuffers(1, &terrain_ibo);
+    glDeleteVertexArrays(1, &terrain_vao);
+    glDeleteVertexArrays(1, &sky_vao);
+    glDeleteTextures(1, &class_texture);
+    glDeleteTextures(1, &pattern_texture);
+    glDeleteProgram(sky_program);
+    glDeleteProgram(terrain_program);
+    glDeleteProgram(object_program);
+    glDeleteRenderbuffers(1, &color_rb);
+    glDeleteRenderbuffers(1, &depth_rb);
+    glDeleteFramebuffers(1, &fbo);
+  }
+
+  void make_framebuffer() {
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glGenRenderbuffers(1, &color_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, color_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, camera.width(), camera.height());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb);
+    glGenRenderbuffers(1, &depth_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, camera.width(), camera.height());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("OpenGL framebuffer incomplete");
+  }
+
+  // terrain: chunks of chunk_cells, one mesh per LOD (step 1, 2, 4, ...) with skirts
+  void build_terrain() {
+    const auto& g = world.grid();
+    const auto& h = world.heights();
+    const int C = config.chunk_cells;
+    const int lods = static_cast<int>(config.lod_distances.size()) + 1;
+    std::vector<Vertex> verts;
+    std::vector<std::uint32_t> idx;
+    auto normal = [&](int i, int j) {
+      int i0 = std::max(0, i - 1), i1 = std::min(g.nx - 1, i + 1), j0 = std::max(0, j - 1), j1 = std::min(g.ny - 1, j + 1);
+      double dx = (h[g.index(i1, j)] - h[g.index(i0, j)]) / ((i1 - i0) * g.cell);
+      double dy = (h[g.index(i, j1)] - h[g.index(i, j0)]) / ((j1 - j0) * g.cell);
+      Eigen::Vector3d n(-dx, -dy, 1);
+      return n.normalized();
+    };
+    for (int cj = 0; cj < g.ny - 1; cj += C)
+      for (int ci = 0; ci < g.nx - 1; ci += C) {
+        Chunk ch;
+        int i_end = std::min(ci + C, g.nx - 1), j_end = std::min(cj + C, g.ny - 1);
+        double zlo = 1e30, zhi = -1e30;
+        for (int j = cj; j <= j_end; ++j)
+          for (int i = ci; i <= i_end; ++i) {
+            zlo = std::min(zlo, static_cast<double>(h[g.index(i, j)]));
+            zhi = std::max(zhi, static_cast<double>(h[g.index(i, j)]));
+          }
+        for (int lod = 0; lod < lods; ++lod) {
+          int step = std::min(1 << lod, C);
+          // sample columns: every `step` cells, always including the chunk's last vertex
+          std::vector<int> is, js;
+          for (int i = ci; i < i_end; i += step) is.push_back(i);
+          is.push_back(i_end);
+          for (int j = cj; j < j_end; j += step) js.push_back(j);
+          js.push_back(j_end);
+          const auto base = static_cast<std::uint32_t>(verts.size());
+          const int w = static_cast<int>(is.size());
+          for (int j : js)
+            for (int i : is) {
+              Eigen::Vector3d n = normal(i, j);
+              verts.push_back({{static_cast<float>(g.x0 + i * g.cell), static_cast<float>(g.y0 + j * g.cell), h[g.index(i, j)]},
+                               {static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z())}});
+            }
+          const GLsizei start = static_cast<GLsizei>(idx.size());
+          // the quad diagonal matches Bullet's heightfield: (i, j+1)-(i+1, j)
+          for (int b = 0; b + 1 < static_cast<int>(js.size()); ++b)
+            for (int a = 0; a + 1 < w; ++a) {
+              std::uint32_t v00 = base + b * w + a, v10 = v00 + 1, v01 = v00 + w, v11 = v01 + 1;
+              idx.insert(idx.end(), {v00, v01, v10, v10, v01, v11});
+            }
+          // skirts hide cracks between neighbours of different LOD
+          if (lod > 0) {
+            double depth = step * g.cell;
+            auto edge = [&](std::vector<std::uint32_t> ring) {
+              for (std::size_t e = 0; e + 1 < ring.size(); ++e) {
+                std::uint32_t a = ring[e], b = ring[e + 1];
+                auto drop = [&](std::uint32_t v) {
+                  Vertex d = verts[v];
+                  d.p[2] -= static_cast<float>(depth);
+                  verts.push_back(d);
+                  return static_cast<std::uint32_t>(verts.size() - 1);
+                };
+                std::uint32_t a2 = drop(a), b2 = drop(b);
+                idx.insert(idx.end(), {a, a2, b, b, a2, b2});
+              }
+            };
+            const int hgt = static_cast<int>(js.size());
+            std::vector<std::uint32_t> s, n2, wst, est;
+            for (int a = 0; a < w; ++a) {
+              s.push_back(base + a);
+              n2.push_back(base + (hgt - 1) * w + a);
+            }
+            for (int b = 0; b < hgt; ++b) {
+              wst.push_back(base + b * w);
+              est.push_back(base + b * w + w - 1);
+            }
+            edge(s);
+            edge(n2);
+            edge(wst);
+            edge(est);
+            zlo = std::min(zlo, zhi - (zhi - zlo) - depth);
+          }
+          ch.offsets.push_back(static_cast<GLsizei>(start * sizeof(std::uint32_t)));
+          ch.counts.push_back(static_cast<GLsizei>(idx.size()) - start);
+        }
+        ch.lo = Eigen::Vector3d(g.x0 + ci * g.cell, g.y0 + cj * g.cell, zlo);
+        ch.hi = Eigen::Vector3d(g.x0 + i_end * g.cell, g.y0 + j_end * g.cell, zhi);
+        chunks.push_back(std::move(ch));
+      }
+    if (verts.size() > 0xffffffffu) throw std::runtime_error("terrain mesh too large");
+    glGenVertexArrays(1, &terrain_vao);
+    glBindVertexArray(terrain_vao);
+    glGenBuffers(1, &terrain_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, terrain_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(verts.size() * sizeof(Vertex)), verts.data(), GL_STATIC_DRAW);
+    glGenBuffers(1, &terrain_ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, terrain_ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(std::uint32_t)), idx.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(0));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(3 * sizeof(float)));
+    glBindVertexArray(0);
+
+    // class ids, texel (i, j) = vertex (i, j)
+    glGenTextures(1, &class_texture);
+    glBindTexture(GL_TEXTURE_2D, class_texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8UI, g.nx, g.ny, 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, world.data().class_map.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+    // one mipmapped, tiling pattern layer per class
+    const auto& classes = world.classes();
+    const GLsizei K = static_cast<GLsizei>(classes.size());
+    glGenTextures(1, &pattern_texture);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, pattern_texture);
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R8, kTextureSize, kTextureSize, K, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
+    for (GLsizei k = 0; k < K; ++k) {
+      auto texels = bake_pattern(classes[k].appearance.pattern, static_cast<std::uint32_t>(k) * 7919u + 1);
+      glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, k, kTextureSize, kTextureSize, 1, GL_RED, GL_UNSIGNED_BYTE, texels.data());
+    }
+    glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    if (config.anisotropy > 1)
+      glTexParameterf(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_ANISOTROPY_EXT, static_cast<float>(config.anisotropy));
+  }
+
+  GpuMesh upload_mesh(const MeshData& m) {
+    GpuMesh g;
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    glGenBuffers(1, &g.vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(Vertex)), m.vertices.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(0));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(3 * sizeof(float)));
+    glGenBuffers(1, &g.ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)), m.indices.data(), GL_STATIC_DRAW);
+    g.index_count = static_cast<GLsizei>(m.indices.size());
+    g.triangles = g.index_count / 3;
+    glGenBuffers(1, &g.instance_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, g.instance_vbo);
+    for (int a = 0; a < 4; ++a) {
+      glEnableVertexAttribArray(2 + a);
+      glVertexAttribPointer(2 + a, 4, GL_FLOAT, GL_FALSE, 16 * sizeof(float), reinterpret_cast<void*>(a * 4 * sizeof(float)));
+      glVertexAttribDivisor(2 + a, 1);
+    }
+    glBindVertexArray(0);
+    return g;
+  }
+
+  void add_instance(const Eigen::Vector3d& centre, const Eigen::Vector3d& scale, const std::array<double, 3>& rgb,
+                    double seed, bool sphere) {
+    Instance in{};
+    // rows of [diag(scale) | centre]
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) in.model[r * 4 + c] = r == c ? static_cast<float>(scale[r]) : 0.f;
+      in.model[r * 4 + 3] = static_cast<float>(centre[r]);
+    }
+    for (int c = 0; c < 3; ++c) in.tint[c] = static_cast<float>(rgb[c]);
+    in.tint[3] = static_cast<float>(seed);
+    in.centre = centre;
+    in.radius = scale.maxCoeff();
+    in.sphere = sphere;
+    instances.push_back(in);
+  }
+
+  void build_instances() {
+    auto shade = [](std::array<double, 3> c, double s) {
+      for (auto& v : c) v *= 0.8 + 0.4 * s;
+      return c;
+    };
+    for (const auto& o : world.obstacles()) {
+      double ground = world.height_at(o.x, o.y);
+      if (o.kind == "tree") {
+        add_instance({o.x, o.y, ground + o.height / 2 - 0.25}, {o.radius, o.radius, o.height / 2 + 0.25},
+                     shade({0.24, 0.16, 0.09}, o.shade), o.shade, false);
+        if (o.canopy_radius > 0)
+          add_instance({o.x, o.y, ground + o.height + o.canopy_radius * 0.5},
+                       {o.canopy_radius, o.canopy_radius, o.canopy_radius * 0.85}, shade({0.09, 0.25, 0.07}, o.shade),
+                       o.shade + 1, true);
+      } else {
+        add_instance({o.x, o.y, ground + o.height - o.radius}, {o.radius, o.radius, o.radius},
+                     shade({0.33, 0.32, 0.30}, o.shade), o.shade + 2, true);
+      }
+    }
+    for (const auto& s : world.scenery()) {
+      std::array<double, 3> col = s.kind == "canopy"    ? std::array<double, 3>{0.08, 0.24, 0.06}
+                                  : s.kind == "foliage" ? std::array<double, 3>{0.14, 0.34, 0.10}
+                                                        : std::array<double, 3>{0.36, 0.31, 0.26};
+      add_instance({s.x, s.y, world.height_at(s.x, s.y) + s.z}, {s.rx, s.ry, s.rz}, shade(col, s.shade), s.shade + 3, true);
+    }
+  }
+
+  // camera-frame culling of a bounding box or sphere against the frustum and the fog
+  struct Frustum {
+    Eigen::Isometry3d T_cam_world;
+    Eigen::Vector3d eye;
+    double tl, tr, tt, tb, n, f;  // tangents of the side planes, clip distances
+    bool box_visible(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const {
+      // a plane rejects when all 8 corners are outside it
+      int out[6] = {0, 0, 0, 0, 0, 0};
+      for (int k = 0; k < 8; ++k) {
+        Eigen::Vector3d p(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+        Eigen::Vector3d c = T_cam_world * p;
+        out[0] += c.z() < n;
+        out[1] += c.z() > f;
+        out[2] += c.x() < -tl * c.z();
+        out[3] += c.x() > tr * c.z();
+        out[4] += c.y() < -tt * c.z();
+        out[5] += c.y() > tb * c.z();
+      }
+      for (int o : out)
+        if (o == 8) return false;
+      return true;
+    }
+    bool sphere_visible(const Eigen::Vector3d& centre, double r) const {
+      Eigen::Vector3d c = T_cam_world * centre;
+      if (c.z() < n - r || c.z() > f + r) return false;
+      auto side = [&](double coord, double t) { return (coord - t * c.z()) / std::sqrt(1 + t * t) > r; };
+      return !(side(c.x(), tr) || side(-c.x(), tl) || side(c.y(), tb) || side(-c.y(), tt));
+    }
+  };
+
+  void draw(const Eigen::Isometry3d& T_world_robot, std::uint8_t* out) {
+    egl.make_current();
+    const int W = camera.width(), H = camera.height();
+    Eigen::Isometry3d T_world_cam = T_world_robot * camera.T_robot_camera();
+    Frustum fr;
+    fr.T_cam_world = T_world_cam.inverse();
+    fr.eye = T_world_cam.translation();
+    const Eigen::Matrix3d& K = camera.K();
+    fr.tl = K(0, 2) / K(0, 0);
+    fr.tr = (W - K(0, 2)) / K(0, 0);
+    fr.tt = K(1, 2) / K(1, 1);
+    fr.tb = (H - K(1, 2)) / K(1, 1);
+    fr.n = camera.config().near;
+    fr.f = std::min(camera.config().far, config.fog_end);
+    Eigen::Matrix4f view_proj = (camera.gl_projection() * fr.T_cam_world.matrix()).cast<float>();
+    Eigen::Matrix4f inv_view_proj = view_proj.inverse();
+    stats = FrameStats{};
+
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, W, H);
+    glDisable(GL_CULL_FACE);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    const Eigen::Vector3f sun = Eigen::Vector3d(config.sun_direction[0], config.sun_direction[1], config.sun_direction[2]).normalized().cast<float>();
+    auto horizon = to3(config.sky_horizon), zenith = to3(config.sky_zenith);
+    const Eigen::Vector3f eye = fr.eye.cast<float>();
+    auto common = [&](GLuint prog) {
+      glUseProgram(prog);
+      glUniformMatrix4fv(glGetUniformLocation(prog, "view_proj"), 1, GL_FALSE, view_proj.data());
+      glUniform3fv(glGetUniformLocation(prog, "sun"), 1, sun.data());
+      glUniform1f(glGetUniformLocation(prog, "ambient"), static_cast<float>(config.ambient));
+      glUniform1f(glGetUniformLocation(prog, "diffuse"), static_cast<float>(config.diffuse));
+      glUniform3fv(glGetUniformLocation(prog, "camera_pos"), 1, eye.data());
+      glUniform3fv(glGetUniformLocation(prog, "fog_color"), 1, horizon.data());
+      glUniform2f(glGetUniformLocation(prog, "fog_range"), static_cast<float>(config.fog_start), static_cast<float>(config.fog_end));
+    };
+
+    // sky behind everything
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(sky_program);
+    glUniformMatrix4fv(glGetUniformLocation(sky_program, "inv_view_proj"), 1, GL_FALSE, inv_view_proj.data());
+    glUniform3fv(glGetUniformLocation(sky_program, "zenith"), 1, zenith.data());
+    glUniform3fv(glGetUniformLocation(sky_program, "horizon"), 1, horizon.data());
+    glBindVertexArray(sky_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+
+    // terrain chunks in view, coarser with distance
+    common(terrain_program);
+    const auto& g = world.grid();
+    const auto& classes = world.classes();
+    std::vector<float> cc(48, 0.f), cs(16, 1.f), cn(16, 0.f);
+    for (std::size_t k = 0; k < classes.size(); ++k) {
+      const auto& a = classes[k].appearance;
+      for (int c = 0; c < 3; ++c) cc[k * 3 + c] = static_cast<float>(a.color[c]);
+      cs[k] = static_cast<float>(a.scale);
+      cn[k] = static_cast<float>(a.contrast);
+    }
+    glUniform3fv(glGetUniformLocation(terrain_program, "class_color"), 16, cc.data());
+    glUniform1fv(glGetUniformLocation(terrain_program, "class_scale"), 16, cs.data());
+    glUniform1fv(glGetUniformLocation(terrain_program, "class_contrast"), 16, cn.data());
+    glUniform2f(glGetUniformLocation(terrain_program, "grid_origin"), static_cast<float>(g.x0), static_cast<float>(g.y0));
+    glUniform1f(glGetUniformLocation(terrain_program, "grid_cell"), static_cast<float>(g.cell));
+    glUniform2i(glGetUniformLocation(terrain_program, "grid_size"), g.nx, g.ny);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, class_texture);
+    glUniform1i(glGetUniformLocation(terrain_program, "class_map"), 0);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, pattern_texture);
+    glUniform1i(glGetUniformLocation(terrain_program, "patterns"), 1);
+    draw_offsets.clear();
+    draw_counts.clear();
+    for (const auto& ch : chunks) {
+      if (!fr.box_visible(ch.lo, ch.hi)) continue;
+      Eigen::Vector3d nearest = fr.eye.cwiseMax(ch.lo).cwiseMin(ch.hi);
+      double d = (nearest - fr.eye).norm();
+      if (d > config.fog_end) continue;
+      std::size_t lod = 0;
+      while (lod < config.lod_distances.size() && d > config.lod_distances[lod]) ++lod;
+      draw_offsets.push_back(reinterpret_cast<const GLvoid*>(static_cast<std::uintptr_t>(ch.offsets[lod])));
+      draw_counts.push_back(ch.counts[lod]);
+      stats.triangles += ch.counts[lod] / 3;
+      ++stats.chunks_drawn;
+    }
+    glBindVertexArray(terrain_vao);
+    if (!draw_counts.empty())
+      glMultiDrawElements(GL_TRIANGLES, draw_counts.data(), GL_UNSIGNED_INT, draw_offsets.data(),
+                          static_cast<GLsizei>(draw_counts.size()));
+
+    // obstacles and scenery, instanced and culled
+    common(object_program);
+    glUniform1i(glGetUniformLocation(object_program, "unlit"), 0);
+    for (auto& b : batch) b.clear();
+    // sphere detail by distance: the first LOD distance, then the third
+    const auto& lod = config.lod_distances;
+    const double near_sphere = lod.empty() ? 1e9 : lod[0], mid_sphere = lod.size() < 3 ? 1e9 : lod[2];
+    // objects smaller than half a pixel are skipped
+    const double min_angular = 0.5 / camera.K()(0, 0);
+    for (const auto& in : instances) {
+      double d = (in.centre - fr.eye).norm() - in.radius;
+      if (d > config.fog_end || in.radius < min_angular * d || !fr.sphere_visible(in.centre, in.radius)) continue;
+      int kind = in.sphere ? (d < near_sphere ? kSphereNear : d < mid_sphere ? kSphereMid : kSphereFar) : kCylinder;
+      batch[kind].insert(batch[kind].end(), in.model, in.model + 12);
+      batch[kind].insert(batch[kind].end(), in.tint, in.tint + 4);
+    }
+    for (int k = 0; k < kMeshKinds; ++k) draw_batch(k, batch[k]);
+
+    // markers on top of everything, unlit
+    if (!markers.empty()) {
+      glDisable(GL_DEPTH_TEST);
+      glUniform1i(glGetUniformLocation(object_program, "unlit"), 1);
+      std::vector<float> mb;
+      for (const auto& m : markers) {
+        float row[16] = {0};
+        for (int r = 0; r < 3; ++r) {
+          row[r * 4 + r] = static_cast<float>(m.radius);
+          row[r * 4 + 3] = static_cast<float>(m.position[r]);
+        }
+        for (int c = 0; c < 3; ++c) row[12 + c] = static_cast<float>(m.color[c]);
+        mb.insert(mb.end(), row, row + 16);
+      }
+      draw_batch(kSphereNear, mb);
+      glEnable(GL_DEPTH_TEST);
+    }
+
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, W, H, GL_RGB, GL_UNSIGNED_BYTE, out);
+    // GL rows run bottom to top; images run top to bottom
+    std::vector<std::uint8_t> row(static_cast<std::size_t>(W) * 3);
+    for (int r = 0; r < H / 2; ++r) {
+      std::uint8_t* a = out + static_cast<std::size_t>(r) * W * 3;
+      std::uint8_t* b = out + static_cast<std::size_t>(H - 1 - r) * W * 3;
+      std::memcpy(row.data(), a, row.size());
+      std::memcpy(a, b, row.size());
+      std::memcpy(b, row.data(), row.size());
+    }
+  }
+
+  void draw_batch(int kind, const std::vector<float>& data) {
+    if (data.empty()) return;
+    GpuMesh& m = meshes[kind];
+    GLsizei n = static_cast<GLsizei>(data.size() / 16);
+    glBindVertexArray(m.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, m.instance_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STREAM_DRAW);
+    glDrawElementsInstanced(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr, n);
+    stats.instances += n;
+    stats.triangles += m.triangles * n;
+  }
+};
+
+Renderer::Renderer(const worldgen::World& world, const CameraConfig& camera, const RenderConfig& config)
+    : impl_(std::make_unique<Impl>(world, camera, config)) {}
+
+Renderer::~Renderer() = default;
+
+const Camera& Renderer::camera() const { return impl_->camera; }
+
+Image Renderer::render(const Eigen::Isometry3d& T_world_robot) {
+  Image img;
+  img.width = impl_->camera.width();
+  img.height = impl_->camera.height();
+  img.rgb.resize(static_cast<std::size_t>(img.width) * img.height * 3);
+  impl_->draw(T_world_robot, img.rgb.data());
+  return img;
+}
+
+void Renderer::render_into(const Eigen::Isometry3d& T_world_robot, std::uint8_t* rgb) { impl_->draw(T_world_robot, rgb); }
+
+void Renderer::set_markers(std::vector<Marker> markers) { impl_->markers = std::move(markers); }
+
+const FrameStats& Renderer::last_frame() const { return impl_->stats; }
+
+}  // namespace tcva::render
