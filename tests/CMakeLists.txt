@@ -15,3 +15,12 @@ tcva_test(physics_tests
 tcva_test(render_tests
   SOURCES render/renderer_test.cpp
   LIBS tcva_render)
+
+tcva_test(schema_tests
+  SOURCES schema/yaml_archive_test.cpp
+  LIBS tcva_schema)
+
+tcva_test(worldgen_tests
+  SOURCES worldgen/generate_test.cpp worldgen/world_io_test.cpp
+  LIBS tcva_worldgen ${OpenCV_LIBS})
+target_include_directories(worldgen_tests PRIVATE ${OpenCV_INCLUDE_DIRS})

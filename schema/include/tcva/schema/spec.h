@@ -52,6 +52,9 @@ struct is_visitable<T, std::void_t<decltype(std::declval<T&>().visit(std::declva
 
 template <class T> struct is_vector : std::false_type {};
 template <class T, class A> struct is_vector<std::vector<T, A>> : std::true_type {};
+// a list of visitable structs
+template <class T> struct is_struct_list : std::false_type {};
+template <class T, class A> struct is_struct_list<std::vector<T, A>> : is_visitable<T> {};
 template <class T> struct is_optional : std::false_type {};
 template <class T> struct is_optional<std::optional<T>> : std::true_type {};
 template <class T> struct is_array : std::false_type {};

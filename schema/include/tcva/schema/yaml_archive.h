@@ -53,29 +53,32 @@ class YamlReader {
   template <class T>
   void read_struct(const YAML::Node& node, T& obj, const std::string& path) {
     if (!node.IsMap()) fail_at(node, file_, path.empty() ? "<root>" : path, "expected a mapping");
-    Frame saved = frame_;
-    frame_ = Frame{node, path, {}};
+    // frames live on a stack: assigning a YAML::Node would overwrite the node it refers to
+    stack_.push_back(Frame{node, path, {}});
     obj.visit(*this);
     // every key must have been visited
-    std::vector<std::string> known(frame_.visited.begin(), frame_.visited.end());
+    const std::set<std::string> visited = std::move(stack_.back().visited);
+    stack_.pop_back();
+    std::vector<std::string> known(visited.begin(), visited.end());
     for (auto it = node.begin(); it != node.end(); ++it) {
       std::string k = it->first.as<std::string>();
-      if (!frame_.visited.count(k)) {
+      if (!visited.count(k)) {
         std::string hint = nearest(k, known);
         fail_at(it->first, file_, join(path, k),
                 hint.empty() ? "unknown key" : "unknown key (did you mean '" + hint + "'?)");
       }
     }
-    frame_ = saved;
   }
 
   template <class T>
   void operator()(const char* name, T& value, const char* /*doc*/, const Spec& spec = {}) {
-    frame_.visited.insert(name);
-    std::string key = join(frame_.path, name);
-    YAML::Node child = frame_.node[name];
+    Frame& frame = stack_.back();
+    frame.visited.insert(name);
+    std::string key = join(frame.path, name);
+    const YAML::Node& parent = frame.node;
+    const YAML::Node child = parent[name];
     if (!child.IsDefined() || child.IsNull()) {
-      if (spec.is_required) fail_at(frame_.node, file_, key, "missing required key");
+      if (spec.is_required) fail_at(parent, file_, key, "missing required key");
       return;
     }
     read_value(child, value, key, spec);
@@ -128,7 +131,7 @@ class YamlReader {
   }
 
   std::string file_;
-  Frame frame_;
+  std::vector<Frame> stack_;
 };
 
 // loads a struct from a YAML tree (after overrides have been applied)
@@ -210,7 +213,7 @@ class Explainer {
       sub.prefix_ = key;
       value.visit(sub);
       rows.insert(rows.end(), sub.rows.begin(), sub.rows.end());
-    } else if constexpr (is_vector<T>::value && is_visitable<typename T::value_type>::value) {
+    } else if constexpr (is_struct_list<T>::value) {
       rows.push_back({key, "list", "", "", doc});
       Explainer sub;
       sub.prefix_ = key + "[]";

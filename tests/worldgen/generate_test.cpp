@@ -1,0 +1,152 @@
+#include "tcva/worldgen/generate.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support/trail_config.h"
+#include "tcva/worldgen/transforms.h"
+
+namespace tcva::worldgen {
+namespace {
+
+bool same_objects(const World& a, const World& b) {
+  if (a.obstacles().size() != b.obstacles().size() || a.scenery().size() != b.scenery().size()) return false;
+  for (std::size_t k = 0; k < a.obstacles().size(); ++k) {
+    const auto &p = a.obstacles()[k], &q = b.obstacles()[k];
+    if (p.kind != q.kind || p.x != q.x || p.y != q.y || p.radius != q.radius || p.height != q.height) return false;
+  }
+  for (std::size_t k = 0; k < a.scenery().size(); ++k) {
+    const auto &p = a.scenery()[k], &q = b.scenery()[k];
+    if (p.kind != q.kind || p.x != q.x || p.y != q.y || p.z != q.z || p.rx != q.rx) return false;
+  }
+  return true;
+}
+
+TEST(Generate, SameConfigAndSeedGiveTheSameWorld) {
+  for (const char* gen : {"trail", "patches", "hill"}) {
+    WorldGenConfig c = testing::small_trail();
+    c.generator = gen;
+    c.cell = 0.5;
+    c.patches.size = c.hill.size = 80;
+    c.hill.spawn_r_min = 30;
+    c.hill.spawn_r_max = 35;
+    World a = generate(c, "a"), b = generate(c, "b");
+    EXPECT_EQ(a.heights(), b.heights()) << gen;
+    EXPECT_EQ(a.data().class_map, b.data().class_map) << gen;
+    EXPECT_TRUE(same_objects(a, b)) << gen;
+    c.seed += 1;
+    World d = generate(c, "d");
+    EXPECT_NE(a.heights(), d.heights()) << gen << ": another seed must give another world";
+  }
+}
+
+TEST(Generate, TrailSectionsAreLongAndScenerySignalsTheirClass) {
+  WorldGenConfig c = testing::small_trail();
+  c.trail.length = 150;
+  World w = generate(c, "trail");
+  // three sections of 50 m: >= 3x the 14 m planning horizon
+  EXPECT_EQ(w.class_at(10, 0), 0);
+  EXPECT_EQ(w.class_at(75, 0), 1);
+  EXPECT_EQ(w.class_at(140, 0), 0);
+  EXPECT_EQ(w.class_at(75, 9), 1) << "a section's class spans the whole cross-section";
+  int forest = 0, rocky = 0;
+  for (const auto& s : w.scenery()) {
+    int cls = w.class_at(s.x, 0);
+    if (s.kind == "canopy" || s.kind == "foliage") {
+      EXPECT_EQ(cls, 0) << s.kind << " at x=" << s.x << " must stand by smooth ground";
+      ++forest;
+    } else {
+      EXPECT_EQ(cls, 1) << "outcrop at x=" << s.x << " must stand by rough ground";
+      ++rocky;
+    }
+  }
+  for (const auto& o : w.obstacles())
+    EXPECT_EQ(w.class_at(o.x, 0), o.kind == "tree" ? 0 : 1) << o.kind << " at x=" << o.x;
+  EXPECT_GT(forest, 20);
+  EXPECT_GT(rocky, 5);
+  // canopies overhang the corridor edges
+  int overhanging = 0;
+  for (const auto& s : w.scenery())
+    if (s.kind == "canopy" && std::abs(s.y) - s.ry < c.trail.width / 2) ++overhanging;
+  EXPECT_GT(overhanging, 10);
+}
+
+TEST(Generate, RoughClassesCarryMicroRoughness) {
+  World w = generate(testing::small_trail(), "trail");
+  // height variation along a line inside each section, after removing the smooth hills
+  auto bumpiness = [&](double x0) {
+    double s = 0;
+    for (double x = x0; x < x0 + 10; x += 0.25) {
+      double d = w.height_at(x + 0.25, 0) - 2 * w.height_at(x, 0) + w.height_at(x - 0.25, 0);
+      s += d * d;
+    }
+    return s;
+  };
+  EXPECT_GT(bumpiness(40), 20 * bumpiness(5));
+}
+
+TEST(Generate, PatchesMatchTheirFractionsAndHillHasItsGoalOnTop) {
+  WorldGenConfig c = testing::small_trail();
+  c.generator = "patches";
+  c.cell = 0.5;
+  c.patches.size = 100;
+  c.patches.fractions = {0.7, 0.3};
+  World p = generate(c, "patches");
+  double ones = 0;
+  for (auto k : p.data().class_map) ones += k;
+  EXPECT_NEAR(ones / p.data().class_map.size(), 0.3, 0.02);
+  EXPECT_FALSE(p.obstacles().empty());
+  c.generator = "hill";
+  c.hill.size = 190;
+  World h = generate(c, "hill");
+  ASSERT_TRUE(h.data().goal.has_value());
+  EXPECT_GT(h.height_at(0, 0), h.height_at(70, 0) + 8);
+  Rng rng(5);
+  for (int k = 0; k < 20; ++k) {
+    Pose2 s = h.sample_spawn(rng);
+    double r = std::hypot(s.x, s.y);
+    EXPECT_GE(r, c.hill.spawn_r_min - 1e-9);
+    EXPECT_LE(r, c.hill.spawn_r_max + 1e-9);
+    EXPECT_GE(h.obstacle_clearance(s.x, s.y), h.data().spawn.clearance);
+    // heading points up the hill, within the spread
+    double to_top = std::atan2(-s.y, -s.x), d = std::remainder(s.yaw - to_top, 2 * 3.14159265358979323846);
+    EXPECT_LE(std::abs(d), 30 * 3.14159265358979323846 / 180 + 1e-9);
+  }
+}
+
+TEST(Generate, BadParametersAreRejectedWithTheirValues) {
+  WorldGenConfig c = testing::small_trail();
+  c.trail.sections = {"smooth", "mud"};
+  try {
+    generate(c, "x");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'mud'"), std::string::npos) << e.what();
+  }
+  c = testing::small_trail();
+  c.generator = "patches";
+  c.patches.fractions = {1.0};
+  EXPECT_THROW(generate(c, "x"), std::invalid_argument);
+  c.classes.clear();
+  EXPECT_THROW(generate(c, "x"), std::invalid_argument);
+}
+
+TEST(SwapClasses, KeepsEveryObjectAndGeometryAndPermutesTheClassMap) {
+  World a = generate(testing::small_trail(), "train");
+  World b = swap_classes(a, {1, 0}, "test");
+  EXPECT_TRUE(same_objects(a, b));
+  EXPECT_EQ(a.data().base_heights, b.data().base_heights);
+  EXPECT_EQ(a.data().spawn.cx, b.data().spawn.cx);
+  ASSERT_EQ(a.data().class_map.size(), b.data().class_map.size());
+  for (std::size_t k = 0; k < a.data().class_map.size(); ++k) ASSERT_EQ(b.data().class_map[k], 1 - a.data().class_map[k]);
+  EXPECT_EQ(b.classes()[0].name, "smooth") << "class definitions keep their ids";
+  // micro-roughness moves with the classes: the old rough section is now smooth
+  EXPECT_NE(a.heights(), b.heights());
+  EXPECT_EQ(swap_classes(b, {1, 0}, "train").heights(), a.heights());
+  EXPECT_THROW(swap_classes(a, {0, 0}, "bad"), std::invalid_argument);
+  EXPECT_THROW(swap_classes(a, {1}, "bad"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tcva::worldgen
