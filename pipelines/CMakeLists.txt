@@ -1,1 +1,12 @@
+tcva_library(pipelines
+  SOURCES src/config.cpp src/worlds.cpp src/episode.cpp src/csv.cpp src/stages.cpp
+  PUBLIC tcva_worldgen tcva_physics tcva_render nlohmann_json::nlohmann_json yaml-cpp
+  PRIVATE ${OpenCV_LIBS} spdlog::spdlog fmt::fmt)
+target_include_directories(tcva_pipelines PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(tcva_pipelines PRIVATE
+  TCVA_GIT_COMMIT="${TCVA_GIT_COMMIT}" TCVA_VERSION="${PROJECT_VERSION}" TCVA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+add_executable(tcva app/main.cpp)
+target_link_libraries(tcva PRIVATE tcva_pipelines CLI11::CLI11 spdlog::spdlog fmt::fmt)
+# the command sits at build/tcva
+set_target_properties(tcva PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -112,6 +113,14 @@ struct Instance {
   bool sphere;      // near/far sphere meshes, else cylinder
 };
 
+// a vertex of the baked static objects
+struct ObjectVertex {
+  float p[3];
+  float n[3];
+  float tint[4];
+  float local[3];
+};
+
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ibo = 0, instance_vbo = 0;
   GLsizei index_count = 0;
@@ -135,7 +144,10 @@ struct Renderer::Impl {
   RenderConfig config;
   EglContext egl;
   GLuint fbo = 0, color_rb = 0, depth_rb = 0;
-  GLuint sky_program = 0, terrain_program = 0, object_program = 0, sky_vao = 0;
+  GLuint sky_program = 0, terrain_program = 0, object_program = 0, static_program = 0, sky_vao = 0;
+  // static objects baked per chunk, three levels of detail
+  GLuint objects_vao = 0, objects_vbo = 0, objects_ibo = 0;
+  std::vector<Chunk> object_groups;
   GLuint terrain_vao = 0, terrain_vbo = 0, terrain_ibo = 0, class_texture = 0, pattern_texture = 0;
   std::vector<Chunk> chunks;
   GpuMesh meshes[kMeshKinds];
@@ -143,7 +155,6 @@ struct Renderer::Impl {
   std::vector<Marker> markers;
   FrameStats stats;
   // per-frame scratch
-  std::vector<float> batch[kMeshKinds];
   std::vector<const GLvoid*> draw_offsets;
   std::vector<GLsizei> draw_counts;
 
@@ -157,6 +168,7 @@ struct Renderer::Impl {
     std::string terrain_fs = replace_all(shaders::kTerrainFragment, "FEATURES_PER_TILE", std::to_string(kFeaturesPerTile) + ".0");
     terrain_program = link_program(shaders::kTerrainVertex, terrain_fs.c_str());
     object_program = link_program(shaders::kObjectVertex, shaders::kObjectFragment);
+    static_program = link_program(shaders::kStaticVertex, shaders::kObjectFragment);
     glGenVertexArrays(1, &sky_vao);
     build_terrain();
     meshes[kSphereNear] = upload_mesh(make_sphere(10, 16));
@@ -164,6 +176,7 @@ struct Renderer::Impl {
     meshes[kSphereFar] = upload_mesh(make_sphere(3, 5));
     meshes[kCylinder] = upload_mesh(make_cylinder(10));
     build_instances();
+    bake_objects();
   }
 
   ~Impl() {
@@ -174,6 +187,10 @@ struct Renderer::Impl {
       glDeleteBuffers(1, &m.instance_vbo);
       glDeleteVertexArrays(1, &m.vao);
     }
+    glDeleteBuffers(1, &objects_vbo);
+    glDeleteBuffers(1, &objects_ibo);
+    glDeleteVertexArrays(1, &objects_vao);
+    glDeleteProgram(static_program);
     glDeleteBuffers(1, &terrain_vbo);
     glDeleteBuffers(1, &terrain_ibo);
     glDeleteVertexArrays(1, &terrain_vao);
@@ -404,6 +421,80 @@ struct Renderer::Impl {
     }
   }
 
+  // llvmpipe pays per instance, so the static objects are baked into one
+  // world-space mesh per chunk and detail level instead of being instanced
+  void bake_objects() {
+    const auto& g = world.grid();
+    const double side = config.chunk_cells * g.cell;
+    const int gx = static_cast<int>(std::ceil(g.width() / side)) + 1, gy = static_cast<int>(std::ceil(g.depth() / side)) + 1;
+    const MeshData unit[3][2] = {{make_sphere(10, 16), make_cylinder(10)},
+                                 {make_sphere(5, 8), make_cylinder(8)},
+                                 {make_sphere(3, 5), make_cylinder(5)}};
+    std::vector<std::vector<const Instance*>> cells(static_cast<std::size_t>(gx) * gy);
+    for (const auto& in : instances) {
+      int i = std::clamp(static_cast<int>((in.centre.x() - g.x0) / side), 0, gx - 1);
+      int j = std::clamp(static_cast<int>((in.centre.y() - g.y0) / side), 0, gy - 1);
+      cells[static_cast<std::size_t>(j) * gx + i].push_back(&in);
+    }
+    std::vector<ObjectVertex> verts;
+    std::vector<std::uint32_t> idx;
+    for (const auto& cell : cells) {
+      if (cell.empty()) continue;
+      Chunk grp;
+      grp.lo = Eigen::Vector3d::Constant(1e30);
+      grp.hi = Eigen::Vector3d::Constant(-1e30);
+      for (const Instance* in : cell) {
+        Eigen::Vector3d r(in->model[0], in->model[5], in->model[10]);
+        grp.lo = grp.lo.cwiseMin(in->centre - r);
+        grp.hi = grp.hi.cwiseMax(in->centre + r);
+      }
+      for (int lod = 0; lod < 3; ++lod) {
+        const GLsizei start = static_cast<GLsizei>(idx.size());
+        for (const Instance* in : cell) {
+          const MeshData& m = unit[lod][in->sphere ? 0 : 1];
+          const auto base = static_cast<std::uint32_t>(verts.size());
+          const double sx = in->model[0], sy = in->model[5], sz = in->model[10];
+          for (const auto& v : m.vertices) {
+            ObjectVertex o;
+            o.p[0] = static_cast<float>(in->centre.x() + sx * v.p[0]);
+            o.p[1] = static_cast<float>(in->centre.y() + sy * v.p[1]);
+            o.p[2] = static_cast<float>(in->centre.z() + sz * v.p[2]);
+            Eigen::Vector3d n(v.n[0] / sx, v.n[1] / sy, v.n[2] / sz);
+            n.normalize();
+            for (int c = 0; c < 3; ++c) {
+              o.n[c] = static_cast<float>(n[c]);
+              o.local[c] = v.p[c];
+            }
+            std::copy(in->tint, in->tint + 4, o.tint);
+            verts.push_back(o);
+          }
+          for (auto k : m.indices) idx.push_back(base + k);
+        }
+        grp.offsets.push_back(static_cast<GLsizei>(start * sizeof(std::uint32_t)));
+        grp.counts.push_back(static_cast<GLsizei>(idx.size()) - start);
+      }
+      object_groups.push_back(std::move(grp));
+    }
+    glGenVertexArrays(1, &objects_vao);
+    glBindVertexArray(objects_vao);
+    glGenBuffers(1, &objects_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, objects_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(verts.size() * sizeof(ObjectVertex)), verts.data(), GL_STATIC_DRAW);
+    glGenBuffers(1, &objects_ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, objects_ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(std::uint32_t)), idx.data(), GL_STATIC_DRAW);
+    const GLsizei stride = sizeof(ObjectVertex);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(ObjectVertex, p)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(ObjectVertex, n)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(ObjectVertex, tint)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(ObjectVertex, local)));
+    glBindVertexArray(0);
+  }
+
   // camera-frame culling of a bounding box or sphere against the frustum and the fog
   struct Frustum {
     Eigen::Isometry3d T_cam_world;
@@ -525,27 +616,33 @@ struct Renderer::Impl {
       glMultiDrawElements(GL_TRIANGLES, draw_counts.data(), GL_UNSIGNED_INT, draw_offsets.data(),
                           static_cast<GLsizei>(draw_counts.size()));
 
-    // obstacles and scenery, instanced and culled
-    common(object_program);
-    glUniform1i(glGetUniformLocation(object_program, "unlit"), 0);
-    for (auto& b : batch) b.clear();
-    // sphere detail by distance: the first LOD distance, then the third
+    // obstacles and scenery: baked groups in view, coarser with distance
+    common(static_program);
+    glUniform1i(glGetUniformLocation(static_program, "unlit"), 0);
     const auto& lod = config.lod_distances;
-    const double near_sphere = lod.empty() ? 1e9 : lod[0], mid_sphere = lod.size() < 3 ? 1e9 : lod[2];
-    // objects smaller than half a pixel are skipped
-    const double min_angular = 0.5 / camera.K()(0, 0);
-    for (const auto& in : instances) {
-      double d = (in.centre - fr.eye).norm() - in.radius;
-      if (d > config.fog_end || in.radius < min_angular * d || !fr.sphere_visible(in.centre, in.radius)) continue;
-      int kind = in.sphere ? (d < near_sphere ? kSphereNear : d < mid_sphere ? kSphereMid : kSphereFar) : kCylinder;
-      batch[kind].insert(batch[kind].end(), in.model, in.model + 12);
-      batch[kind].insert(batch[kind].end(), in.tint, in.tint + 4);
+    const double near_objects = lod.empty() ? 1e9 : lod[0], mid_objects = lod.size() < 3 ? 1e9 : lod[2];
+    draw_offsets.clear();
+    draw_counts.clear();
+    for (const auto& grp : object_groups) {
+      if (!fr.box_visible(grp.lo, grp.hi)) continue;
+      Eigen::Vector3d nearest = fr.eye.cwiseMax(grp.lo).cwiseMin(grp.hi);
+      double d = (nearest - fr.eye).norm();
+      if (d > config.fog_end) continue;
+      int level = d < near_objects ? 0 : d < mid_objects ? 1 : 2;
+      draw_offsets.push_back(reinterpret_cast<const GLvoid*>(static_cast<std::uintptr_t>(grp.offsets[level])));
+      draw_counts.push_back(grp.counts[level]);
+      stats.triangles += grp.counts[level] / 3;
+      ++stats.instances;
     }
-    for (int k = 0; k < kMeshKinds; ++k) draw_batch(k, batch[k]);
+    glBindVertexArray(objects_vao);
+    if (!draw_counts.empty())
+      glMultiDrawElements(GL_TRIANGLES, draw_counts.data(), GL_UNSIGNED_INT, draw_offsets.data(),
+                          static_cast<GLsizei>(draw_counts.size()));
 
     // markers on top of everything, unlit
     if (!markers.empty()) {
       glDisable(GL_DEPTH_TEST);
+      common(object_program);
       glUniform1i(glGetUniformLocation(object_program, "unlit"), 1);
       std::vector<float> mb;
       for (const auto& m : markers) {

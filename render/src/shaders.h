@@ -74,6 +74,7 @@ void main() {
 }
 )";
 
+// instanced unit meshes (markers)
 inline constexpr const char* kObjectVertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
@@ -95,6 +96,26 @@ void main() {
   local_pos = position;
   object_tint = tint;
   gl_Position = view_proj * wp;
+}
+)";
+
+// static obstacles and scenery, baked into world-space meshes per chunk
+inline constexpr const char* kStaticVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec4 tint;   // rgb, seed
+layout(location = 3) in vec3 local;  // position on the unit mesh, for surface detail
+uniform mat4 view_proj;
+out vec3 world_pos;
+out vec3 world_normal;
+out vec3 local_pos;
+out vec4 object_tint;
+void main() {
+  world_pos = position;
+  world_normal = normal;
+  local_pos = local;
+  object_tint = tint;
+  gl_Position = view_proj * vec4(position, 1.0);
 }
 )";
 

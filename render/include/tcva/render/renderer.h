@@ -29,7 +29,7 @@ struct RenderConfig {
   std::array<double, 3> sun_direction{0.45, 0.30, 0.84};  // towards the sun (normalised)
   double ambient = 0.50, diffuse = 0.60;
   int chunk_cells = 32;                  // terrain chunk side in grid cells
-  std::vector<double> lod_distances{5, 10, 20, 40};  // beyond each, the mesh step doubles
+  std::vector<double> lod_distances{2, 6, 14, 30};  // beyond each, the mesh step doubles
   int anisotropy = 1;                    // ground texture anisotropic filtering (1 = off)
   int threads = 0;                       // llvmpipe threads (LP_NUM_THREADS); 0 = render in the calling thread
   template <class V>
@@ -66,7 +66,7 @@ struct Marker {
 struct FrameStats {
   int chunks_drawn = 0;
   long triangles = 0;
-  int instances = 0;
+  int instances = 0;  // object groups drawn
 };
 
 class Renderer {

@@ -170,6 +170,8 @@ class YamlWriter {
     } else if constexpr (is_vector<T>::value || is_array<T>::value) {
       YAML::Node seq(YAML::NodeType::Sequence);
       for (const auto& item : value) seq.push_back(encode(item));
+      // lists of numbers and strings on one line
+      if constexpr (!is_visitable<typename T::value_type>::value) seq.SetStyle(YAML::EmitterStyle::Flow);
       return seq;
     } else if constexpr (std::is_floating_point_v<T>) {
       return YAML::Node(shortest(static_cast<double>(value)));

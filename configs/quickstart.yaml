@@ -1,0 +1,52 @@
+# quickstart: every stage at toy size, minutes on two cores.
+#   build/tcva run configs/quickstart.yaml
+# `build/tcva config --explain` documents every key and its range.
+name: quickstart
+seed: 1
+
+worlds:
+  # the paper's toy (IV-C): a 150 m trail of long smooth and rough sections;
+  # trees and foliage line the smooth ground, rocky outcrops and open sky the rough
+  - name: train
+    generate:
+      generator: trail
+      seed: 7
+      cell: 0.25
+      hills: {amplitude: 0.3, wavelength: 40}
+      classes:
+        - name: smooth
+          friction: 0.9
+          scenery: forest
+          appearance: {color: [0.42, 0.36, 0.27], pattern: noise, scale: 1.5, contrast: 0.15}
+        - name: rough
+          friction: 0.8
+          roughness_amplitude: 0.04
+          roughness_wavelength: 0.6
+          scenery: rocky
+          appearance: {color: [0.42, 0.36, 0.27], pattern: cobble, scale: 0.35, contrast: 0.45}
+      trail:
+        length: 150
+        width: 20
+        sections: [smooth, rough, smooth]
+  # the generalisation twin: the classes trade places, the scenery stays
+  - name: test
+    from: train
+    swap_classes: [1, 0]
+
+vehicle:
+  no_load_speed: 7.5   # cruises at ~6.9 m/s on firm ground
+
+sim:
+  physics_rate: 120
+  control_rate: 6
+
+camera:
+  width: 96
+  height: 72
+  hfov_deg: 90
+  mount: {x: 0.2, z: 0.25, pitch_deg: 10}
+
+demo:
+  episodes: 2
+  seconds: 12
+  steer_amplitude: 0.35

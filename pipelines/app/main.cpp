@@ -1,0 +1,156 @@
+// tcva: the command line of the project. Every subcommand takes a YAML config
+// (see configs/) and `--set key=value` overrides; bad input exits with code 2
+// and a message naming the file, line and key.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "tcva/pipelines/config.h"
+#include "tcva/pipelines/stages.h"
+#include "tcva/schema/errors.h"
+#include "tcva/schema/yaml_archive.h"
+
+namespace {
+
+using namespace tcva;
+
+int explain_config() {
+  for (const auto& r : schema::explain(pipelines::TcvaConfig{})) {
+    if (r.type == "section" || r.type == "list")
+      fmt::print("\n{}  ({})  {}\n", r.key, r.type, r.doc);
+    else
+      fmt::print("  {:<48} {:<16} {:<12} {:<18} {}\n", r.key, r.type, r.value, r.accepts, r.doc);
+  }
+  return 0;
+}
+
+std::optional<worldgen::Pose2> parse_start(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  std::stringstream ss(s);
+  worldgen::Pose2 p;
+  char c1 = 0, c2 = 0;
+  if (!(ss >> p.x >> c1 >> p.y >> c2 >> p.yaw) || c1 != ',' || c2 != ',' || !ss.eof())
+    throw schema::ConfigError("--start", 0, 0, "", "expected X,Y,YAW (metres, metres, radians), got '" + s + "'");
+  return p;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tcva: trajectory-constrained visual attention, from simulated worlds to planning"};
+  app.require_subcommand(1);
+  std::vector<std::string> overrides;
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+
+  std::string config_path;
+  auto* config_cmd = app.add_subcommand("config", "print the resolved config, or document every key with --explain");
+  bool explain = false;
+  config_cmd->add_option("CONFIG", config_path, "YAML config");
+  config_cmd->add_flag("--explain", explain, "list every key with its type, default, range and meaning");
+  config_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
+
+  std::string out_dir, only_world;
+  auto* worldgen_cmd = app.add_subcommand("worldgen", "generate the config's worlds into folders");
+  worldgen_cmd->add_option("CONFIG", config_path, "YAML config")->required();
+  worldgen_cmd->add_option("--out", out_dir, "output folder; each world goes to OUT/<world>/")->required();
+  worldgen_cmd->add_option("--world", only_world, "only this world");
+  worldgen_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
+
+  pipelines::SimOptions sim_opts;
+  std::string start;
+  auto* sim_cmd = app.add_subcommand("sim", "drive a scripted action sequence through a world folder");
+  sim_cmd->add_option("WORLD_DIR", sim_opts.world_dir, "world folder written by `tcva worldgen`")->required();
+  sim_cmd->add_option("--actions", sim_opts.actions_csv, "CSV with columns t,steer,throttle,lock")->required();
+  sim_cmd->add_option("--out", sim_opts.out_csv, "trajectory CSV to write")->required();
+  sim_cmd->add_option("--frames", sim_opts.frames_dir, "also write the camera frame seen before each step here");
+  sim_cmd->add_option("--config", config_path, "vehicle, sim and camera settings (default: built-in defaults)");
+  sim_cmd->add_option("--start", start, "start pose X,Y,YAW (default: the spawn region's centre)");
+  sim_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
+
+  std::string runs_dir = "runs";
+  bool force = false;
+  auto* run_cmd = app.add_subcommand("run", "run every stage of a config into runs/<name>/");
+  run_cmd->add_option("CONFIG", config_path, "YAML config")->required();
+  run_cmd->add_option("--runs", runs_dir, "parent folder of run folders");
+  run_cmd->add_flag("--force", force, "redo stages that are up to date");
+  run_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
+
+  std::string bench_target, bench_world;
+  bool json = false;
+  int blocks = 5, steps = 300;
+  config_path = "";
+  auto* bench_cmd = app.add_subcommand("bench", "measure speed; prints medians over repeated blocks");
+  bench_cmd->add_option("TARGET", bench_target, "what to measure")->required()->check(CLI::IsMember({"sim"}));
+  bench_cmd->add_option("--config", config_path, "config whose world, vehicle and camera are used")->default_val("configs/quickstart.yaml");
+  bench_cmd->add_option("--world", bench_world, "world of the config (default: the first)");
+  bench_cmd->add_option("--blocks", blocks, "timed blocks")->check(CLI::Range(1, 1000));
+  bench_cmd->add_option("--steps", steps, "control steps per block")->check(CLI::Range(10, 1000000));
+  bench_cmd->add_flag("--json", json, "print one JSON object");
+  bench_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  spdlog::set_pattern("[%H:%M:%S.%e] %^%l%$ %v");
+
+  try {
+    if (config_cmd->parsed()) {
+      if (explain) return explain_config();
+      if (config_path.empty()) throw schema::ConfigError("", 0, 0, "", "tcva config needs a CONFIG (or --explain)");
+      std::cout << pipelines::dump(pipelines::load_config(config_path, overrides).config);
+    } else if (worldgen_cmd->parsed()) {
+      pipelines::write_worlds(pipelines::load_config(config_path, overrides).config, out_dir, only_world);
+    } else if (sim_cmd->parsed()) {
+      pipelines::TcvaConfig cfg;
+      if (!config_path.empty()) {
+        cfg = pipelines::load_config(config_path, overrides).config;
+      } else {
+        // built-in defaults, still checked key by key
+        YAML::Node root(YAML::NodeType::Map);
+        root["name"] = "sim";
+        for (const auto& o : overrides) schema::apply_override(root, o);
+        cfg = schema::load_node<pipelines::TcvaConfig>(root, "--set");
+      }
+      sim_opts.start = parse_start(start);
+      pipelines::simulate(cfg, sim_opts);
+    } else if (run_cmd->parsed()) {
+      pipelines::run(pipelines::load_config(config_path, overrides), runs_dir, force);
+    } else if (bench_cmd->parsed()) {
+      if (json) spdlog::set_level(spdlog::level::warn);
+      auto cfg = pipelines::load_config(config_path, overrides).config;
+      nlohmann::json result = pipelines::bench_sim(cfg, bench_world, blocks, steps);
+      if (json) {
+        std::cout << result.dump() << "\n";
+      } else {
+        fmt::print("world {} ({} obstacles), {} at {} Hz physics / {} Hz control, {} on one core\n",
+                   result["world"].get<std::string>(), result["obstacles"].get<int>(), result["image"].get<std::string>(),
+                   result["physics_rate_hz"].get<double>(), result["control_rate_hz"].get<double>(), result["statistic"].get<std::string>());
+        fmt::print("  control steps/s (render + physics): {:.0f}\n", result["control_steps_per_s"].get<double>());
+        fmt::print("  frames/s (render only):             {:.0f}\n", result["frames_per_s"].get<double>());
+        fmt::print("  physics steps/s:                    {:.0f}\n", result["physics_steps_per_s"].get<double>());
+      }
+    }
+  } catch (const schema::ConfigError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const YAML::Exception& e) {
+    spdlog::error("YAML: {}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}

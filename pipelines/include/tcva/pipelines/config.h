@@ -1,0 +1,99 @@
+#pragma once
+// the one YAML file a run is configured from: worlds, vehicle, simulation,
+// camera, renderer and, per stage, what that stage does. Every section is a
+// plain struct with a visit() function (see tcva/schema/spec.h), so loading,
+// `tcva config` (dump) and `tcva config --explain` (documentation) never drift.
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tcva/physics/vehicle_config.h"
+#include "tcva/render/camera.h"
+#include "tcva/render/renderer.h"
+#include "tcva/schema/spec.h"
+#include "tcva/worldgen/generate.h"
+
+namespace tcva::pipelines {
+
+// a world of the run: generated, or derived from an earlier one
+struct WorldSpec {
+  std::string name;
+  std::string from;                     // an earlier world's name: derive from it
+  std::vector<int> swap_classes;        // with `from`: class c becomes swap_classes[c]
+  std::optional<std::uint64_t> reseed;  // with `from`: the same generator settings, another seed
+  worldgen::WorldGenConfig generate;    // without `from`
+  template <class V>
+  void visit(V& v) {
+    v("name", name, "world name; also its folder name", schema::Spec().required());
+    v("from", from, "derive from this earlier world instead of generating");
+    v("swap_classes", swap_classes, "with 'from': permutation of class ids (the generalisation twin)");
+    v("reseed", reseed, "with 'from': regenerate with the same settings and this seed");
+    v("generate", generate, "generator settings (worlds without 'from')");
+  }
+};
+
+// what `tcva run` drives in each world until the collection stage exists:
+// a weaving scripted route from seeded spawn poses
+struct DemoDriveConfig {
+  int episodes = 2;
+  double seconds = 10;
+  double throttle = 1.0;
+  double steer_amplitude = 0.6;
+  double steer_period = 4.0;   // [s]
+  int frame_every = 3;         // keep every n-th camera frame in the strip
+  template <class V>
+  void visit(V& v) {
+    v("episodes", episodes, "episodes per world", schema::Spec().range(0, 1000));
+    v("seconds", seconds, "episode length [s]", schema::Spec().above(0).max(3600));
+    v("throttle", throttle, "constant throttle", schema::Spec().range(-1, 1));
+    v("steer_amplitude", steer_amplitude, "amplitude of the weaving steer", schema::Spec().range(0, 1));
+    v("steer_period", steer_period, "period of the weaving steer [s]", schema::Spec().above(0));
+    v("frame_every", frame_every, "keep every n-th camera frame in the picture strip", schema::Spec().range(1, 1000));
+  }
+};
+
+struct TcvaConfig {
+  std::string name = "run";
+  std::uint64_t seed = 1;
+  int threads = 0;  // 0: all cores
+  std::vector<WorldSpec> worlds;
+  physics::VehicleConfig vehicle;
+  physics::SimConfig sim;
+  render::CameraConfig camera;
+  render::RenderConfig render;
+  DemoDriveConfig demo;
+  template <class V>
+  void visit(V& v) {
+    v("name", name, "run name; `tcva run` writes runs/<name>/", schema::Spec().required());
+    v("seed", seed, "seed of every random choice a stage makes (worlds have their own)");
+    v("threads", threads, "worker threads, 0 = all cores", schema::Spec().range(0, 256));
+    v("worlds", worlds, "the run's worlds, in order; a derived world names an earlier one");
+    v("vehicle", vehicle, "the buggy");
+    v("sim", sim, "simulation rates and event labelling");
+    v("camera", camera, "the buggy's camera");
+    v("render", render, "the headless renderer");
+    v("demo", demo, "scripted driving done by `tcva run` in every world");
+  }
+};
+
+struct LoadedConfig {
+  TcvaConfig config;
+  std::string file;
+  YAML::Node root;  // the tree after overrides, for error locations
+  std::vector<std::string> overrides;  // "key=value" as given
+};
+
+// loads, applies "key=value" overrides and checks everything a struct field
+// cannot check alone; throws schema::ConfigError naming file, line and key
+LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// the resolved config as YAML text (what `tcva config` prints and runs record)
+std::string dump(const TcvaConfig& config);
+
+// stable 64-bit FNV-1a digest as 16 hex digits (stage stamps, config hashes)
+std::string digest(const std::string& text);
+
+}  // namespace tcva::pipelines

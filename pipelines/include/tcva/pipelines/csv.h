@@ -1,0 +1,25 @@
+#pragma once
+// the CSV files users write and read: scripted actions in, trajectories out
+#include <string>
+#include <vector>
+
+#include "tcva/physics/vehicle_sim.h"
+#include "tcva/pipelines/episode.h"
+#include "tcva/worldgen/terrain_class.h"
+
+namespace tcva::pipelines {
+
+// columns t,steer,throttle,lock (any order, nothing else); one row per control
+// step, t = step / control_rate; steer and throttle in [-1, 1], lock 0 or 1.
+// Errors are schema::ConfigError naming the file, line and column.
+std::vector<physics::Action> read_actions_csv(const std::string& path, double control_rate);
+
+// one row per control step: the action and its time t, then the state at the
+// end of the step and the events during it; numbers in shortest round-trip form
+std::string trajectory_csv(const std::vector<StepRecord>& records, double control_rate,
+                           const std::vector<worldgen::TerrainClass>& classes);
+
+// writes a file by way of a temporary and a rename: a crash never leaves half a file
+void write_file_atomic(const std::string& path, const std::string& content);
+
+}  // namespace tcva::pipelines

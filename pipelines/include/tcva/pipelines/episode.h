@@ -1,0 +1,41 @@
+#pragma once
+// the closed loop every stage drives: observe (render the camera), decide (a
+// policy), act (one control step of physics). `tcva sim` runs it with a
+// scripted policy; collection and planning run it with theirs, so the loops
+// cannot drift apart.
+#include <functional>
+#include <vector>
+
+#include "tcva/physics/vehicle_sim.h"
+#include "tcva/render/renderer.h"
+
+namespace tcva::pipelines {
+
+struct StepRecord {
+  physics::Action action;
+  physics::StepResult result;
+};
+
+// what a policy sees before choosing the action of a control step
+struct Observation {
+  int step = 0;                       // control step index
+  const render::Image* image = nullptr;  // camera frame now (null when not rendering)
+  physics::Pose pose;                 // pose now
+  double speed = 0;
+};
+
+using Policy = std::function<physics::Action(const Observation&)>;
+// called after each step with the observation it acted on; return false to stop
+using StepCallback = std::function<bool(const Observation&, const StepRecord&)>;
+
+// runs up to max_steps control steps; renders only when a renderer is given
+std::vector<StepRecord> run_episode(physics::VehicleSim& sim, render::Renderer* renderer, const Policy& policy,
+                                    int max_steps, const StepCallback& on_step = {});
+
+// a policy that replays a fixed action list
+Policy scripted(const std::vector<physics::Action>& actions);
+
+// true for the events that end an episode (collision, stuck, out of bounds, flipped)
+bool episode_over(const physics::StepResult& r);
+
+}  // namespace tcva::pipelines

@@ -1,0 +1,125 @@
+#include "tcva/pipelines/config.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "tcva/schema/yaml_archive.h"
+
+namespace tcva::pipelines {
+
+namespace {
+
+// the child of a node by key or list index; an undefined node when absent
+// (yaml-cpp nodes are only ever constructed here: assigning one writes into its referent)
+YAML::Node child_of(const YAML::Node& cur, const std::string& part) {
+  if (cur.IsSequence()) {
+    std::size_t idx = std::stoul(part);
+    return idx < cur.size() ? cur[idx] : YAML::Node(YAML::NodeType::Undefined);
+  }
+  if (cur.IsMap()) {
+    const YAML::Node n = cur[part];
+    if (n.IsDefined()) return n;
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+// the node at a dotted path ("worlds.2.from"), or the deepest existing parent
+YAML::Node node_at(const YAML::Node& root, const std::string& path) {
+  std::vector<YAML::Node> chain{root};
+  std::stringstream ss(path);
+  for (std::string part; std::getline(ss, part, '.');) {
+    YAML::Node next = child_of(chain.back(), part);
+    if (!next.IsDefined()) break;
+    chain.push_back(next);
+  }
+  return chain.back();
+}
+
+[[noreturn]] void fail(const LoadedConfig& lc, const std::string& path, const std::string& what) {
+  YAML::Node n = node_at(lc.root, path);
+  int line = n.Mark().is_null() ? 0 : n.Mark().line + 1, col = n.Mark().is_null() ? 0 : n.Mark().column + 1;
+  // a value that came from the command line has no line in the file
+  std::string file = lc.file;
+  for (const auto& o : lc.overrides)
+    if (o.compare(0, path.size() + 1, path + "=") == 0) {
+      file = "--set " + o;
+      line = col = 0;
+    }
+  // show list indices the way the loader does: worlds[2].from
+  std::string key;
+  std::stringstream ss(path);
+  for (std::string part; std::getline(ss, part, '.');)
+    key += (!part.empty() && std::isdigit(static_cast<unsigned char>(part[0]))) ? "[" + part + "]" : (key.empty() ? "" : ".") + part;
+  throw schema::ConfigError(file, line, col, key, what);
+}
+
+bool safe_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+
+void validate(const LoadedConfig& lc) {
+  const TcvaConfig& c = lc.config;
+  if (!safe_name(c.name)) fail(lc, "name", "'" + c.name + "' must be letters, digits, '-' or '_' (it names a folder)");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < c.worlds.size(); ++i) {
+    const WorldSpec& w = c.worlds[i];
+    const std::string at = "worlds." + std::to_string(i);
+    if (!safe_name(w.name)) fail(lc, at + ".name", "'" + w.name + "' must be letters, digits, '-' or '_' (it names a folder)");
+    if (seen.count(w.name)) fail(lc, at + ".name", "world '" + w.name + "' is defined twice");
+    bool has_generate = child_of(child_of(child_of(lc.root, "worlds"), std::to_string(i)), "generate").IsDefined();
+    if (!w.from.empty()) {
+      if (!seen.count(w.from)) fail(lc, at + ".from", "'" + w.from + "' is not a world defined before '" + w.name + "'");
+      if (has_generate) fail(lc, at + ".generate", "a world derived with 'from' takes no 'generate' section");
+      if (w.swap_classes.empty() && !w.reseed) fail(lc, at + ".from", "a derived world needs swap_classes or reseed");
+    } else {
+      if (!w.swap_classes.empty()) fail(lc, at + ".swap_classes", "swap_classes needs 'from'");
+      if (w.reseed) fail(lc, at + ".reseed", "reseed needs 'from'");
+      if (w.generate.classes.empty()) fail(lc, at + ".generate.classes", "a generated world needs at least one terrain class");
+    }
+    seen.insert(w.name);
+  }
+  double ratio = c.sim.physics_rate / c.sim.control_rate;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9)
+    fail(lc, "sim.physics_rate",
+         fmt::format("physics_rate {} must be a whole multiple of control_rate {}", c.sim.physics_rate, c.sim.control_rate));
+  const auto& bins = c.sim.sensors.turbulence_bins;
+  for (std::size_t k = 1; k < bins.size(); ++k)
+    if (!(bins[k] > bins[k - 1])) fail(lc, "sim.sensors.turbulence_bins", "class edges must increase");
+  int cells = c.render.chunk_cells;
+  if (cells & (cells - 1)) fail(lc, "render.chunk_cells", fmt::format("{} is not a power of two", cells));
+  if (c.render.fog_start > c.render.fog_end) fail(lc, "render.fog_start", "fog_start exceeds fog_end");
+  if (c.camera.near >= c.camera.far) fail(lc, "camera.near", "near must be below far");
+}
+
+}  // namespace
+
+LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  LoadedConfig lc;
+  lc.file = path;
+  lc.overrides = overrides;
+  lc.root = schema::parse_file(path);
+  if (lc.root.IsNull()) lc.root = YAML::Node(YAML::NodeType::Map);
+  for (const auto& o : overrides) schema::apply_override(lc.root, o);
+  lc.config = schema::load_node<TcvaConfig>(lc.root, path);
+  validate(lc);
+  return lc;
+}
+
+std::string dump(const TcvaConfig& config) { return schema::to_yaml_string(config); }
+
+std::string digest(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char ch : text) {
+    h ^= ch;
+    h *= 1099511628211ULL;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+}  // namespace tcva::pipelines

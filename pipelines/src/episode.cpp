@@ -1,0 +1,39 @@
+#include "tcva/pipelines/episode.h"
+
+#include <memory>
+
+namespace tcva::pipelines {
+
+std::vector<StepRecord> run_episode(physics::VehicleSim& sim, render::Renderer* renderer, const Policy& policy,
+                                    int max_steps, const StepCallback& on_step) {
+  std::vector<StepRecord> out;
+  out.reserve(static_cast<std::size_t>(max_steps));
+  render::Image image;
+  for (int k = 0; k < max_steps; ++k) {
+    Observation obs;
+    obs.step = k;
+    obs.pose = sim.pose();
+    obs.speed = sim.speed();
+    if (renderer) {
+      image = renderer->render(sim.chassis_pose());
+      obs.image = &image;
+    }
+    StepRecord rec;
+    rec.action = policy(obs);
+    rec.result = sim.step(rec.action);
+    out.push_back(rec);
+    if (on_step && !on_step(obs, rec)) break;
+  }
+  return out;
+}
+
+Policy scripted(const std::vector<physics::Action>& actions) {
+  auto list = std::make_shared<std::vector<physics::Action>>(actions);
+  return [list](const Observation& obs) {
+    return obs.step < static_cast<int>(list->size()) ? (*list)[obs.step] : physics::Action{};
+  };
+}
+
+bool episode_over(const physics::StepResult& r) { return r.collision || r.stuck || r.out_of_bounds || r.flipped; }
+
+}  // namespace tcva::pipelines

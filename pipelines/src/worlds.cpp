@@ -1,0 +1,39 @@
+#include "tcva/pipelines/worlds.h"
+
+#include <stdexcept>
+
+#include "tcva/worldgen/transforms.h"
+
+namespace tcva::pipelines {
+
+worldgen::WorldGenConfig generator_settings(const TcvaConfig& config, const std::string& world) {
+  for (const auto& w : config.worlds) {
+    if (w.name != world) continue;
+    if (w.from.empty()) return w.generate;
+    worldgen::WorldGenConfig g = generator_settings(config, w.from);
+    if (w.reseed) g.seed = *w.reseed;
+    return g;
+  }
+  throw std::invalid_argument("no world named '" + world + "'");
+}
+
+std::vector<NamedWorld> build_worlds(const TcvaConfig& config) {
+  std::vector<NamedWorld> out;
+  for (const auto& w : config.worlds) {
+    const std::string id = config.name + "/" + w.name;
+    if (w.from.empty() || w.reseed) {
+      worldgen::World world = worldgen::generate(generator_settings(config, w.name), id);
+      if (!w.swap_classes.empty()) world = worldgen::swap_classes(world, w.swap_classes, id);
+      out.push_back({w.name, std::move(world)});
+      continue;
+    }
+    const worldgen::World* source = nullptr;
+    for (const auto& o : out)
+      if (o.name == w.from) source = &o.world;
+    if (!source) throw std::invalid_argument("world '" + w.name + "' derives from unknown world '" + w.from + "'");
+    out.push_back({w.name, worldgen::swap_classes(*source, w.swap_classes, id)});
+  }
+  return out;
+}
+
+}  // namespace tcva::pipelines
