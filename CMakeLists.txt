@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(tcva VERSION 0.1.0 LANGUAGES CXX)
+project(tcva VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,6 +22,12 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# learning and planning (linked by learn/ and the planner when they land;
+# found here so that a broken setup fails at configure time)
+find_package(Torch REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+# a plain find_package(NLopt) finds the C library; the C++ one lives in cmake/nlopt_cxx
+find_package(NLopt CONFIG REQUIRED PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)
 
 # the git commit is recorded in run folders and dataset attributes
 execute_process(COMMAND git rev-parse --short=12 HEAD

@@ -24,3 +24,16 @@ tcva_test(worldgen_tests
   SOURCES worldgen/generate_test.cpp worldgen/world_io_test.cpp
   LIBS tcva_worldgen ${OpenCV_LIBS})
 target_include_directories(worldgen_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+tcva_test(pipelines_tests
+  SOURCES pipelines/config_test.cpp pipelines/csv_test.cpp pipelines/episode_test.cpp pipelines/cli_test.cpp
+  LIBS tcva_pipelines)
+target_compile_definitions(pipelines_tests PRIVATE
+  TCVA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TCVA_BINARY="$<TARGET_FILE:tcva>")
+add_dependencies(pipelines_tests tcva)
+
+# the README's main command, end to end, on the shipped quickstart config
+add_test(NAME quickstart_run
+  COMMAND ${CMAKE_COMMAND} -E env $<TARGET_FILE:tcva> run ${CMAKE_SOURCE_DIR}/configs/quickstart.yaml
+          --runs ${CMAKE_BINARY_DIR}/test-runs --force)
+set_tests_properties(quickstart_run PROPERTIES TIMEOUT 900)

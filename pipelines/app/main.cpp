@@ -80,13 +80,12 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--force", force, "redo stages that are up to date");
   run_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
 
-  std::string bench_target, bench_world;
+  std::string bench_target, bench_world, bench_config;
   bool json = false;
   int blocks = 5, steps = 300;
-  config_path = "";
   auto* bench_cmd = app.add_subcommand("bench", "measure speed; prints medians over repeated blocks");
   bench_cmd->add_option("TARGET", bench_target, "what to measure")->required()->check(CLI::IsMember({"sim"}));
-  bench_cmd->add_option("--config", config_path, "config whose world, vehicle and camera are used")->default_val("configs/quickstart.yaml");
+  bench_cmd->add_option("--config", bench_config, "config whose world, vehicle and camera are used")->default_val("configs/quickstart.yaml");
   bench_cmd->add_option("--world", bench_world, "world of the config (default: the first)");
   bench_cmd->add_option("--blocks", blocks, "timed blocks")->check(CLI::Range(1, 1000));
   bench_cmd->add_option("--steps", steps, "control steps per block")->check(CLI::Range(10, 1000000));
@@ -126,7 +125,7 @@ int main(int argc, char** argv) {
       pipelines::run(pipelines::load_config(config_path, overrides), runs_dir, force);
     } else if (bench_cmd->parsed()) {
       if (json) spdlog::set_level(spdlog::level::warn);
-      auto cfg = pipelines::load_config(config_path, overrides).config;
+      auto cfg = pipelines::load_config(bench_config, overrides).config;
       nlohmann::json result = pipelines::bench_sim(cfg, bench_world, blocks, steps);
       if (json) {
         std::cout << result.dump() << "\n";

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -72,15 +73,15 @@ void validate(const LoadedConfig& lc) {
     const std::string at = "worlds." + std::to_string(i);
     if (!safe_name(w.name)) fail(lc, at + ".name", "'" + w.name + "' must be letters, digits, '-' or '_' (it names a folder)");
     if (seen.count(w.name)) fail(lc, at + ".name", "world '" + w.name + "' is defined twice");
-    bool has_generate = child_of(child_of(child_of(lc.root, "worlds"), std::to_string(i)), "generate").IsDefined();
     if (!w.from.empty()) {
       if (!seen.count(w.from)) fail(lc, at + ".from", "'" + w.from + "' is not a world defined before '" + w.name + "'");
-      if (has_generate) fail(lc, at + ".generate", "a world derived with 'from' takes no 'generate' section");
+      if (w.generate) fail(lc, at + ".generate", "a world derived with 'from' takes no 'generate' section");
       if (w.swap_classes.empty() && !w.reseed) fail(lc, at + ".from", "a derived world needs swap_classes or reseed");
     } else {
       if (!w.swap_classes.empty()) fail(lc, at + ".swap_classes", "swap_classes needs 'from'");
       if (w.reseed) fail(lc, at + ".reseed", "reseed needs 'from'");
-      if (w.generate.classes.empty()) fail(lc, at + ".generate.classes", "a generated world needs at least one terrain class");
+      if (!w.generate) fail(lc, at, "world '" + w.name + "' needs a 'generate' section or 'from'");
+      if (w.generate->classes.empty()) fail(lc, at + ".generate.classes", "a generated world needs at least one terrain class");
     }
     seen.insert(w.name);
   }
@@ -106,7 +107,18 @@ LoadedConfig load_config(const std::string& path, const std::vector<std::string>
   lc.root = schema::parse_file(path);
   if (lc.root.IsNull()) lc.root = YAML::Node(YAML::NodeType::Map);
   for (const auto& o : overrides) schema::apply_override(lc.root, o);
-  lc.config = schema::load_node<TcvaConfig>(lc.root, path);
+  try {
+    lc.config = schema::load_node<TcvaConfig>(lc.root, path);
+  } catch (const schema::ConfigError& e) {
+    // a key or value that came from --set has no line in the file: say where it came from
+    std::string dotted;
+    for (char ch : e.key()) dotted += ch == '[' ? '.' : ch == ']' ? '\0' : ch;
+    dotted.erase(std::remove(dotted.begin(), dotted.end(), '\0'), dotted.end());
+    for (const auto& o : overrides)
+      if (o.compare(0, dotted.size() + 1, dotted + "=") == 0)
+        throw schema::ConfigError("--set " + o, 0, 0, e.key(), e.reason());
+    throw;
+  }
   validate(lc);
   return lc;
 }

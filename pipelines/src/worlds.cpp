@@ -9,7 +9,10 @@ namespace tcva::pipelines {
 worldgen::WorldGenConfig generator_settings(const TcvaConfig& config, const std::string& world) {
   for (const auto& w : config.worlds) {
     if (w.name != world) continue;
-    if (w.from.empty()) return w.generate;
+    if (w.from.empty()) {
+      if (!w.generate) throw std::invalid_argument("world '" + world + "' has neither 'generate' nor 'from'");
+      return *w.generate;
+    }
     worldgen::WorldGenConfig g = generator_settings(config, w.from);
     if (w.reseed) g.seed = *w.reseed;
     return g;
@@ -19,7 +22,8 @@ worldgen::WorldGenConfig generator_settings(const TcvaConfig& config, const std:
 
 std::vector<NamedWorld> build_worlds(const TcvaConfig& config) {
   std::vector<NamedWorld> out;
-  for (const auto& w : config.worlds) {
+  for (std::size_t i = 0; i < config.worlds.size(); ++i) try {
+    const WorldSpec& w = config.worlds[i];
     const std::string id = config.name + "/" + w.name;
     if (w.from.empty() || w.reseed) {
       worldgen::World world = worldgen::generate(generator_settings(config, w.name), id);
@@ -32,6 +36,9 @@ std::vector<NamedWorld> build_worlds(const TcvaConfig& config) {
       if (o.name == w.from) source = &o.world;
     if (!source) throw std::invalid_argument("world '" + w.name + "' derives from unknown world '" + w.from + "'");
     out.push_back({w.name, worldgen::swap_classes(*source, w.swap_classes, id)});
+  } catch (const std::invalid_argument& e) {
+    // name the world and its config entry
+    throw std::invalid_argument("worlds[" + std::to_string(i) + "] '" + config.worlds[i].name + "': " + e.what());
   }
   return out;
 }

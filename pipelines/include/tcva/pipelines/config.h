@@ -24,7 +24,7 @@ struct WorldSpec {
   std::string from;                     // an earlier world's name: derive from it
   std::vector<int> swap_classes;        // with `from`: class c becomes swap_classes[c]
   std::optional<std::uint64_t> reseed;  // with `from`: the same generator settings, another seed
-  worldgen::WorldGenConfig generate;    // without `from`
+  std::optional<worldgen::WorldGenConfig> generate;  // without `from`
   template <class V>
   void visit(V& v) {
     v("name", name, "world name; also its folder name", schema::Spec().required());

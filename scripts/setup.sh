@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs everything tcva needs from Debian 12 packages and builds Release
+# into build/. Idempotent: installed packages are skipped, the build is
+# incremental. Runs as root, or with sudo when not root.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake git pkg-config
+  libbullet-dev libeigen3-dev libopencv-dev
+  libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
+  libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
+  libtorch-dev libopenblas0-openmp libhdf5-dev libnlopt-cxx-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  $sudo apt-get update
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+# LibTorch resolves BLAS through the alternatives system: the reference BLAS is
+# 5-25x slower here and the pthread OpenBLAS 2-3x slower next to torch's OpenMP
+arch="$(dpkg-architecture -qDEB_HOST_MULTIARCH 2>/dev/null || echo x86_64-linux-gnu)"
+for lib in libblas.so.3 liblapack.so.3; do
+  target="/usr/lib/${arch}/openblas-openmp/${lib}"
+  if [ -e "$target" ]; then $sudo update-alternatives --set "${lib}-${arch}" "$target" >/dev/null; fi
+done
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"
+echo "setup: done, the command is build/tcva"

@@ -1,0 +1,101 @@
+// the `tcva` command as a user runs it: exit codes, messages, files written or not
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result tcva(const std::string& args) {
+  std::string cmd = std::string(TCVA_BINARY) + " " + args + " 2>&1";
+  Result r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kTiny = std::string(TCVA_SOURCE_DIR) + "/tests/pipelines/data/tiny.yaml";
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("tcva_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(Cli, BadConfigExitsTwoNamingFileLineAndKeyAndWritesNothing) {
+  std::ofstream(dir_ / "bad.yaml") << "name: x\nvehicle:\n  mass: 10\n  wheel_radus: 0.1\n";
+  Result r = tcva("worldgen " + (dir_ / "bad.yaml").string() + " --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml:4:3: vehicle.wheel_radus: unknown key (did you mean 'wheel_radius'?)"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+  r = tcva("run " + kTiny + " --runs " + dir_.string() + " --set demo.seconds=-1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("demo.seconds: value -1 is outside (0, 3600]"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "tiny"));
+  EXPECT_EQ(tcva("frobnicate").code, 2);
+  EXPECT_EQ(tcva("config --help").code, 0);
+}
+
+TEST_F(Cli, SimRejectsBadActionsWithTheirLineAndKeepsAnExistingOutput) {
+  ASSERT_EQ(tcva("worldgen " + kTiny + " --out " + (dir_ / "w").string()).code, 0);
+  std::ofstream(dir_ / "bad.csv") << "t,steer,throttle,lock\n0,0,1,0\n0.1666667,0,one,0\n";
+  std::ofstream(dir_ / "traj.csv") << "previous result\n";
+  Result r = tcva("sim " + (dir_ / "w" / "train").string() + " --actions " + (dir_ / "bad.csv").string() + " --out " +
+                  (dir_ / "traj.csv").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("bad.csv:3:3: throttle: 'one' is not a number"), std::string::npos) << r.output;
+  std::ifstream f(dir_ / "traj.csv");
+  std::string kept((std::istreambuf_iterator<char>(f)), {});
+  EXPECT_EQ(kept, "previous result\n");
+  r = tcva("sim " + (dir_ / "nowhere").string() + " --actions " + (dir_ / "bad.csv").string() + " --out x.csv");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("not a world folder"), std::string::npos);
+}
+
+TEST_F(Cli, RunWritesARunFolderAndResumesBySkippingFinishedStages) {
+  Result r = tcva("run " + kTiny + " --runs " + dir_.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"config.yaml", "provenance.yaml", "run.log", "report.md", "worlds/train/world.yaml",
+                        "worlds/test/preview.png", "demo/train/map.png", "demo/test/frames.png", "demo/test/episode_000.csv"})
+    EXPECT_TRUE(fs::exists(dir_ / "tiny" / f)) << f;
+  r = tcva("run " + kTiny + " --runs " + dir_.string());
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("stage worldgen: up to date, skipped"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stage demo: up to date, skipped"), std::string::npos) << r.output;
+  // a changed setting redoes the stages that depend on it, and only those
+  r = tcva("run " + kTiny + " --runs " + dir_.string() + " --set demo.seconds=1");
+  EXPECT_NE(r.output.find("stage worldgen: up to date, skipped"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("stage demo: up to date"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, ConfigPrintsTheResolvedConfigAndExplainsEveryKey) {
+  Result r = tcva("config " + kTiny + " --set vehicle.mass=12");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("mass: 12"), std::string::npos);
+  r = tcva("config --explain");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("sim.sensors.slip_skid_threshold"), std::string::npos);
+  EXPECT_NE(r.output.find("camera.mount.pitch_deg"), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,86 @@
+#include "tcva/pipelines/config.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tcva/pipelines/worlds.h"
+#include "tcva/schema/errors.h"
+#include "tcva/schema/yaml_archive.h"
+
+namespace fs = std::filesystem;
+
+namespace tcva::pipelines {
+namespace {
+
+const std::string kSource = TCVA_SOURCE_DIR;
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  fs::path p = fs::temp_directory_path() / ("tcva_cfg_" + name + ".yaml");
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+std::string error_of(const std::string& path, const std::vector<std::string>& overrides = {}) {
+  try {
+    load_config(path, overrides);
+  } catch (const schema::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Config, ShippedConfigsLoadAndResolve) {
+  for (const char* f : {"configs/quickstart.yaml", "tests/pipelines/data/tiny.yaml"}) {
+    LoadedConfig lc = load_config(kSource + "/" + f);
+    EXPECT_FALSE(lc.config.worlds.empty()) << f;
+    // the dump is itself a valid config that resolves to the same text
+    std::string text = dump(lc.config);
+    LoadedConfig again = load_config(write_temp("dump", text));
+    EXPECT_EQ(dump(again.config), text) << f;
+  }
+}
+
+TEST(Config, QuickstartDerivesItsSwappedTwin) {
+  TcvaConfig c = load_config(kSource + "/tests/pipelines/data/tiny.yaml").config;
+  auto worlds = build_worlds(c);
+  ASSERT_EQ(worlds.size(), 2u);
+  EXPECT_EQ(worlds[1].world.id(), "tiny/test");
+  EXPECT_EQ(worlds[0].world.obstacles().size(), worlds[1].world.obstacles().size());
+  EXPECT_EQ(worlds[0].world.class_at(5, 0), 0);
+  EXPECT_EQ(worlds[1].world.class_at(5, 0), 1);
+  // reseeding gives another world with the same settings
+  c.worlds[1].swap_classes.clear();
+  c.worlds[1].reseed = 99;
+  auto reseeded = build_worlds(c);
+  EXPECT_NE(reseeded[0].world.heights(), reseeded[1].world.heights());
+}
+
+TEST(Config, SemanticErrorsNameTheFileLineAndKey) {
+  const std::string base = kSource + "/tests/pipelines/data/tiny.yaml";
+  std::string e = error_of(base, {"worlds.1.from=nowhere"});
+  EXPECT_NE(e.find("--set worlds.1.from=nowhere: worlds[1].from: 'nowhere' is not a world defined before 'test'"),
+            std::string::npos) << e;
+  std::string dup = write_temp("dup", "name: x\nworlds:\n  - name: a\n    generate: {classes: [{name: c}]}\n  - name: a\n"
+                                      "    from: a\n    swap_classes: [0]\n");
+  e = error_of(dup);
+  EXPECT_NE(e.find(":5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("worlds[1].name: world 'a' is defined twice"), std::string::npos) << e;
+  std::string gen = write_temp("gen", "name: x\nworlds:\n  - name: a\n    generate: {classes: [{name: c}]}\n  - name: b\n"
+                                      "    from: a\n    swap_classes: [0]\n    generate: {seed: 3}\n");
+  EXPECT_NE(error_of(gen).find("worlds[1].generate: a world derived with 'from' takes no 'generate' section"), std::string::npos);
+  std::string nogen = write_temp("nogen", "name: x\nworlds:\n  - name: a\n");
+  EXPECT_NE(error_of(nogen).find("worlds[0]: world 'a' needs a 'generate' section or 'from'"), std::string::npos) << error_of(nogen);
+  std::string noclass = write_temp("noclass", "name: x\nworlds:\n  - name: a\n    generate: {seed: 2}\n");
+  EXPECT_NE(error_of(noclass).find("needs at least one terrain class"), std::string::npos);
+  EXPECT_NE(error_of(base, {"sim.physics_rate=100"}).find("must be a whole multiple of control_rate"), std::string::npos);
+  EXPECT_NE(error_of(base, {"name=my run"}).find("names a folder"), std::string::npos);
+  EXPECT_NE(error_of(base, {"camera.hfov_deg=200"}).find("camera.hfov_deg: value 200 is outside [10, 170]"), std::string::npos);
+  e = error_of(base, {"vehicle.mas=3"});
+  EXPECT_NE(e.find("did you mean 'mass'"), std::string::npos) << e;
+  EXPECT_NE(error_of(kSource + "/configs/missing.yaml").find("cannot open file"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tcva::pipelines
