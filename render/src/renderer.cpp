@@ -21,17 +21,27 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-GLuint compile(GLenum kind, const char* src) {
-  GLuint s = glCreateShader(kind);
-  glShaderSource(s, 1, &src, nullptr);
-  glCompileShader(s);
+// throws with the driver's log when a shader or program failed
+template <class GetStatus, class GetLog>
+void check(GLuint object, GLenum status, GetStatus get_status, GetLog get_log, const char* what) {
   GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096];
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("GLSL compile error: ") + log);
-  }
+  get_status(object, status, &ok);
+  if (ok) return;
+  char log[4096];
+  get_log(object, sizeof log, nullptr, log);
+  throw std::runtime_error(std::string(what) + log);
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to);
+
+// compiles a shader; fragment shaders get the shared lighting in place of SHADING
+GLuint compile(GLenum kind, const char* src) {
+  std::string text = replace_all(src, "SHADING", shaders::kShading);
+  const char* p = text.c_str();
+  GLuint s = glCreateShader(kind);
+  glShaderSource(s, 1, &p, nullptr);
+  glCompileShader(s);
+  check(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, "GLSL compile error: ");
   return s;
 }
 
@@ -43,13 +53,7 @@ GLuint link_program(const char* vs, const char* fs) {
   glLinkProgram(p);
   glDeleteShader(a);
   glDeleteShader(b);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[4096];
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("GLSL link error: ") + log);
-  }
+  check(p, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, "GLSL link error: ");
   return p;
 }
 

@@ -27,6 +27,24 @@ void main() {
 }
 )";
 
+// lighting shared by every lit surface: sun and ambient light, distance fog of
+// one constant colour, gamma. Ground and objects must shade alike, so nothing on
+// the ground can depend on the scenery (see DESIGN.md).
+inline constexpr const char* kShading = R"(
+uniform vec3 sun;
+uniform float ambient;
+uniform float diffuse;
+uniform vec3 camera_pos;
+uniform vec3 fog_color;
+uniform vec2 fog_range;
+vec4 shade(vec3 albedo, vec3 normal, vec3 world_pos) {
+  vec3 lit = albedo * (ambient + diffuse * max(dot(normalize(normal), sun), 0.0));
+  float dist = length(world_pos - camera_pos);
+  float fog = clamp((dist - fog_range.x) / max(fog_range.y - fog_range.x, 1e-3), 0.0, 1.0);
+  return vec4(pow(mix(lit, fog_color, fog), vec3(1.0 / 2.2)), 1.0);
+}
+)";
+
 inline constexpr const char* kTerrainVertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
@@ -52,13 +70,8 @@ uniform vec3 class_color[16];
 uniform sampler2DArray patterns;
 uniform float class_scale[16];
 uniform float class_contrast[16];
-uniform vec3 sun;
-uniform float ambient;
-uniform float diffuse;
-uniform vec3 camera_pos;
-uniform vec3 fog_color;
-uniform vec2 fog_range;
 out vec4 color;
+SHADING
 
 void main() {
   ivec2 ij = clamp(ivec2(floor((world_pos.xy - grid_origin) / grid_cell + 0.5)), ivec2(0), grid_size - 1);
@@ -66,11 +79,7 @@ void main() {
   // one texture tile holds kFeaturesPerTile features of class_scale metres
   float m = texture(patterns, vec3(world_pos.xy / (class_scale[k] * FEATURES_PER_TILE), float(k))).r * 2.0 - 1.0;
   vec3 albedo = class_color[k] * max(0.0, 1.0 + class_contrast[k] * m);
-  vec3 n = normalize(world_normal);
-  vec3 lit = albedo * (ambient + diffuse * max(dot(n, sun), 0.0));
-  float dist = length(world_pos - camera_pos);
-  float fog = clamp((dist - fog_range.x) / max(fog_range.y - fog_range.x, 1e-3), 0.0, 1.0);
-  color = vec4(pow(mix(lit, fog_color, fog), vec3(1.0 / 2.2)), 1.0);
+  color = shade(albedo, world_normal, world_pos);
 }
 )";
 
@@ -124,25 +133,16 @@ in vec3 world_pos;
 in vec3 world_normal;
 in vec3 local_pos;
 in vec4 object_tint;
-uniform vec3 sun;
-uniform float ambient;
-uniform float diffuse;
-uniform vec3 camera_pos;
-uniform vec3 fog_color;
-uniform vec2 fog_range;
 uniform int unlit;
 out vec4 color;
+SHADING
 float h3(vec3 p) { return fract(sin(dot(p, vec3(12.9898, 78.233, 37.719))) * 43758.5453); }
 void main() {
   if (unlit == 1) { color = vec4(object_tint.rgb, 1.0); return; }
   // coarse blotches in object space so surfaces are not flat colour
   vec3 q = floor(local_pos * 4.0 + object_tint.w * 13.0);
   vec3 albedo = object_tint.rgb * (0.85 + 0.3 * h3(q));
-  vec3 n = normalize(world_normal);
-  vec3 lit = albedo * (ambient + diffuse * max(dot(n, sun), 0.0));
-  float dist = length(world_pos - camera_pos);
-  float fog = clamp((dist - fog_range.x) / max(fog_range.y - fog_range.x, 1e-3), 0.0, 1.0);
-  color = vec4(pow(mix(lit, fog_color, fog), vec3(1.0 / 2.2)), 1.0);
+  color = shade(albedo, world_normal, world_pos);
 }
 )";
 
