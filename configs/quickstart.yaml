@@ -46,7 +46,10 @@ camera:
   hfov_deg: 90
   mount: {x: 0.2, z: 0.25, pitch_deg: 10}
 
-demo:
-  episodes: 2
-  seconds: 12
-  steer_amplitude: 0.35
+collect:
+  samples: 1200          # per world: 200 s of driving at 6 Hz
+  shard_samples: 300
+  episode_seconds: 30
+  exploration:
+    steering: {mode: hold, hold_steps: 3}
+    throttle: {mode: constant, value: 1.0}

@@ -11,6 +11,7 @@ packages=(
   libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libtorch-dev libopenblas0-openmp libhdf5-dev libnlopt-cxx-dev
+  libssl-dev python3-h5py
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -27,6 +27,7 @@ target_include_directories(worldgen_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 tcva_test(pipelines_tests
   SOURCES pipelines/config_test.cpp pipelines/csv_test.cpp pipelines/episode_test.cpp pipelines/cli_test.cpp
+          pipelines/collect_test.cpp
   LIBS tcva_pipelines)
 target_compile_definitions(pipelines_tests PRIVATE
   TCVA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TCVA_BINARY="$<TARGET_FILE:tcva>")
@@ -37,3 +38,11 @@ add_test(NAME quickstart_run
   COMMAND ${CMAKE_COMMAND} -E env $<TARGET_FILE:tcva> run ${CMAKE_SOURCE_DIR}/configs/quickstart.yaml
           --runs ${CMAKE_BINARY_DIR}/test-runs --force)
 set_tests_properties(quickstart_run PROPERTIES TIMEOUT 900)
+
+tcva_test(dataset_tests
+  SOURCES dataset/dataset_test.cpp
+  LIBS tcva_dataset ${HDF5_C_LIBRARIES})
+target_include_directories(dataset_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+
+add_test(NAME dataset_opens_in_h5py
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dataset/h5py_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR})

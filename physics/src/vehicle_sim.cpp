@@ -204,6 +204,8 @@ void VehicleSim::reset(const worldgen::Pose2& start) {
   m.dynamics = std::make_unique<btDiscreteDynamicsWorld>(m.dispatcher.get(), m.broadphase.get(), m.solver.get(),
                                                          m.collision_config.get());
   m.dynamics->setGravity(btVector3(0, 0, static_cast<btScalar>(-kGravity)));
+  // static obstacles never move: update only the active bodies' bounding boxes
+  m.dynamics->setForceUpdateAllAabbs(false);
 
   btTransform t;
   t.setIdentity();

@@ -5,12 +5,18 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <malloc.h>
+
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "tcva/pipelines/config.h"
+#include "tcva/dataset/dataset.h"
+#include "tcva/pipelines/collect.h"
+#include "tcva/pipelines/inspect.h"
 #include "tcva/pipelines/stages.h"
+#include "tcva/pipelines/worlds.h"
 #include "tcva/schema/errors.h"
 #include "tcva/schema/yaml_archive.h"
 
@@ -41,6 +47,10 @@ std::optional<worldgen::Pose2> parse_start(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // large buffers (episodes of images, later tensors) are reused from the heap
+  // instead of being mapped and faulted in afresh each time
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"tcva: trajectory-constrained visual attention, from simulated worlds to planning"};
   app.require_subcommand(1);
   std::vector<std::string> overrides;
@@ -72,6 +82,24 @@ int main(int argc, char** argv) {
   sim_cmd->add_option("--start", start, "start pose X,Y,YAW (default: the spawn region's centre)");
   sim_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
 
+  std::string collect_out, shard_spec;
+  int workers = 0;
+  auto* collect_cmd = app.add_subcommand("collect", "random exploration into HDF5 shards, one dataset folder per world");
+  collect_cmd->add_option("CONFIG", config_path, "YAML config")->required();
+  collect_cmd->add_option("--out", collect_out, "output folder; each world's dataset goes to OUT/<world>/")->required();
+  collect_cmd->add_option("--workers", workers, "worker processes (default: one per core)")->check(CLI::Range(1, 256));
+  collect_cmd->add_option("--shard", shard_spec, "make only shards k with k % N == I (cluster job arrays): I/N");
+  collect_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
+
+  std::string inspect_dir, inspect_out;
+  bool skip_bad = false;
+  auto* dataset_cmd = app.add_subcommand("dataset", "look at datasets");
+  dataset_cmd->require_subcommand(1);
+  auto* inspect_cmd = dataset_cmd->add_subcommand("inspect", "counts, class balance, event rates, histograms, contact sheet");
+  inspect_cmd->add_option("DIR", inspect_dir, "a world's dataset folder (with manifest.json)")->required();
+  inspect_cmd->add_option("--out", inspect_out, "where inspect.json and contact_sheet.png go (default: DIR)");
+  inspect_cmd->add_flag("--skip-bad", skip_bad, "leave bad shards out with a warning instead of failing");
+
   std::string runs_dir = "runs";
   bool force = false;
   auto* run_cmd = app.add_subcommand("run", "run every stage of a config into runs/<name>/");
@@ -82,13 +110,14 @@ int main(int argc, char** argv) {
 
   std::string bench_target, bench_world, bench_config;
   bool json = false;
-  int blocks = 5, steps = 300;
+  int blocks = 5, steps = 300, bench_samples = 600;
   auto* bench_cmd = app.add_subcommand("bench", "measure speed; prints medians over repeated blocks");
-  bench_cmd->add_option("TARGET", bench_target, "what to measure")->required()->check(CLI::IsMember({"sim"}));
+  bench_cmd->add_option("TARGET", bench_target, "what to measure")->required()->check(CLI::IsMember({"sim", "collect"}));
   bench_cmd->add_option("--config", bench_config, "config whose world, vehicle and camera are used")->default_val("configs/quickstart.yaml");
   bench_cmd->add_option("--world", bench_world, "world of the config (default: the first)");
   bench_cmd->add_option("--blocks", blocks, "timed blocks")->check(CLI::Range(1, 1000));
   bench_cmd->add_option("--steps", steps, "control steps per block")->check(CLI::Range(10, 1000000));
+  bench_cmd->add_option("--samples", bench_samples, "collect: samples per worker")->check(CLI::Range(10, 10000000));
   bench_cmd->add_flag("--json", json, "print one JSON object");
   bench_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
 
@@ -121,11 +150,30 @@ int main(int argc, char** argv) {
       }
       sim_opts.start = parse_start(start);
       pipelines::simulate(cfg, sim_opts);
+    } else if (collect_cmd->parsed()) {
+      auto cfg = pipelines::load_config(config_path, overrides).config;
+      pipelines::CollectOptions o;
+      o.out_dir = collect_out;
+      o.workers = workers > 0 ? workers : cfg.threads;
+      if (!shard_spec.empty()) std::tie(o.shard_index, o.shard_count) = pipelines::parse_shard_spec(shard_spec);
+      auto r = pipelines::collect(cfg, pipelines::build_worlds(cfg), o);
+      spdlog::info("collect: {} samples in {} shards written, {} shards already complete, {:.1f} s", r.samples_written,
+                   r.shards_written, r.shards_skipped, r.seconds);
+    } else if (inspect_cmd->parsed()) {
+      pipelines::InspectOptions o;
+      o.out_dir = inspect_out;
+      o.skip_bad = skip_bad;
+      std::cout << pipelines::inspect_summary(pipelines::inspect_dataset(inspect_dir, o));
     } else if (run_cmd->parsed()) {
       pipelines::run(pipelines::load_config(config_path, overrides), runs_dir, force);
     } else if (bench_cmd->parsed()) {
       if (json) spdlog::set_level(spdlog::level::warn);
       auto cfg = pipelines::load_config(bench_config, overrides).config;
+      if (bench_target == "collect") {
+        nlohmann::json result = pipelines::bench_collect(cfg, bench_samples);
+        std::cout << (json ? result.dump() : result.dump(2)) << "\n";
+        return 0;
+      }
       nlohmann::json result = pipelines::bench_sim(cfg, bench_world, blocks, steps);
       if (json) {
         std::cout << result.dump() << "\n";
@@ -139,6 +187,9 @@ int main(int argc, char** argv) {
       }
     }
   } catch (const schema::ConfigError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const dataset::DatasetError& e) {
     spdlog::error("{}", e.what());
     return 2;
   } catch (const std::invalid_argument& e) {

@@ -14,6 +14,7 @@ std::vector<StepRecord> run_episode(physics::VehicleSim& sim, render::Renderer* 
     obs.step = k;
     obs.pose = sim.pose();
     obs.speed = sim.speed();
+    obs.last = out.empty() ? nullptr : &out.back().result;
     if (renderer) {
       image = renderer->render(sim.chassis_pose());
       obs.image = &image;

@@ -9,10 +9,16 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sys/resource.h>
+#include <thread>
+#include <unistd.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "tcva/pipelines/collect.h"
 #include "tcva/pipelines/csv.h"
+#include "tcva/pipelines/exploration.h"
+#include "tcva/pipelines/inspect.h"
 #include "tcva/pipelines/episode.h"
 #include "tcva/pipelines/worlds.h"
 #include "tcva/physics/vehicle_sim.h"
@@ -52,21 +58,6 @@ void write_png(const std::string& path, const cv::Mat& m) {
   std::vector<uchar> buf;
   if (!cv::imencode(".png", m, buf)) throw std::runtime_error("cannot encode " + path);
   write_file_atomic(path, std::string(buf.begin(), buf.end()));
-}
-
-// pixel of a world point in the world's preview.png
-cv::Point preview_px(const worldgen::World& w, const cv::Mat& preview, double x, double y) {
-  const auto& g = w.grid();
-  double mpp = g.width() / std::max(1, preview.cols - 1);
-  return {static_cast<int>(std::lround((x - g.x0) / mpp)), static_cast<int>(std::lround((g.y_max() - y) / mpp))};
-}
-
-// a weaving route with a random phase per episode
-Policy weaving(const DemoDriveConfig& d, double control_rate, double phase) {
-  return [d, control_rate, phase](const Observation& obs) {
-    double t = obs.step / control_rate;
-    return physics::Action{d.steer_amplitude * std::sin(2 * kPi * t / d.steer_period + phase), d.throttle, false};
-  };
 }
 
 std::string read_file(const fs::path& p) {
@@ -167,91 +158,42 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
     mark_done(run, "worldgen", world_key);
   }
 
-  // stage 2: drive every world along a scripted route (until the collection stage lands)
-  const std::string demo_key =
-      digest(world_key + schema::to_yaml_string(c.vehicle) + schema::to_yaml_string(c.sim) + schema::to_yaml_string(c.camera) +
-             schema::to_yaml_string(c.render) + schema::to_yaml_string(c.demo) + std::to_string(c.seed));
-  if (!force && up_to_date(run, "demo", demo_key)) {
-    spdlog::info("stage demo: up to date, skipped");
-    return;
-  }
-  std::string report = fmt::format("# {}: scripted drives\n\nConfig `{}`, commit `{}`.\n\n", c.name, lc.file, TCVA_GIT_COMMIT);
-  report += "| world | episodes | steps | distance [m] | mean speed [m/s] | collisions | slip steps | mean turbulence per class |\n";
-  report += "|---|---|---|---|---|---|---|---|\n";
-  for (std::size_t wi = 0; wi < c.worlds.size(); ++wi) {
-    const std::string& name = c.worlds[wi].name;
-    worldgen::World world = worldgen::load_world((world_dir / name).string());
-    physics::VehicleSim sim(world, c.vehicle, c.sim);
-    render::Renderer renderer(world, c.camera, c.render);
-    Rng rng(derive_seed(c.seed, wi));
-    const int steps = static_cast<int>(std::lround(c.demo.seconds * c.sim.control_rate));
-    cv::Mat map = cv::imread((world_dir / name / "preview.png").string());
-    std::vector<cv::Mat> strip;
-    int total_steps = 0, collisions = 0, slips = 0;
-    double distance = 0, speed_sum = 0;
-    std::vector<double> turb_sum(world.classes().size(), 0.0);
-    std::vector<int> turb_n(world.classes().size(), 0);
-    for (int e = 0; e < c.demo.episodes; ++e) {
-      worldgen::Pose2 start = world.sample_spawn(rng);
-      sim.reset(start);
-      double phase = rng.uniform(0, 2 * kPi);
-      physics::Pose prev = sim.pose();
-      cv::Scalar colour(60 + 50 * (e % 4), 40, 255 - 40 * (e % 5));
-      auto records = run_episode(sim, &renderer, weaving(c.demo, c.sim.control_rate, phase), steps,
-                                 [&](const Observation& obs, const StepRecord& rec) {
-                                   if (e == 0 && obs.image && obs.step % c.demo.frame_every == 0 && strip.size() < 16) {
-                                     cv::Mat f = to_bgr(*obs.image);
-                                     cv::resize(f, f, cv::Size(), 2, 2, cv::INTER_NEAREST);
-                                     cv::putText(f, fmt::format("t={:.1f}s {}", obs.step / c.sim.control_rate,
-                                                                world.classes()[rec.result.terrain].name),
-                                                 {3, 12}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {255, 255, 255}, 1, cv::LINE_AA);
-                                     strip.push_back(f);
-                                   }
-                                   const auto& p = rec.result.pose;
-                                   if (!map.empty())
-                                     cv::line(map, preview_px(world, map, prev.x, prev.y), preview_px(world, map, p.x, p.y), colour, 2,
-                                              cv::LINE_AA);
-                                   distance += std::hypot(p.x - prev.x, p.y - prev.y);
-                                   prev = p;
-                                   return !episode_over(rec.result);
-                                 });
-      if (!map.empty()) cv::circle(map, preview_px(world, map, start.x, start.y), 4, colour, cv::FILLED, cv::LINE_AA);
-      for (const auto& r : records) {
-        speed_sum += r.result.speed;
-        collisions += r.result.collision;
-        slips += r.result.slip;
-        turb_sum[r.result.terrain] += r.result.turbulence;
-        ++turb_n[r.result.terrain];
-      }
-      total_steps += static_cast<int>(records.size());
-      write_file_atomic((run / "demo" / name / fmt::format("episode_{:03d}.csv", e)).string(),
-                        trajectory_csv(records, c.sim.control_rate, world.classes()));
+  // stage 2: collect labelled trajectories in every world
+  std::vector<NamedWorld> worlds;
+  for (const auto& w : c.worlds) worlds.push_back({w.name, worldgen::load_world((world_dir / w.name).string())});
+  std::string collect_key = world_key;
+  for (const auto& w : c.worlds) collect_key += collect_config_hash(c, w.name);
+  collect_key = digest(collect_key);
+  const fs::path data_dir = run / "data";
+  if (!force && up_to_date(run, "collect", collect_key)) {
+    spdlog::info("stage collect: up to date, skipped");
+  } else {
+    // a run folder holds one config's data: --force replaces data of another config
+    if (force && fs::exists(data_dir)) {
+      spdlog::info("stage collect: --force, replacing {}", data_dir.string());
+      fs::remove_all(data_dir);
     }
-    if (!map.empty()) write_png((run / "demo" / name / "map.png").string(), map);
-    if (!strip.empty()) {
-      std::vector<cv::Mat> rows;
-      for (std::size_t k = 0; k < strip.size(); k += 8) {
-        std::vector<cv::Mat> row(strip.begin() + k, strip.begin() + std::min(strip.size(), k + 8));
-        while (row.size() < 8 && rows.size() > 0) row.push_back(cv::Mat::zeros(strip[0].size(), strip[0].type()));
-        cv::Mat r;
-        cv::hconcat(row, r);
-        rows.push_back(r);
-      }
-      cv::Mat s;
-      cv::vconcat(rows, s);
-      write_png((run / "demo" / name / "frames.png").string(), s);
-    }
-    std::string turb;
-    for (std::size_t k = 0; k < turb_n.size(); ++k)
-      if (turb_n[k]) turb += fmt::format("{}{} {:.2f}", turb.empty() ? "" : ", ", world.classes()[k].name, turb_sum[k] / turb_n[k]);
-    report += fmt::format("| {} | {} | {} | {:.1f} | {:.2f} | {} | {} | {} |\n", name, c.demo.episodes, total_steps, distance,
-                          total_steps ? speed_sum / total_steps : 0.0, collisions, slips, turb);
-    spdlog::info("world {}: {} episodes, {} steps, {:.0f} m driven", name, c.demo.episodes, total_steps, distance);
+    CollectOptions o;
+    o.out_dir = data_dir.string();
+    o.workers = c.threads;
+    CollectResult r = collect(c, worlds, o);
+    spdlog::info("stage collect: {} samples in {} new shards ({} already complete), {:.1f} s", r.samples_written,
+                 r.shards_written, r.shards_skipped, r.seconds);
+    mark_done(run, "collect", collect_key);
   }
-  report += "\nPer world: `demo/<world>/map.png` (paths over the class map), `frames.png` (camera frames of the first episode), "
-            "`episode_*.csv` (trajectories with every event).\n";
+
+  // stage 3: what the data holds
+  std::string report = fmt::format("# {}\n\nConfig `{}`, tcva {} (commit `{}`).\n\n## Datasets\n\n", c.name, lc.file,
+                                   TCVA_VERSION, TCVA_GIT_COMMIT);
+  for (const auto& w : worlds) {
+    const fs::path dir = data_dir / w.name;
+    if (!fs::exists(dir / "manifest.json")) continue;
+    InspectOptions io;
+    nlohmann::json j = inspect_dataset(dir.string(), io);
+    report += "### " + w.name + "\n\n```\n" + inspect_summary(j) + "```\n\n![contact sheet](data/" + w.name +
+              "/contact_sheet.png)\n\n";
+  }
   write_file_atomic((run / "report.md").string(), report);
-  mark_done(run, "demo", demo_key);
   spdlog::info("report: {}", (run / "report.md").string());
 }
 
@@ -266,8 +208,6 @@ nlohmann::json bench_sim(const TcvaConfig& config, const std::string& world_name
   physics::VehicleSim sim(world, config.vehicle, config.sim);
   render::Renderer renderer(world, config.camera, config.render);
   Rng rng(config.seed);
-  DemoDriveConfig weave = config.demo;
-  weave.throttle = 1;
   using clock = std::chrono::steady_clock;
   const int episode_steps = static_cast<int>(30 * config.sim.control_rate);
 
@@ -278,8 +218,8 @@ nlohmann::json bench_sim(const TcvaConfig& config, const std::string& world_name
     int done = 0;
     while (done < steps) {
       sim.reset(world.sample_spawn(rng));
-      double phase = rng.uniform(0, 2 * kPi);
-      auto rec = run_episode(sim, render ? &renderer : nullptr, weaving(weave, config.sim.control_rate, phase),
+      Explorer explorer(config.collect.exploration, config.sim.control_rate, config.vehicle.no_load_speed, rng.next());
+      auto rec = run_episode(sim, render ? &renderer : nullptr, std::ref(explorer),
                              std::min(episode_steps, steps - done), [&](const Observation&, const StepRecord& r) {
                                poses.push_back(sim.chassis_pose());
                                if (render) triangles += renderer.last_frame().triangles;
@@ -319,6 +259,58 @@ nlohmann::json bench_sim(const TcvaConfig& config, const std::string& world_name
   j["blocks"] = blocks;
   j["steps_per_block"] = steps_per_block;
   j["statistic"] = "median over blocks";
+  return j;
+}
+
+}  // namespace tcva::pipelines
+
+namespace tcva::pipelines {
+
+nlohmann::json bench_collect(const TcvaConfig& config, int samples_per_worker) {
+  // the first world, every shard the same size, compression as configured
+  TcvaConfig c = config;
+  std::vector<NamedWorld> worlds = build_worlds(c);
+  if (worlds.empty()) throw std::invalid_argument("the config defines no worlds");
+  worlds.erase(worlds.begin() + 1, worlds.end());
+  c.collect.worlds = {worlds[0].name};
+  c.collect.shard_samples = samples_per_worker;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const fs::path tmp = fs::temp_directory_path() / fmt::format("tcva_bench_collect_{}", ::getpid());
+  auto timed = [&](int workers, int samples) {
+    fs::remove_all(tmp);
+    c.collect.samples = samples;
+    CollectOptions o;
+    o.out_dir = tmp.string();
+    o.workers = workers;
+    o.progress = false;
+    CollectResult r = collect(c, worlds, o);
+    long long bytes = 0;
+    for (const auto& e : fs::recursive_directory_iterator(tmp))
+      if (e.is_regular_file()) bytes += static_cast<long long>(e.file_size());
+    return std::make_pair(r.samples_written / r.seconds, bytes);
+  };
+  auto one = timed(1, samples_per_worker);
+  struct rusage ru {};
+  getrusage(RUSAGE_CHILDREN, &ru);
+  const double rss_small = ru.ru_maxrss / 1024.0;
+  auto four = timed(1, 4 * samples_per_worker);  // four shards in one worker: memory must not grow
+  getrusage(RUSAGE_CHILDREN, &ru);
+  const double rss_large = ru.ru_maxrss / 1024.0;
+  auto all = timed(cores, cores * samples_per_worker);
+  fs::remove_all(tmp);
+  nlohmann::json j;
+  j["samples_per_s"] = all.first;
+  j["workers"] = cores;
+  j["samples_per_s_per_worker"] = one.first;
+  j["scaling"] = all.first / one.first;
+  j["bytes_per_sample"] = static_cast<double>(one.second) / samples_per_worker;
+  j["worker_peak_rss_mb"] = {{"samples", samples_per_worker}, {"rss", rss_small}};
+  j["worker_peak_rss_mb_4x"] = {{"samples", 4 * samples_per_worker}, {"rss", rss_large}};
+  j["world"] = worlds[0].world.id();
+  j["image"] = fmt::format("{}x{}", c.camera.width, c.camera.height);
+  j["compression"] = c.collect.compression;
+  j["physics_rate_hz"] = c.sim.physics_rate;
+  (void)four;
   return j;
 }
 

@@ -48,9 +48,9 @@ TEST_F(Cli, BadConfigExitsTwoNamingFileLineAndKeyAndWritesNothing) {
   EXPECT_NE(r.output.find("bad.yaml:4:3: vehicle.wheel_radus: unknown key (did you mean 'wheel_radius'?)"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "out"));
-  r = tcva("run " + kTiny + " --runs " + dir_.string() + " --set demo.seconds=-1");
+  r = tcva("run " + kTiny + " --runs " + dir_.string() + " --set collect.episode_seconds=-1");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("demo.seconds: value -1 is outside (0, 3600]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("collect.episode_seconds: value -1 is outside (0, 36000]"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "tiny"));
   EXPECT_EQ(tcva("frobnicate").code, 2);
   EXPECT_EQ(tcva("config --help").code, 0);
@@ -76,16 +76,21 @@ TEST_F(Cli, RunWritesARunFolderAndResumesBySkippingFinishedStages) {
   Result r = tcva("run " + kTiny + " --runs " + dir_.string());
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* f : {"config.yaml", "provenance.yaml", "run.log", "report.md", "worlds/train/world.yaml",
-                        "worlds/test/preview.png", "demo/train/map.png", "demo/test/frames.png", "demo/test/episode_000.csv"})
+                        "worlds/test/preview.png", "data/train/manifest.json", "data/test/shard_00000.h5",
+                        "data/test/contact_sheet.png", "data/train/inspect.json"})
     EXPECT_TRUE(fs::exists(dir_ / "tiny" / f)) << f;
   r = tcva("run " + kTiny + " --runs " + dir_.string());
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("stage worldgen: up to date, skipped"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("stage demo: up to date, skipped"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stage collect: up to date, skipped"), std::string::npos) << r.output;
   // a changed setting redoes the stages that depend on it, and only those
-  r = tcva("run " + kTiny + " --runs " + dir_.string() + " --set demo.seconds=1");
-  EXPECT_NE(r.output.find("stage worldgen: up to date, skipped"), std::string::npos) << r.output;
-  EXPECT_EQ(r.output.find("stage demo: up to date"), std::string::npos) << r.output;
+  r = tcva("run " + kTiny + " --runs " + dir_.string() + " --set collect.episode_seconds=3");
+  EXPECT_EQ(r.code, 2) << "a changed collect config must not mix with the existing shards: " << r.output;
+  EXPECT_NE(r.output.find("belongs to another config"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "tiny" / "data" / "train" / "manifest.json")) << "the old data is kept";
+  r = tcva("run " + kTiny + " --runs " + dir_.string() + " --set collect.episode_seconds=3 --force");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("replacing"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, ConfigPrintsTheResolvedConfigAndExplainsEveryKey) {

@@ -15,6 +15,7 @@ worlds:
   - name: test
     from: train
     swap_classes: [1, 0]
-demo:
-  episodes: 1
-  seconds: 2
+collect:
+  samples: 60
+  shard_samples: 25
+  episode_seconds: 5

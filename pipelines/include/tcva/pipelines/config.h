@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tcva/physics/vehicle_config.h"
+#include "tcva/pipelines/exploration.h"
 #include "tcva/render/camera.h"
 #include "tcva/render/renderer.h"
 #include "tcva/schema/spec.h"
@@ -35,23 +36,23 @@ struct WorldSpec {
   }
 };
 
-// what `tcva run` drives in each world until the collection stage exists:
-// a weaving scripted route from seeded spawn poses
-struct DemoDriveConfig {
-  int episodes = 2;
-  double seconds = 10;
-  double throttle = 1.0;
-  double steer_amplitude = 0.6;
-  double steer_period = 4.0;   // [s]
-  int frame_every = 3;         // keep every n-th camera frame in the strip
+// what `tcva collect` records: per world, `samples` control steps of random
+// exploration, cut into shards of `shard_samples` (the last may be shorter)
+struct CollectConfig {
+  std::vector<std::string> worlds;  // empty: every world of the run
+  int samples = 1200;
+  int shard_samples = 300;
+  double episode_seconds = 30;      // time limit of an episode [s]
+  int compression = 1;              // gzip level of the images, 0 = none
+  ExplorationConfig exploration;
   template <class V>
   void visit(V& v) {
-    v("episodes", episodes, "episodes per world", schema::Spec().range(0, 1000));
-    v("seconds", seconds, "episode length [s]", schema::Spec().above(0).max(3600));
-    v("throttle", throttle, "constant throttle", schema::Spec().range(-1, 1));
-    v("steer_amplitude", steer_amplitude, "amplitude of the weaving steer", schema::Spec().range(0, 1));
-    v("steer_period", steer_period, "period of the weaving steer [s]", schema::Spec().above(0));
-    v("frame_every", frame_every, "keep every n-th camera frame in the picture strip", schema::Spec().range(1, 1000));
+    v("worlds", worlds, "worlds to collect in (empty: all)");
+    v("samples", samples, "samples (control steps) per world", schema::Spec().range(1, 100000000));
+    v("shard_samples", shard_samples, "samples per shard file", schema::Spec().range(1, 10000000));
+    v("episode_seconds", episode_seconds, "episode time limit [s]", schema::Spec().above(0).max(36000));
+    v("compression", compression, "gzip level of the image datasets, 0 = off", schema::Spec().range(0, 9));
+    v("exploration", exploration, "the random exploration policy");
   }
 };
 
@@ -64,7 +65,7 @@ struct TcvaConfig {
   physics::SimConfig sim;
   render::CameraConfig camera;
   render::RenderConfig render;
-  DemoDriveConfig demo;
+  CollectConfig collect;
   template <class V>
   void visit(V& v) {
     v("name", name, "run name; `tcva run` writes runs/<name>/", schema::Spec().required());
@@ -75,7 +76,7 @@ struct TcvaConfig {
     v("sim", sim, "simulation rates and event labelling");
     v("camera", camera, "the buggy's camera");
     v("render", render, "the headless renderer");
-    v("demo", demo, "scripted driving done by `tcva run` in every world");
+    v("collect", collect, "data collection (`tcva collect`)");
   }
 };
 

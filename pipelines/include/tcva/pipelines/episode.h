@@ -22,6 +22,7 @@ struct Observation {
   const render::Image* image = nullptr;  // camera frame now (null when not rendering)
   physics::Pose pose;                 // pose now
   double speed = 0;
+  const physics::StepResult* last = nullptr;  // the previous step's result (null at the first)
 };
 
 using Policy = std::function<physics::Action(const Observation&)>;

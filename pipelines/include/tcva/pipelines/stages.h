@@ -21,6 +21,10 @@ struct SimOptions {
 };
 void simulate(const TcvaConfig& config, const SimOptions& options);
 
+// `tcva bench collect`: samples/s of collection with one worker and with one
+// per core, and a worker's peak memory for 1x and 4x the samples
+nlohmann::json bench_collect(const TcvaConfig& config, int samples_per_worker);
+
 // `tcva run`: every stage that exists, into runs_dir/<name>/; stages whose
 // inputs did not change since the last run are skipped unless `force`
 void run(const LoadedConfig& config, const std::string& runs_dir, bool force);

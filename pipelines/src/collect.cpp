@@ -1,0 +1,362 @@
+#include "tcva/pipelines/collect.h"
+
+#include <fmt/format.h>
+#include <poll.h>
+#include <signal.h>
+#include <spdlog/spdlog.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "tcva/dataset/dataset.h"
+#include "tcva/dataset/shard.h"
+#include "tcva/pipelines/episode.h"
+#include "tcva/pipelines/exploration.h"
+#include "tcva/render/renderer.h"
+#include "tcva/schema/errors.h"
+#include "tcva/schema/yaml_archive.h"
+
+#ifndef TCVA_GIT_COMMIT
+#define TCVA_GIT_COMMIT "unknown"
+#endif
+#ifndef TCVA_VERSION
+#define TCVA_VERSION "0"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace tcva::pipelines {
+
+namespace {
+
+struct Job {
+  std::size_t world;   // index into the worlds
+  int shard;           // shard index within the world
+  int shard_count;     // shards of the world
+  int samples;
+  std::string path;    // final shard file
+};
+
+std::string shard_name(int k) { return fmt::format("shard_{:05d}", k); }
+
+std::uint64_t job_seed(std::uint64_t seed, const std::string& world, int shard) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : world) h = (h ^ c) * 1099511628211ULL;
+  return derive_seed(derive_seed(seed, h), static_cast<std::uint64_t>(shard));
+}
+
+dataset::ShardAttributes attributes_for(const TcvaConfig& c, const worldgen::World& w, const Job& job, const std::string& hash) {
+  dataset::ShardAttributes a;
+  a.world_id = w.id();
+  a.world_seed = w.data().seed;
+  a.shard_index = job.shard;
+  a.shard_count = job.shard_count;
+  a.control_rate = c.sim.control_rate;
+  a.physics_rate = c.sim.physics_rate;
+  render::Camera cam(c.camera);
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) a.camera_K.push_back(cam.K()(r, k));
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) a.camera_T_robot_camera.push_back(cam.T_robot_camera().matrix()(r, k));
+  a.image_height = c.camera.height;
+  a.image_width = c.camera.width;
+  for (const auto& cls : w.classes()) a.class_names.push_back(cls.name);
+  a.turbulence_bins = c.sim.sensors.turbulence_bins;
+  a.config_hash = hash;
+  a.tcva_version = TCVA_VERSION;
+  a.git_commit = TCVA_GIT_COMMIT;
+  return a;
+}
+
+std::string end_reason(const physics::StepResult& r) {
+  if (r.collision) return "collision";
+  if (r.flipped) return "flipped";
+  if (r.out_of_bounds) return "out_of_bounds";
+  if (r.stuck) return "stuck";
+  return "";
+}
+
+// a worker's simulator and renderer for one world, kept across that world's
+// shards (building a renderer compiles shaders; reset() makes reuse exact)
+struct WorldRig {
+  std::size_t world = static_cast<std::size_t>(-1);
+  std::unique_ptr<physics::VehicleSim> sim;
+  std::unique_ptr<render::Renderer> renderer;
+};
+
+// one shard, start to finish; `progress(samples)` after every episode
+dataset::ShardRecord make_shard(const TcvaConfig& c, const worldgen::World& world, const Job& job, const std::string& hash,
+                                WorldRig& rig, const std::function<void(int)>& progress) {
+  if (rig.world != job.world) {
+    rig.renderer.reset();
+    rig.sim = std::make_unique<physics::VehicleSim>(world, c.vehicle, c.sim);
+    rig.renderer = std::make_unique<render::Renderer>(world, c.camera, c.render);
+    rig.world = job.world;
+  }
+  physics::VehicleSim& sim = *rig.sim;
+  render::Renderer& renderer = *rig.renderer;
+  Rng rng(job_seed(c.seed, world.id(), job.shard));
+  dataset::ShardWriter writer(job.path, attributes_for(c, world, job, hash), c.collect.compression);
+  const int episode_steps = std::max(1, static_cast<int>(std::lround(c.collect.episode_seconds * c.sim.control_rate)));
+  const std::size_t frame = static_cast<std::size_t>(c.camera.width) * c.camera.height * 3;
+  int remaining = job.samples;
+  std::int64_t index = 0;
+  while (remaining > 0) {
+    worldgen::Pose2 start = world.sample_spawn(rng);
+    sim.reset(start);
+    Explorer explorer(c.collect.exploration, c.sim.control_rate, c.vehicle.no_load_speed, rng.next());
+    const int budget = std::min(episode_steps, remaining);
+    dataset::Episode e;
+    e.height = c.camera.height;
+    e.width = c.camera.width;
+    e.index = index++;
+    e.start_x = start.x;
+    e.start_y = start.y;
+    e.start_yaw = start.yaw;
+    e.image.reserve(frame * budget);
+    std::string reason;
+    run_episode(sim, &renderer, std::ref(explorer), budget, [&](const Observation& obs, const StepRecord& rec) {
+      // the image and the labels come from the same tick: the frame rendered
+      // right before this step, and the step's own result
+      e.image.insert(e.image.end(), obs.image->rgb.begin(), obs.image->rgb.end());
+      e.action.insert(e.action.end(), {static_cast<float>(rec.action.steer), static_cast<float>(rec.action.throttle),
+                                       rec.action.lock ? 1.f : 0.f});
+      const physics::Pose& p = obs.pose;
+      const physics::Pose& q = rec.result.pose;
+      e.pose.insert(e.pose.end(), {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z),
+                                   static_cast<float>(p.roll), static_cast<float>(p.pitch), static_cast<float>(p.yaw)});
+      e.pose_after.insert(e.pose_after.end(), {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z),
+                                               static_cast<float>(q.roll), static_cast<float>(q.pitch), static_cast<float>(q.yaw)});
+      const physics::StepResult& r = rec.result;
+      e.speed.push_back(static_cast<float>(r.speed));
+      e.terrain.push_back(r.terrain);
+      e.terrain_now.push_back(world.class_at(p.x, p.y));
+      e.turbulence.push_back(static_cast<float>(r.turbulence));
+      e.turbulence_class.push_back(r.turbulence_class);
+      e.collision.push_back(r.collision);
+      e.stuck.push_back(r.stuck);
+      e.slip.push_back(r.slip);
+      e.slip_fraction.push_back(static_cast<float>(r.slip_fraction));
+      e.out_of_bounds.push_back(r.out_of_bounds);
+      e.flipped.push_back(r.flipped);
+      e.done.push_back(0);
+      reason = end_reason(r);
+      return reason.empty();
+    });
+    if (!reason.empty()) e.done.back() = 1;
+    e.end_reason = !reason.empty() ? reason : e.steps() == episode_steps ? "time_limit" : "budget";
+    writer.add(e);
+    remaining -= e.steps();
+    progress(e.steps());
+  }
+  return writer.finish();
+}
+
+// progress output: a bar on a terminal, a line every ~10 s otherwise
+class Progress {
+ public:
+  Progress(long long total, bool enabled) : total_(total), enabled_(enabled), tty_(isatty(fileno(stderr))) {}
+  void add(long long n) {
+    done_ += n;
+    auto now = std::chrono::steady_clock::now();
+    double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (!enabled_ || (!tty_ && std::chrono::duration<double>(now - last_).count() < 10 && done_ < total_)) return;
+    last_ = now;
+    double rate = elapsed > 0 ? done_ / elapsed : 0;
+    double eta = rate > 0 ? (total_ - done_) / rate : 0;
+    int width = 30, filled = total_ ? static_cast<int>(width * done_ / total_) : width;
+    std::string bar = std::string(filled, '#') + std::string(width - filled, '.');
+    std::string line = fmt::format("collect [{}] {}/{} samples  {:.0f} samples/s  ETA {:.0f} s", bar, done_, total_, rate, eta);
+    if (tty_) fmt::print(stderr, "\r{}\x1b[K", line);
+    else fmt::print(stderr, "{}\n", line);
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (enabled_ && tty_) fmt::print(stderr, "\n");
+  }
+
+ private:
+  long long total_, done_ = 0;
+  bool enabled_, tty_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
+};
+
+}  // namespace
+
+std::pair<int, int> parse_shard_spec(const std::string& spec) {
+  int i = -1, n = -1;
+  char slash = 0;
+  std::stringstream ss(spec);
+  if (!(ss >> i >> slash >> n) || slash != '/' || !ss.eof() || n < 1 || i < 0 || i >= n)
+    throw schema::ConfigError("--shard", 0, 0, "", "expected I/N with 0 <= I < N, got '" + spec + "'");
+  return {i, n};
+}
+
+std::string collect_config_hash(const TcvaConfig& c, const std::string& world) {
+  std::string text = world + "\n" + schema::to_yaml_string(generator_settings(c, world));
+  for (const auto& w : c.worlds)
+    if (w.name == world) text += schema::to_yaml_string(w);
+  text += schema::to_yaml_string(c.vehicle) + schema::to_yaml_string(c.sim) + schema::to_yaml_string(c.camera) +
+          schema::to_yaml_string(c.render) + schema::to_yaml_string(c.collect) + std::to_string(c.seed) + TCVA_VERSION;
+  return digest(text);
+}
+
+CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds, const CollectOptions& o) {
+  auto t0 = std::chrono::steady_clock::now();
+  // every shard of every selected world, in a fixed order
+  std::vector<Job> all;
+  std::vector<std::size_t> selected;
+  for (std::size_t w = 0; w < worlds.size(); ++w) {
+    bool wanted = c.collect.worlds.empty();
+    for (const auto& name : c.collect.worlds) wanted = wanted || name == worlds[w].name;
+    if (wanted) selected.push_back(w);
+  }
+  for (const auto& name : c.collect.worlds) {
+    bool found = false;
+    for (const auto& w : worlds) found = found || w.name == name;
+    if (!found) throw std::invalid_argument("collect.worlds names '" + name + "', which is not a world of the run");
+  }
+  std::map<std::size_t, std::string> hashes;
+  for (std::size_t w : selected) {
+    const std::string dir = (fs::path(o.out_dir) / worlds[w].name).string();
+    hashes[w] = collect_config_hash(c, worlds[w].name);
+    const int n = (c.collect.samples + c.collect.shard_samples - 1) / c.collect.shard_samples;
+    for (int k = 0; k < n; ++k)
+      all.push_back({w, k, n, std::min(c.collect.shard_samples, c.collect.samples - k * c.collect.shard_samples),
+                     (fs::path(dir) / (shard_name(k) + ".h5")).string()});
+  }
+  // this job's part; finished shards are skipped, shards of another config refused
+  CollectResult result;
+  std::vector<Job> todo;
+  for (std::size_t g = 0; g < all.size(); ++g) {
+    if (static_cast<int>(g % o.shard_count) != o.shard_index) continue;
+    const Job& job = all[g];
+    fs::path sidecar = fs::path(job.path).replace_extension(".json");
+    dataset::ShardRecord rec;
+    std::string hash;
+    if (dataset::read_sidecar(sidecar.string(), rec, hash) && fs::exists(job.path)) {
+      if (hash != hashes[job.world])
+        throw std::invalid_argument(fmt::format("{} belongs to another config (config_hash {}, this config {}): collect into a "
+                                                "new folder or remove it (`tcva run --force` replaces a run's data)",
+                                                sidecar.string(), hash, hashes[job.world]));
+      ++result.shards_skipped;
+      continue;
+    }
+    // leftovers of an interrupted attempt at this shard
+    fs::create_directories(fs::path(job.path).parent_path());
+    for (const auto& e : fs::directory_iterator(fs::path(job.path).parent_path()))
+      if (e.path().filename().string().rfind(fs::path(job.path).filename().string() + ".tmp-", 0) == 0) fs::remove(e.path());
+    todo.push_back(job);
+  }
+  long long total = 0;
+  for (const auto& j : todo) total += j.samples;
+  spdlog::info("collect: {} shards to make ({} samples), {} already complete", todo.size(), total, result.shards_skipped);
+
+  // worker processes: the renderer and Bullet are not shared across threads
+  int workers = o.workers > 0 ? o.workers : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  workers = std::max(1, std::min<int>(workers, static_cast<int>(todo.size())));
+  Progress progress(total, o.progress);
+  struct Child {
+    pid_t pid;
+    int fd;
+    std::string buffer;
+  };
+  std::vector<Child> children;
+  std::fflush(nullptr);
+  for (int w = 0; w < workers && !todo.empty(); ++w) {
+    int fds[2];
+    if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+    pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+      // worker: dies with its parent, reports "p <samples>" and "e <message>" lines
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      close(fds[0]);
+      FILE* out = fdopen(fds[1], "w");
+      int code = 0;
+      try {
+        WorldRig rig;
+        for (std::size_t k = w; k < todo.size(); k += workers) {
+          const Job& job = todo[k];
+          dataset::ShardRecord rec = make_shard(c, worlds[job.world].world, job, hashes[job.world], rig, [&](int n) {
+            std::fprintf(out, "p %d\n", n);
+            std::fflush(out);
+          });
+          dataset::write_sidecar(fs::path(job.path).parent_path().string(), rec, hashes[job.world]);
+          std::fprintf(out, "s %s\n", job.path.c_str());
+          std::fflush(out);
+        }
+      } catch (const std::exception& e) {
+        std::fprintf(out, "e %s\n", e.what());
+        code = 1;
+      }
+      std::fclose(out);
+      std::_Exit(code);
+    }
+    close(fds[1]);
+    children.push_back({pid, fds[0], ""});
+  }
+  std::vector<std::string> errors;
+  std::vector<pollfd> fds;
+  for (auto& ch : children) fds.push_back({ch.fd, POLLIN, 0});
+  std::size_t open = children.size();
+  while (open > 0) {
+    if (poll(fds.data(), fds.size(), 1000) < 0 && errno != EINTR) throw std::runtime_error("poll failed");
+    for (std::size_t k = 0; k < fds.size(); ++k) {
+      if (fds[k].fd < 0 || !(fds[k].revents & (POLLIN | POLLHUP))) continue;
+      char buf[4096];
+      ssize_t n = read(fds[k].fd, buf, sizeof buf);
+      if (n <= 0) {
+        close(fds[k].fd);
+        fds[k].fd = -1;
+        --open;
+        continue;
+      }
+      std::string& b = children[k].buffer;
+      b.append(buf, static_cast<std::size_t>(n));
+      for (auto nl = b.find('\n'); nl != std::string::npos; nl = b.find('\n')) {
+        std::string line = b.substr(0, nl);
+        b.erase(0, nl + 1);
+        if (line.rfind("p ", 0) == 0) {
+          long long s = std::stoll(line.substr(2));
+          progress.add(s);
+          result.samples_written += s;
+        } else if (line.rfind("s ", 0) == 0) {
+          ++result.shards_written;
+        } else if (line.rfind("e ", 0) == 0) {
+          errors.push_back(line.substr(2));
+        }
+      }
+    }
+  }
+  for (auto& ch : children) {
+    int status = 0;
+    waitpid(ch.pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+      if (errors.empty()) errors.push_back(fmt::format("worker {} ended abnormally (status {})", ch.pid, status));
+  }
+  progress.finish();
+  // the manifests list every complete shard in each folder, whoever made it
+  for (std::size_t w : selected) {
+    const std::string dir = (fs::path(o.out_dir) / worlds[w].name).string();
+    fs::create_directories(dir);
+    dataset::Manifest m = dataset::scan_manifest(dir);
+    if (m.config_hash.empty()) m.config_hash = hashes[w];
+    m.expected_shards = (c.collect.samples + c.collect.shard_samples - 1) / c.collect.shard_samples;
+    dataset::write_manifest(dir, m);
+  }
+  if (!errors.empty()) throw std::runtime_error("collect failed: " + errors.front());
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace tcva::pipelines

@@ -1,0 +1,43 @@
+#include "tcva/pipelines/exploration.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tcva::pipelines {
+
+Explorer::Explorer(const ExplorationConfig& config, double control_rate, double no_load_speed, std::uint64_t seed)
+    : config_(config), dt_(1.0 / control_rate), no_load_speed_(no_load_speed), rng_(seed) {
+  steer_ = config_.steering.mode == "ou" ? rng_.uniform(-0.5, 0.5) : 0.0;
+  lock_ = config_.lock.mode == "on" || (config_.lock.mode == "random" && rng_.bernoulli(0.5));
+}
+
+physics::Action Explorer::operator()(const Observation& obs) {
+  physics::Action a;
+  // steering: temporally correlated noise
+  const SteeringConfig& s = config_.steering;
+  if (s.mode == "hold") {
+    if (held_ == 0) steer_ = rng_.uniform(-1, 1);
+    held_ = (held_ + 1) % s.hold_steps;
+  } else {
+    steer_ += -s.ou_theta * steer_ * dt_ + s.ou_sigma * std::sqrt(dt_) * rng_.normal();
+    steer_ = std::clamp(steer_, -1.0, 1.0);
+  }
+  a.steer = steer_;
+  // throttle
+  const ThrottleConfig& t = config_.throttle;
+  a.throttle = t.mode == "constant" ? t.value
+                                    : std::clamp(t.target_speed / no_load_speed_ + t.gain * (t.target_speed - obs.speed), -1.0, 1.0);
+  // differential lock
+  const LockConfig& l = config_.lock;
+  if (l.mode == "random") {
+    if (rng_.bernoulli(l.switch_prob)) lock_ = !lock_;
+  } else if (l.mode == "expert") {
+    if (obs.last && obs.last->slip) lock_left_ = l.expert_hold_steps;
+    lock_ = lock_left_ > 0;
+    if (lock_left_ > 0) --lock_left_;
+  }
+  a.lock = lock_;
+  return a;
+}
+
+}  // namespace tcva::pipelines

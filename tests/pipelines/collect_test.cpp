@@ -1,0 +1,182 @@
+#include "tcva/pipelines/collect.h"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "tcva/dataset/dataset.h"
+#include "tcva/pipelines/config.h"
+#include "tcva/pipelines/worlds.h"
+#include "tcva/schema/errors.h"
+
+namespace fs = std::filesystem;
+
+namespace tcva::pipelines {
+namespace {
+
+const std::string kTiny = std::string(TCVA_SOURCE_DIR) + "/tests/pipelines/data/tiny.yaml";
+
+std::string read(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+// every file of a dataset folder tree but the progress-free ones, by name
+std::map<std::string, std::string> files(const fs::path& root) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(root))
+    if (e.is_regular_file()) out[fs::relative(e.path(), root).string()] = read(e.path());
+  return out;
+}
+
+class Collect : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("tcva_collect_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    config_ = load_config(kTiny).config;
+    worlds_ = build_worlds(config_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  CollectResult run(const fs::path& out, int workers = 1, int i = 0, int n = 1) {
+    CollectOptions o;
+    o.out_dir = out.string();
+    o.workers = workers;
+    o.shard_index = i;
+    o.shard_count = n;
+    o.progress = false;
+    return collect(config_, worlds_, o);
+  }
+  fs::path dir_;
+  TcvaConfig config_;
+  std::vector<NamedWorld> worlds_;
+};
+
+TEST_F(Collect, LabelsAgreeWithTheWorld) {
+  run(dir_);
+  for (const auto& w : worlds_) {
+    dataset::Dataset d = dataset::Dataset::open((dir_ / w.name).string());
+    EXPECT_EQ(d.samples(), config_.collect.samples);
+    const double dt = 1.0 / config_.sim.control_rate;
+    int checked = 0, moved = 0;
+    for (std::size_t s = 0; s < d.shards().size(); ++s)
+      for (std::size_t e = 0; e < d.shards()[s].episode_names.size(); ++e) {
+        dataset::Episode ep = d.read_episode(s, e);
+        const std::size_t frame = static_cast<std::size_t>(ep.height) * ep.width * 3;
+        for (int t = 0; t < ep.steps(); ++t) {
+          const float* p = &ep.pose[t * 6];
+          const float* q = &ep.pose_after[t * 6];
+          EXPECT_EQ(ep.terrain_now[t], w.world.class_at(p[0], p[1]));
+          EXPECT_EQ(ep.terrain[t], w.world.class_at(q[0], q[1]));
+          if (t > 0) {
+            // the pose at a step's start is the previous step's end
+            EXPECT_FLOAT_EQ(p[0], ep.pose_after[(t - 1) * 6]);
+            // distance covered agrees with speed x dt (speed at the two ends of the step)
+            double dist = std::hypot(q[0] - p[0], q[1] - p[1]);
+            double v = 0.5 * (std::abs(ep.speed[t - 1]) + std::abs(ep.speed[t]));
+            EXPECT_NEAR(dist, v * dt, 0.1 + 0.15 * v * dt) << "episode " << e << " step " << t;
+            // the image changes when the pose does
+            if (std::hypot(p[0] - ep.pose[(t - 1) * 6], p[1] - ep.pose[(t - 1) * 6 + 1]) > 0.3) {
+              EXPECT_NE(0, std::memcmp(&ep.image[t * frame], &ep.image[(t - 1) * frame], frame));
+              ++moved;
+            }
+          }
+          ++checked;
+        }
+        // only the last step of an episode may be marked done
+        for (int t = 0; t + 1 < ep.steps(); ++t) EXPECT_EQ(ep.done[t], 0);
+      }
+    EXPECT_EQ(checked, config_.collect.samples);
+    EXPECT_GT(moved, checked / 2);
+  }
+}
+
+TEST_F(Collect, RunsAreByteIdenticalAndShardJobsMergeIntoTheSameDataset) {
+  run(dir_ / "one", 1);
+  run(dir_ / "two", 2);
+  auto one = files(dir_ / "one");
+  EXPECT_EQ(one, files(dir_ / "two")) << "the number of workers must not change a byte";
+  EXPECT_EQ(one.count("train/manifest.json"), 1u);
+  EXPECT_EQ(one.count("test/shard_00002.h5"), 1u);
+  // two cluster jobs writing into one folder
+  CollectResult a = run(dir_ / "split", 1, 0, 2);
+  CollectResult b = run(dir_ / "split", 1, 1, 2);
+  EXPECT_GT(a.shards_written, 0);
+  EXPECT_GT(b.shards_written, 0);
+  EXPECT_EQ(files(dir_ / "split"), one);
+  // a finished dataset is not redone
+  CollectResult again = run(dir_ / "one", 2);
+  EXPECT_EQ(again.shards_written, 0);
+  EXPECT_EQ(again.shards_skipped, 6);
+  EXPECT_EQ(files(dir_ / "one"), one);
+}
+
+TEST_F(Collect, RefusesToMixShardsOfAnotherConfig) {
+  run(dir_);
+  config_.collect.exploration.throttle.value = 0.5;
+  try {
+    run(dir_);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("belongs to another config"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CollectCli, ShardSpecsAreChecked) {
+  EXPECT_EQ(parse_shard_spec("1/4"), std::make_pair(1, 4));
+  EXPECT_THROW(parse_shard_spec("4/4"), schema::ConfigError);
+  EXPECT_THROW(parse_shard_spec("1-4"), schema::ConfigError);
+  EXPECT_THROW(parse_shard_spec("a/b"), schema::ConfigError);
+}
+
+// SIGKILL mid-shard, then run again: the dataset equals an uninterrupted one
+TEST_F(Collect, KillAndResumeEndsWithTheUninterruptedDataset) {
+  const std::string big = "--set collect.samples=150 --set collect.shard_samples=30";
+  auto start = [&](const fs::path& out) {
+    pid_t pid = fork();
+    if (pid == 0) {
+      std::string cmd = std::string("exec ") + TCVA_BINARY + " collect " + kTiny + " --out " + out.string() + " --workers 1 " + big +
+                        " > /dev/null 2>&1";
+      execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    return pid;
+  };
+  auto wait_ok = [](pid_t pid) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  };
+  ASSERT_TRUE(wait_ok(start(dir_ / "clean")));
+  const fs::path out = dir_ / "killed";
+  pid_t pid = start(out);
+  // wait until one shard is complete and the next one is half written
+  bool mid_shard = false;
+  for (int k = 0; k < 600 && !mid_shard; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!fs::exists(out / "train" / "shard_00000.json") || !fs::exists(out / "train")) continue;
+    for (const auto& e : fs::directory_iterator(out / "train"))
+      if (e.path().filename().string().find(".h5.tmp-") != std::string::npos) mid_shard = true;
+  }
+  ASSERT_TRUE(mid_shard) << "collect finished before it could be interrupted";
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the worker dies with its parent
+  EXPECT_FALSE(fs::exists(out / "train" / "manifest.json")) << "no manifest before the dataset is complete";
+  ASSERT_TRUE(wait_ok(start(out)));
+  EXPECT_EQ(files(out), files(dir_ / "clean"));
+  dataset::Dataset d = dataset::Dataset::open((out / "train").string());
+  EXPECT_EQ(d.samples(), 150);
+}
+
+}  // namespace
+}  // namespace tcva::pipelines
