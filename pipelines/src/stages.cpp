@@ -140,9 +140,13 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
   // provenance: the resolved config, the code version and its uncommitted changes
   const std::string resolved = dump(c);
   write_file_atomic((run / "config.yaml").string(), resolved);
+  // the commit the binary was configured at, and the source tree's now (they differ after an un-reconfigured pull)
+  std::string source_commit = shell_output(std::string("git -C '") + TCVA_SOURCE_DIR + "' rev-parse --short=12 HEAD 2>/dev/null");
+  if (!source_commit.empty() && source_commit.back() == '\n') source_commit.pop_back();
   write_file_atomic((run / "provenance.yaml").string(),
-                    fmt::format("tcva_version: {}\ngit_commit: {}\nconfig_file: {}\nconfig_digest: {}\n", TCVA_VERSION,
-                                TCVA_GIT_COMMIT, lc.file, digest(resolved)));
+                    fmt::format("tcva_version: {}\nbuild_commit: {}\nsource_commit: {}\nconfig_file: {}\nconfig_digest: {}\n",
+                                TCVA_VERSION, TCVA_GIT_COMMIT, source_commit.empty() ? "unknown" : source_commit, lc.file,
+                                digest(resolved)));
   if (fs::exists(fs::path(TCVA_SOURCE_DIR) / ".git"))
     write_file_atomic((run / "git.diff").string(), shell_output(std::string("git -C '") + TCVA_SOURCE_DIR + "' diff HEAD 2>/dev/null"));
 
