@@ -1,4 +1,5 @@
 #include "tcva/pipelines/collect.h"
+#include "build_info.h"
 
 #include <fmt/format.h>
 #include <poll.h>
@@ -25,12 +26,6 @@
 #include "tcva/schema/errors.h"
 #include "tcva/schema/yaml_archive.h"
 
-#ifndef TCVA_GIT_COMMIT
-#define TCVA_GIT_COMMIT "unknown"
-#endif
-#ifndef TCVA_VERSION
-#define TCVA_VERSION "0"
-#endif
 
 namespace fs = std::filesystem;
 
@@ -72,8 +67,8 @@ dataset::ShardAttributes attributes_for(const TcvaConfig& c, const worldgen::Wor
   for (const auto& cls : w.classes()) a.class_names.push_back(cls.name);
   a.turbulence_bins = c.sim.sensors.turbulence_bins;
   a.config_hash = hash;
-  a.tcva_version = TCVA_VERSION;
-  a.git_commit = TCVA_GIT_COMMIT;
+  a.tcva_version = build::kVersion;
+  a.git_commit = build::kGitCommit;
   return a;
 }
 
@@ -206,7 +201,7 @@ std::string collect_config_hash(const TcvaConfig& c, const std::string& world) {
   for (const auto& w : c.worlds)
     if (w.name == world) text += schema::to_yaml_string(w);
   text += schema::to_yaml_string(c.vehicle) + schema::to_yaml_string(c.sim) + schema::to_yaml_string(c.camera) +
-          schema::to_yaml_string(c.render) + schema::to_yaml_string(c.collect) + std::to_string(c.seed) + TCVA_VERSION;
+          schema::to_yaml_string(c.render) + schema::to_yaml_string(c.collect) + std::to_string(c.seed) + build::kVersion;
   return digest(text);
 }
 

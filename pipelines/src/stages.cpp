@@ -16,6 +16,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tcva/pipelines/collect.h"
+#include "build_info.h"
 #include "tcva/pipelines/csv.h"
 #include "tcva/pipelines/exploration.h"
 #include "tcva/pipelines/inspect.h"
@@ -27,15 +28,6 @@
 #include "tcva/worldgen/rng.h"
 #include "tcva/worldgen/world_io.h"
 
-#ifndef TCVA_GIT_COMMIT
-#define TCVA_GIT_COMMIT "unknown"
-#endif
-#ifndef TCVA_VERSION
-#define TCVA_VERSION "0"
-#endif
-#ifndef TCVA_SOURCE_DIR
-#define TCVA_SOURCE_DIR ""
-#endif
 
 namespace fs = std::filesystem;
 
@@ -141,18 +133,18 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
   const std::string resolved = dump(c);
   write_file_atomic((run / "config.yaml").string(), resolved);
   // the commit the binary was configured at, and the source tree's now (they differ after an un-reconfigured pull)
-  std::string source_commit = shell_output(std::string("git -C '") + TCVA_SOURCE_DIR + "' rev-parse --short=12 HEAD 2>/dev/null");
+  std::string source_commit = shell_output(std::string("git -C '") + build::kSourceDir + "' rev-parse --short=12 HEAD 2>/dev/null");
   if (!source_commit.empty() && source_commit.back() == '\n') source_commit.pop_back();
   write_file_atomic((run / "provenance.yaml").string(),
                     fmt::format("tcva_version: {}\nbuild_commit: {}\nsource_commit: {}\nconfig_file: {}\nconfig_digest: {}\n",
-                                TCVA_VERSION, TCVA_GIT_COMMIT, source_commit.empty() ? "unknown" : source_commit, lc.file,
+                                build::kVersion, build::kGitCommit, source_commit.empty() ? "unknown" : source_commit, lc.file,
                                 digest(resolved)));
-  if (fs::exists(fs::path(TCVA_SOURCE_DIR) / ".git"))
-    write_file_atomic((run / "git.diff").string(), shell_output(std::string("git -C '") + TCVA_SOURCE_DIR + "' diff HEAD 2>/dev/null"));
+  if (fs::exists(fs::path(build::kSourceDir) / ".git"))
+    write_file_atomic((run / "git.diff").string(), shell_output(std::string("git -C '") + build::kSourceDir + "' diff HEAD 2>/dev/null"));
 
   // stage 1: worlds
   YAML::Node worlds_yaml = schema::to_yaml(c.worlds);
-  const std::string world_key = digest(std::string(TCVA_VERSION) + c.name + schema::emit(worlds_yaml));
+  const std::string world_key = digest(std::string(build::kVersion) + c.name + schema::emit(worlds_yaml));
   const fs::path world_dir = run / "worlds";
   if (!force && up_to_date(run, "worldgen", world_key)) {
     spdlog::info("stage worldgen: up to date, skipped");
@@ -188,7 +180,7 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
 
   // stage 3: what the data holds
   std::string report = fmt::format("# {}\n\nConfig `{}`, tcva {} (commit `{}`).\n\n## Datasets\n\n", c.name, lc.file,
-                                   TCVA_VERSION, TCVA_GIT_COMMIT);
+                                   build::kVersion, build::kGitCommit);
   for (const auto& w : worlds) {
     const fs::path dir = data_dir / w.name;
     if (!fs::exists(dir / "manifest.json")) continue;

@@ -601,47 +601,22 @@ struct Renderer::Impl {
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D_ARRAY, pattern_texture);
     glUniform1i(glGetUniformLocation(terrain_program, "patterns"), 1);
-    draw_offsets.clear();
-    draw_counts.clear();
-    for (const auto& ch : chunks) {
-      if (!fr.box_visible(ch.lo, ch.hi)) continue;
-      Eigen::Vector3d nearest = fr.eye.cwiseMax(ch.lo).cwiseMin(ch.hi);
-      double d = (nearest - fr.eye).norm();
-      if (d > config.fog_end) continue;
-      std::size_t lod = 0;
-      while (lod < config.lod_distances.size() && d > config.lod_distances[lod]) ++lod;
-      draw_offsets.push_back(reinterpret_cast<const GLvoid*>(static_cast<std::uintptr_t>(ch.offsets[lod])));
-      draw_counts.push_back(ch.counts[lod]);
-      stats.triangles += ch.counts[lod] / 3;
-      ++stats.chunks_drawn;
-    }
-    glBindVertexArray(terrain_vao);
-    if (!draw_counts.empty())
-      glMultiDrawElements(GL_TRIANGLES, draw_counts.data(), GL_UNSIGNED_INT, draw_offsets.data(),
-                          static_cast<GLsizei>(draw_counts.size()));
+    const auto& lod = config.lod_distances;
+    // terrain detail steps at every LOD distance
+    draw_chunks(fr, terrain_vao, chunks, [&](double d) {
+      std::size_t level = 0;
+      while (level < lod.size() && d > lod[level]) ++level;
+      return level;
+    }, stats.chunks_drawn);
 
     // obstacles and scenery: baked groups in view, coarser with distance
     common(static_program);
     glUniform1i(glGetUniformLocation(static_program, "unlit"), 0);
-    const auto& lod = config.lod_distances;
+    // objects have three levels: up to the first LOD distance, up to the third, beyond
     const double near_objects = lod.empty() ? 1e9 : lod[0], mid_objects = lod.size() < 3 ? 1e9 : lod[2];
-    draw_offsets.clear();
-    draw_counts.clear();
-    for (const auto& grp : object_groups) {
-      if (!fr.box_visible(grp.lo, grp.hi)) continue;
-      Eigen::Vector3d nearest = fr.eye.cwiseMax(grp.lo).cwiseMin(grp.hi);
-      double d = (nearest - fr.eye).norm();
-      if (d > config.fog_end) continue;
-      int level = d < near_objects ? 0 : d < mid_objects ? 1 : 2;
-      draw_offsets.push_back(reinterpret_cast<const GLvoid*>(static_cast<std::uintptr_t>(grp.offsets[level])));
-      draw_counts.push_back(grp.counts[level]);
-      stats.triangles += grp.counts[level] / 3;
-      ++stats.instances;
-    }
-    glBindVertexArray(objects_vao);
-    if (!draw_counts.empty())
-      glMultiDrawElements(GL_TRIANGLES, draw_counts.data(), GL_UNSIGNED_INT, draw_offsets.data(),
-                          static_cast<GLsizei>(draw_counts.size()));
+    draw_chunks(fr, objects_vao, object_groups, [&](double d) -> std::size_t {
+      return d < near_objects ? 0 : d < mid_objects ? 1 : 2;
+    }, stats.instances);
 
     // markers on top of everything, unlit
     if (!markers.empty()) {
@@ -673,6 +648,29 @@ struct Renderer::Impl {
       std::memcpy(a, b, row.size());
       std::memcpy(b, row.data(), row.size());
     }
+  }
+
+  // draws, in one call, every chunk in view within the fog at the level of
+  // detail its distance asks for; counts what was drawn
+  template <class LevelOf>
+  void draw_chunks(const Frustum& fr, GLuint vao, const std::vector<Chunk>& list, const LevelOf& level_of, int& drawn) {
+    draw_offsets.clear();
+    draw_counts.clear();
+    for (const auto& ch : list) {
+      if (!fr.box_visible(ch.lo, ch.hi)) continue;
+      Eigen::Vector3d nearest = fr.eye.cwiseMax(ch.lo).cwiseMin(ch.hi);
+      double d = (nearest - fr.eye).norm();
+      if (d > config.fog_end) continue;
+      std::size_t level = level_of(d);
+      draw_offsets.push_back(reinterpret_cast<const GLvoid*>(static_cast<std::uintptr_t>(ch.offsets[level])));
+      draw_counts.push_back(ch.counts[level]);
+      stats.triangles += ch.counts[level] / 3;
+      ++drawn;
+    }
+    glBindVertexArray(vao);
+    if (!draw_counts.empty())
+      glMultiDrawElements(GL_TRIANGLES, draw_counts.data(), GL_UNSIGNED_INT, draw_offsets.data(),
+                          static_cast<GLsizei>(draw_counts.size()));
   }
 
   void draw_batch(int kind, const std::vector<float>& data) {
