@@ -1,0 +1,61 @@
+#pragma once
+// the event-predictive network of the paper (fig. 2) and its two baselines,
+// chosen by ModelConfig::type:
+//   trajectory_attention: the lower LSTM predicts a ground point x_r and
+//     log sigma^2 per step; Coord-to-Mask turns them into a Gaussian mask on the
+//     feature map (attention.h); trained with the trajectory loss (eq. 10).
+//   self_attention: the lower LSTM predicts mask logits, softmax over space.
+//   no_attention: the pooled feature map goes straight to the upper LSTM.
+// The encoder runs once per image; rollout() takes one encoding and many
+// action sequences (the planner's use). Since the lower LSTM does not depend
+// on the upper one, it runs over the whole horizon first, then all masks are
+// made and pooled at once, then the upper LSTM runs.
+#include <torch/torch.h>
+
+#include <vector>
+
+#include "tcva/learn/attention.h"
+#include "tcva/learn/config.h"
+#include "tcva/learn/samples.h"
+
+namespace tcva::learn {
+
+struct Encoding {
+  torch::Tensor features;   // [B, G, C] feature map, cells row-major
+  torch::Tensor embedding;  // [B, E]
+};
+
+struct Prediction {
+  std::vector<torch::Tensor> events;  // per event: logits [N, H, K] or values [N, H, dims]
+  torch::Tensor attention_xy;         // [N, H, 2] robot-frame points (trajectory attention)
+  torch::Tensor log_sigma2;           // [N, H]
+  torch::Tensor masks;                // [N, H, G] (attention models)
+};
+
+class TcvaModelImpl : public torch::nn::Module {
+ public:
+  TcvaModelImpl(const ModelConfig& config, const std::vector<EventInfo>& events, const CameraGeometry& camera);
+
+  // images uint8 [B, H, W, 3]
+  Encoding encode(const torch::Tensor& images);
+  // actions [N, H, 3]; N a multiple of the encoding's batch (N rollouts per image when it is 1)
+  Prediction rollout(const Encoding& encoding, const torch::Tensor& actions);
+  Prediction forward(const torch::Tensor& images, const torch::Tensor& actions) { return rollout(encode(images), actions); }
+
+  const ModelConfig& config() const { return config_; }
+  const std::vector<EventInfo>& events() const { return events_; }
+  const CameraGeometry& camera() const { return camera_; }
+
+ private:
+  ModelConfig config_;
+  std::vector<EventInfo> events_;
+  CameraGeometry camera_;
+  torch::nn::Conv2d conv1_{nullptr}, conv2_{nullptr}, conv3_{nullptr}, conv4_{nullptr};
+  torch::nn::Linear embed_{nullptr}, action1_{nullptr}, action2_{nullptr};
+  torch::nn::Linear lower_init_{nullptr}, upper_init_{nullptr}, attention_head_{nullptr};
+  torch::nn::LSTM lower_{nullptr}, upper_{nullptr};
+  std::vector<torch::nn::Linear> heads_;
+};
+TORCH_MODULE(TcvaModel);
+
+}  // namespace tcva::learn

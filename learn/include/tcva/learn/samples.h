@@ -1,0 +1,51 @@
+#pragma once
+// training samples (o_t, a_{t:t+H-1}, e_{t+1:t+H}, x_r_{t+1:t+H}) built from
+// recorded episodes. Torch-free; images stay uint8 in one buffer.
+//
+// Step k of an episode carries the events of [k, k+1), i.e. e_{k+1}. A sample
+// at t uses steps t .. t+H-1. Past the episode's end it is padded the BADGR
+// way: `mask` is 0, a collision that ended the episode stays 1, actions are
+// random (drawn once, from the Rng passed in, so samples are reproducible).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tcva/dataset/dataset.h"
+#include "tcva/learn/config.h"
+#include "tcva/worldgen/rng.h"
+
+namespace tcva::learn {
+
+// how an event is represented
+struct EventInfo {
+  std::string name;
+  bool discrete = true;
+  int classes = 0;  // discrete: number of classes
+  int dims = 1;     // continuous: values per step
+};
+
+struct SampleSet {
+  int horizon = 0, height = 0, width = 0;
+  std::vector<std::uint8_t> images;        // one per frame [F, H, W, 3]
+  std::vector<std::int64_t> frame;         // sample -> frame index
+  std::vector<float> actions;              // [N, H, 3]
+  std::vector<float> mask;                 // [N, H] 1 for real steps
+  std::vector<float> positions;            // [N, H, 2] future positions in the robot frame at t
+  std::vector<EventInfo> events;
+  std::vector<std::vector<float>> labels;  // per event: [N, H] class ids or [N, H, dims] values
+  std::vector<std::int32_t> terrain_now;   // [N] class under the vehicle at t (constant-class baseline)
+  // the camera and class names, from the dataset's attributes
+  std::vector<double> camera_K, camera_T_robot_camera;
+  std::vector<std::string> class_names;
+  std::size_t size() const { return frame.size(); }
+};
+
+// every sample of a dataset; throws dataset::DatasetError when the dataset
+// cannot provide an event the config asks for
+SampleSet build_samples(const dataset::Dataset& data, const ModelConfig& model, Rng& rng);
+
+// checks that a dataset matches what a model was built for (camera, classes, events)
+void check_compatible(const SampleSet& samples, const std::vector<double>& camera_K,
+                      const std::vector<double>& camera_T_robot_camera, const std::vector<std::string>& class_names);
+
+}  // namespace tcva::learn

@@ -1,0 +1,95 @@
+#include "tcva/learn/model.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace tcva::learn {
+
+namespace F = torch::nn::functional;
+
+TcvaModelImpl::TcvaModelImpl(const ModelConfig& c, const std::vector<EventInfo>& events, const CameraGeometry& camera)
+    : config_(c), events_(events), camera_(camera.to(torch::kFloat32)) {
+  if (c.type != "no_attention" && c.type != "self_attention" && c.type != "trajectory_attention")
+    throw std::invalid_argument("model.type '" + c.type + "' is not no_attention, self_attention or trajectory_attention");
+  const int C = 64, G = camera.grid_h * camera.grid_w;
+  // encoder: output stride 8 (feature map F_t), then a fourth conv and a dense embedding
+  conv1_ = register_module("conv1", torch::nn::Conv2d(torch::nn::Conv2dOptions(3, 32, 5).stride(2).padding(2)));
+  conv2_ = register_module("conv2", torch::nn::Conv2d(torch::nn::Conv2dOptions(32, 64, 3).stride(2).padding(1)));
+  conv3_ = register_module("conv3", torch::nn::Conv2d(torch::nn::Conv2dOptions(64, C, 3).stride(2).padding(1)));
+  conv4_ = register_module("conv4", torch::nn::Conv2d(torch::nn::Conv2dOptions(C, 128, 3).stride(2).padding(1)));
+  embed_ = register_module("embed", torch::nn::Linear(128, c.image_embedding));
+  action1_ = register_module("action1", torch::nn::Linear(3, c.action_embedding));
+  action2_ = register_module("action2", torch::nn::Linear(c.action_embedding, c.action_embedding));
+  if (c.type != "no_attention") {
+    lower_ = register_module("lower", torch::nn::LSTM(torch::nn::LSTMOptions(c.action_embedding, c.hidden).batch_first(true)));
+    lower_init_ = register_module("lower_init", torch::nn::Linear(c.image_embedding, 2 * c.hidden));
+    // trajectory attention: x, y, log sigma^2; self attention: one logit per feature cell
+    attention_head_ = register_module("attention_head", torch::nn::Linear(c.hidden, c.type == "trajectory_attention" ? 3 : G));
+  }
+  upper_ = register_module("upper", torch::nn::LSTM(torch::nn::LSTMOptions(C + c.action_embedding, c.hidden).batch_first(true)));
+  if (c.upper_init_from_image) upper_init_ = register_module("upper_init", torch::nn::Linear(c.image_embedding, 2 * c.hidden));
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    int out = events[k].discrete ? events[k].classes : events[k].dims;
+    heads_.push_back(register_module("head_" + events[k].name, torch::nn::Linear(c.hidden, out)));
+  }
+}
+
+Encoding TcvaModelImpl::encode(const torch::Tensor& images) {
+  // uint8 NHWC -> float NCHW in [-0.5, 0.5]
+  torch::Tensor x = images.permute({0, 3, 1, 2}).to(torch::kFloat32).div(255.0).sub(0.5);
+  x = torch::relu(conv1_(x));
+  x = torch::relu(conv2_(x));
+  torch::Tensor f = torch::relu(conv3_(x));  // [B, C, gh, gw]
+  if (f.size(2) != camera_.grid_h || f.size(3) != camera_.grid_w)
+    throw std::invalid_argument("feature map is " + std::to_string(f.size(2)) + "x" + std::to_string(f.size(3)) +
+                                " but the camera geometry expects " + std::to_string(camera_.grid_h) + "x" +
+                                std::to_string(camera_.grid_w));
+  torch::Tensor e = torch::relu(conv4_(f)).mean({2, 3});
+  Encoding enc;
+  enc.features = f.flatten(2).transpose(1, 2).contiguous();  // [B, G, C]
+  enc.embedding = torch::relu(embed_(e));
+  return enc;
+}
+
+Prediction TcvaModelImpl::rollout(const Encoding& enc, const torch::Tensor& actions) {
+  const std::int64_t N = actions.size(0), H = actions.size(1), B = enc.embedding.size(0);
+  if (N % B != 0) throw std::invalid_argument("rollouts must be a multiple of the encoded images");
+  const std::int64_t per = N / B;
+  // repeat each image's encoding for its rollouts (views when per == 1 or B == 1)
+  auto repeat = [&](const torch::Tensor& t) { return per == 1 ? t : t.repeat_interleave(per, 0); };
+  torch::Tensor embedding = repeat(enc.embedding);
+  torch::Tensor a = action2_(torch::relu(action1_(actions)));  // [N, H, Ea]
+  Prediction out;
+  torch::Tensor attended;
+  if (config_.type == "no_attention") {
+    attended = repeat(enc.features.mean(1)).unsqueeze(1).expand({N, H, enc.features.size(2)});
+  } else {
+    auto init = lower_init_(embedding).view({N, 2, config_.hidden}).transpose(0, 1).contiguous();
+    auto lower = lower_->forward(a, std::make_tuple(init[0].unsqueeze(0), init[1].unsqueeze(0)));
+    torch::Tensor o = attention_head_(std::get<0>(lower));  // [N, H, 3 or G]
+    if (config_.type == "trajectory_attention") {
+      out.attention_xy = o.narrow(-1, 0, 2);
+      // cap sigma (DESIGN.md: a large sigma lets far steps see the scenery)
+      out.log_sigma2 = o.select(-1, 2).clamp_max(2 * std::log(config_.sigma_max));
+      torch::Tensor grid = pixels_to_grid(project_to_pixels(out.attention_xy, camera_), camera_);
+      out.masks = gaussian_mask(grid, out.log_sigma2, camera_.grid_h, camera_.grid_w);
+    } else {
+      out.masks = torch::softmax(o, -1);
+    }
+    // features of image b serve its rollouts: pool per image group
+    torch::Tensor m = out.masks.view({B, per * H, -1});
+    attended = pool(m, enc.features).view({N, H, -1});
+  }
+  torch::Tensor upper_in = torch::cat({attended, a}, -1);
+  torch::Tensor hs;
+  if (upper_init_) {
+    auto init = upper_init_(embedding).view({N, 2, config_.hidden}).transpose(0, 1).contiguous();
+    hs = std::get<0>(upper_->forward(upper_in, std::make_tuple(init[0].unsqueeze(0), init[1].unsqueeze(0))));
+  } else {
+    hs = std::get<0>(upper_->forward(upper_in));
+  }
+  for (auto& head : heads_) out.events.push_back(head(hs));
+  return out;
+}
+
+}  // namespace tcva::learn

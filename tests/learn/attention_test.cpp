@@ -1,0 +1,93 @@
+#include "tcva/learn/attention.h"
+
+#include <gtest/gtest.h>
+
+#include "tcva/render/camera.h"
+
+namespace tcva::learn {
+namespace {
+
+CameraGeometry geometry_of(const render::Camera& cam, double ground_z) {
+  std::vector<double> K, T;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) K.push_back(cam.K()(r, c));
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) T.push_back(cam.T_robot_camera().matrix()(r, c));
+  return CameraGeometry::from(K, T, cam.height(), cam.width(), 8, ground_z);
+}
+
+render::CameraConfig tilted_camera() {
+  render::CameraConfig c;
+  c.mount.pitch_deg = 11;
+  c.mount.yaw_deg = 3;
+  c.mount.roll_deg = -2;
+  c.mount.y = 0.02;
+  return c;
+}
+
+TEST(Attention, LearnsProjectionLandsOnTheRenderCamerasPixel) {
+  render::Camera cam(tilted_camera());
+  const double ground_z = -0.19;
+  CameraGeometry g = geometry_of(cam, ground_z).to(torch::kFloat64);
+  for (double x : {1.5, 3.0, 6.0, 12.0})
+    for (double y : {-2.0, 0.0, 1.0}) {
+      auto want = cam.project(Eigen::Vector3d(x, y, ground_z));
+      ASSERT_TRUE(want);
+      torch::Tensor uv = project_to_pixels(torch::tensor({x, y}, torch::kFloat64), g);
+      EXPECT_NEAR(uv[0].item<double>(), want->x(), 1e-9) << x << "," << y;
+      EXPECT_NEAR(uv[1].item<double>(), want->y(), 1e-9) << x << "," << y;
+    }
+  // grid convention: the centre of feature cell (row i, column j) is pixel (8j + 4, 8i + 4)
+  torch::Tensor grid = pixels_to_grid(torch::tensor({8 * 5 + 4.0, 8 * 2 + 4.0}, torch::kFloat64), g);
+  EXPECT_DOUBLE_EQ(grid[0].item<double>(), 5.0);
+  EXPECT_DOUBLE_EQ(grid[1].item<double>(), 2.0);
+}
+
+TEST(Attention, MaskPeaksAtTheProjectedCellAndIntegratesToOne) {
+  torch::Tensor xy = torch::tensor({4.0, 7.0}, torch::kFloat64);  // column 4, row 7
+  torch::Tensor m = gaussian_mask(xy, torch::zeros({}, torch::kFloat64), 9, 12);
+  ASSERT_EQ(m.size(0), 108);
+  EXPECT_EQ(m.argmax().item<std::int64_t>(), 7 * 12 + 4);
+  torch::Tensor wide = gaussian_mask(torch::tensor({5.5, 4.0}, torch::kFloat64), torch::log(torch::tensor(2.0, torch::kFloat64)), 9, 12);
+  EXPECT_NEAR(wide.sum().item<double>(), 1.0, 0.02);
+}
+
+// central differences against autograd, in double precision, through
+// projection -> grid -> Gaussian mask -> pooling
+TEST(Attention, GradientsOfProjectionMaskAndPoolingMatchFiniteDifferences) {
+  torch::manual_seed(3);
+  render::Camera cam(tilted_camera());
+  CameraGeometry g = geometry_of(cam, -0.19).to(torch::kFloat64);
+  auto opts = torch::TensorOptions().dtype(torch::kFloat64);
+  torch::Tensor xy = torch::tensor({{{3.0, 0.4}, {5.0, -0.8}}}, opts).requires_grad_(true);  // [1, 2, 2]
+  torch::Tensor ls = torch::tensor({{0.2, 0.9}}, opts).requires_grad_(true);                // [1, 2]
+  torch::Tensor feats = torch::randn({1, 108, 5}, opts).requires_grad_(true);
+  torch::Tensor w = torch::randn({1, 2, 5}, opts);
+  auto f = [&](const torch::Tensor& a, const torch::Tensor& b, const torch::Tensor& c) {
+    torch::Tensor grid = pixels_to_grid(project_to_pixels(a, g), g);
+    return (pool(gaussian_mask(grid, b, g.grid_h, g.grid_w), c) * w).sum();
+  };
+  f(xy, ls, feats).backward();
+  auto check = [&](torch::Tensor& param, const torch::Tensor& grad, const char* name) {
+    torch::NoGradGuard no_grad;
+    const double eps = 1e-6;
+    torch::Tensor flat = param.view({-1});
+    for (std::int64_t k = 0; k < std::min<std::int64_t>(flat.numel(), 12); ++k) {
+      double old = flat[k].item<double>();
+      flat[k] = old + eps;
+      double up = f(xy, ls, feats).item<double>();
+      flat[k] = old - eps;
+      double down = f(xy, ls, feats).item<double>();
+      flat[k] = old;
+      double numeric = (up - down) / (2 * eps), analytic = grad.view({-1})[k].item<double>();
+      EXPECT_NEAR(analytic, numeric, 1e-6 * std::max(1.0, std::abs(numeric))) << name << "[" << k << "]";
+    }
+  };
+  check(xy, xy.grad(), "xy");
+  check(ls, ls.grad(), "log_sigma2");
+  check(feats, feats.grad(), "features");
+  EXPECT_GT(xy.grad().abs().sum().item<double>(), 0.0);
+}
+
+}  // namespace
+}  // namespace tcva::learn

@@ -1,0 +1,120 @@
+#include "tcva/learn/samples.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "tcva/dataset/shard.h"
+
+namespace fs = std::filesystem;
+
+namespace tcva::learn {
+namespace {
+
+// one episode driving straight along +x at 1 m per step, ending in a collision
+fs::path straight_dataset(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("tcva_samples_" + name);
+  fs::remove_all(dir);
+  dataset::ShardAttributes a;
+  a.world_id = "w";
+  a.camera_K = {48, 0, 48, 0, 48, 36, 0, 0, 1};
+  a.camera_T_robot_camera.assign(16, 0.0);
+  for (int k = 0; k < 4; ++k) a.camera_T_robot_camera[k * 5] = 1;
+  a.image_height = 4;
+  a.image_width = 4;
+  a.class_names = {"smooth", "rough"};
+  a.turbulence_bins = {1.0};
+  dataset::ShardWriter w((dir / "shard_00000.h5").string(), a, 0);
+  dataset::Episode e;
+  e.height = e.width = 4;
+  const int T = 5;
+  const double yaw = 0.5;  // heading, so that the robot-frame conversion matters
+  for (int t = 0; t < T; ++t) {
+    e.image.insert(e.image.end(), 48, static_cast<std::uint8_t>(t));
+    e.action.insert(e.action.end(), {0.1f * t, 1.f, 0.f});
+    auto pose = [&](int k) {
+      return std::vector<float>{static_cast<float>(k * std::cos(yaw)), static_cast<float>(k * std::sin(yaw)), 0, 0, 0,
+                                static_cast<float>(yaw)};
+    };
+    auto p = pose(t), q = pose(t + 1);
+    e.pose.insert(e.pose.end(), p.begin(), p.end());
+    e.pose_after.insert(e.pose_after.end(), q.begin(), q.end());
+    e.speed.push_back(6.f);
+    e.terrain.push_back(t >= 2 ? 1 : 0);
+    e.terrain_now.push_back(t >= 3 ? 1 : 0);
+    e.turbulence.push_back(0.5f);
+    e.turbulence_class.push_back(0);
+    e.collision.push_back(t == T - 1);
+    e.stuck.push_back(0);
+    e.slip.push_back(0);
+    e.slip_fraction.push_back(0);
+    e.out_of_bounds.push_back(0);
+    e.flipped.push_back(0);
+    e.done.push_back(t == T - 1);
+  }
+  e.end_reason = "collision";
+  w.add(e);
+  dataset::write_sidecar(dir.string(), w.finish(), "");
+  dataset::Manifest m = dataset::scan_manifest(dir.string());
+  m.expected_shards = 1;
+  dataset::write_manifest(dir.string(), m);
+  return dir;
+}
+
+TEST(Samples, FuturePositionsLabelsAndBadgrPadding) {
+  fs::path dir = straight_dataset("pad");
+  dataset::Dataset d = dataset::Dataset::open(dir.string());
+  ModelConfig mc;
+  mc.horizon = 3;
+  mc.events = {EventConfig{"terrain", 1}, EventConfig{"collision", 1}, EventConfig{"delta_position", 1}};
+  Rng rng(1);
+  SampleSet s = build_samples(d, mc, rng);
+  ASSERT_EQ(s.size(), 5u);
+  // sample t = 3: steps 3, 4 are real, then one padded step
+  const std::size_t i = 3;
+  EXPECT_EQ(s.mask[i * 3 + 0], 1.f);
+  EXPECT_EQ(s.mask[i * 3 + 1], 1.f);
+  EXPECT_EQ(s.mask[i * 3 + 2], 0.f);
+  // positions in the robot frame at t: 1 m, 2 m straight ahead
+  EXPECT_NEAR(s.positions[(i * 3 + 0) * 2], 1.0, 1e-5);
+  EXPECT_NEAR(s.positions[(i * 3 + 0) * 2 + 1], 0.0, 1e-5);
+  EXPECT_NEAR(s.positions[(i * 3 + 1) * 2], 2.0, 1e-5);
+  // terrain labels are the steps' own (e_{t+1}); the collision stays 1 past the end
+  EXPECT_EQ(s.labels[0][i * 3 + 0], 1.f);
+  EXPECT_EQ(s.labels[1][i * 3 + 1], 1.f);
+  EXPECT_EQ(s.labels[1][i * 3 + 2], 1.f);
+  EXPECT_EQ(s.labels[1][0 * 3 + 0], 0.f);
+  // delta position, robot frame: 1 m forward per step
+  EXPECT_NEAR(s.labels[2][(i * 3 + 0) * 2], 1.0, 1e-5);
+  EXPECT_NEAR(s.labels[2][(i * 3 + 0) * 2 + 1], 0.0, 1e-5);
+  // padded actions are random, real ones recorded
+  EXPECT_FLOAT_EQ(s.actions[(i * 3 + 0) * 3], 0.3f);
+  EXPECT_EQ(s.terrain_now[i], 1);
+  EXPECT_EQ(s.frame[4], 4);
+  EXPECT_EQ(s.images[s.frame[4] * 48], 4);
+  fs::remove_all(dir);
+}
+
+TEST(Samples, ADatasetThatDoesNotMatchTheModelIsRejected) {
+  fs::path dir = straight_dataset("mismatch");
+  dataset::Dataset d = dataset::Dataset::open(dir.string());
+  ModelConfig mc;
+  Rng rng(1);
+  SampleSet s = build_samples(d, mc, rng);
+  std::vector<double> T(16, 0.0);
+  for (int k = 0; k < 4; ++k) T[k * 5] = 1;
+  EXPECT_NO_THROW(check_compatible(s, {48, 0, 48, 0, 48, 36, 0, 0, 1}, T, {"smooth", "rough"}));
+  try {
+    check_compatible(s, {48, 0, 48, 0, 48, 36, 0, 0, 1}, T, {"ice", "dirt"});
+    FAIL();
+  } catch (const dataset::DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find("class names [smooth, rough] differ from the model's [ice, dirt]"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(check_compatible(s, {50, 0, 48, 0, 48, 36, 0, 0, 1}, T, {"smooth", "rough"}), dataset::DatasetError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace tcva::learn
