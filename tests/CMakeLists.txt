@@ -51,3 +51,9 @@ tcva_test(learn_tests
   SOURCES learn/attention_test.cpp learn/model_test.cpp learn/samples_test.cpp support/malloc_tuning.cpp
   LIBS tcva_learn tcva_render)
 target_precompile_headers(learn_tests PRIVATE <torch/torch.h>)
+
+tcva_test(learn_train_tests
+  SOURCES learn/train_test.cpp support/malloc_tuning.cpp
+  LIBS tcva_learn tcva_pipelines)
+target_compile_definitions(learn_train_tests PRIVATE TCVA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_precompile_headers(learn_train_tests REUSE_FROM learn_tests)

@@ -8,6 +8,7 @@
 #include <malloc.h>
 
 #include <filesystem>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -17,6 +18,7 @@
 #include "tcva/pipelines/inspect.h"
 #include "tcva/pipelines/stages.h"
 #include "tcva/pipelines/worlds.h"
+#include "tcva/learn/train.h"
 #include "tcva/schema/errors.h"
 #include "tcva/schema/yaml_archive.h"
 
@@ -100,6 +102,27 @@ int main(int argc, char** argv) {
   inspect_cmd->add_option("--out", inspect_out, "where inspect.json and contact_sheet.png go (default: DIR)");
   inspect_cmd->add_flag("--skip-bad", skip_bad, "leave bad shards out with a warning instead of failing");
 
+  // training and evaluation; datasets default to the run folder's
+  std::string train_data, test_data, train_out, model_type, checkpoint, eval_data, eval_out;
+  std::optional<std::uint64_t> train_seed;
+  std::optional<double> train_fraction;
+  auto* train_cmd = app.add_subcommand("train", "train a model on a collected dataset");
+  train_cmd->add_option("CONFIG", config_path, "YAML config")->required();
+  train_cmd->add_option("--model", model_type, "model type (overrides model.type)")
+      ->check(CLI::IsMember({"no_attention", "self_attention", "trajectory_attention"}));
+  train_cmd->add_option("--seed", train_seed, "seed (overrides train.seed)");
+  train_cmd->add_option("--fraction", train_fraction, "share of the training samples (overrides train.fraction)");
+  train_cmd->add_option("--data", train_data, "training dataset (default: runs/<name>/data/<train.world>)");
+  train_cmd->add_option("--test", test_data, "test dataset (default: runs/<name>/data/<train.test_world>)");
+  train_cmd->add_option("--out", train_out, "output folder (default: runs/<name>/models/<type>_seed<seed>_frac<fraction>)");
+  train_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
+  auto* eval_cmd = app.add_subcommand("evaluate", "the paper's metrics and baselines for a checkpoint on a dataset");
+  eval_cmd->add_option("CONFIG", config_path, "YAML config")->required();
+  eval_cmd->add_option("--checkpoint", checkpoint, "checkpoint folder (e.g. .../best)")->required();
+  eval_cmd->add_option("--data", eval_data, "dataset folder")->required();
+  eval_cmd->add_option("--out", eval_out, "where evaluation.json and .csv go (default: the checkpoint's folder)");
+  eval_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
+
   std::string runs_dir = "runs";
   bool force = false;
   auto* run_cmd = app.add_subcommand("run", "run every stage of a config into runs/<name>/");
@@ -112,12 +135,13 @@ int main(int argc, char** argv) {
   bool json = false;
   int blocks = 5, steps = 300, bench_samples = 600;
   auto* bench_cmd = app.add_subcommand("bench", "measure speed; prints medians over repeated blocks");
-  bench_cmd->add_option("TARGET", bench_target, "what to measure")->required()->check(CLI::IsMember({"sim", "collect"}));
+  bench_cmd->add_option("TARGET", bench_target, "what to measure")->required()->check(CLI::IsMember({"sim", "collect", "train"}));
   bench_cmd->add_option("--config", bench_config, "config whose world, vehicle and camera are used")->default_val("configs/quickstart.yaml");
   bench_cmd->add_option("--world", bench_world, "world of the config (default: the first)");
   bench_cmd->add_option("--blocks", blocks, "timed blocks")->check(CLI::Range(1, 1000));
   bench_cmd->add_option("--steps", steps, "control steps per block")->check(CLI::Range(10, 1000000));
   bench_cmd->add_option("--samples", bench_samples, "collect: samples per worker")->check(CLI::Range(10, 10000000));
+  bench_cmd->add_option("--data", train_data, "train: dataset folder (default: runs/<name>/data/<train.world>)");
   bench_cmd->add_flag("--json", json, "print one JSON object");
   bench_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
 
@@ -164,11 +188,35 @@ int main(int argc, char** argv) {
       o.out_dir = inspect_out;
       o.skip_bad = skip_bad;
       std::cout << pipelines::inspect_summary(pipelines::inspect_dataset(inspect_dir, o));
+    } else if (train_cmd->parsed()) {
+      auto cfg = pipelines::load_config(config_path, overrides).config;
+      if (!model_type.empty()) cfg.model.type = model_type;
+      if (train_seed) cfg.train.seed = *train_seed;
+      if (train_fraction) cfg.train.fraction = *train_fraction;
+      const std::filesystem::path run = std::filesystem::path(runs_dir) / cfg.name;
+      learn::TrainOptions o;
+      o.train_dir = !train_data.empty() ? train_data : (run / "data" / cfg.train.world).string();
+      o.test_dir = !test_data.empty() ? test_data : cfg.train.test_world.empty() ? "" : (run / "data" / cfg.train.test_world).string();
+      o.out_dir = !train_out.empty() ? train_out
+                                     : (run / "models" / fmt::format("{}_seed{}_frac{}", cfg.model.type, cfg.train.seed, cfg.train.fraction)).string();
+      auto r = learn::train(cfg.model, cfg.train, o);
+      spdlog::info("train: {} epochs, best validation loss {:.4f} at epoch {} -> {}/best", r.epochs_done, r.best_validation_loss,
+                   r.best_epoch, o.out_dir);
+    } else if (eval_cmd->parsed()) {
+      pipelines::load_config(config_path, overrides);
+      auto j = learn::evaluate(checkpoint, eval_data, eval_out.empty() ? checkpoint : eval_out);
+      std::cout << j.dump(2) << "\n";
     } else if (run_cmd->parsed()) {
       pipelines::run(pipelines::load_config(config_path, overrides), runs_dir, force);
     } else if (bench_cmd->parsed()) {
       if (json) spdlog::set_level(spdlog::level::warn);
       auto cfg = pipelines::load_config(bench_config, overrides).config;
+      if (bench_target == "train") {
+        const std::string data = !train_data.empty() ? train_data : (std::filesystem::path(runs_dir) / cfg.name / "data" / cfg.train.world).string();
+        nlohmann::json result = learn::bench_train(cfg.model, data, cfg.train.batch, cfg.train.threads > 0 ? cfg.train.threads : 2, steps / 10);
+        std::cout << (json ? result.dump() : result.dump(2)) << "\n";
+        return 0;
+      }
       if (bench_target == "collect") {
         nlohmann::json result = pipelines::bench_collect(cfg, bench_samples);
         std::cout << (json ? result.dump() : result.dump(2)) << "\n";

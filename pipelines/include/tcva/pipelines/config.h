@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "tcva/learn/config.h"
+#include "tcva/learn/train.h"
 #include "tcva/physics/vehicle_config.h"
 #include "tcva/pipelines/exploration.h"
 #include "tcva/render/camera.h"
@@ -66,6 +68,8 @@ struct TcvaConfig {
   render::CameraConfig camera;
   render::RenderConfig render;
   CollectConfig collect;
+  learn::ModelConfig model;
+  learn::TrainConfig train;
   template <class V>
   void visit(V& v) {
     v("name", name, "run name; `tcva run` writes runs/<name>/", schema::Spec().required());
@@ -77,6 +81,8 @@ struct TcvaConfig {
     v("camera", camera, "the buggy's camera");
     v("render", render, "the headless renderer");
     v("collect", collect, "data collection (`tcva collect`)");
+    v("model", model, "the event-predictive model");
+    v("train", train, "training (`tcva train`)");
   }
 };
 

@@ -1,0 +1,68 @@
+#pragma once
+// training and offline evaluation. Torch-free header: the `tcva` command and
+// pipelines include it without paying for LibTorch's headers.
+#include <nlohmann/json.hpp>
+#include <cstdint>
+#include <string>
+
+#include "tcva/learn/config.h"
+#include "tcva/schema/spec.h"
+
+namespace tcva::learn {
+
+struct TrainConfig {
+  std::string world = "train";       // dataset of this world trains (80/20 train/validation)
+  std::string test_world;            // dataset of this world tests generalisation (optional)
+  int batch = 32;
+  int epochs = 10;
+  double learning_rate = 1e-3;
+  double weight_decay = 1e-4;        // L2, attention models
+  double weight_decay_no_attention = 5e-4;
+  double validation_fraction = 0.2;
+  double fraction = 1.0;             // share of the training samples used (data-efficiency curves)
+  int patience = 0;                  // stop after this many epochs without a better validation loss (0: never)
+  int threads = 0;                   // torch threads, 0 = all cores
+  std::uint64_t seed = 1;
+  template <class V>
+  void visit(V& v) {
+    v("world", world, "world whose dataset trains the model");
+    v("test_world", test_world, "world whose dataset tests it (empty: none)");
+    v("batch", batch, "batch size", schema::Spec().range(1, 100000));
+    v("epochs", epochs, "epochs", schema::Spec().range(1, 100000));
+    v("learning_rate", learning_rate, "Adam learning rate", schema::Spec().above(0).max(10));
+    v("weight_decay", weight_decay, "L2 regularisation, attention models", schema::Spec().min(0).max(1));
+    v("weight_decay_no_attention", weight_decay_no_attention, "L2 regularisation, no-attention model", schema::Spec().min(0).max(1));
+    v("validation_fraction", validation_fraction, "share of samples held out for validation", schema::Spec().range(0, 0.9));
+    v("fraction", fraction, "share of the training samples used", schema::Spec().above(0).max(1));
+    v("patience", patience, "early stopping: epochs without improvement, 0 = off", schema::Spec().range(0, 100000));
+    v("threads", threads, "torch threads, 0 = all cores", schema::Spec().range(0, 256));
+    v("seed", seed, "seed of initialisation, split and shuffling");
+  }
+};
+
+struct TrainOptions {
+  std::string train_dir, test_dir;  // dataset folders
+  std::string out_dir;              // checkpoints/, metrics.csv, best/
+  bool progress = true;
+};
+
+struct TrainResult {
+  int epochs_done = 0, best_epoch = 0;
+  double best_validation_loss = 0;
+  bool resumed = false;
+};
+
+// trains; a checkpoint is written after every epoch, and a run whose out_dir
+// holds checkpoints resumes after the last one (same weights as if never stopped)
+TrainResult train(const ModelConfig& model, const TrainConfig& config, const TrainOptions& options);
+
+// the paper's metric and more for a checkpoint on a dataset: per-event accuracy
+// averaged over the horizon and the dataset, per-step accuracy, confusion
+// matrices, MSE of continuous events, and the majority-class and
+// constant-class baselines; writes evaluation.json and evaluation.csv to out_dir
+nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& data_dir, const std::string& out_dir);
+
+// `tcva bench train`: training samples per second through the real batching code
+nlohmann::json bench_train(const ModelConfig& model, const std::string& data_dir, int batch, int threads, int steps);
+
+}  // namespace tcva::learn

@@ -1,0 +1,416 @@
+#include <spdlog/spdlog.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <thread>
+
+#include "tcva/dataset/dataset.h"
+#include "tcva/learn/loss.h"
+#include "tcva/learn/model.h"
+#include "tcva/learn/samples.h"
+#include "tcva/learn/train.h"
+#include "tcva/schema/yaml_archive.h"
+
+namespace fs = std::filesystem;
+
+namespace tcva::learn {
+
+namespace {
+
+void set_threads(int threads) {
+  torch::set_num_threads(threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+}
+
+std::vector<std::int64_t> shuffled(std::vector<std::int64_t> v, std::uint64_t seed) {
+  Rng rng(seed);
+  for (std::size_t k = v.size(); k > 1; --k) std::swap(v[k - 1], v[rng.below(k)]);
+  return v;
+}
+
+struct Split {
+  std::vector<std::int64_t> train, validation;
+};
+
+Split split(std::size_t n, const TrainConfig& c) {
+  std::vector<std::int64_t> all(n);
+  for (std::size_t k = 0; k < n; ++k) all[k] = static_cast<std::int64_t>(k);
+  all = shuffled(all, derive_seed(c.seed, 0x5e11));
+  Split s;
+  const auto nv = static_cast<std::size_t>(std::lround(c.validation_fraction * n));
+  s.validation.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(nv));
+  s.train.assign(all.begin() + static_cast<std::ptrdiff_t>(nv), all.end());
+  s.train.resize(std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(c.fraction * s.train.size()))));
+  return s;
+}
+
+// metrics of a model over samples, without gradients
+struct Metrics {
+  double loss = 0, attention = 0;
+  std::vector<double> metric;                    // per event: accuracy (discrete) or MSE (continuous)
+  std::vector<std::vector<double>> per_step;     // per event, per horizon step: accuracy or MSE
+  std::vector<std::vector<std::int64_t>> confusion;  // per discrete event, K x K (true row, predicted column)
+};
+
+Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int64_t>& idx, int batch) {
+  torch::NoGradGuard no_grad;
+  model->eval();
+  const auto& ev = model->events();
+  const int H = s.horizon;
+  Metrics m;
+  m.metric.assign(ev.size(), 0.0);
+  m.per_step.assign(ev.size(), std::vector<double>(H, 0.0));
+  m.confusion.resize(ev.size());
+  for (std::size_t k = 0; k < ev.size(); ++k)
+    if (ev[k].discrete) m.confusion[k].assign(static_cast<std::size_t>(ev[k].classes * ev[k].classes), 0);
+  std::vector<double> count_step(H, 0.0);
+  double count = 0, loss_sum = 0, att_sum = 0;
+  for (std::size_t b0 = 0; b0 < idx.size(); b0 += batch) {
+    std::vector<std::int64_t> part(idx.begin() + b0, idx.begin() + std::min(idx.size(), b0 + batch));
+    Batch b = make_batch(s, part);
+    Prediction p = model->forward(b.images, b.actions);
+    Loss l = compute_loss(p, b, model->config(), ev);
+    loss_sum += l.total.item<double>() * part.size();
+    att_sum += l.attention.item<double>() * part.size();
+    torch::Tensor mask = b.mask;
+    count += mask.sum().item<double>();
+    torch::Tensor per_step_count = mask.sum(0);
+    for (int t = 0; t < H; ++t) count_step[t] += per_step_count[t].item<double>();
+    for (std::size_t k = 0; k < ev.size(); ++k) {
+      torch::Tensor score;
+      if (ev[k].discrete) {
+        torch::Tensor pred = p.events[k].argmax(-1);
+        score = (pred == b.labels[k]).to(torch::kFloat32) * mask;
+        auto lt = b.labels[k].masked_select(mask > 0), pt = pred.masked_select(mask > 0);
+        auto la = lt.accessor<std::int64_t, 1>(), pa = pt.accessor<std::int64_t, 1>();
+        for (std::int64_t r = 0; r < lt.size(0); ++r) ++m.confusion[k][la[r] * ev[k].classes + pa[r]];
+      } else {
+        score = (p.events[k] - b.labels[k]).pow(2).sum(-1) * mask;
+      }
+      m.metric[k] += score.sum().item<double>();
+      torch::Tensor st = score.sum(0);
+      for (int t = 0; t < H; ++t) m.per_step[k][t] += st[t].item<double>();
+    }
+  }
+  for (std::size_t k = 0; k < ev.size(); ++k) {
+    m.metric[k] /= std::max(1.0, count);
+    for (int t = 0; t < H; ++t) m.per_step[k][t] /= std::max(1.0, count_step[t]);
+  }
+  m.loss = loss_sum / std::max<std::size_t>(1, idx.size());
+  m.attention = att_sum / std::max<std::size_t>(1, idx.size());
+  model->train();
+  return m;
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  fs::path tmp = p;
+  tmp += ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, p);
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+std::string digest(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ULL;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+// class frequencies of the training split: the majority baseline
+nlohmann::json priors(const SampleSet& s, const std::vector<std::int64_t>& idx) {
+  nlohmann::json j;
+  for (std::size_t k = 0; k < s.events.size(); ++k) {
+    if (!s.events[k].discrete) continue;
+    std::vector<double> f(static_cast<std::size_t>(s.events[k].classes), 0.0);
+    double n = 0;
+    for (auto i : idx)
+      for (int t = 0; t < s.horizon; ++t)
+        if (s.mask[i * s.horizon + t] > 0) {
+          f[static_cast<std::size_t>(s.labels[k][i * s.horizon + t])] += 1;
+          n += 1;
+        }
+    for (auto& v : f) v /= std::max(1.0, n);
+    j[s.events[k].name] = f;
+  }
+  return j;
+}
+
+TcvaModel make_model(const ModelConfig& mc, const SampleSet& s, std::uint64_t seed) {
+  torch::manual_seed(seed);
+  return TcvaModel(mc, s.events, CameraGeometry::from(s.camera_K, s.camera_T_robot_camera, s.height, s.width, 8, mc.ground_z));
+}
+
+std::string metrics_header(const std::vector<EventInfo>& ev, bool test) {
+  std::string h = "epoch,train_loss,validation_loss,validation_attention_loss";
+  for (const auto& e : ev) h += ",validation_" + e.name + (e.discrete ? "_accuracy" : "_mse");
+  if (test) {
+    h += ",test_loss";
+    for (const auto& e : ev) h += ",test_" + e.name + (e.discrete ? "_accuracy" : "_mse");
+  }
+  return h + ",seconds\n";
+}
+
+}  // namespace
+
+TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptions& o) {
+  set_threads(tc.threads);
+  Rng pad_rng(derive_seed(tc.seed, 0xbad6));
+  SampleSet s = build_samples(dataset::Dataset::open(o.train_dir), mc, pad_rng);
+  std::optional<SampleSet> test;
+  if (!o.test_dir.empty()) {
+    Rng test_rng(derive_seed(tc.seed, 0x7e57));
+    test = build_samples(dataset::Dataset::open(o.test_dir), mc, test_rng);
+    check_compatible(*test, s.camera_K, s.camera_T_robot_camera, s.class_names);
+  }
+  Split sp = split(s.size(), tc);
+  TcvaModel model = make_model(mc, s, tc.seed);
+  const double decay = mc.type == "no_attention" ? tc.weight_decay_no_attention : tc.weight_decay;
+  torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(tc.learning_rate).weight_decay(decay));
+
+  const fs::path out(o.out_dir), ckpts = out / "checkpoints";
+  fs::create_directories(ckpts);
+  // what the weights depend on: not how long training goes on for
+  TrainConfig hashed = tc;
+  hashed.epochs = 0;
+  hashed.patience = 0;
+  const std::string config_text = schema::to_yaml_string(mc) + schema::to_yaml_string(hashed);
+  const std::string hash = digest(config_text + o.train_dir + "|" + o.test_dir);
+  TrainResult r;
+  r.best_validation_loss = std::numeric_limits<double>::infinity();
+  int bad_epochs = 0;
+  std::string metrics = metrics_header(model->events(), test.has_value());
+  // resume after the last complete checkpoint
+  int last = 0;
+  for (const auto& e : fs::directory_iterator(ckpts)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("epoch_", 0) == 0 && fs::exists(e.path() / "state.json") && name.find(".tmp") == std::string::npos)
+      last = std::max(last, std::stoi(name.substr(6)));
+  }
+  if (last > 0) {
+    const fs::path dir = ckpts / fmt::format("epoch_{:04d}", last);
+    nlohmann::json st = nlohmann::json::parse(read_text(dir / "state.json"));
+    if (st.at("config_hash").get<std::string>() != hash)
+      throw std::invalid_argument(dir.string() + " was trained with another config or data; train into a new folder");
+    torch::load(model, (dir / "model.pt").string());
+    torch::load(opt, (dir / "optimizer.pt").string());
+    r.epochs_done = last;
+    r.best_epoch = st.at("best_epoch").get<int>();
+    r.best_validation_loss = st.at("best_validation_loss").get<double>();
+    bad_epochs = st.at("bad_epochs").get<int>();
+    metrics = st.at("metrics").get<std::string>();
+    r.resumed = true;
+    spdlog::info("train: resuming after epoch {}", last);
+  }
+  const nlohmann::json prior = priors(s, sp.train);
+  std::vector<std::int64_t> test_idx;
+  if (test)
+    for (std::size_t k = 0; k < test->size(); ++k) test_idx.push_back(static_cast<std::int64_t>(k));
+
+  for (int epoch = r.epochs_done + 1; epoch <= tc.epochs; ++epoch) {
+    if (tc.patience > 0 && bad_epochs >= tc.patience) break;
+    auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::int64_t> order = shuffled(sp.train, derive_seed(tc.seed, static_cast<std::uint64_t>(epoch)));
+    // the next batch is assembled while the current one trains
+    auto batch_at = [&](std::size_t b0) {
+      std::vector<std::int64_t> part(order.begin() + b0, order.begin() + std::min(order.size(), b0 + tc.batch));
+      return make_batch(s, part);
+    };
+    std::future<Batch> next = std::async(std::launch::async, batch_at, 0);
+    double loss_sum = 0;
+    std::size_t seen = 0;
+    for (std::size_t b0 = 0; b0 < order.size(); b0 += tc.batch) {
+      Batch b = next.get();
+      if (b0 + tc.batch < order.size()) next = std::async(std::launch::async, batch_at, b0 + tc.batch);
+      Loss l = compute_loss(model->forward(b.images, b.actions), b, mc, model->events());
+      opt.zero_grad();
+      l.total.backward();
+      opt.step();
+      loss_sum += l.total.item<double>() * b.mask.size(0);
+      seen += static_cast<std::size_t>(b.mask.size(0));
+    }
+    Metrics val = measure(model, s, sp.validation.empty() ? sp.train : sp.validation, tc.batch);
+    std::string row = fmt::format("{},{},{},{}", epoch, loss_sum / std::max<std::size_t>(1, seen), val.loss, val.attention);
+    for (double v : val.metric) row += fmt::format(",{}", v);
+    if (test) {
+      // test accuracy per epoch: validation alone cannot reveal a model that learned the scenery
+      Metrics te = measure(model, *test, test_idx, tc.batch);
+      row += fmt::format(",{}", te.loss);
+      for (double v : te.metric) row += fmt::format(",{}", v);
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    row += fmt::format(",{:.3f}\n", seconds);
+    metrics += row;
+    const bool better = val.loss < r.best_validation_loss;
+    if (better) {
+      r.best_validation_loss = val.loss;
+      r.best_epoch = epoch;
+      bad_epochs = 0;
+    } else {
+      ++bad_epochs;
+    }
+    r.epochs_done = epoch;
+    // the checkpoint: written aside, then renamed into place
+    const fs::path dir = ckpts / fmt::format("epoch_{:04d}", epoch), tmp = ckpts / fmt::format("epoch_{:04d}.tmp", epoch);
+    fs::remove_all(tmp);
+    fs::create_directories(tmp);
+    torch::save(model, (tmp / "model.pt").string());
+    torch::save(opt, (tmp / "optimizer.pt").string());
+    nlohmann::json st;
+    st["epoch"] = epoch;
+    st["best_epoch"] = r.best_epoch;
+    st["best_validation_loss"] = r.best_validation_loss;
+    st["bad_epochs"] = bad_epochs;
+    st["config_hash"] = hash;
+    st["model_config"] = schema::to_yaml_string(mc);
+    st["camera_K"] = s.camera_K;
+    st["camera_T_robot_camera"] = s.camera_T_robot_camera;
+    st["image"] = {s.height, s.width};
+    st["class_names"] = s.class_names;
+    st["priors"] = prior;
+    st["metrics"] = metrics;
+    write_text(tmp / "state.json", st.dump(2) + "\n");
+    fs::remove_all(dir);
+    fs::rename(tmp, dir);
+    write_text(out / "metrics.csv", metrics);
+    if (better) {
+      const fs::path best_tmp = out / "best.tmp";
+      fs::remove_all(best_tmp);
+      fs::copy(dir, best_tmp, fs::copy_options::recursive);
+      fs::remove_all(out / "best");
+      fs::rename(best_tmp, out / "best");
+    }
+    if (o.progress)
+      spdlog::info("train {} epoch {}/{}: train loss {:.4f}, validation loss {:.4f}{}, {:.1f} s", mc.type, epoch, tc.epochs,
+                   loss_sum / std::max<std::size_t>(1, seen), val.loss, better ? " (best)" : "", seconds);
+  }
+  return r;
+}
+
+nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& data_dir, const std::string& out_dir) {
+  const fs::path ck(checkpoint_dir);
+  if (!fs::exists(ck / "state.json")) throw dataset::DatasetError(checkpoint_dir, "not a checkpoint (no state.json)");
+  nlohmann::json st = nlohmann::json::parse(read_text(ck / "state.json"));
+  ModelConfig mc = schema::load_node<ModelConfig>(YAML::Load(st.at("model_config").get<std::string>()), (ck / "state.json").string());
+  Rng rng(0xe7a1);
+  SampleSet s = build_samples(dataset::Dataset::open(data_dir), mc, rng);
+  check_compatible(s, st.at("camera_K").get<std::vector<double>>(), st.at("camera_T_robot_camera").get<std::vector<double>>(),
+                   st.at("class_names").get<std::vector<std::string>>());
+  TcvaModel model = make_model(mc, s, 0);
+  torch::load(model, (ck / "model.pt").string());
+  std::vector<std::int64_t> all(s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) all[k] = static_cast<std::int64_t>(k);
+  Metrics m = measure(model, s, all, 64);
+  nlohmann::json j;
+  j["checkpoint"] = checkpoint_dir;
+  j["data"] = data_dir;
+  j["samples"] = s.size();
+  j["model"] = mc.type;
+  j["loss"] = m.loss;
+  for (std::size_t k = 0; k < s.events.size(); ++k) {
+    const EventInfo& e = s.events[k];
+    nlohmann::json ej;
+    if (e.discrete) {
+      ej["accuracy"] = m.metric[k];
+      ej["accuracy_per_step"] = m.per_step[k];
+      ej["confusion"] = m.confusion[k];
+      // baselines on the same real steps
+      const auto& pr = st.at("priors").at(e.name);
+      const auto majority = static_cast<float>(std::max_element(pr.begin(), pr.end()) - pr.begin());
+      double hit_major = 0, hit_const = 0, n = 0;
+      for (std::size_t i = 0; i < s.size(); ++i)
+        for (int t = 0; t < s.horizon; ++t) {
+          if (s.mask[i * s.horizon + t] <= 0) continue;
+          const float label = s.labels[k][i * s.horizon + t];
+          hit_major += label == majority;
+          hit_const += label == static_cast<float>(s.terrain_now[i]);
+          n += 1;
+        }
+      ej["baseline_majority"] = hit_major / std::max(1.0, n);
+      if (e.name == "terrain") ej["baseline_constant_class"] = hit_const / std::max(1.0, n);
+    } else {
+      ej["mse"] = m.metric[k];
+      ej["mse_per_step"] = m.per_step[k];
+    }
+    j["events"][e.name] = ej;
+  }
+  if (mc.type == "trajectory_attention") j["attention_loss"] = m.attention;
+  fs::create_directories(out_dir);
+  write_text(fs::path(out_dir) / "evaluation.json", j.dump(2) + "\n");
+  std::string csv = "event,metric,value\n";
+  for (auto& [name, ej] : j["events"].items())
+    for (const char* key : {"accuracy", "baseline_majority", "baseline_constant_class", "mse"})
+      if (ej.contains(key)) csv += fmt::format("{},{},{}\n", name, key, ej[key].get<double>());
+  write_text(fs::path(out_dir) / "evaluation.csv", csv);
+  return j;
+}
+
+nlohmann::json bench_train(const ModelConfig& mc, const std::string& data_dir, int batch, int threads, int steps) {
+  set_threads(threads);
+  Rng rng(1);
+  auto t_load = std::chrono::steady_clock::now();
+  SampleSet s = build_samples(dataset::Dataset::open(data_dir), mc, rng);
+  const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
+  TcvaModel model = make_model(mc, s, 1);
+  torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(1e-3).weight_decay(1e-4));
+  std::vector<std::int64_t> all(s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) all[k] = static_cast<std::int64_t>(k);
+  std::vector<std::int64_t> order = shuffled(all, 7);
+  std::size_t cursor = 0;
+  auto batch_next = [&] {
+    std::vector<std::int64_t> part;
+    for (int k = 0; k < batch; ++k) part.push_back(order[(cursor++) % order.size()]);
+    return make_batch(s, part);
+  };
+  auto step = [&](const Batch& b) {
+    Loss l = compute_loss(model->forward(b.images, b.actions), b, mc, model->events());
+    opt.zero_grad();
+    l.total.backward();
+    opt.step();
+  };
+  for (int k = 0; k < 5; ++k) step(batch_next());  // warm-up
+  std::vector<double> rates;
+  for (int block = 0; block < 5; ++block) {
+    auto t0 = std::chrono::steady_clock::now();
+    std::future<Batch> next = std::async(std::launch::async, batch_next);
+    for (int k = 0; k < steps; ++k) {
+      Batch b = next.get();
+      next = std::async(std::launch::async, batch_next);
+      step(b);
+    }
+    next.get();
+    rates.push_back(steps * batch / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(rates.begin(), rates.end());
+  struct rusage ru {};
+  getrusage(RUSAGE_SELF, &ru);
+  nlohmann::json j;
+  j["samples_per_s"] = rates[rates.size() / 2];
+  j["per_block"] = rates;
+  j["model"] = mc.type;
+  j["horizon"] = mc.horizon;
+  j["hidden"] = mc.hidden;
+  j["batch"] = batch;
+  j["threads"] = torch::get_num_threads();
+  j["dataset_samples"] = s.size();
+  j["dataset_load_s"] = load_s;
+  j["image_bytes"] = s.images.size();
+  j["peak_rss_mb"] = ru.ru_maxrss / 1024.0;
+  j["statistic"] = "median over 5 blocks";
+  return j;
+}
+
+}  // namespace tcva::learn

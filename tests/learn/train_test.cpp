@@ -1,0 +1,118 @@
+#include "tcva/learn/train.h"
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tcva/dataset/dataset.h"
+#include "tcva/learn/model.h"
+#include "tcva/pipelines/collect.h"
+#include "tcva/pipelines/config.h"
+#include "tcva/pipelines/worlds.h"
+
+namespace fs = std::filesystem;
+
+namespace tcva::learn {
+namespace {
+
+// the tiny config's two worlds, collected once for every test here
+class Train : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / "tcva_train_data";
+    fs::remove_all(root_);
+    pipelines::TcvaConfig c = pipelines::load_config(std::string(TCVA_SOURCE_DIR) + "/tests/pipelines/data/tiny.yaml").config;
+    pipelines::CollectOptions o;
+    o.out_dir = (root_ / "data").string();
+    o.workers = 2;
+    o.progress = false;
+    pipelines::collect(c, pipelines::build_worlds(c), o);
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+  void SetUp() override {
+    model_.horizon = 4;
+    model_.hidden = 16;
+    config_.batch = 8;
+    config_.threads = 1;
+    config_.epochs = 3;
+  }
+  TrainOptions options(const std::string& out, bool test = true) {
+    TrainOptions o;
+    o.train_dir = (root_ / "data" / "train").string();
+    if (test) o.test_dir = (root_ / "data" / "test").string();
+    o.out_dir = (root_ / out).string();
+    o.progress = false;
+    return o;
+  }
+  static std::string read(const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  }
+  static inline fs::path root_;
+  ModelConfig model_;
+  TrainConfig config_;
+};
+
+TEST_F(Train, ResumingAfterAStopGivesTheSameWeightsAsAnUninterruptedRun) {
+  train(model_, config_, options("straight"));
+  TrainConfig first = config_;
+  first.epochs = 1;  // stopped after the first epoch ...
+  EXPECT_FALSE(train(model_, first, options("resumed")).resumed);
+  TrainResult r = train(model_, config_, options("resumed"));  // ... and run again
+  EXPECT_TRUE(r.resumed);
+  EXPECT_EQ(r.epochs_done, 3);
+  for (const char* f : {"model.pt"}) {
+    // compare tensors, not file bytes (the archive records paths)
+    auto load = [&](const std::string& dir) {
+      TcvaModel m(model_, std::vector<EventInfo>{EventInfo{"terrain", true, 2, 1}},
+                  CameraGeometry::from({48, 0, 48, 0, 48, 36, 0, 0, 1}, {0, 0, 1, 0.2, -1, 0, 0, 0, 0, -1, 0, 0.25, 0, 0, 0, 1}, 72,
+                                       96, 8, -0.19));
+      torch::load(m, (root_ / dir / "checkpoints" / "epoch_0003" / f).string());
+      return m;
+    };
+    auto a = load("straight"), b = load("resumed");
+    auto pa = a->named_parameters(), pb = b->named_parameters();
+    ASSERT_EQ(pa.size(), pb.size());
+    for (const auto& item : pa) EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
+  }
+  EXPECT_EQ(read(root_ / "straight" / "metrics.csv").substr(0, 200).find("epoch,train_loss"), 0u);
+  // the metrics rows agree too (but for the seconds column)
+  auto strip = [](std::string csv) {
+    std::string out;
+    std::stringstream ss(csv);
+    for (std::string line; std::getline(ss, line);) out += line.substr(0, line.rfind(',')) + "\n";
+    return out;
+  };
+  EXPECT_EQ(strip(read(root_ / "straight" / "metrics.csv")), strip(read(root_ / "resumed" / "metrics.csv")));
+}
+
+TEST_F(Train, MetricsCarryTestAccuracyPerEpochAndEvaluationReportsBaselines) {
+  config_.epochs = 2;
+  model_.type = "no_attention";
+  train(model_, config_, options("metrics"));
+  std::string csv = read(root_ / "metrics" / "metrics.csv");
+  EXPECT_NE(csv.find("test_terrain_accuracy"), std::string::npos) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  nlohmann::json j = evaluate((root_ / "metrics" / "best").string(), (root_ / "data" / "test").string(), (root_ / "eval").string());
+  const auto& t = j["events"]["terrain"];
+  for (const char* k : {"accuracy", "baseline_majority", "baseline_constant_class"}) {
+    ASSERT_TRUE(t.contains(k)) << k;
+    EXPECT_GE(t[k].get<double>(), 0.0);
+    EXPECT_LE(t[k].get<double>(), 1.0);
+  }
+  EXPECT_EQ(t["accuracy_per_step"].size(), 4u);
+  EXPECT_EQ(t["confusion"].size(), 4u);  // 2 x 2
+  EXPECT_TRUE(fs::exists(root_ / "eval" / "evaluation.csv"));
+}
+
+TEST_F(Train, AChangedConfigDoesNotResumeAnotherRunsCheckpoints) {
+  config_.epochs = 1;
+  train(model_, config_, options("other", false));
+  model_.hidden = 8;
+  EXPECT_THROW(train(model_, config_, options("other", false)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tcva::learn
