@@ -6,7 +6,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <thread>
 
 #include "tcva/dataset/dataset.h"
@@ -224,17 +223,14 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     if (tc.patience > 0 && bad_epochs >= tc.patience) break;
     auto t0 = std::chrono::steady_clock::now();
     std::vector<std::int64_t> order = shuffled(sp.train, derive_seed(tc.seed, static_cast<std::uint64_t>(epoch)));
-    // the next batch is assembled while the current one trains
-    auto batch_at = [&](std::size_t b0) {
-      std::vector<std::int64_t> part(order.begin() + b0, order.begin() + std::min(order.size(), b0 + tc.batch));
-      return make_batch(s, part);
-    };
-    std::future<Batch> next = std::async(std::launch::async, batch_at, 0);
+    // batches are assembled in this thread: a copy of ~0.1 ms per batch against
+    // a ~25 ms step; a prefetch thread measured slower (950 vs 1,211 samples/s
+    // on 60,000 samples), as it preempts one of torch's OpenMP threads
     double loss_sum = 0;
     std::size_t seen = 0;
     for (std::size_t b0 = 0; b0 < order.size(); b0 += tc.batch) {
-      Batch b = next.get();
-      if (b0 + tc.batch < order.size()) next = std::async(std::launch::async, batch_at, b0 + tc.batch);
+      std::vector<std::int64_t> part(order.begin() + b0, order.begin() + std::min(order.size(), b0 + tc.batch));
+      Batch b = make_batch(s, part);
       Loss l = compute_loss(model->forward(b.images, b.actions), b, mc, model->events());
       opt.zero_grad();
       l.total.backward();
@@ -385,13 +381,7 @@ nlohmann::json bench_train(const ModelConfig& mc, const std::string& data_dir, i
   std::vector<double> rates;
   for (int block = 0; block < 5; ++block) {
     auto t0 = std::chrono::steady_clock::now();
-    std::future<Batch> next = std::async(std::launch::async, batch_next);
-    for (int k = 0; k < steps; ++k) {
-      Batch b = next.get();
-      next = std::async(std::launch::async, batch_next);
-      step(b);
-    }
-    next.get();
+    for (int k = 0; k < steps; ++k) step(batch_next());
     rates.push_back(steps * batch / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(rates.begin(), rates.end());
