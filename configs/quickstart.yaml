@@ -53,3 +53,19 @@ collect:
   exploration:
     steering: {mode: hold, hold_steps: 3}
     throttle: {mode: constant, value: 1.0}
+
+model:
+  horizon: 12            # 2 s at 6 Hz, ~14 m at 6.9 m/s
+  hidden: 64
+  events: [{name: terrain}]
+
+train:
+  world: train
+  test_world: test
+  epochs: 3              # toy size: the quickstart exercises the stages, it does not reproduce table I
+  batch: 32
+
+experiment:
+  models: [no_attention, self_attention, trajectory_attention]
+  seeds: [1]
+  overlays: 8

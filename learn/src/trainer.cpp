@@ -209,6 +209,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     r.epochs_done = last;
     r.best_epoch = st.at("best_epoch").get<int>();
     r.best_validation_loss = st.at("best_validation_loss").get<double>();
+    r.best_validation_metrics = st.at("best_validation_metrics").get<std::vector<double>>();
     bad_epochs = st.at("bad_epochs").get<int>();
     metrics = st.at("metrics").get<std::string>();
     r.resumed = true;
@@ -253,6 +254,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     const bool better = val.loss < r.best_validation_loss;
     if (better) {
       r.best_validation_loss = val.loss;
+      r.best_validation_metrics = val.metric;
       r.best_epoch = epoch;
       bad_epochs = 0;
     } else {
@@ -269,6 +271,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     st["epoch"] = epoch;
     st["best_epoch"] = r.best_epoch;
     st["best_validation_loss"] = r.best_validation_loss;
+    st["best_validation_metrics"] = r.best_validation_metrics;
     st["bad_epochs"] = bad_epochs;
     st["config_hash"] = hash;
     st["model_config"] = schema::to_yaml_string(mc);
@@ -352,6 +355,47 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
       if (ej.contains(key)) csv += fmt::format("{},{},{}\n", name, key, ej[key].get<double>());
   write_text(fs::path(out_dir) / "evaluation.csv", csv);
   return j;
+}
+
+std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, const std::string& data_dir, int count) {
+  const fs::path ck(checkpoint_dir);
+  if (!fs::exists(ck / "state.json")) throw dataset::DatasetError(checkpoint_dir, "not a checkpoint (no state.json)");
+  nlohmann::json st = nlohmann::json::parse(read_text(ck / "state.json"));
+  ModelConfig mc = schema::load_node<ModelConfig>(YAML::Load(st.at("model_config").get<std::string>()), (ck / "state.json").string());
+  std::vector<AttentionMap> out;
+  if (mc.type == "no_attention") return out;
+  Rng rng(0xa77e);
+  SampleSet s = build_samples(dataset::Dataset::open(data_dir), mc, rng);
+  check_compatible(s, st.at("camera_K").get<std::vector<double>>(), st.at("camera_T_robot_camera").get<std::vector<double>>(),
+                   st.at("class_names").get<std::vector<std::string>>());
+  TcvaModel model = make_model(mc, s, 0);
+  torch::load(model, (ck / "model.pt").string());
+  model->eval();
+  torch::NoGradGuard no_grad;
+  const CameraGeometry& g = model->camera();
+  const std::size_t frame = static_cast<std::size_t>(s.height) * s.width * 3;
+  for (int k = 0; k < count && s.size() > 0; ++k) {
+    const auto i = static_cast<std::int64_t>(k * s.size() / count);
+    Batch b = make_batch(s, {i});
+    Prediction p = model->forward(b.images, b.actions);
+    AttentionMap m;
+    m.height = s.height;
+    m.width = s.width;
+    m.grid_h = g.grid_h;
+    m.grid_w = g.grid_w;
+    m.image.assign(s.images.begin() + s.frame[i] * frame, s.images.begin() + (s.frame[i] + 1) * frame);
+    torch::Tensor truth = project_to_pixels(b.positions[0], g);
+    for (int t = 0; t < s.horizon; ++t)
+      if (b.mask[0][t].item<float>() > 0) m.truth_uv.push_back({truth[t][0].item<double>(), truth[t][1].item<double>()});
+    if (p.attention_xy.defined()) {
+      torch::Tensor pred = project_to_pixels(p.attention_xy[0], g);
+      for (int t = 0; t < s.horizon; ++t) m.predicted_uv.push_back({pred[t][0].item<double>(), pred[t][1].item<double>()});
+    }
+    torch::Tensor sum = p.masks[0].sum(0).contiguous();
+    m.mask_sum.assign(sum.data_ptr<float>(), sum.data_ptr<float>() + sum.numel());
+    out.push_back(std::move(m));
+  }
+  return out;
 }
 
 nlohmann::json bench_train(const ModelConfig& mc, const std::string& data_dir, int batch, int threads, int steps) {

@@ -16,6 +16,7 @@
 #include "tcva/dataset/dataset.h"
 #include "tcva/pipelines/collect.h"
 #include "tcva/pipelines/inspect.h"
+#include "tcva/pipelines/overlays.h"
 #include "tcva/pipelines/stages.h"
 #include "tcva/pipelines/worlds.h"
 #include "tcva/learn/train.h"
@@ -121,6 +122,8 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--checkpoint", checkpoint, "checkpoint folder (e.g. .../best)")->required();
   eval_cmd->add_option("--data", eval_data, "dataset folder")->required();
   eval_cmd->add_option("--out", eval_out, "where evaluation.json and .csv go (default: the checkpoint's folder)");
+  int overlays = 8;
+  eval_cmd->add_option("--overlays", overlays, "attention overlays to draw (attention models)")->check(CLI::Range(0, 10000));
   eval_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
 
   std::string runs_dir = "runs";
@@ -204,7 +207,9 @@ int main(int argc, char** argv) {
                    r.best_epoch, o.out_dir);
     } else if (eval_cmd->parsed()) {
       pipelines::load_config(config_path, overrides);
-      auto j = learn::evaluate(checkpoint, eval_data, eval_out.empty() ? checkpoint : eval_out);
+      const std::string out = eval_out.empty() ? checkpoint : eval_out;
+      auto j = learn::evaluate(checkpoint, eval_data, out);
+      if (overlays > 0) pipelines::write_attention_overlays(checkpoint, eval_data, (std::filesystem::path(out) / "overlays").string(), overlays);
       std::cout << j.dump(2) << "\n";
     } else if (run_cmd->parsed()) {
       pipelines::run(pipelines::load_config(config_path, overrides), runs_dir, force);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sys/resource.h>
 #include <thread>
 #include <unistd.h>
@@ -20,6 +21,8 @@
 #include "tcva/pipelines/csv.h"
 #include "tcva/pipelines/exploration.h"
 #include "tcva/pipelines/inspect.h"
+#include "tcva/pipelines/overlays.h"
+#include "tcva/learn/train.h"
 #include "tcva/pipelines/episode.h"
 #include "tcva/pipelines/worlds.h"
 #include "tcva/physics/vehicle_sim.h"
@@ -188,6 +191,65 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
     nlohmann::json j = inspect_dataset(dir.string(), io);
     report += "### " + w.name + "\n\n```\n" + inspect_summary(j) + "```\n\n![contact sheet](data/" + w.name +
               "/contact_sheet.png)\n\n";
+  }
+  // stage 4: train each model and seed (training resumes or skips by itself), then
+  // compare them on validation and on the test world, beside the baselines
+  const auto& ex = c.experiment;
+  if (!ex.models.empty()) {
+    const fs::path train_dir = data_dir / c.train.world;
+    const fs::path test_dir = c.train.test_world.empty() ? fs::path() : data_dir / c.train.test_world;
+    if (!fs::exists(train_dir / "manifest.json"))
+      throw std::invalid_argument("train.world '" + c.train.world + "' has no dataset in " + data_dir.string());
+    report += fmt::format("## Predictive accuracy ({} seeds, {} epochs, horizon {})\n\n", ex.seeds.size(), c.train.epochs,
+                          c.model.horizon);
+    report += "Accuracy of each discrete event, averaged over the horizon's steps and the samples (mean ± σ over seeds). "
+              "Validation is in-distribution; the test world swaps the terrain (see DESIGN.md).\n\n";
+    std::string table = "| model | event | validation | test | test: majority class | test: constant class |\n|---|---|---|---|---|---|\n";
+    nlohmann::json summary;
+    for (const auto& type : ex.models) {
+      std::map<std::string, std::vector<double>> val, test, major, constant;
+      for (auto seed : ex.seeds) {
+        learn::ModelConfig mc = c.model;
+        mc.type = type;
+        learn::TrainConfig tc = c.train;
+        tc.seed = seed;
+        learn::TrainOptions o;
+        o.train_dir = train_dir.string();
+        o.test_dir = test_dir.string();
+        o.out_dir = (run / "models" / fmt::format("{}_seed{}", type, seed)).string();
+        learn::TrainResult r = learn::train(mc, tc, o);
+        for (std::size_t k = 0; k < mc.events.size(); ++k) val[mc.events[k].name].push_back(r.best_validation_metrics.at(k));
+        if (!test_dir.empty()) {
+          const std::string best = (fs::path(o.out_dir) / "best").string();
+          nlohmann::json j = learn::evaluate(best, test_dir.string(), (fs::path(o.out_dir) / "test").string());
+          for (auto& [name, ej] : j["events"].items()) {
+            if (!ej.contains("accuracy")) continue;
+            test[name].push_back(ej["accuracy"].get<double>());
+            major[name].push_back(ej["baseline_majority"].get<double>());
+            if (ej.contains("baseline_constant_class")) constant[name].push_back(ej["baseline_constant_class"].get<double>());
+          }
+          if (ex.overlays > 0 && seed == ex.seeds.front())
+            write_attention_overlays(best, test_dir.string(), (run / "models" / fmt::format("{}_seed{}", type, seed) / "overlays").string(),
+                                     ex.overlays);
+        }
+      }
+      auto stat = [](const std::vector<double>& v) {
+        if (v.empty()) return std::string("–");
+        double m = 0, q = 0;
+        for (double x : v) m += x;
+        m /= v.size();
+        for (double x : v) q += (x - m) * (x - m);
+        return fmt::format("{:.1f} ± {:.1f}", 100 * m, 100 * std::sqrt(q / v.size()));
+      };
+      for (const auto& [name, v] : val) {
+        table += fmt::format("| {} | {} | {} | {} | {} | {} |\n", type, name, stat(v), stat(test[name]), stat(major[name]),
+                             stat(constant[name]));
+        summary[type][name] = {{"validation", v}, {"test", test[name]}};
+      }
+    }
+    report += table + "\nPer model: `models/<type>_seed<s>/metrics.csv` (per epoch, with test accuracy), `best/`, `test/evaluation.json`, "
+                      "`overlays/attention_sheet.png`.\n";
+    write_file_atomic((run / "results.json").string(), summary.dump(2) + "\n");
   }
   write_file_atomic((run / "report.md").string(), report);
   spdlog::info("report: {}", (run / "report.md").string());

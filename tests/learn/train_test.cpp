@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 #include "tcva/dataset/dataset.h"
 #include "tcva/learn/model.h"
@@ -21,7 +22,8 @@ namespace {
 class Train : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = fs::temp_directory_path() / "tcva_train_data";
+    // one folder per process: ctest runs each test case as its own process, in parallel
+    root_ = fs::temp_directory_path() / ("tcva_train_data_" + std::to_string(::getpid()));
     fs::remove_all(root_);
     pipelines::TcvaConfig c = pipelines::load_config(std::string(TCVA_SOURCE_DIR) + "/tests/pipelines/data/tiny.yaml").config;
     pipelines::CollectOptions o;

@@ -19,3 +19,6 @@ collect:
   samples: 60
   shard_samples: 25
   episode_seconds: 5
+model: {horizon: 4, hidden: 16}
+train: {world: train, test_world: test, epochs: 1, batch: 8, threads: 1}
+experiment: {models: [trajectory_attention], overlays: 2}

@@ -2,7 +2,9 @@
 // training and offline evaluation. Torch-free header: the `tcva` command and
 // pipelines include it without paying for LibTorch's headers.
 #include <nlohmann/json.hpp>
+#include <array>
 #include <cstdint>
+#include <vector>
 #include <string>
 
 #include "tcva/learn/config.h"
@@ -49,6 +51,7 @@ struct TrainOptions {
 struct TrainResult {
   int epochs_done = 0, best_epoch = 0;
   double best_validation_loss = 0;
+  std::vector<double> best_validation_metrics;  // per event at the best epoch: accuracy or MSE
   bool resumed = false;
 };
 
@@ -61,6 +64,18 @@ TrainResult train(const ModelConfig& model, const TrainConfig& config, const Tra
 // matrices, MSE of continuous events, and the majority-class and
 // constant-class baselines; writes evaluation.json and evaluation.csv to out_dir
 nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& data_dir, const std::string& out_dir);
+
+// what the fig. 5 overlays show for one sample: its image, the true future
+// trajectory in pixels, and the predicted masks summed over the horizon
+struct AttentionMap {
+  int height = 0, width = 0, grid_h = 0, grid_w = 0;
+  std::vector<std::uint8_t> image;               // [H, W, 3]
+  std::vector<std::array<double, 2>> truth_uv;   // real future positions, projected (may leave the image)
+  std::vector<std::array<double, 2>> predicted_uv;  // trajectory attention's points, projected
+  std::vector<float> mask_sum;                   // [grid_h * grid_w]
+};
+// `count` samples spread evenly over a dataset (attention models only)
+std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, const std::string& data_dir, int count);
 
 // `tcva bench train`: training samples per second through the real batching code
 nlohmann::json bench_train(const ModelConfig& model, const std::string& data_dir, int batch, int threads, int steps);

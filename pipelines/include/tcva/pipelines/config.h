@@ -58,6 +58,20 @@ struct CollectConfig {
   }
 };
 
+// which models `tcva run` trains and compares, over which seeds
+struct ExperimentConfig {
+  std::vector<std::string> models{"no_attention", "self_attention", "trajectory_attention"};
+  std::vector<std::uint64_t> seeds{1};
+  int overlays = 8;  // attention overlays per model on the test world
+  template <class V>
+  void visit(V& v) {
+    v("models", models, "model types to train and compare (empty: no training)",
+      schema::Spec().one_of({"no_attention", "self_attention", "trajectory_attention"}));
+    v("seeds", seeds, "training seeds; results are reported as mean +- sigma over them");
+    v("overlays", overlays, "attention overlays drawn per model", schema::Spec().range(0, 1000));
+  }
+};
+
 struct TcvaConfig {
   std::string name = "run";
   std::uint64_t seed = 1;
@@ -70,6 +84,7 @@ struct TcvaConfig {
   CollectConfig collect;
   learn::ModelConfig model;
   learn::TrainConfig train;
+  ExperimentConfig experiment;
   template <class V>
   void visit(V& v) {
     v("name", name, "run name; `tcva run` writes runs/<name>/", schema::Spec().required());
@@ -83,6 +98,7 @@ struct TcvaConfig {
     v("collect", collect, "data collection (`tcva collect`)");
     v("model", model, "the event-predictive model");
     v("train", train, "training (`tcva train`)");
+    v("experiment", experiment, "what `tcva run` trains and compares");
   }
 };
 
