@@ -87,7 +87,7 @@ const char* const kRequiredAttrs[] = {"format_version", "world_id", "world_seed"
                                       "image_height", "image_width", "class_names", "action_names", "action_low",
                                       "action_high", "turbulence_bins", "config_hash", "tcva_version", "git_commit",
                                       "episodes", "samples"};
-const char* const kEpisodeDatasets[] = {"image", "action", "pose", "pose_after", "speed", "terrain", "terrain_now",
+const char* const kEpisodeDatasets[] = {"image", "action", "pose", "pose_after", "speed", "terrain", "terrain_now", "scenery_class",
                                         "turbulence", "turbulence_class", "collision", "stuck", "slip", "slip_fraction",
                                         "out_of_bounds", "flipped", "done"};
 
@@ -308,6 +308,7 @@ Episode Dataset::read_episode(std::size_t shard, std::size_t episode, bool with_
   read_array(g.id, where, "pose_after", e.pose_after, T * kPoseDims);
   read_array(g.id, where, "terrain", e.terrain, T);
   read_array(g.id, where, "terrain_now", e.terrain_now, T);
+  read_array(g.id, where, "scenery_class", e.scenery_class, T);
   read_array(g.id, where, "turbulence", e.turbulence, T);
   read_array(g.id, where, "turbulence_class", e.turbulence_class, T);
   read_array(g.id, where, "collision", e.collision, T);
@@ -325,7 +326,8 @@ Episode Dataset::read_episode(std::size_t shard, std::size_t episode, bool with_
   check_finite(e.slip_fraction, where, "slip_fraction");
   const auto K = static_cast<std::int32_t>(info.attributes.class_names.size());
   for (std::size_t k = 0; k < T; ++k) {
-    if (e.terrain[k] < 0 || e.terrain[k] >= K || e.terrain_now[k] < 0 || e.terrain_now[k] >= K)
+    if (e.terrain[k] < 0 || e.terrain[k] >= K || e.terrain_now[k] < 0 || e.terrain_now[k] >= K || e.scenery_class[k] < -1 ||
+        e.scenery_class[k] >= K)
       throw DatasetError(where, "terrain label out of range at step " + std::to_string(k));
     if (e.turbulence_class[k] < 0 || e.turbulence_class[k] > static_cast<std::int32_t>(info.attributes.turbulence_bins.size()))
       throw DatasetError(where, "turbulence_class out of range at step " + std::to_string(k));

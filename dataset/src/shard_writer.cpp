@@ -90,6 +90,7 @@ void ShardWriter::add(const Episode& e) {
   h5::write(g.id, "speed", e.speed, {T});
   h5::write(g.id, "terrain", e.terrain, {T});
   h5::write(g.id, "terrain_now", e.terrain_now, {T});
+  h5::write(g.id, "scenery_class", e.scenery_class, {T});
   h5::write(g.id, "turbulence", e.turbulence, {T});
   h5::write(g.id, "turbulence_class", e.turbulence_class, {T});
   h5::write(g.id, "collision", e.collision, {T});

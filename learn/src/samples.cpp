@@ -61,6 +61,7 @@ SampleSet build_samples(const dataset::Dataset& data, const ModelConfig& model, 
       for (int t = 0; t < T; ++t) {
         s.frame.push_back(first_frame + t);
         s.terrain_now.push_back(e.terrain_now[t]);
+        s.scenery_now.push_back(e.scenery_class[t]);
         const double yaw = e.pose[t * 6 + 5], c = std::cos(yaw), sn = std::sin(yaw);
         const double x0 = e.pose[t * 6], y0 = e.pose[t * 6 + 1];
         for (int i = 0; i < H; ++i) {

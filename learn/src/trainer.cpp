@@ -329,17 +329,24 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
       // baselines on the same real steps
       const auto& pr = st.at("priors").at(e.name);
       const auto majority = static_cast<float>(std::max_element(pr.begin(), pr.end()) - pr.begin());
-      double hit_major = 0, hit_const = 0, n = 0;
+      double hit_major = 0, hit_const = 0, hit_scenery = 0, n = 0;
+      bool scenery = false;
       for (std::size_t i = 0; i < s.size(); ++i)
         for (int t = 0; t < s.horizon; ++t) {
           if (s.mask[i * s.horizon + t] <= 0) continue;
           const float label = s.labels[k][i * s.horizon + t];
           hit_major += label == majority;
           hit_const += label == static_cast<float>(s.terrain_now[i]);
+          // scenery-only rule: the class the scenery announces now, for the whole horizon (majority where none)
+          scenery = scenery || s.scenery_now[i] >= 0;
+          hit_scenery += label == (s.scenery_now[i] >= 0 ? static_cast<float>(s.scenery_now[i]) : majority);
           n += 1;
         }
       ej["baseline_majority"] = hit_major / std::max(1.0, n);
-      if (e.name == "terrain") ej["baseline_constant_class"] = hit_const / std::max(1.0, n);
+      if (e.name == "terrain") {
+        ej["baseline_constant_class"] = hit_const / std::max(1.0, n);
+        if (scenery) ej["baseline_scenery_only"] = hit_scenery / std::max(1.0, n);
+      }
     } else {
       ej["mse"] = m.metric[k];
       ej["mse_per_step"] = m.per_step[k];
@@ -351,7 +358,7 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
   write_text(fs::path(out_dir) / "evaluation.json", j.dump(2) + "\n");
   std::string csv = "event,metric,value\n";
   for (auto& [name, ej] : j["events"].items())
-    for (const char* key : {"accuracy", "baseline_majority", "baseline_constant_class", "mse"})
+    for (const char* key : {"accuracy", "baseline_majority", "baseline_constant_class", "baseline_scenery_only", "mse"})
       if (ej.contains(key)) csv += fmt::format("{},{},{}\n", name, key, ej[key].get<double>());
   write_text(fs::path(out_dir) / "evaluation.csv", csv);
   return j;

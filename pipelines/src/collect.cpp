@@ -72,6 +72,27 @@ dataset::ShardAttributes attributes_for(const TcvaConfig& c, const worldgen::Wor
   return a;
 }
 
+// the class the scenery around (x, y) announces: the nearest scenery object
+// within 15 m, through the terrain classes' `scenery` tags; -1 when none does.
+// This is what a model that read only the scenery would predict (the
+// scenery-only baseline), and it is wrong wherever terrain was swapped.
+std::int32_t scenery_class_at(const worldgen::World& w, double x, double y) {
+  const worldgen::SceneryObject* best = nullptr;
+  double best_d = 15.0;
+  for (const auto& s : w.scenery()) {
+    double d = std::hypot(s.x - x, s.y - y);
+    if (d < best_d) {
+      best_d = d;
+      best = &s;
+    }
+  }
+  if (!best) return -1;
+  const std::string tag = best->kind == "outcrop" ? "rocky" : "forest";
+  for (std::size_t k = 0; k < w.classes().size(); ++k)
+    if (w.classes()[k].scenery == tag) return static_cast<std::int32_t>(k);
+  return -1;
+}
+
 std::string end_reason(const physics::StepResult& r) {
   if (r.collision) return "collision";
   if (r.flipped) return "flipped";
@@ -135,6 +156,7 @@ dataset::ShardRecord make_shard(const TcvaConfig& c, const worldgen::World& worl
       e.speed.push_back(static_cast<float>(r.speed));
       e.terrain.push_back(r.terrain);
       e.terrain_now.push_back(world.class_at(p.x, p.y));
+      e.scenery_class.push_back(scenery_class_at(world, p.x, p.y));
       e.turbulence.push_back(static_cast<float>(r.turbulence));
       e.turbulence_class.push_back(r.turbulence_class);
       e.collision.push_back(r.collision);

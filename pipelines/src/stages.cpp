@@ -204,10 +204,11 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
                           c.model.horizon);
     report += "Accuracy of each discrete event, averaged over the horizon's steps and the samples (mean ± σ over seeds). "
               "Validation is in-distribution; the test world swaps the terrain (see DESIGN.md).\n\n";
-    std::string table = "| model | event | validation | test | test: majority class | test: constant class |\n|---|---|---|---|---|---|\n";
+    std::string table = "| model | event | validation | test | test: majority class | test: constant class | test: scenery only |\n"
+                        "|---|---|---|---|---|---|---|\n";
     nlohmann::json summary;
     for (const auto& type : ex.models) {
-      std::map<std::string, std::vector<double>> val, test, major, constant;
+      std::map<std::string, std::vector<double>> val, test, major, constant, scenery;
       for (auto seed : ex.seeds) {
         learn::ModelConfig mc = c.model;
         mc.type = type;
@@ -227,6 +228,7 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
             test[name].push_back(ej["accuracy"].get<double>());
             major[name].push_back(ej["baseline_majority"].get<double>());
             if (ej.contains("baseline_constant_class")) constant[name].push_back(ej["baseline_constant_class"].get<double>());
+            if (ej.contains("baseline_scenery_only")) scenery[name].push_back(ej["baseline_scenery_only"].get<double>());
           }
           if (ex.overlays > 0 && seed == ex.seeds.front())
             write_attention_overlays(best, test_dir.string(), (run / "models" / fmt::format("{}_seed{}", type, seed) / "overlays").string(),
@@ -242,8 +244,8 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
         return fmt::format("{:.1f} ± {:.1f}", 100 * m, 100 * std::sqrt(q / v.size()));
       };
       for (const auto& [name, v] : val) {
-        table += fmt::format("| {} | {} | {} | {} | {} | {} |\n", type, name, stat(v), stat(test[name]), stat(major[name]),
-                             stat(constant[name]));
+        table += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", type, name, stat(v), stat(test[name]), stat(major[name]),
+                             stat(constant[name]), stat(scenery[name]));
         summary[type][name] = {{"validation", v}, {"test", test[name]}};
       }
     }

@@ -26,6 +26,7 @@ Episode make_episode(int T, int seed) {
     e.speed.push_back(2.f);
     e.terrain.push_back(t % 2);
     e.terrain_now.push_back((t + 1) % 2);
+    e.scenery_class.push_back(t % 3 - 1);
     e.turbulence.push_back(0.5f * t);
     e.turbulence_class.push_back(t % 3);
     e.collision.push_back(t == T - 1);

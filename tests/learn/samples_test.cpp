@@ -43,6 +43,7 @@ fs::path straight_dataset(const std::string& name) {
     e.speed.push_back(6.f);
     e.terrain.push_back(t >= 2 ? 1 : 0);
     e.terrain_now.push_back(t >= 3 ? 1 : 0);
+    e.scenery_class.push_back(0);
     e.turbulence.push_back(0.5f);
     e.turbulence_class.push_back(0);
     e.collision.push_back(t == T - 1);

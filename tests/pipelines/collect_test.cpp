@@ -96,6 +96,26 @@ TEST_F(Collect, LabelsAgreeWithTheWorld) {
     EXPECT_EQ(checked, config_.collect.samples);
     EXPECT_GT(moved, checked / 2);
   }
+  // the scenery announces the terrain in the training world and contradicts it in its swapped twin
+  auto agreement = [&](const std::string& world) {
+    dataset::Dataset d = dataset::Dataset::open((dir_ / world).string());
+    double same = 0, n = 0;
+    for (std::size_t s = 0; s < d.shards().size(); ++s)
+      for (std::size_t e = 0; e < d.shards()[s].episode_names.size(); ++e) {
+        dataset::Episode ep = d.read_episode(s, e, false);
+        for (int t = 0; t < ep.steps(); ++t)
+          if (ep.scenery_class[t] >= 0) {
+            same += ep.scenery_class[t] == ep.terrain_now[t];
+            n += 1;
+          }
+      }
+    EXPECT_GT(n, 30) << world;
+    return same / std::max(1.0, n);
+  };
+  // (the tiny world's 20 m sections put the other section's scenery within reach near the border)
+  const double train = agreement("train"), test = agreement("test");
+  EXPECT_GT(train, 0.9);
+  EXPECT_LT(test, 0.3);
 }
 
 TEST_F(Collect, RunsAreByteIdenticalAndShardJobsMergeIntoTheSameDataset) {

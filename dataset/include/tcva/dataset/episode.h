@@ -20,6 +20,7 @@ struct Episode {
   std::vector<float> speed;              // [T] forward speed at the end of the step
   std::vector<std::int32_t> terrain;     // [T] class under the chassis at the end of the step
   std::vector<std::int32_t> terrain_now; // [T] class under the chassis at the observation
+  std::vector<std::int32_t> scenery_class;  // [T] class the nearest scenery announces at the observation, -1 if none
   std::vector<float> turbulence;         // [T]
   std::vector<std::int32_t> turbulence_class;  // [T]
   std::vector<std::uint8_t> collision, stuck, slip, out_of_bounds, flipped;  // [T]
