@@ -55,5 +55,6 @@ target_precompile_headers(learn_tests PRIVATE <torch/torch.h>)
 tcva_test(learn_train_tests
   SOURCES learn/train_test.cpp support/malloc_tuning.cpp
   LIBS tcva_learn tcva_pipelines)
-target_compile_definitions(learn_train_tests PRIVATE TCVA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(learn_train_tests PRIVATE TCVA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TCVA_BINARY="$<TARGET_FILE:tcva>")
+add_dependencies(learn_train_tests tcva)
 target_precompile_headers(learn_train_tests REUSE_FROM learn_tests)

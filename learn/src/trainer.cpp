@@ -214,12 +214,16 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     metrics = st.at("metrics").get<std::string>();
     r.resumed = true;
     spdlog::info("train: resuming after epoch {}", last);
+    // a kill between replacing best/ and renaming its successor leaves none: restore it
+    const fs::path best_src = ckpts / fmt::format("epoch_{:04d}", r.best_epoch);
+    if (!fs::exists(out / "best") && r.best_epoch > 0 && fs::exists(best_src)) fs::copy(best_src, out / "best", fs::copy_options::recursive);
   }
   const nlohmann::json prior = priors(s, sp.train);
   std::vector<std::int64_t> test_idx;
   if (test)
     for (std::size_t k = 0; k < test->size(); ++k) test_idx.push_back(static_cast<std::int64_t>(k));
 
+  double epoch_seconds = 0;
   for (int epoch = r.epochs_done + 1; epoch <= tc.epochs; ++epoch) {
     if (tc.patience > 0 && bad_epochs >= tc.patience) break;
     auto t0 = std::chrono::steady_clock::now();
@@ -292,9 +296,11 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
       fs::remove_all(out / "best");
       fs::rename(best_tmp, out / "best");
     }
+    epoch_seconds += seconds;
     if (o.progress)
-      spdlog::info("train {} epoch {}/{}: train loss {:.4f}, validation loss {:.4f}{}, {:.1f} s", mc.type, epoch, tc.epochs,
-                   loss_sum / std::max<std::size_t>(1, seen), val.loss, better ? " (best)" : "", seconds);
+      spdlog::info("train {} epoch {}/{}: train loss {:.4f}, validation loss {:.4f}{}, {:.1f} s, ETA {:.0f} s", mc.type, epoch,
+                   tc.epochs, loss_sum / std::max<std::size_t>(1, seen), val.loss, better ? " (best)" : "", seconds,
+                   epoch_seconds / (epoch - (r.resumed ? last : 0)) * (tc.epochs - epoch));
   }
   return r;
 }

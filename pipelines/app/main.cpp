@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--seed", train_seed, "seed (overrides train.seed)");
   train_cmd->add_option("--fraction", train_fraction, "share of the training samples (overrides train.fraction)");
   train_cmd->add_option("--data", train_data, "training dataset (default: runs/<name>/data/<train.world>)");
-  train_cmd->add_option("--test", test_data, "test dataset (default: runs/<name>/data/<train.test_world>)");
+  train_cmd->add_option("--test", test_data, "test dataset (default: runs/<name>/data/<train.test_world>, none with --data)");
   train_cmd->add_option("--out", train_out, "output folder (default: runs/<name>/models/<type>_seed<seed>_frac<fraction>)");
   train_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
   auto* eval_cmd = app.add_subcommand("evaluate", "the paper's metrics and baselines for a checkpoint on a dataset");
@@ -199,7 +199,10 @@ int main(int argc, char** argv) {
       const std::filesystem::path run = std::filesystem::path(runs_dir) / cfg.name;
       learn::TrainOptions o;
       o.train_dir = !train_data.empty() ? train_data : (run / "data" / cfg.train.world).string();
-      o.test_dir = !test_data.empty() ? test_data : cfg.train.test_world.empty() ? "" : (run / "data" / cfg.train.test_world).string();
+      // an explicit --data takes no test set from the run folder unless --test names one
+      o.test_dir = !test_data.empty()                                ? test_data
+                   : !train_data.empty() || cfg.train.test_world.empty() ? ""
+                                                                     : (run / "data" / cfg.train.test_world).string();
       o.out_dir = !train_out.empty() ? train_out
                                      : (run / "models" / fmt::format("{}_seed{}_frac{}", cfg.model.type, cfg.train.seed, cfg.train.fraction)).string();
       auto r = learn::train(cfg.model, cfg.train, o);

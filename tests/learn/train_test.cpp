@@ -5,7 +5,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include "tcva/dataset/dataset.h"
 #include "tcva/learn/model.h"
@@ -107,6 +112,50 @@ TEST_F(Train, MetricsCarryTestAccuracyPerEpochAndEvaluationReportsBaselines) {
   EXPECT_EQ(t["accuracy_per_step"].size(), 4u);
   EXPECT_EQ(t["confusion"].size(), 4u);  // 2 x 2
   EXPECT_TRUE(fs::exists(root_ / "eval" / "evaluation.csv"));
+}
+
+// `tcva train` killed with SIGKILL mid-run, then run again, ends with the weights of an uninterrupted run
+TEST_F(Train, KilledTrainingResumesToTheUninterruptedWeights) {
+  const std::string args = std::string(" train ") + TCVA_SOURCE_DIR + "/tests/pipelines/data/tiny.yaml --data " +
+                           (root_ / "data" / "train").string() + " --set train.epochs=6 --set model.hidden=16 --out ";
+  auto start = [&](const std::string& out) {
+    pid_t pid = fork();
+    if (pid == 0) {
+      std::string cmd = "exec " + std::string(TCVA_BINARY) + args + out + " > /dev/null 2>&1";
+      execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    return pid;
+  };
+  auto ok = [](pid_t pid) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  };
+  ASSERT_TRUE(ok(start((root_ / "clean").string())));
+  const fs::path killed = root_ / "killed";
+  pid_t pid = start(killed.string());
+  bool mid = false;
+  for (int k = 0; k < 1000 && !mid; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    mid = fs::exists(killed / "checkpoints" / "epoch_0002" / "state.json");
+  }
+  ASSERT_TRUE(mid) << "training finished before it could be interrupted";
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(ok(start(killed.string())));
+  auto load = [&](const fs::path& dir) {
+    ModelConfig mc = model_;
+    TcvaModel m(mc, std::vector<EventInfo>{EventInfo{"terrain", true, 2, 1}},
+                CameraGeometry::from({48, 0, 48, 0, 48, 36, 0, 0, 1}, {0, 0, 1, 0.2, -1, 0, 0, 0, 0, -1, 0, 0.25, 0, 0, 0, 1}, 72, 96, 8, -0.19));
+    torch::load(m, (dir / "checkpoints" / "epoch_0006" / "model.pt").string());
+    return m;
+  };
+  auto a = load(root_ / "clean"), b = load(killed);
+  auto pb = b->named_parameters();
+  for (const auto& item : a->named_parameters()) EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
+  EXPECT_TRUE(fs::exists(killed / "best" / "model.pt"));
 }
 
 TEST_F(Train, AChangedConfigDoesNotResumeAnotherRunsCheckpoints) {
