@@ -224,6 +224,8 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     for (std::size_t k = 0; k < test->size(); ++k) test_idx.push_back(static_cast<std::int64_t>(k));
 
   double epoch_seconds = 0;
+  const long long progress_total = static_cast<long long>(sp.train.size()) * std::max(0, tc.epochs - r.epochs_done);
+  long long progress_done = 0;
   for (int epoch = r.epochs_done + 1; epoch <= tc.epochs; ++epoch) {
     if (tc.patience > 0 && bad_epochs >= tc.patience) break;
     auto t0 = std::chrono::steady_clock::now();
@@ -242,6 +244,8 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
       opt.step();
       loss_sum += l.total.item<double>() * b.mask.size(0);
       seen += static_cast<std::size_t>(b.mask.size(0));
+      progress_done += b.mask.size(0);
+      if (o.on_batch) o.on_batch(progress_done, progress_total);
     }
     Metrics val = measure(model, s, sp.validation.empty() ? sp.train : sp.validation, tc.batch);
     std::string row = fmt::format("{},{},{},{}", epoch, loss_sum / std::max<std::size_t>(1, seen), val.loss, val.attention);
@@ -279,6 +283,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     st["bad_epochs"] = bad_epochs;
     st["config_hash"] = hash;
     st["model_config"] = schema::to_yaml_string(mc);
+    st["train_config"] = schema::to_yaml_string(tc);
     st["camera_K"] = s.camera_K;
     st["camera_T_robot_camera"] = s.camera_T_robot_camera;
     st["image"] = {s.height, s.width};
@@ -370,7 +375,8 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
   return j;
 }
 
-std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, const std::string& data_dir, int count) {
+std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, const std::string& data_dir, int count,
+                                         bool validation_only) {
   const fs::path ck(checkpoint_dir);
   if (!fs::exists(ck / "state.json")) throw dataset::DatasetError(checkpoint_dir, "not a checkpoint (no state.json)");
   nlohmann::json st = nlohmann::json::parse(read_text(ck / "state.json"));
@@ -387,8 +393,17 @@ std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, cons
   torch::NoGradGuard no_grad;
   const CameraGeometry& g = model->camera();
   const std::size_t frame = static_cast<std::size_t>(s.height) * s.width * 3;
-  for (int k = 0; k < count && s.size() > 0; ++k) {
-    const auto i = static_cast<std::int64_t>(k * s.size() / count);
+  std::vector<std::int64_t> pool_idx;
+  if (validation_only) {
+    // the same split as training: same sample count, same seed
+    TrainConfig tc = schema::load_node<TrainConfig>(YAML::Load(st.at("train_config").get<std::string>()), (ck / "state.json").string());
+    pool_idx = split(s.size(), tc).validation;
+    std::sort(pool_idx.begin(), pool_idx.end());
+  } else {
+    for (std::size_t k = 0; k < s.size(); ++k) pool_idx.push_back(static_cast<std::int64_t>(k));
+  }
+  for (int k = 0; k < count && !pool_idx.empty(); ++k) {
+    const std::int64_t i = pool_idx[static_cast<std::size_t>(k) * pool_idx.size() / static_cast<std::size_t>(count)];
     Batch b = make_batch(s, {i});
     Prediction p = model->forward(b.images, b.actions);
     AttentionMap m;

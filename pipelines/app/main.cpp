@@ -17,6 +17,7 @@
 #include "tcva/pipelines/collect.h"
 #include "tcva/pipelines/inspect.h"
 #include "tcva/pipelines/overlays.h"
+#include "tcva/pipelines/progress.h"
 #include "tcva/pipelines/stages.h"
 #include "tcva/pipelines/worlds.h"
 #include "tcva/learn/train.h"
@@ -205,7 +206,10 @@ int main(int argc, char** argv) {
                                                                      : (run / "data" / cfg.train.test_world).string();
       o.out_dir = !train_out.empty() ? train_out
                                      : (run / "models" / fmt::format("{}_seed{}_frac{}", cfg.model.type, cfg.train.seed, cfg.train.fraction)).string();
+      pipelines::Progress bar(0, true, "train " + cfg.model.type);
+      o.on_batch = [&bar](long long done, long long total) { bar.update(done, total); };
       auto r = learn::train(cfg.model, cfg.train, o);
+      bar.finish();
       spdlog::info("train: {} epochs, best validation loss {:.4f} at epoch {} -> {}/best", r.epochs_done, r.best_validation_loss,
                    r.best_epoch, o.out_dir);
     } else if (eval_cmd->parsed()) {

@@ -22,6 +22,7 @@
 #include "tcva/dataset/shard.h"
 #include "tcva/pipelines/episode.h"
 #include "tcva/pipelines/exploration.h"
+#include "tcva/pipelines/progress.h"
 #include "tcva/render/renderer.h"
 #include "tcva/schema/errors.h"
 #include "tcva/schema/yaml_archive.h"
@@ -177,35 +178,6 @@ dataset::ShardRecord make_shard(const TcvaConfig& c, const worldgen::World& worl
   }
   return writer.finish();
 }
-
-// progress output: a bar on a terminal, a line every ~10 s otherwise
-class Progress {
- public:
-  Progress(long long total, bool enabled) : total_(total), enabled_(enabled), tty_(isatty(fileno(stderr))) {}
-  void add(long long n) {
-    done_ += n;
-    auto now = std::chrono::steady_clock::now();
-    double elapsed = std::chrono::duration<double>(now - start_).count();
-    if (!enabled_ || (!tty_ && std::chrono::duration<double>(now - last_).count() < 10 && done_ < total_)) return;
-    last_ = now;
-    double rate = elapsed > 0 ? done_ / elapsed : 0;
-    double eta = rate > 0 ? (total_ - done_) / rate : 0;
-    int width = 30, filled = total_ ? static_cast<int>(width * done_ / total_) : width;
-    std::string bar = std::string(filled, '#') + std::string(width - filled, '.');
-    std::string line = fmt::format("collect [{}] {}/{} samples  {:.0f} samples/s  ETA {:.0f} s", bar, done_, total_, rate, eta);
-    if (tty_) fmt::print(stderr, "\r{}\x1b[K", line);
-    else fmt::print(stderr, "{}\n", line);
-    std::fflush(stderr);
-  }
-  void finish() {
-    if (enabled_ && tty_) fmt::print(stderr, "\n");
-  }
-
- private:
-  long long total_, done_ = 0;
-  bool enabled_, tty_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
-};
 
 }  // namespace
 

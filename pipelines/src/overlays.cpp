@@ -15,10 +15,10 @@ namespace fs = std::filesystem;
 namespace tcva::pipelines {
 
 int write_attention_overlays(const std::string& checkpoint_dir, const std::string& data_dir, const std::string& out_dir,
-                             int count) {
+                             int count, bool validation_only) {
   const int scale = 4;
   std::vector<cv::Mat> tiles;
-  for (const auto& m : learn::attention_maps(checkpoint_dir, data_dir, count)) {
+  for (const auto& m : learn::attention_maps(checkpoint_dir, data_dir, count, validation_only)) {
     cv::Mat rgb(m.height, m.width, CV_8UC3, const_cast<std::uint8_t*>(m.image.data()));
     cv::Mat img;
     cv::cvtColor(rgb, img, cv::COLOR_RGB2BGR);

@@ -22,6 +22,7 @@
 #include "tcva/pipelines/exploration.h"
 #include "tcva/pipelines/inspect.h"
 #include "tcva/pipelines/overlays.h"
+#include "tcva/pipelines/progress.h"
 #include "tcva/learn/train.h"
 #include "tcva/pipelines/episode.h"
 #include "tcva/pipelines/worlds.h"
@@ -195,6 +196,10 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
   // stage 4: train each model and seed (training resumes or skips by itself), then
   // compare them on validation and on the test world, beside the baselines
   const auto& ex = c.experiment;
+  if (force && fs::exists(run / "models")) {
+    spdlog::info("stage train: --force, retraining from scratch");
+    fs::remove_all(run / "models");
+  }
   if (!ex.models.empty()) {
     const fs::path train_dir = data_dir / c.train.world;
     const fs::path test_dir = c.train.test_world.empty() ? fs::path() : data_dir / c.train.test_world;
@@ -218,7 +223,10 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
         o.train_dir = train_dir.string();
         o.test_dir = test_dir.string();
         o.out_dir = (run / "models" / fmt::format("{}_seed{}", type, seed)).string();
+        Progress bar(0, true, fmt::format("train {} seed {}", type, seed));
+        o.on_batch = [&bar](long long done, long long total) { bar.update(done, total); };
         learn::TrainResult r = learn::train(mc, tc, o);
+        bar.finish();
         for (std::size_t k = 0; k < mc.events.size(); ++k) val[mc.events[k].name].push_back(r.best_validation_metrics.at(k));
         if (!test_dir.empty()) {
           const std::string best = (fs::path(o.out_dir) / "best").string();
@@ -230,9 +238,11 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
             if (ej.contains("baseline_constant_class")) constant[name].push_back(ej["baseline_constant_class"].get<double>());
             if (ej.contains("baseline_scenery_only")) scenery[name].push_back(ej["baseline_scenery_only"].get<double>());
           }
-          if (ex.overlays > 0 && seed == ex.seeds.front())
-            write_attention_overlays(best, test_dir.string(), (run / "models" / fmt::format("{}_seed{}", type, seed) / "overlays").string(),
-                                     ex.overlays);
+          if (ex.overlays > 0 && seed == ex.seeds.front()) {
+            const fs::path dir = run / "models" / fmt::format("{}_seed{}", type, seed) / "overlays";
+            write_attention_overlays(best, test_dir.string(), (dir / "test").string(), ex.overlays);
+            write_attention_overlays(best, train_dir.string(), (dir / "validation").string(), ex.overlays, true);
+          }
         }
       }
       auto stat = [](const std::vector<double>& v) {
@@ -250,7 +260,7 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
       }
     }
     report += table + "\nPer model: `models/<type>_seed<s>/metrics.csv` (per epoch, with test accuracy), `best/`, `test/evaluation.json`, "
-                      "`overlays/attention_sheet.png`.\n";
+                      "`overlays/{validation,test}/attention_sheet.png`.\n";
     write_file_atomic((run / "results.json").string(), summary.dump(2) + "\n");
   }
   write_file_atomic((run / "report.md").string(), report);

@@ -3,6 +3,7 @@
 // pipelines include it without paying for LibTorch's headers.
 #include <nlohmann/json.hpp>
 #include <array>
+#include <functional>
 #include <cstdint>
 #include <vector>
 #include <string>
@@ -45,7 +46,9 @@ struct TrainConfig {
 struct TrainOptions {
   std::string train_dir, test_dir;  // dataset folders
   std::string out_dir;              // checkpoints/, metrics.csv, best/
-  bool progress = true;
+  bool progress = true;             // a log line per epoch
+  // called after every batch with the samples trained so far and in all epochs of this call
+  std::function<void(long long done, long long total)> on_batch;
 };
 
 struct TrainResult {
@@ -74,8 +77,10 @@ struct AttentionMap {
   std::vector<std::array<double, 2>> predicted_uv;  // trajectory attention's points, projected
   std::vector<float> mask_sum;                   // [grid_h * grid_w]
 };
-// `count` samples spread evenly over a dataset (attention models only)
-std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, const std::string& data_dir, int count);
+// `count` samples spread evenly over a dataset, or with `validation_only` over
+// the validation split the checkpoint was trained with (attention models only)
+std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, const std::string& data_dir, int count,
+                                         bool validation_only = false);
 
 // `tcva bench train`: training samples per second through the real batching code
 nlohmann::json bench_train(const ModelConfig& model, const std::string& data_dir, int batch, int threads, int steps);

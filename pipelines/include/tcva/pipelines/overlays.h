@@ -6,7 +6,8 @@
 namespace tcva::pipelines {
 
 // writes out_dir/attention_NNN.png for `count` samples and one overview sheet; returns how many
+// (validation_only: samples of the checkpoint's validation split of data_dir)
 int write_attention_overlays(const std::string& checkpoint_dir, const std::string& data_dir, const std::string& out_dir,
-                             int count);
+                             int count, bool validation_only = false);
 
 }  // namespace tcva::pipelines
