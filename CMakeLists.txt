@@ -45,6 +45,7 @@ function(tcva_library name)
   target_compile_options(tcva_${name} PRIVATE -Wall -Wextra -Wpedantic)
 endfunction()
 
+add_subdirectory(files)
 add_subdirectory(schema)
 add_subdirectory(worldgen)
 add_subdirectory(physics)

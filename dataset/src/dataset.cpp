@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "h5_util.h"
+#include "tcva/files/files.h"
 
 namespace fs = std::filesystem;
 
@@ -68,17 +69,6 @@ ShardRecord from_json(const nlohmann::json& j) {
   r.bytes = j.at("bytes").get<std::int64_t>();
   r.sha256 = j.at("sha256").get<std::string>();
   return r;
-}
-
-void write_atomic(const fs::path& p, const std::string& text) {
-  fs::path tmp = p;
-  tmp += ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
 }
 
 // the attributes every shard must carry
@@ -178,7 +168,7 @@ void write_sidecar(const std::string& dir, const ShardRecord& r, const std::stri
   nlohmann::json j = to_json(r);
   j["config_hash"] = config_hash;
   fs::path p = fs::path(dir) / (fs::path(r.file).stem().string() + ".json");
-  write_atomic(p, j.dump(2) + "\n");
+  files::write_atomic(p.string(), j.dump(2) + "\n");
 }
 
 bool read_sidecar(const std::string& path, ShardRecord& r, std::string& config_hash) {
@@ -222,7 +212,7 @@ void write_manifest(const std::string& dir, const Manifest& m) {
   j["samples"] = m.samples();
   j["shards"] = nlohmann::json::array();
   for (const auto& s : m.shards) j["shards"].push_back(to_json(s));
-  write_atomic(fs::path(dir) / "manifest.json", j.dump(2) + "\n");
+  files::write_atomic((fs::path(dir) / "manifest.json").string(), j.dump(2) + "\n");
 }
 
 Manifest read_manifest(const std::string& dir) {

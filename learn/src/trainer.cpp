@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "tcva/dataset/dataset.h"
+#include "tcva/files/files.h"
 #include "tcva/learn/loss.h"
 #include "tcva/learn/model.h"
 #include "tcva/learn/samples.h"
@@ -105,29 +106,8 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
   return m;
 }
 
-void write_text(const fs::path& p, const std::string& text) {
-  fs::path tmp = p;
-  tmp += ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
-
-std::string digest(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ULL;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
+void write_text(const fs::path& p, const std::string& text) { files::write_atomic(p.string(), text); }
+std::string read_text(const fs::path& p) { return files::read(p.string()); }
 
 // class frequencies of the training split: the majority baseline
 nlohmann::json priors(const SampleSet& s, const std::vector<std::int64_t>& idx) {
@@ -187,7 +167,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
   hashed.epochs = 0;
   hashed.patience = 0;
   const std::string config_text = schema::to_yaml_string(mc) + schema::to_yaml_string(hashed);
-  const std::string hash = digest(config_text + o.train_dir + "|" + o.test_dir);
+  const std::string hash = files::digest(config_text + o.train_dir + "|" + o.test_dir);
   TrainResult r;
   r.best_validation_loss = std::numeric_limits<double>::infinity();
   int bad_epochs = 0;

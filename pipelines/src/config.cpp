@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "tcva/files/files.h"
 #include "tcva/schema/yaml_archive.h"
 
 namespace tcva::pipelines {
@@ -125,13 +126,6 @@ LoadedConfig load_config(const std::string& path, const std::vector<std::string>
 
 std::string dump(const TcvaConfig& config) { return schema::to_yaml_string(config); }
 
-std::string digest(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char ch : text) {
-    h ^= ch;
-    h *= 1099511628211ULL;
-  }
-  return fmt::format("{:016x}", h);
-}
+std::string digest(const std::string& text) { return files::digest(text); }
 
 }  // namespace tcva::pipelines

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tcva/files/files.h"
 #include "tcva/schema/errors.h"
 
 namespace tcva::pipelines {
@@ -111,19 +112,6 @@ std::string trajectory_csv(const std::vector<StepRecord>& records, double contro
   return out;
 }
 
-void write_file_atomic(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  fs::path p(path);
-  if (p.has_parent_path()) fs::create_directories(p.parent_path());
-  fs::path tmp = p;
-  tmp += ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << content;
-    f.flush();
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
-}
+void write_file_atomic(const std::string& path, const std::string& content) { files::write_atomic(path, content); }
 
 }  // namespace tcva::pipelines

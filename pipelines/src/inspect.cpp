@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tcva/dataset/dataset.h"
+#include "images.h"
 #include "tcva/pipelines/csv.h"
 
 namespace fs = std::filesystem;
@@ -111,20 +112,7 @@ nlohmann::json inspect_dataset(const std::string& dir, const InspectOptions& o) 
   fs::create_directories(out);
   write_file_atomic((out / "inspect.json").string(), j.dump(2) + "\n");
   if (!tiles.empty()) {
-    const std::size_t cols = 6;
-    std::vector<cv::Mat> rows;
-    for (std::size_t k = 0; k < tiles.size(); k += cols) {
-      std::vector<cv::Mat> row(tiles.begin() + k, tiles.begin() + std::min(tiles.size(), k + cols));
-      while (row.size() < cols && !rows.empty()) row.push_back(cv::Mat::zeros(tiles[0].size(), tiles[0].type()));
-      cv::Mat r;
-      cv::hconcat(row, r);
-      rows.push_back(r);
-    }
-    cv::Mat sheet;
-    cv::vconcat(rows, sheet);
-    std::vector<uchar> png;
-    cv::imencode(".png", sheet, png);
-    write_file_atomic((out / "contact_sheet.png").string(), std::string(png.begin(), png.end()));
+    write_png((out / "contact_sheet.png").string(), tile_sheet(tiles, 6));
   }
   return j;
 }

@@ -8,7 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tcva/learn/train.h"
-#include "tcva/pipelines/csv.h"
+#include "images.h"
 
 namespace fs = std::filesystem;
 
@@ -42,27 +42,10 @@ int write_attention_overlays(const std::string& checkpoint_dir, const std::strin
     for (std::size_t k = 1; k < m.truth_uv.size(); ++k)
       cv::line(img, to_px(m.truth_uv[k - 1]), to_px(m.truth_uv[k]), {255, 255, 255}, 2, cv::LINE_AA);
     for (const auto& uv : m.predicted_uv) cv::circle(img, to_px(uv), 3, {0, 255, 255}, cv::FILLED, cv::LINE_AA);
-    std::vector<uchar> png;
-    cv::imencode(".png", img, png);
-    write_file_atomic((fs::path(out_dir) / fmt::format("attention_{:03d}.png", tiles.size())).string(),
-                      std::string(png.begin(), png.end()));
+    write_png((fs::path(out_dir) / fmt::format("attention_{:03d}.png", tiles.size())).string(), img);
     tiles.push_back(img);
   }
-  if (!tiles.empty()) {
-    std::vector<cv::Mat> rows;
-    for (std::size_t k = 0; k < tiles.size(); k += 4) {
-      std::vector<cv::Mat> row(tiles.begin() + k, tiles.begin() + std::min(tiles.size(), k + 4));
-      while (row.size() < 4 && !rows.empty()) row.push_back(cv::Mat::zeros(tiles[0].size(), tiles[0].type()));
-      cv::Mat r;
-      cv::hconcat(row, r);
-      rows.push_back(r);
-    }
-    cv::Mat sheet;
-    cv::vconcat(rows, sheet);
-    std::vector<uchar> png;
-    cv::imencode(".png", sheet, png);
-    write_file_atomic((fs::path(out_dir) / "attention_sheet.png").string(), std::string(png.begin(), png.end()));
-  }
+  if (!tiles.empty()) write_png((fs::path(out_dir) / "attention_sheet.png").string(), tile_sheet(tiles, 4));
   return static_cast<int>(tiles.size());
 }
 

@@ -18,6 +18,7 @@
 
 #include "tcva/pipelines/collect.h"
 #include "build_info.h"
+#include "images.h"
 #include "tcva/pipelines/csv.h"
 #include "tcva/pipelines/exploration.h"
 #include "tcva/pipelines/inspect.h"
@@ -48,18 +49,7 @@ cv::Mat to_bgr(const render::Image& img) {
   return bgr;
 }
 
-void write_png(const std::string& path, const cv::Mat& m) {
-  fs::create_directories(fs::path(path).parent_path());
-  // encode in memory, then write atomically
-  std::vector<uchar> buf;
-  if (!cv::imencode(".png", m, buf)) throw std::runtime_error("cannot encode " + path);
-  write_file_atomic(path, std::string(buf.begin(), buf.end()));
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
+std::string read_file(const fs::path& p) { return files::read(p.string()); }
 
 // stage stamps: a stage is skipped when its stamp holds the digest of its inputs
 bool up_to_date(const fs::path& run, const std::string& stage, const std::string& key) {

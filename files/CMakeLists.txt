@@ -1,0 +1,1 @@
+tcva_library(files SOURCES src/files.cpp)
