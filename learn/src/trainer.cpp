@@ -51,6 +51,7 @@ Split split(std::size_t n, const TrainConfig& c) {
 // metrics of a model over samples, without gradients
 struct Metrics {
   double loss = 0, attention = 0;
+  std::vector<double> event_loss;                // per event: its loss term
   std::vector<double> metric;                    // per event: accuracy (discrete) or MSE (continuous)
   std::vector<std::vector<double>> per_step;     // per event, per horizon step: accuracy or MSE
   std::vector<std::vector<std::int64_t>> confusion;  // per discrete event, K x K (true row, predicted column)
@@ -63,6 +64,7 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
   const int H = s.horizon;
   Metrics m;
   m.metric.assign(ev.size(), 0.0);
+  m.event_loss.assign(ev.size(), 0.0);
   m.per_step.assign(ev.size(), std::vector<double>(H, 0.0));
   m.confusion.resize(ev.size());
   for (std::size_t k = 0; k < ev.size(); ++k)
@@ -76,6 +78,7 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
     Loss l = compute_loss(p, b, model->config(), ev);
     loss_sum += l.total.item<double>() * part.size();
     att_sum += l.attention.item<double>() * part.size();
+    for (std::size_t k = 0; k < ev.size(); ++k) m.event_loss[k] += l.events[k].item<double>() * part.size();
     torch::Tensor mask = b.mask;
     count += mask.sum().item<double>();
     torch::Tensor per_step_count = mask.sum(0);
@@ -101,6 +104,7 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
     for (int t = 0; t < H; ++t) m.per_step[k][t] /= std::max(1.0, count_step[t]);
   }
   m.loss = loss_sum / std::max<std::size_t>(1, idx.size());
+  for (auto& v : m.event_loss) v /= std::max<std::size_t>(1, idx.size());
   m.attention = att_sum / std::max<std::size_t>(1, idx.size());
   model->train();
   return m;
@@ -135,6 +139,7 @@ TcvaModel make_model(const ModelConfig& mc, const SampleSet& s, std::uint64_t se
 
 std::string metrics_header(const std::vector<EventInfo>& ev, bool test) {
   std::string h = "epoch,train_loss,validation_loss,validation_attention_loss";
+  for (const auto& e : ev) h += ",validation_" + e.name + "_loss";
   for (const auto& e : ev) h += ",validation_" + e.name + (e.discrete ? "_accuracy" : "_mse");
   if (test) {
     h += ",test_loss";
@@ -229,6 +234,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     }
     Metrics val = measure(model, s, sp.validation.empty() ? sp.train : sp.validation, tc.batch);
     std::string row = fmt::format("{},{},{},{}", epoch, loss_sum / std::max<std::size_t>(1, seen), val.loss, val.attention);
+    for (double v : val.event_loss) row += fmt::format(",{}", v);
     for (double v : val.metric) row += fmt::format(",{}", v);
     if (test) {
       // test accuracy per epoch: validation alone cannot reveal a model that learned the scenery

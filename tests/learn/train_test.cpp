@@ -101,6 +101,7 @@ TEST_F(Train, MetricsCarryTestAccuracyPerEpochAndEvaluationReportsBaselines) {
   train(model_, config_, options("metrics"));
   std::string csv = read(root_ / "metrics" / "metrics.csv");
   EXPECT_NE(csv.find("test_terrain_accuracy"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("validation_terrain_loss"), std::string::npos) << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   nlohmann::json j = evaluate((root_ / "metrics" / "best").string(), (root_ / "data" / "test").string(), (root_ / "eval").string());
   const auto& t = j["events"]["terrain"];
