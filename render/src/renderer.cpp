@@ -107,14 +107,13 @@ MeshData make_cylinder(int segments) {
   return m;
 }
 
-enum MeshKind { kSphereNear = 0, kSphereMid, kSphereFar, kCylinder, kMeshKinds };
 
+// a static object before baking: a scaled unit sphere or cylinder
 struct Instance {
   float model[12];  // rows of the 3x4 model matrix
   float tint[4];
   Eigen::Vector3d centre;
-  double radius;    // bounding sphere
-  bool sphere;      // near/far sphere meshes, else cylinder
+  bool sphere;      // else cylinder
 };
 
 // a vertex of the baked static objects
@@ -154,7 +153,7 @@ struct Renderer::Impl {
   std::vector<Chunk> object_groups;
   GLuint terrain_vao = 0, terrain_vbo = 0, terrain_ibo = 0, class_texture = 0, pattern_texture = 0;
   std::vector<Chunk> chunks;
-  GpuMesh meshes[kMeshKinds];
+  GpuMesh marker_mesh;  // instanced unit sphere for markers
   std::vector<Instance> instances;
   std::vector<Marker> markers;
   FrameStats stats;
@@ -175,22 +174,17 @@ struct Renderer::Impl {
     static_program = link_program(shaders::kStaticVertex, shaders::kObjectFragment);
     glGenVertexArrays(1, &sky_vao);
     build_terrain();
-    meshes[kSphereNear] = upload_mesh(make_sphere(10, 16));
-    meshes[kSphereMid] = upload_mesh(make_sphere(5, 8));
-    meshes[kSphereFar] = upload_mesh(make_sphere(3, 5));
-    meshes[kCylinder] = upload_mesh(make_cylinder(10));
+    marker_mesh = upload_mesh(make_sphere(10, 16));
     build_instances();
     bake_objects();
   }
 
   ~Impl() {
     egl.make_current();
-    for (auto& m : meshes) {
-      glDeleteBuffers(1, &m.vbo);
-      glDeleteBuffers(1, &m.ibo);
-      glDeleteBuffers(1, &m.instance_vbo);
-      glDeleteVertexArrays(1, &m.vao);
-    }
+    glDeleteBuffers(1, &marker_mesh.vbo);
+    glDeleteBuffers(1, &marker_mesh.ibo);
+    glDeleteBuffers(1, &marker_mesh.instance_vbo);
+    glDeleteVertexArrays(1, &marker_mesh.vao);
     glDeleteBuffers(1, &objects_vbo);
     glDeleteBuffers(1, &objects_ibo);
     glDeleteVertexArrays(1, &objects_vao);
@@ -393,7 +387,6 @@ struct Renderer::Impl {
     for (int c = 0; c < 3; ++c) in.tint[c] = static_cast<float>(rgb[c]);
     in.tint[3] = static_cast<float>(seed);
     in.centre = centre;
-    in.radius = scale.maxCoeff();
     in.sphere = sphere;
     instances.push_back(in);
   }
@@ -499,7 +492,7 @@ struct Renderer::Impl {
     glBindVertexArray(0);
   }
 
-  // camera-frame culling of a bounding box or sphere against the frustum and the fog
+  // camera-frame culling of a bounding box against the frustum
   struct Frustum {
     Eigen::Isometry3d T_cam_world;
     Eigen::Vector3d eye;
@@ -520,12 +513,6 @@ struct Renderer::Impl {
       for (int o : out)
         if (o == 8) return false;
       return true;
-    }
-    bool sphere_visible(const Eigen::Vector3d& centre, double r) const {
-      Eigen::Vector3d c = T_cam_world * centre;
-      if (c.z() < n - r || c.z() > f + r) return false;
-      auto side = [&](double coord, double t) { return (coord - t * c.z()) / std::sqrt(1 + t * t) > r; };
-      return !(side(c.x(), tr) || side(-c.x(), tl) || side(c.y(), tb) || side(-c.y(), tt));
     }
   };
 
@@ -616,7 +603,7 @@ struct Renderer::Impl {
     const double near_objects = lod.empty() ? 1e9 : lod[0], mid_objects = lod.size() < 3 ? 1e9 : lod[2];
     draw_chunks(fr, objects_vao, object_groups, [&](double d) -> std::size_t {
       return d < near_objects ? 0 : d < mid_objects ? 1 : 2;
-    }, stats.instances);
+    }, stats.object_groups);
 
     // markers on top of everything, unlit
     if (!markers.empty()) {
@@ -633,7 +620,7 @@ struct Renderer::Impl {
         for (int c = 0; c < 3; ++c) row[12 + c] = static_cast<float>(m.color[c]);
         mb.insert(mb.end(), row, row + 16);
       }
-      draw_batch(kSphereNear, mb);
+      draw_markers(mb);
       glEnable(GL_DEPTH_TEST);
     }
 
@@ -673,15 +660,14 @@ struct Renderer::Impl {
                           static_cast<GLsizei>(draw_counts.size()));
   }
 
-  void draw_batch(int kind, const std::vector<float>& data) {
+  void draw_markers(const std::vector<float>& data) {
     if (data.empty()) return;
-    GpuMesh& m = meshes[kind];
+    GpuMesh& m = marker_mesh;
     GLsizei n = static_cast<GLsizei>(data.size() / 16);
     glBindVertexArray(m.vao);
     glBindBuffer(GL_ARRAY_BUFFER, m.instance_vbo);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STREAM_DRAW);
     glDrawElementsInstanced(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr, n);
-    stats.instances += n;
     stats.triangles += m.triangles * n;
   }
 };

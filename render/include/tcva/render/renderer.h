@@ -66,7 +66,7 @@ struct Marker {
 struct FrameStats {
   int chunks_drawn = 0;
   long triangles = 0;
-  int instances = 0;  // object groups drawn
+  int object_groups = 0;  // chunks of baked obstacles and scenery drawn
 };
 
 class Renderer {
