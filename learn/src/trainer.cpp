@@ -110,9 +110,6 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
   return m;
 }
 
-void write_text(const fs::path& p, const std::string& text) { files::write_atomic(p.string(), text); }
-std::string read_text(const fs::path& p) { return files::read(p.string()); }
-
 // class frequencies of the training split: the majority baseline
 nlohmann::json priors(const SampleSet& s, const std::vector<std::int64_t>& idx) {
   nlohmann::json j;
@@ -186,7 +183,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
   }
   if (last > 0) {
     const fs::path dir = ckpts / fmt::format("epoch_{:04d}", last);
-    nlohmann::json st = nlohmann::json::parse(read_text(dir / "state.json"));
+    nlohmann::json st = nlohmann::json::parse(files::read((dir / "state.json").string()));
     if (st.at("config_hash").get<std::string>() != hash)
       throw std::invalid_argument(dir.string() + " was trained with another config or data; train into a new folder");
     torch::load(model, (dir / "model.pt").string());
@@ -276,10 +273,10 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     st["class_names"] = s.class_names;
     st["priors"] = prior;
     st["metrics"] = metrics;
-    write_text(tmp / "state.json", st.dump(2) + "\n");
+    files::write_atomic((tmp / "state.json").string(), st.dump(2) + "\n");
     fs::remove_all(dir);
     fs::rename(tmp, dir);
-    write_text(out / "metrics.csv", metrics);
+    files::write_atomic((out / "metrics.csv").string(), metrics);
     if (better) {
       const fs::path best_tmp = out / "best.tmp";
       fs::remove_all(best_tmp);
@@ -299,7 +296,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
 nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& data_dir, const std::string& out_dir) {
   const fs::path ck(checkpoint_dir);
   if (!fs::exists(ck / "state.json")) throw dataset::DatasetError(checkpoint_dir, "not a checkpoint (no state.json)");
-  nlohmann::json st = nlohmann::json::parse(read_text(ck / "state.json"));
+  nlohmann::json st = nlohmann::json::parse(files::read((ck / "state.json").string()));
   ModelConfig mc = schema::load_node<ModelConfig>(YAML::Load(st.at("model_config").get<std::string>()), (ck / "state.json").string());
   Rng rng(0xe7a1);
   SampleSet s = build_samples(dataset::Dataset::open(data_dir), mc, rng);
@@ -352,12 +349,12 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
   }
   if (mc.type == "trajectory_attention") j["attention_loss"] = m.attention;
   fs::create_directories(out_dir);
-  write_text(fs::path(out_dir) / "evaluation.json", j.dump(2) + "\n");
+  files::write_atomic((fs::path(out_dir) / "evaluation.json").string(), j.dump(2) + "\n");
   std::string csv = "event,metric,value\n";
   for (auto& [name, ej] : j["events"].items())
     for (const char* key : {"accuracy", "baseline_majority", "baseline_constant_class", "baseline_scenery_only", "mse"})
       if (ej.contains(key)) csv += fmt::format("{},{},{}\n", name, key, ej[key].get<double>());
-  write_text(fs::path(out_dir) / "evaluation.csv", csv);
+  files::write_atomic((fs::path(out_dir) / "evaluation.csv").string(), csv);
   return j;
 }
 
@@ -365,7 +362,7 @@ std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, cons
                                          bool validation_only) {
   const fs::path ck(checkpoint_dir);
   if (!fs::exists(ck / "state.json")) throw dataset::DatasetError(checkpoint_dir, "not a checkpoint (no state.json)");
-  nlohmann::json st = nlohmann::json::parse(read_text(ck / "state.json"));
+  nlohmann::json st = nlohmann::json::parse(files::read((ck / "state.json").string()));
   ModelConfig mc = schema::load_node<ModelConfig>(YAML::Load(st.at("model_config").get<std::string>()), (ck / "state.json").string());
   std::vector<AttentionMap> out;
   if (mc.type == "no_attention") return out;

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "tcva/dataset/dataset.h"
+#include "tcva/files/files.h"
 #include "tcva/dataset/shard.h"
 #include "tcva/pipelines/episode.h"
 #include "tcva/pipelines/exploration.h"
@@ -196,7 +197,7 @@ std::string collect_config_hash(const TcvaConfig& c, const std::string& world) {
     if (w.name == world) text += schema::to_yaml_string(w);
   text += schema::to_yaml_string(c.vehicle) + schema::to_yaml_string(c.sim) + schema::to_yaml_string(c.camera) +
           schema::to_yaml_string(c.render) + schema::to_yaml_string(c.collect) + std::to_string(c.seed) + build::kVersion;
-  return digest(text);
+  return files::digest(text);
 }
 
 CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds, const CollectOptions& o) {

@@ -7,7 +7,6 @@
 #include <set>
 #include <sstream>
 
-#include "tcva/files/files.h"
 #include "tcva/schema/yaml_archive.h"
 
 namespace tcva::pipelines {
@@ -125,7 +124,5 @@ LoadedConfig load_config(const std::string& path, const std::vector<std::string>
 }
 
 std::string dump(const TcvaConfig& config) { return schema::to_yaml_string(config); }
-
-std::string digest(const std::string& text) { return files::digest(text); }
 
 }  // namespace tcva::pipelines

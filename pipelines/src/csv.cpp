@@ -11,7 +11,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "tcva/files/files.h"
 #include "tcva/schema/errors.h"
 
 namespace tcva::pipelines {
@@ -111,7 +110,5 @@ std::string trajectory_csv(const std::vector<StepRecord>& records, double contro
   }
   return out;
 }
-
-void write_file_atomic(const std::string& path, const std::string& content) { files::write_atomic(path, content); }
 
 }  // namespace tcva::pipelines

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tcva/dataset/dataset.h"
+#include "tcva/files/files.h"
 #include "images.h"
 #include "tcva/pipelines/csv.h"
 
@@ -110,7 +111,7 @@ nlohmann::json inspect_dataset(const std::string& dir, const InspectOptions& o) 
   j["warnings"] = ds.warnings();
   const fs::path out = o.out_dir.empty() ? fs::path(dir) : fs::path(o.out_dir);
   fs::create_directories(out);
-  write_file_atomic((out / "inspect.json").string(), j.dump(2) + "\n");
+  files::write_atomic((out / "inspect.json").string(), j.dump(2) + "\n");
   if (!tiles.empty()) {
     write_png((out / "contact_sheet.png").string(), tile_sheet(tiles, 6));
   }

@@ -19,6 +19,7 @@
 #include "tcva/pipelines/collect.h"
 #include "build_info.h"
 #include "images.h"
+#include "tcva/files/files.h"
 #include "tcva/pipelines/csv.h"
 #include "tcva/pipelines/exploration.h"
 #include "tcva/pipelines/inspect.h"
@@ -49,14 +50,12 @@ cv::Mat to_bgr(const render::Image& img) {
   return bgr;
 }
 
-std::string read_file(const fs::path& p) { return files::read(p.string()); }
-
 // stage stamps: a stage is skipped when its stamp holds the digest of its inputs
 bool up_to_date(const fs::path& run, const std::string& stage, const std::string& key) {
-  return read_file(run / "stages" / (stage + ".done")) == key + "\n";
+  return files::read((run / "stages" / (stage + ".done")).string()) == key + "\n";
 }
 void mark_done(const fs::path& run, const std::string& stage, const std::string& key) {
-  write_file_atomic((run / "stages" / (stage + ".done")).string(), key + "\n");
+  files::write_atomic((run / "stages" / (stage + ".done")).string(), key + "\n");
 }
 
 std::string shell_output(const std::string& cmd) {
@@ -111,7 +110,7 @@ void simulate(const TcvaConfig& config, const SimOptions& o) {
                                            to_bgr(*obs.image));
                                return true;
                              });
-  write_file_atomic(o.out_csv, trajectory_csv(records, config.sim.control_rate, world.classes()));
+  files::write_atomic(o.out_csv, trajectory_csv(records, config.sim.control_rate, world.classes()));
   spdlog::info("{} control steps in {} -> {}", records.size(), world.id(), o.out_csv);
 }
 
@@ -125,20 +124,20 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
 
   // provenance: the resolved config, the code version and its uncommitted changes
   const std::string resolved = dump(c);
-  write_file_atomic((run / "config.yaml").string(), resolved);
+  files::write_atomic((run / "config.yaml").string(), resolved);
   // the commit the binary was configured at, and the source tree's now (they differ after an un-reconfigured pull)
   std::string source_commit = shell_output(std::string("git -C '") + build::kSourceDir + "' rev-parse --short=12 HEAD 2>/dev/null");
   if (!source_commit.empty() && source_commit.back() == '\n') source_commit.pop_back();
-  write_file_atomic((run / "provenance.yaml").string(),
+  files::write_atomic((run / "provenance.yaml").string(),
                     fmt::format("tcva_version: {}\nbuild_commit: {}\nsource_commit: {}\nconfig_file: {}\nconfig_digest: {}\n",
                                 build::kVersion, build::kGitCommit, source_commit.empty() ? "unknown" : source_commit, lc.file,
-                                digest(resolved)));
+                                files::digest(resolved)));
   if (fs::exists(fs::path(build::kSourceDir) / ".git"))
-    write_file_atomic((run / "git.diff").string(), shell_output(std::string("git -C '") + build::kSourceDir + "' diff HEAD 2>/dev/null"));
+    files::write_atomic((run / "git.diff").string(), shell_output(std::string("git -C '") + build::kSourceDir + "' diff HEAD 2>/dev/null"));
 
   // stage 1: worlds
   YAML::Node worlds_yaml = schema::to_yaml(c.worlds);
-  const std::string world_key = digest(std::string(build::kVersion) + c.name + schema::emit(worlds_yaml));
+  const std::string world_key = files::digest(std::string(build::kVersion) + c.name + schema::emit(worlds_yaml));
   const fs::path world_dir = run / "worlds";
   if (!force && up_to_date(run, "worldgen", world_key)) {
     spdlog::info("stage worldgen: up to date, skipped");
@@ -153,7 +152,7 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
   for (const auto& w : c.worlds) worlds.push_back({w.name, worldgen::load_world((world_dir / w.name).string())});
   std::string collect_key = world_key;
   for (const auto& w : c.worlds) collect_key += collect_config_hash(c, w.name);
-  collect_key = digest(collect_key);
+  collect_key = files::digest(collect_key);
   const fs::path data_dir = run / "data";
   if (!force && up_to_date(run, "collect", collect_key)) {
     spdlog::info("stage collect: up to date, skipped");
@@ -251,9 +250,9 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
     }
     report += table + "\nPer model: `models/<type>_seed<s>/metrics.csv` (per epoch, with test accuracy), `best/`, `test/evaluation.json`, "
                       "`overlays/{validation,test}/attention_sheet.png`.\n";
-    write_file_atomic((run / "results.json").string(), summary.dump(2) + "\n");
+    files::write_atomic((run / "results.json").string(), summary.dump(2) + "\n");
   }
-  write_file_atomic((run / "report.md").string(), report);
+  files::write_atomic((run / "report.md").string(), report);
   spdlog::info("report: {}", (run / "report.md").string());
 }
 
@@ -353,7 +352,7 @@ nlohmann::json bench_collect(const TcvaConfig& config, int samples_per_worker) {
   struct rusage ru {};
   getrusage(RUSAGE_CHILDREN, &ru);
   const double rss_small = ru.ru_maxrss / 1024.0;
-  auto four = timed(1, 4 * samples_per_worker);  // four shards in one worker: memory must not grow
+  timed(1, 4 * samples_per_worker);  // four shards in one worker: its peak memory must not grow
   getrusage(RUSAGE_CHILDREN, &ru);
   const double rss_large = ru.ru_maxrss / 1024.0;
   auto all = timed(cores, cores * samples_per_worker);
@@ -370,7 +369,6 @@ nlohmann::json bench_collect(const TcvaConfig& config, int samples_per_worker) {
   j["image"] = fmt::format("{}x{}", c.camera.width, c.camera.height);
   j["compression"] = c.collect.compression;
   j["physics_rate_hz"] = c.sim.physics_rate;
-  (void)four;
   return j;
 }
 

@@ -116,7 +116,4 @@ LoadedConfig load_config(const std::string& path, const std::vector<std::string>
 // the resolved config as YAML text (what `tcva config` prints and runs record)
 std::string dump(const TcvaConfig& config);
 
-// stable 64-bit FNV-1a digest as 16 hex digits (stage stamps, config hashes)
-std::string digest(const std::string& text);
-
 }  // namespace tcva::pipelines

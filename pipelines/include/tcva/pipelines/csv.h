@@ -19,7 +19,4 @@ std::vector<physics::Action> read_actions_csv(const std::string& path, double co
 std::string trajectory_csv(const std::vector<StepRecord>& records, double control_rate,
                            const std::vector<worldgen::TerrainClass>& classes);
 
-// writes a file by way of a temporary and a rename: a crash never leaves half a file
-void write_file_atomic(const std::string& path, const std::string& content);
-
 }  // namespace tcva::pipelines
