@@ -52,6 +52,7 @@ add_subdirectory(physics)
 add_subdirectory(render)
 add_subdirectory(dataset)
 add_subdirectory(learn)
+add_subdirectory(plan)
 add_subdirectory(pipelines)
 
 if(TCVA_BUILD_TESTS)

@@ -69,3 +69,21 @@ experiment:
   models: [no_attention, self_attention, trajectory_attention]
   seeds: [1]
   overlays: 8
+
+# `tcva drive configs/quickstart.yaml --checkpoint runs/quickstart/models/<model>/best`
+plan:
+  cem: {samples: 2048, iterations: 2, elite_fraction: 0.05, init_std: 0.5}
+  # the quickstart models predict the terrain class only (0 smooth, 1 rough): eq. 11 without collisions
+  rewards: [{term: offroad, event: terrain, hazards: []}]
+
+drive:
+  world: test
+  episodes: 4
+  seconds: 10
+
+tune:
+  world: train
+  seeds: [1, 2]
+  seconds: 5
+  evaluations: 8
+  parameters: [{name: samples, lo: 64, hi: 2048}, {name: init_std, lo: 0.1, hi: 1.5}]

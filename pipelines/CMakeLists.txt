@@ -1,7 +1,7 @@
 tcva_library(pipelines
   SOURCES src/config.cpp src/worlds.cpp src/episode.cpp src/csv.cpp src/exploration.cpp src/collect.cpp src/inspect.cpp src/overlays.cpp
-          src/stages.cpp
-  PUBLIC tcva_worldgen tcva_physics tcva_render tcva_dataset tcva_learn nlohmann_json::nlohmann_json yaml-cpp
+          src/stages.cpp src/drive.cpp
+  PUBLIC tcva_worldgen tcva_physics tcva_render tcva_dataset tcva_learn tcva_plan nlohmann_json::nlohmann_json yaml-cpp
   PRIVATE ${OpenCV_LIBS} spdlog::spdlog fmt::fmt)
 target_include_directories(tcva_pipelines PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(tcva_pipelines PRIVATE

@@ -27,7 +27,7 @@ target_include_directories(worldgen_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 tcva_test(pipelines_tests
   SOURCES pipelines/config_test.cpp pipelines/csv_test.cpp pipelines/episode_test.cpp pipelines/cli_test.cpp
-          pipelines/collect_test.cpp
+          pipelines/collect_test.cpp pipelines/drive_test.cpp
   LIBS tcva_pipelines)
 target_compile_definitions(pipelines_tests PRIVATE
   TCVA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TCVA_BINARY="$<TARGET_FILE:tcva>")
@@ -37,7 +37,12 @@ add_dependencies(pipelines_tests tcva)
 add_test(NAME quickstart_run
   COMMAND ${CMAKE_COMMAND} -E env $<TARGET_FILE:tcva> run ${CMAKE_SOURCE_DIR}/configs/quickstart.yaml
           --runs ${CMAKE_BINARY_DIR}/test-runs --force)
-set_tests_properties(quickstart_run PROPERTIES TIMEOUT 900)
+set_tests_properties(quickstart_run PROPERTIES TIMEOUT 900 FIXTURES_SETUP quickstart)
+
+# closed-loop driving and tuning on the quickstart's trained model
+add_test(NAME quickstart_drive_and_tune
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/drive_tune_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs)
+set_tests_properties(quickstart_drive_and_tune PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED quickstart)
 
 tcva_test(dataset_tests
   SOURCES dataset/dataset_test.cpp
@@ -48,7 +53,7 @@ add_test(NAME dataset_opens_in_h5py
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dataset/h5py_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR})
 
 tcva_test(learn_tests
-  SOURCES learn/attention_test.cpp learn/model_test.cpp learn/samples_test.cpp support/malloc_tuning.cpp
+  SOURCES learn/attention_test.cpp learn/model_test.cpp learn/samples_test.cpp learn/inference_test.cpp support/malloc_tuning.cpp
   LIBS tcva_learn tcva_render)
 target_precompile_headers(learn_tests PRIVATE <torch/torch.h>)
 
@@ -58,3 +63,8 @@ tcva_test(learn_train_tests
 target_compile_definitions(learn_train_tests PRIVATE TCVA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TCVA_BINARY="$<TARGET_FILE:tcva>")
 add_dependencies(learn_train_tests tcva)
 target_precompile_headers(learn_train_tests REUSE_FROM learn_tests)
+
+tcva_test(plan_tests
+  SOURCES plan/cem_test.cpp plan/planner_test.cpp plan/tuner_test.cpp support/malloc_tuning.cpp
+  LIBS tcva_plan)
+target_precompile_headers(plan_tests REUSE_FROM learn_tests)

@@ -10,6 +10,7 @@
 
 #include "tcva/dataset/dataset.h"
 #include "tcva/files/files.h"
+#include "tcva/learn/checkpoint.h"
 #include "tcva/learn/loss.h"
 #include "tcva/learn/model.h"
 #include "tcva/learn/samples.h"
@@ -271,6 +272,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     st["camera_T_robot_camera"] = s.camera_T_robot_camera;
     st["image"] = {s.height, s.width};
     st["class_names"] = s.class_names;
+    st["events"] = events_json(s.events);
     st["priors"] = prior;
     st["metrics"] = metrics;
     files::write_atomic((tmp / "state.json").string(), st.dump(2) + "\n");
@@ -294,16 +296,13 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
 }
 
 nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& data_dir, const std::string& out_dir) {
-  const fs::path ck(checkpoint_dir);
-  if (!fs::exists(ck / "state.json")) throw dataset::DatasetError(checkpoint_dir, "not a checkpoint (no state.json)");
-  nlohmann::json st = nlohmann::json::parse(files::read((ck / "state.json").string()));
-  ModelConfig mc = schema::load_node<ModelConfig>(YAML::Load(st.at("model_config").get<std::string>()), (ck / "state.json").string());
+  Checkpoint ck = load_checkpoint(checkpoint_dir);
+  const ModelConfig& mc = ck.config;
+  const nlohmann::json& st = ck.state;
   Rng rng(0xe7a1);
   SampleSet s = build_samples(dataset::Dataset::open(data_dir), mc, rng);
-  check_compatible(s, st.at("camera_K").get<std::vector<double>>(), st.at("camera_T_robot_camera").get<std::vector<double>>(),
-                   st.at("class_names").get<std::vector<std::string>>());
-  TcvaModel model = make_model(mc, s, 0);
-  torch::load(model, (ck / "model.pt").string());
+  check_compatible(s, ck.camera_K, ck.camera_T_robot_camera, ck.class_names);
+  TcvaModel model = ck.model;
   std::vector<std::int64_t> all(s.size());
   for (std::size_t k = 0; k < s.size(); ++k) all[k] = static_cast<std::int64_t>(k);
   Metrics m = measure(model, s, all, 64);
@@ -360,18 +359,15 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
 
 std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, const std::string& data_dir, int count,
                                          bool validation_only) {
-  const fs::path ck(checkpoint_dir);
-  if (!fs::exists(ck / "state.json")) throw dataset::DatasetError(checkpoint_dir, "not a checkpoint (no state.json)");
-  nlohmann::json st = nlohmann::json::parse(files::read((ck / "state.json").string()));
-  ModelConfig mc = schema::load_node<ModelConfig>(YAML::Load(st.at("model_config").get<std::string>()), (ck / "state.json").string());
+  Checkpoint ck = load_checkpoint(checkpoint_dir);
+  const ModelConfig& mc = ck.config;
+  const nlohmann::json& st = ck.state;
   std::vector<AttentionMap> out;
   if (mc.type == "no_attention") return out;
   Rng rng(0xa77e);
   SampleSet s = build_samples(dataset::Dataset::open(data_dir), mc, rng);
-  check_compatible(s, st.at("camera_K").get<std::vector<double>>(), st.at("camera_T_robot_camera").get<std::vector<double>>(),
-                   st.at("class_names").get<std::vector<std::string>>());
-  TcvaModel model = make_model(mc, s, 0);
-  torch::load(model, (ck / "model.pt").string());
+  check_compatible(s, ck.camera_K, ck.camera_T_robot_camera, ck.class_names);
+  TcvaModel model = ck.model;
   model->eval();
   torch::NoGradGuard no_grad;
   const CameraGeometry& g = model->camera();
@@ -379,7 +375,7 @@ std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, cons
   std::vector<std::int64_t> pool_idx;
   if (validation_only) {
     // the same split as training: same sample count, same seed
-    TrainConfig tc = schema::load_node<TrainConfig>(YAML::Load(st.at("train_config").get<std::string>()), (ck / "state.json").string());
+    TrainConfig tc = schema::load_node<TrainConfig>(YAML::Load(st.at("train_config").get<std::string>()), checkpoint_dir + "/state.json");
     pool_idx = split(s.size(), tc).validation;
     std::sort(pool_idx.begin(), pool_idx.end());
   } else {

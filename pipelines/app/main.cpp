@@ -15,6 +15,7 @@
 #include "tcva/pipelines/config.h"
 #include "tcva/dataset/dataset.h"
 #include "tcva/pipelines/collect.h"
+#include "tcva/pipelines/drive.h"
 #include "tcva/pipelines/inspect.h"
 #include "tcva/pipelines/overlays.h"
 #include "tcva/pipelines/progress.h"
@@ -23,6 +24,7 @@
 #include "tcva/learn/train.h"
 #include "tcva/schema/errors.h"
 #include "tcva/schema/yaml_archive.h"
+#include "tcva/worldgen/world_io.h"
 
 namespace {
 
@@ -127,11 +129,40 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--overlays", overlays, "attention overlays to draw (attention models)")->check(CLI::Range(0, 10000));
   eval_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
 
+  // closed-loop driving and tuning; the world defaults to the run folder's
+  std::string drive_world, drive_ckpt, lock_ckpt, drive_out, drive_policy, drive_actions;
+  std::vector<std::string> includes;
+  std::optional<int> drive_episodes;
+  std::optional<double> drive_seconds;
+  auto* drive_cmd = app.add_subcommand("drive", "closed-loop episodes: render, plan, act, physics; metrics and pictures");
+  drive_cmd->add_option("CONFIG", config_path, "YAML config")->required();
+  drive_cmd->add_option("--checkpoint", drive_ckpt, "model checkpoint folder (policy planner)");
+  drive_cmd->add_option("--lock-checkpoint", lock_ckpt, "lock model checkpoint folder (plan.lock two_stage)");
+  drive_cmd->add_option("--world", drive_world, "world folder (default: runs/<name>/worlds/<drive.world>)");
+  drive_cmd->add_option("--episodes", drive_episodes, "episodes (the first N seeds)")->check(CLI::Range(1, 1000000));
+  drive_cmd->add_option("--seconds", drive_seconds, "episode length [s] (overrides drive.seconds)")->check(CLI::PositiveNumber);
+  drive_cmd->add_option("--policy", drive_policy, "planner, random or scripted (overrides drive.policy)")
+      ->check(CLI::IsMember({"planner", "random", "scripted"}));
+  drive_cmd->add_option("--actions", drive_actions, "policy scripted: CSV with columns t,steer,throttle,lock");
+  drive_cmd->add_option("--out", drive_out, "output folder (default: runs/<name>/drive/<policy>)");
+  drive_cmd->add_option("--include", includes, "merge a YAML fragment (e.g. tune's best.yaml) before --set (repeatable)");
+  drive_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
+  auto* tune_cmd = app.add_subcommand("tune", "NLopt over CEM hyperparameters, scored by closed-loop episodes");
+  tune_cmd->add_option("CONFIG", config_path, "YAML config")->required();
+  tune_cmd->add_option("--checkpoint", drive_ckpt, "model checkpoint folder")->required();
+  tune_cmd->add_option("--lock-checkpoint", lock_ckpt, "lock model checkpoint folder (plan.lock two_stage)");
+  tune_cmd->add_option("--world", drive_world, "world folder (default: runs/<name>/worlds/<tune.world>)");
+  tune_cmd->add_option("--out", drive_out, "output folder (default: runs/<name>/tune)");
+  tune_cmd->add_option("--include", includes, "merge a YAML fragment before --set (repeatable)");
+  tune_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
+
   std::string runs_dir = "runs";
   bool force = false;
   auto* run_cmd = app.add_subcommand("run", "run every stage of a config into runs/<name>/");
   run_cmd->add_option("CONFIG", config_path, "YAML config")->required();
   run_cmd->add_option("--runs", runs_dir, "parent folder of run folders");
+  drive_cmd->add_option("--runs", runs_dir, "parent folder of run folders (for the default world and output)");
+  tune_cmd->add_option("--runs", runs_dir, "parent folder of run folders (for the default world and output)");
   run_cmd->add_flag("--force", force, "redo stages that are up to date");
   run_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
 
@@ -139,7 +170,7 @@ int main(int argc, char** argv) {
   bool json = false;
   int blocks = 5, steps = 300, bench_samples = 600;
   auto* bench_cmd = app.add_subcommand("bench", "measure speed; prints medians over repeated blocks");
-  bench_cmd->add_option("TARGET", bench_target, "what to measure")->required()->check(CLI::IsMember({"sim", "collect", "train"}));
+  bench_cmd->add_option("TARGET", bench_target, "what to measure")->required()->check(CLI::IsMember({"sim", "collect", "train", "plan"}));
   bench_cmd->add_option("--config", bench_config, "config whose world, vehicle and camera are used")->default_val("configs/quickstart.yaml");
   bench_cmd->add_option("--world", bench_world, "world of the config (default: the first)");
   bench_cmd->add_option("--blocks", blocks, "timed blocks")->check(CLI::Range(1, 1000));
@@ -147,6 +178,10 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--samples", bench_samples, "collect: samples per worker")->check(CLI::Range(10, 10000000));
   bench_cmd->add_option("--data", train_data, "train: dataset folder (default: runs/<name>/data/<train.world>)");
   bench_cmd->add_flag("--json", json, "print one JSON object");
+  std::vector<int> bench_hidden{64, 128};
+  int bench_threads = 2;
+  bench_cmd->add_option("--hidden", bench_hidden, "plan: LSTM widths to measure")->delimiter(',');
+  bench_cmd->add_option("--threads", bench_threads, "plan: torch threads")->check(CLI::Range(1, 256));
   bench_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
 
   try {
@@ -218,6 +253,36 @@ int main(int argc, char** argv) {
       auto j = learn::evaluate(checkpoint, eval_data, out);
       if (overlays > 0) pipelines::write_attention_overlays(checkpoint, eval_data, (std::filesystem::path(out) / "overlays").string(), overlays);
       std::cout << j.dump(2) << "\n";
+    } else if (drive_cmd->parsed() || tune_cmd->parsed()) {
+      auto cfg = pipelines::load_config(config_path, overrides, includes).config;
+      const bool tuning = tune_cmd->parsed();
+      if (!drive_policy.empty()) cfg.drive.policy = drive_policy;
+      if (drive_seconds) cfg.drive.seconds = *drive_seconds;
+      if (drive_episodes) {
+        std::vector<std::uint64_t> seeds = pipelines::episode_seeds(cfg.drive);
+        if (*drive_episodes > static_cast<int>(seeds.size()))
+          for (auto k = seeds.size() + 1; k <= static_cast<std::size_t>(*drive_episodes); ++k) seeds.push_back(k);
+        seeds.resize(static_cast<std::size_t>(*drive_episodes));
+        cfg.drive.seeds = seeds;
+      }
+      const std::filesystem::path run = std::filesystem::path(runs_dir) / cfg.name;
+      const std::string world_dir = !drive_world.empty() ? drive_world : (run / "worlds" / (tuning ? cfg.tune.world : cfg.drive.world)).string();
+      worldgen::World world = worldgen::load_world(world_dir);
+      pipelines::DriveOptions o;
+      o.checkpoint = drive_ckpt;
+      o.lock_checkpoint = lock_ckpt;
+      o.actions_csv = drive_actions;
+      if (tuning) {
+        o.out_dir = !drive_out.empty() ? drive_out : (run / "tune").string();
+        auto j = pipelines::tune(cfg, world, o);
+        std::cout << j.dump(2) << "\n";
+        spdlog::info("tune: trace and best.yaml in {}", o.out_dir);
+      } else {
+        o.out_dir = !drive_out.empty() ? drive_out : (run / "drive" / cfg.drive.policy).string();
+        auto r = pipelines::drive(cfg, world, o);
+        std::cout << r.summary.dump(2) << "\n";
+        spdlog::info("drive: {} episodes -> {}", r.episodes.size(), o.out_dir);
+      }
     } else if (run_cmd->parsed()) {
       pipelines::run(pipelines::load_config(config_path, overrides), runs_dir, force);
     } else if (bench_cmd->parsed()) {
@@ -226,6 +291,11 @@ int main(int argc, char** argv) {
       if (bench_target == "train") {
         const std::string data = !train_data.empty() ? train_data : (std::filesystem::path(runs_dir) / cfg.name / "data" / cfg.train.world).string();
         nlohmann::json result = learn::bench_train(cfg.model, data, cfg.train.batch, cfg.train.threads > 0 ? cfg.train.threads : 2, steps / 10);
+        std::cout << (json ? result.dump() : result.dump(2)) << "\n";
+        return 0;
+      }
+      if (bench_target == "plan") {
+        nlohmann::json result = pipelines::bench_plan(cfg, bench_hidden, bench_threads, blocks * 4);
         std::cout << (json ? result.dump() : result.dump(2)) << "\n";
         return 0;
       }

@@ -44,9 +44,9 @@ YAML::Node node_at(const YAML::Node& root, const std::string& path) {
   int line = n.Mark().is_null() ? 0 : n.Mark().line + 1, col = n.Mark().is_null() ? 0 : n.Mark().column + 1;
   // a value that came from the command line has no line in the file
   std::string file = lc.file;
-  for (const auto& o : lc.overrides)
-    if (o.compare(0, path.size() + 1, path + "=") == 0) {
-      file = "--set " + o;
+  for (std::size_t k = 0; k < lc.overrides.size(); ++k)
+    if (lc.overrides[k].compare(0, path.size() + 1, path + "=") == 0) {
+      file = lc.sources[k];
       line = col = 0;
     }
   // show list indices the way the loader does: worlds[2].from
@@ -96,17 +96,53 @@ void validate(const LoadedConfig& lc) {
   if (cells & (cells - 1)) fail(lc, "render.chunk_cells", fmt::format("{} is not a power of two", cells));
   if (c.render.fog_start > c.render.fog_end) fail(lc, "render.fog_start", "fog_start exceeds fog_end");
   if (c.camera.near >= c.camera.far) fail(lc, "camera.near", "near must be below far");
+  if (c.plan.steer_min > c.plan.steer_max) fail(lc, "plan.steer_min", fmt::format("{} exceeds plan.steer_max {}", c.plan.steer_min, c.plan.steer_max));
+  try {
+    plan::check_tune_config(c.tune, c.plan.cem);
+  } catch (const std::invalid_argument& e) {
+    fail(lc, "tune.parameters", e.what());
+  }
 }
 
 }  // namespace
 
-LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides) {
+namespace {
+
+// a YAML fragment as "a.b.c=value" assignments, one per scalar or list
+void flatten(const YAML::Node& n, const std::string& prefix, std::vector<std::string>& out) {
+  if (n.IsMap() && n.size() > 0) {
+    for (const auto& kv : n) flatten(kv.second, prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>(), out);
+    return;
+  }
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  out.push_back(prefix + "=" + e.c_str());
+}
+
+}  // namespace
+
+LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides, const std::vector<std::string>& includes) {
   LoadedConfig lc;
   lc.file = path;
-  lc.overrides = overrides;
   lc.root = schema::parse_file(path);
   if (lc.root.IsNull()) lc.root = YAML::Node(YAML::NodeType::Map);
-  for (const auto& o : overrides) schema::apply_override(lc.root, o);
+  // included fragments first, then --set, each remembering where it came from
+  for (const auto& inc : includes) {
+    YAML::Node frag = schema::parse_file(inc);
+    if (frag.IsNull()) continue;
+    if (!frag.IsMap()) throw schema::ConfigError(inc, 1, 1, "", "an included fragment must be a mapping");
+    std::vector<std::string> flat;
+    flatten(frag, "", flat);
+    for (auto& f : flat) {
+      lc.overrides.push_back(f);
+      lc.sources.push_back(inc + " (" + f.substr(0, f.find('=')) + ")");
+    }
+  }
+  for (const auto& o : overrides) {
+    lc.overrides.push_back(o);
+    lc.sources.push_back("--set " + o);
+  }
+  for (const auto& o : lc.overrides) schema::apply_override(lc.root, o);
   try {
     lc.config = schema::load_node<TcvaConfig>(lc.root, path);
   } catch (const schema::ConfigError& e) {
@@ -114,9 +150,9 @@ LoadedConfig load_config(const std::string& path, const std::vector<std::string>
     std::string dotted;
     for (char ch : e.key()) dotted += ch == '[' ? '.' : ch == ']' ? '\0' : ch;
     dotted.erase(std::remove(dotted.begin(), dotted.end(), '\0'), dotted.end());
-    for (const auto& o : overrides)
-      if (o.compare(0, dotted.size() + 1, dotted + "=") == 0)
-        throw schema::ConfigError("--set " + o, 0, 0, e.key(), e.reason());
+    for (std::size_t k = 0; k < lc.overrides.size(); ++k)
+      if (lc.overrides[k].compare(0, dotted.size() + 1, dotted + "=") == 0)
+        throw schema::ConfigError(lc.sources[k], 0, 0, e.key(), e.reason());
     throw;
   }
   validate(lc);

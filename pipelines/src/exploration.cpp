@@ -5,6 +5,11 @@
 
 namespace tcva::pipelines {
 
+double throttle_command(const ThrottleConfig& t, double speed, double no_load_speed) {
+  if (t.mode == "constant") return t.value;
+  return std::clamp(t.target_speed / no_load_speed + t.gain * (t.target_speed - speed), -1.0, 1.0);
+}
+
 Explorer::Explorer(const ExplorationConfig& config, double control_rate, double no_load_speed, std::uint64_t seed)
     : config_(config), dt_(1.0 / control_rate), no_load_speed_(no_load_speed), rng_(seed) {
   steer_ = config_.steering.mode == "ou" ? rng_.uniform(-0.5, 0.5) : 0.0;
@@ -24,9 +29,7 @@ physics::Action Explorer::operator()(const Observation& obs) {
   }
   a.steer = steer_;
   // throttle
-  const ThrottleConfig& t = config_.throttle;
-  a.throttle = t.mode == "constant" ? t.value
-                                    : std::clamp(t.target_speed / no_load_speed_ + t.gain * (t.target_speed - obs.speed), -1.0, 1.0);
+  a.throttle = throttle_command(config_.throttle, obs.speed, no_load_speed_);
   // differential lock
   const LockConfig& l = config_.lock;
   if (l.mode == "random") {

@@ -86,15 +86,27 @@ cv::Vec3b class_colour(int k) {
 
 }  // namespace
 
-void write_preview(const World& world, const std::string& png_path, int max_px) {
+PreviewFrame preview_frame(const World& world, int max_px) {
   const Grid& g = world.grid();
   double scale = std::min(1.0, static_cast<double>(max_px) / std::max(g.nx, g.ny));
-  int W = std::max(1, static_cast<int>(std::lround(g.nx * scale)));
-  int H = std::max(1, static_cast<int>(std::lround(g.ny * scale)));
-  double mpp = g.width() / std::max(1, W - 1);  // metres per pixel
+  PreviewFrame f;
+  f.width = std::max(1, static_cast<int>(std::lround(g.nx * scale)));
+  f.height = std::max(1, static_cast<int>(std::lround(g.ny * scale)));
+  f.metres_per_px = g.width() / std::max(1, f.width - 1);
+  f.x0 = g.x0;
+  f.y_max = g.y_max();
+  return f;
+}
+
+cv::Mat preview_image(const World& world, int max_px) {
+  const Grid& g = world.grid();
+  const PreviewFrame f = preview_frame(world, max_px);
+  const int W = f.width, H = f.height;
+  const double mpp = f.metres_per_px;
   cv::Mat img(H, W, CV_8UC3);
   auto to_px = [&](double x, double y) {
-    return cv::Point(static_cast<int>(std::lround((x - g.x0) / mpp)), static_cast<int>(std::lround((g.y_max() - y) / mpp)));
+    auto p = f.pixel(x, y);
+    return cv::Point(static_cast<int>(std::lround(p[0])), static_cast<int>(std::lround(p[1])));
   };
   // classes with a hill shade (light from the north-west)
   for (int r = 0; r < H; ++r)
@@ -142,8 +154,10 @@ void write_preview(const World& world, const std::string& png_path, int max_px) 
     cv::putText(img, world.classes()[k].name, p + cv::Point(14, 0), cv::FONT_HERSHEY_SIMPLEX, 0.4,
                 cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   }
-  write_png(png_path, img);
+  return img;
 }
+
+void write_preview(const World& world, const std::string& png_path, int max_px) { write_png(png_path, preview_image(world, max_px)); }
 
 void save_world(const World& world, const std::string& dir) {
   const WorldData& d = world.data();

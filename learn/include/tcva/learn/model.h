@@ -47,6 +47,7 @@ class TcvaModelImpl : public torch::nn::Module {
   const CameraGeometry& camera() const { return camera_; }
 
  private:
+  friend class RolloutEngine;  // inference.h reads the weights
   ModelConfig config_;
   std::vector<EventInfo> events_;
   CameraGeometry camera_;

@@ -13,6 +13,8 @@
 #include "tcva/learn/config.h"
 #include "tcva/learn/train.h"
 #include "tcva/physics/vehicle_config.h"
+#include "tcva/plan/config.h"
+#include "tcva/plan/tuner.h"
 #include "tcva/pipelines/exploration.h"
 #include "tcva/render/camera.h"
 #include "tcva/render/renderer.h"
@@ -72,6 +74,30 @@ struct ExperimentConfig {
   }
 };
 
+// what `tcva drive` runs: episodes from shared start poses (a start depends
+// only on its seed and the world, so every model sees the same starts)
+struct DriveConfig {
+  std::string world = "train";       // world of the run (`tcva drive --world DIR` overrides)
+  int episodes = 4;                  // episodes when `seeds` is empty (seeds 1..episodes)
+  std::vector<std::uint64_t> seeds;  // episode seeds
+  double seconds = 30;               // episode length [s]
+  std::string policy = "planner";    // planner | random (the collection's exploration) | scripted
+  int frame_strips = 2;              // episodes drawn as first-person frame strips
+  int strip_frames = 8;              // frames per strip
+  int strip_every = 6;               // control steps between strip frames
+  template <class V>
+  void visit(V& v) {
+    v("world", world, "world of the run to drive in");
+    v("episodes", episodes, "episodes when seeds is empty", schema::Spec().range(1, 1000000));
+    v("seeds", seeds, "episode seeds (start poses and all randomness); empty: 1..episodes");
+    v("seconds", seconds, "episode length [s]", schema::Spec().above(0).max(36000));
+    v("policy", policy, "who drives", schema::Spec().one_of({"planner", "random", "scripted"}));
+    v("frame_strips", frame_strips, "episodes drawn as frame strips with the best rollouts", schema::Spec().range(0, 1000));
+    v("strip_frames", strip_frames, "frames per strip", schema::Spec().range(1, 1000));
+    v("strip_every", strip_every, "control steps between strip frames", schema::Spec().range(1, 100000));
+  }
+};
+
 struct TcvaConfig {
   std::string name = "run";
   std::uint64_t seed = 1;
@@ -85,6 +111,9 @@ struct TcvaConfig {
   learn::ModelConfig model;
   learn::TrainConfig train;
   ExperimentConfig experiment;
+  plan::PlanConfig plan;
+  DriveConfig drive;
+  plan::TuneConfig tune;
   template <class V>
   void visit(V& v) {
     v("name", name, "run name; `tcva run` writes runs/<name>/", schema::Spec().required());
@@ -99,6 +128,9 @@ struct TcvaConfig {
     v("model", model, "the event-predictive model");
     v("train", train, "training (`tcva train`)");
     v("experiment", experiment, "what `tcva run` trains and compares");
+    v("plan", plan, "the CEM planner over a trained model");
+    v("drive", drive, "closed-loop driving (`tcva drive`)");
+    v("tune", tune, "NLopt tuning of plan.cem (`tcva tune`)");
   }
 };
 
@@ -106,12 +138,15 @@ struct LoadedConfig {
   TcvaConfig config;
   std::string file;
   YAML::Node root;  // the tree after overrides, for error locations
-  std::vector<std::string> overrides;  // "key=value" as given
+  std::vector<std::string> overrides;  // "key=value": included fragments' first, then --set's
+  std::vector<std::string> sources;    // where each override came from (for error messages)
 };
 
-// loads, applies "key=value" overrides and checks everything a struct field
-// cannot check alone; throws schema::ConfigError naming file, line and key
-LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+// loads, merges included YAML fragments (e.g. `tcva tune`'s best.yaml), applies
+// "key=value" overrides and checks everything a struct field cannot check
+// alone; throws schema::ConfigError naming file, line and key
+LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides = {},
+                         const std::vector<std::string>& includes = {});
 
 // the resolved config as YAML text (what `tcva config` prints and runs record)
 std::string dump(const TcvaConfig& config);

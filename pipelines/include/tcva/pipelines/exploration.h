@@ -64,6 +64,10 @@ struct ExplorationConfig {
   }
 };
 
+// the throttle rule at a forward speed (collection and driving share it, so a
+// planner feeds its model the throttle the data was recorded with)
+double throttle_command(const ThrottleConfig& config, double speed, double no_load_speed);
+
 class Explorer {
  public:
   Explorer(const ExplorationConfig& config, double control_rate, double no_load_speed, std::uint64_t seed);

@@ -10,6 +10,9 @@
 // Saving writes to a temporary folder and renames it into place, so a crash
 // never leaves a half-written world. Loading validates and throws
 // schema::ConfigError naming the file and what is wrong.
+#include <opencv2/core.hpp>
+
+#include <array>
 #include <string>
 
 #include "tcva/worldgen/world.h"
@@ -19,7 +22,18 @@ namespace tcva::worldgen {
 void save_world(const World& world, const std::string& dir);
 World load_world(const std::string& dir);
 
-// top-down BGR picture of the world, about `max_px` on its longer side
+// where the world lies in its preview picture (row 0 north, column 0 west)
+struct PreviewFrame {
+  int width = 0, height = 0;
+  double metres_per_px = 1, x0 = 0, y_max = 0;
+  // continuous pixel coordinates (column, row) of a world point
+  std::array<double, 2> pixel(double x, double y) const { return {(x - x0) / metres_per_px, (y_max - y) / metres_per_px}; }
+};
+PreviewFrame preview_frame(const World& world, int max_px = 1024);
+
+// top-down BGR picture of the world, about `max_px` on its longer side:
+// classes with a hill shade, objects, bounds, spawn region, goal, legend
+cv::Mat preview_image(const World& world, int max_px = 1024);
 void write_preview(const World& world, const std::string& png_path, int max_px = 1024);
 
 }  // namespace tcva::worldgen

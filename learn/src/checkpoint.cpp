@@ -1,0 +1,55 @@
+#include "tcva/learn/checkpoint.h"
+
+#include <filesystem>
+
+#include "tcva/dataset/dataset.h"
+#include "tcva/files/files.h"
+#include "tcva/schema/yaml_archive.h"
+
+namespace fs = std::filesystem;
+
+namespace tcva::learn {
+
+nlohmann::json events_json(const std::vector<EventInfo>& events) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& e : events) j.push_back({{"name", e.name}, {"discrete", e.discrete}, {"classes", e.classes}, {"dims", e.dims}});
+  return j;
+}
+
+Checkpoint load_checkpoint(const std::string& dir) {
+  const fs::path ck(dir);
+  const fs::path state_file = ck / "state.json";
+  if (!fs::exists(state_file)) throw dataset::DatasetError(dir, "not a checkpoint (no state.json)");
+  if (!fs::exists(ck / "model.pt")) throw dataset::DatasetError(dir, "not a checkpoint (no model.pt)");
+  Checkpoint c;
+  try {
+    c.state = nlohmann::json::parse(files::read(state_file.string()));
+    c.config = schema::load_node<ModelConfig>(YAML::Load(c.state.at("model_config").get<std::string>()), state_file.string());
+    c.camera_K = c.state.at("camera_K").get<std::vector<double>>();
+    c.camera_T_robot_camera = c.state.at("camera_T_robot_camera").get<std::vector<double>>();
+    c.image_height = c.state.at("image").at(0).get<int>();
+    c.image_width = c.state.at("image").at(1).get<int>();
+    c.class_names = c.state.at("class_names").get<std::vector<std::string>>();
+    if (c.state.contains("events")) {
+      for (const auto& e : c.state.at("events"))
+        c.events.push_back({e.at("name").get<std::string>(), e.at("discrete").get<bool>(), e.at("classes").get<int>(), e.at("dims").get<int>()});
+    } else {
+      // checkpoints from before "events" was recorded: class counts from the priors
+      for (const auto& ev : c.config.events) {
+        if (c.state.at("priors").contains(ev.name))
+          c.events.push_back({ev.name, true, static_cast<int>(c.state.at("priors").at(ev.name).size()), 1});
+        else
+          c.events.push_back({ev.name, false, 0, ev.name == "delta_position" ? 2 : 1});
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw dataset::DatasetError(state_file.string(), std::string("malformed: ") + e.what());
+  }
+  c.model = TcvaModel(c.config, c.events,
+                      CameraGeometry::from(c.camera_K, c.camera_T_robot_camera, c.image_height, c.image_width, 8, c.config.ground_z));
+  torch::load(c.model, (ck / "model.pt").string());
+  c.model->eval();
+  return c;
+}
+
+}  // namespace tcva::learn

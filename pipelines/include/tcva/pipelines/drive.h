@@ -1,0 +1,64 @@
+#pragma once
+// `tcva drive`: closed-loop episodes in the simulator at the control rate,
+// render -> plan -> act -> physics, with the vehicle and camera of collection,
+// and the metrics of the paper's tables II and III. `tcva tune` scores CEM
+// hyperparameters with the same episodes; `tcva bench plan` times the planner.
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tcva/pipelines/config.h"
+#include "tcva/worldgen/world.h"
+
+namespace tcva::pipelines {
+
+struct EpisodeMetrics {
+  std::uint64_t seed = 0;
+  worldgen::Pose2 start;
+  int steps = 0;
+  double seconds = 0;
+  std::string end;                 // time | goal | collision | stuck | out_of_bounds | flipped
+  double offroad_return = 0;       // sum over traversed steps of K - turbulence class (+3 smooth ... +1 roughest)
+  double percent_completed = 0;    // share of the episode's time driven before an ending event [%]
+  bool has_goal = false;
+  double route_percent = 0;        // share of the start-to-goal distance covered [%]
+  double rate_to_goal = 0;         // distance to the goal gained per second [m/s]
+  double final_distance = 0;       // to the goal at the end [m]
+  double distance_driven = 0;      // path length [m]
+  double mean_plan_ms = 0;         // planner only
+};
+
+struct DriveOptions {
+  std::string checkpoint, lock_checkpoint;  // policy planner (lock: plan.lock two_stage)
+  std::string actions_csv;                  // policy scripted
+  std::string out_dir;                      // empty: nothing written
+  bool pictures = true;                     // paths.png and frame strips (with out_dir)
+  bool progress = true;
+};
+
+struct DriveResult {
+  std::vector<EpisodeMetrics> episodes;
+  nlohmann::json summary;  // per metric: mean, std (sample), min, max
+};
+
+// the episode seeds a config drives: drive.seeds, else 1..drive.episodes
+std::vector<std::uint64_t> episode_seeds(const DriveConfig& config);
+// the start pose of an episode seed: the same for every policy and model
+worldgen::Pose2 episode_start(const worldgen::World& world, std::uint64_t seed);
+
+// runs config.drive's episodes with config.drive.policy; with out_dir writes
+// episodes.csv, summary.json, steps.csv, episodes/<k>_seed<s>.csv (the same
+// trajectory CSV as `tcva sim`), paths.png and frames_<k>.png
+DriveResult drive(const TcvaConfig& config, const worldgen::World& world, const DriveOptions& options);
+
+// `tcva tune`: NLopt over config.tune.parameters of plan.cem, scoring each
+// candidate by the mean offroad return (or route percent on a world with a
+// goal) of config.tune's episodes; writes trace.csv, best.yaml, tune.json
+nlohmann::json tune(const TcvaConfig& config, const worldgen::World& world, const DriveOptions& options);
+
+// `tcva bench plan`: the planner at the config's CEM settings for each hidden size
+nlohmann::json bench_plan(const TcvaConfig& config, const std::vector<int>& hidden, int threads, int repeats);
+
+}  // namespace tcva::pipelines

@@ -1,0 +1,399 @@
+#include "tcva/pipelines/drive.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "images.h"
+#include "tcva/files/files.h"
+#include "tcva/pipelines/csv.h"
+#include "tcva/pipelines/episode.h"
+#include "tcva/pipelines/exploration.h"
+#include "tcva/pipelines/progress.h"
+#include "tcva/plan/planner.h"
+#include "tcva/render/camera.h"
+#include "tcva/render/renderer.h"
+#include "tcva/worldgen/world_io.h"
+
+namespace fs = std::filesystem;
+
+namespace tcva::pipelines {
+
+namespace {
+
+// stream labels of an episode seed's random generators
+constexpr std::uint64_t kStartStream = 0x57a27, kPlanStream = 0x91a2, kRandomStream = 0xe8b1;
+
+const char* end_reason(const physics::StepResult& r) {
+  if (r.collision) return "collision";
+  if (r.stuck) return "stuck";
+  if (r.out_of_bounds) return "out_of_bounds";
+  if (r.flipped) return "flipped";
+  return nullptr;
+}
+
+double distance_to(const worldgen::Goal& g, double x, double y) { return std::hypot(g.x - x, g.y - y); }
+
+// what the policy leaves for the pictures and steps.csv
+struct StepInfo {
+  double plan_ms = 0;
+  float predicted = 0;
+};
+
+struct Frame {
+  cv::Mat image;  // BGR, scaled
+  int step = 0;
+};
+
+constexpr int kStripScale = 4;
+
+cv::Mat to_bgr_scaled(const render::Image& img) {
+  cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<std::uint8_t*>(img.rgb.data()));
+  cv::Mat bgr, big;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  cv::resize(bgr, big, cv::Size(), kStripScale, kStripScale, cv::INTER_NEAREST);
+  return big;
+}
+
+// robot-frame points of a rollout: the model's attention points when it has
+// them, else a kinematic bicycle at the current speed
+std::vector<Eigen::Vector3d> rollout_points(const plan::Rollout& r, const TcvaConfig& c, double speed) {
+  std::vector<Eigen::Vector3d> pts;
+  const double z = c.model.ground_z;
+  if (!r.path.empty()) {
+    for (const auto& p : r.path) pts.emplace_back(p[0], p[1], z);
+    return pts;
+  }
+  const double dt = 1.0 / c.sim.control_rate, v = std::max(1.0, speed);
+  const double max_steer = c.vehicle.max_steer_deg * M_PI / 180.0;
+  double x = 0, y = 0, yaw = 0;
+  for (std::size_t t = 0; t < r.actions.size() / 3; ++t) {
+    const double w = v * std::tan(r.actions[t * 3] * max_steer) / c.vehicle.wheelbase;
+    for (int k = 0; k < 4; ++k) {
+      x += v * std::cos(yaw) * dt / 4;
+      y += v * std::sin(yaw) * dt / 4;
+      yaw += w * dt / 4;
+    }
+    pts.emplace_back(x, y, z);
+  }
+  return pts;
+}
+
+// a first-person frame with the best rollouts projected into it (paper fig. 7)
+cv::Mat strip_frame(const render::Image& img, const std::vector<plan::Rollout>& top, const render::Camera& cam, const TcvaConfig& c,
+                    double speed, int step) {
+  cv::Mat big = to_bgr_scaled(img);
+  for (int k = static_cast<int>(top.size()) - 1; k >= 0; --k) {
+    std::vector<cv::Point> line;
+    for (const auto& p : rollout_points(top[k], c, speed))
+      if (auto uv = cam.project(p)) line.emplace_back(static_cast<int>(std::lround((*uv)[0] * kStripScale)),
+                                                      static_cast<int>(std::lround((*uv)[1] * kStripScale)));
+    const cv::Scalar colour = k == 0 ? cv::Scalar(60, 230, 60) : cv::Scalar(40, 200, 230);
+    if (line.size() > 1) cv::polylines(big, line, false, colour, k == 0 ? 2 : 1, cv::LINE_AA);
+    for (const auto& q : line) cv::circle(big, q, k == 0 ? 3 : 2, colour, cv::FILLED, cv::LINE_AA);
+  }
+  std::string label = fmt::format("step {}", step);
+  if (!top.empty()) label += fmt::format("  R {:.1f}", top[0].reward);
+  cv::putText(big, label, cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  return big;
+}
+
+cv::Mat paths_picture(const worldgen::World& world, const std::vector<std::vector<physics::Pose>>& paths,
+                      const std::vector<EpisodeMetrics>& episodes) {
+  cv::Mat img = worldgen::preview_image(world, 900);
+  const worldgen::PreviewFrame f = worldgen::preview_frame(world, 900);
+  auto px = [&](double x, double y) {
+    auto p = f.pixel(x, y);
+    return cv::Point(static_cast<int>(std::lround(p[0])), static_cast<int>(std::lround(p[1])));
+  };
+  static const cv::Scalar palette[] = {{255, 80, 80}, {80, 80, 255}, {255, 255, 80}, {255, 80, 255}, {80, 255, 255}, {255, 160, 40}};
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    const cv::Scalar col = palette[k % 6];
+    std::vector<cv::Point> line{px(episodes[k].start.x, episodes[k].start.y)};
+    for (const auto& p : paths[k]) line.push_back(px(p.x, p.y));
+    cv::polylines(img, line, false, col, 2, cv::LINE_AA);
+    cv::circle(img, line.front(), 4, col, cv::FILLED, cv::LINE_AA);
+    if (episodes[k].end != "time" && episodes[k].end != "goal") {
+      cv::drawMarker(img, line.back(), cv::Scalar(0, 0, 255), cv::MARKER_TILTED_CROSS, 12, 2, cv::LINE_AA);
+    }
+  }
+  return img;
+}
+
+nlohmann::json stats(const std::vector<double>& v) {
+  nlohmann::json j;
+  const double n = static_cast<double>(v.size());
+  double m = 0;
+  for (double x : v) m += x;
+  m /= std::max(1.0, n);
+  double s2 = 0;
+  for (double x : v) s2 += (x - m) * (x - m);
+  j["mean"] = m;
+  j["std"] = v.size() > 1 ? std::sqrt(s2 / (n - 1)) : 0.0;
+  j["min"] = v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+  j["max"] = v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+  j["n"] = v.size();
+  return j;
+}
+
+nlohmann::json summarize(const std::vector<EpisodeMetrics>& eps, const std::string& policy) {
+  nlohmann::json j;
+  j["policy"] = policy;
+  j["episodes"] = eps.size();
+  auto column = [&](auto get) {
+    std::vector<double> v;
+    for (const auto& e : eps) v.push_back(get(e));
+    return stats(v);
+  };
+  j["offroad_return"] = column([](const EpisodeMetrics& e) { return e.offroad_return; });
+  j["percent_completed"] = column([](const EpisodeMetrics& e) { return e.percent_completed; });
+  j["distance_driven"] = column([](const EpisodeMetrics& e) { return e.distance_driven; });
+  j["seconds"] = column([](const EpisodeMetrics& e) { return e.seconds; });
+  if (!eps.empty() && eps.front().has_goal) {
+    j["route_percent"] = column([](const EpisodeMetrics& e) { return e.route_percent; });
+    j["rate_to_goal"] = column([](const EpisodeMetrics& e) { return e.rate_to_goal; });
+  }
+  if (policy == "planner") j["plan_ms"] = column([](const EpisodeMetrics& e) { return e.mean_plan_ms; });
+  std::map<std::string, int> ends;
+  for (const auto& e : eps) ends[e.end] += 1;
+  j["ends"] = ends;
+  return j;
+}
+
+std::string episodes_csv(const std::vector<EpisodeMetrics>& eps) {
+  std::string s =
+      "episode,seed,start_x,start_y,start_yaw,steps,seconds,end,offroad_return,percent_completed,route_percent,rate_to_goal,"
+      "final_distance,distance_driven,mean_plan_ms\n";
+  for (std::size_t k = 0; k < eps.size(); ++k) {
+    const auto& e = eps[k];
+    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, e.seed, e.start.x, e.start.y, e.start.yaw, e.steps, e.seconds,
+                     e.end, e.offroad_return, e.percent_completed, e.has_goal ? fmt::format("{}", e.route_percent) : "",
+                     e.has_goal ? fmt::format("{}", e.rate_to_goal) : "", e.has_goal ? fmt::format("{}", e.final_distance) : "",
+                     e.distance_driven, e.mean_plan_ms);
+  }
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::uint64_t> episode_seeds(const DriveConfig& c) {
+  if (!c.seeds.empty()) return c.seeds;
+  std::vector<std::uint64_t> s;
+  for (int k = 1; k <= c.episodes; ++k) s.push_back(static_cast<std::uint64_t>(k));
+  return s;
+}
+
+worldgen::Pose2 episode_start(const worldgen::World& world, std::uint64_t seed) {
+  Rng rng(derive_seed(seed, kStartStream));
+  return world.sample_spawn(rng);
+}
+
+DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const DriveOptions& o) {
+  const DriveConfig& dc = c.drive;
+  const std::string& policy_name = dc.policy;
+  std::vector<physics::Action> script;
+  std::optional<plan::Planner> planner;
+  if (policy_name == "scripted") {
+    if (o.actions_csv.empty()) throw std::invalid_argument("drive.policy scripted needs --actions CSV");
+    script = read_actions_csv(o.actions_csv, c.sim.control_rate);
+  } else if (policy_name == "planner") {
+    if (o.checkpoint.empty()) throw std::invalid_argument("drive.policy planner needs --checkpoint DIR");
+    plan::set_torch_threads(c.threads);
+    planner.emplace(plan::load_planner(c.plan, o.checkpoint, o.lock_checkpoint));
+    if (planner->needs_goal() && !world.data().goal)
+      throw std::invalid_argument("the reward needs a goal, and world '" + world.id() + "' has none");
+  }
+  const bool write = !o.out_dir.empty();
+  const fs::path out(o.out_dir);
+  if (write) fs::create_directories(out / "episodes");
+
+  physics::VehicleSim sim(world, c.vehicle, c.sim);
+  std::unique_ptr<render::Renderer> renderer;
+  const render::Camera camera(c.camera);
+  const int K = static_cast<int>(c.sim.sensors.turbulence_bins.size()) + 1;
+  const int max_steps = std::max(1, static_cast<int>(std::lround(dc.seconds * c.sim.control_rate)));
+  const std::optional<worldgen::Goal> goal = world.data().goal;
+  const std::vector<std::uint64_t> seeds = episode_seeds(dc);
+
+  DriveResult result;
+  std::vector<std::vector<physics::Pose>> paths;
+  std::string steps_csv = "episode,seed,step,x,y,yaw,speed,steer,throttle,lock,terrain,turbulence_class,collision,plan_ms,predicted_reward\n";
+  Progress bar(static_cast<long long>(seeds.size()) * max_steps, o.progress, "drive " + policy_name, "steps");
+  long long done_steps = 0;
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    const std::uint64_t seed = seeds[k];
+    EpisodeMetrics m;
+    m.seed = seed;
+    m.start = episode_start(world, seed);
+    m.has_goal = goal.has_value();
+    sim.reset(m.start);
+    if (planner) planner->reset();
+    Rng plan_rng(derive_seed(seed, kPlanStream));
+    Explorer explorer(c.collect.exploration, c.sim.control_rate, c.vehicle.no_load_speed, derive_seed(seed, kRandomStream));
+    const Policy replay = scripted(script);
+    const bool strip = write && o.pictures && static_cast<int>(k) < dc.frame_strips;
+    if ((planner || strip) && !renderer) renderer = std::make_unique<render::Renderer>(world, c.camera, c.render);
+
+    bool lock_now = false;
+    plan::PlanOutput last;
+    std::vector<StepInfo> info;
+    std::vector<cv::Mat> frames;
+    const Policy policy = [&](const Observation& obs) -> physics::Action {
+      if (policy_name == "scripted") return replay(obs);
+      if (policy_name == "random") return explorer(obs);
+      plan::PlanInput in;
+      in.rgb = obs.image->rgb.data();
+      in.height = obs.image->height;
+      in.width = obs.image->width;
+      in.throttle = throttle_command(c.collect.exploration.throttle, obs.speed, c.vehicle.no_load_speed);
+      in.lock_now = lock_now;
+      if (goal) {
+        const double dx = goal->x - obs.pose.x, dy = goal->y - obs.pose.y, cy = std::cos(obs.pose.yaw), sy = std::sin(obs.pose.yaw);
+        in.goal = std::array<double, 2>{cy * dx + sy * dy, -sy * dx + cy * dy};
+      }
+      in.want_paths = strip && obs.step % dc.strip_every == 0;
+      last = planner->plan(in, plan_rng);
+      return physics::Action{last.steer, last.throttle, last.lock};
+    };
+    std::string end = "time";
+    const int steps_allowed = policy_name == "scripted" ? std::min<int>(max_steps, static_cast<int>(script.size())) : max_steps;
+    auto records = run_episode(sim, planner || strip ? renderer.get() : nullptr, policy, steps_allowed,
+                               [&](const Observation& obs, const StepRecord& rec) {
+                                 lock_now = rec.action.lock;
+                                 info.push_back({planner ? last.ms : 0.0, planner ? last.reward : 0.f});
+                                 if (strip && obs.image && obs.step % dc.strip_every == 0 && static_cast<int>(frames.size()) < dc.strip_frames)
+                                   frames.push_back(strip_frame(*obs.image, planner ? last.top : std::vector<plan::Rollout>{}, camera, c,
+                                                                obs.speed, obs.step));
+                                 bar.update(++done_steps, static_cast<long long>(seeds.size()) * max_steps);
+                                 if (const char* why = end_reason(rec.result)) {
+                                   end = why;
+                                   return false;
+                                 }
+                                 if (goal && distance_to(*goal, rec.result.pose.x, rec.result.pose.y) <= goal->radius) {
+                                   end = "goal";
+                                   return false;
+                                 }
+                                 return true;
+                               });
+    done_steps = static_cast<long long>(k + 1) * max_steps;
+
+    // metrics of the episode
+    m.steps = static_cast<int>(records.size());
+    m.seconds = m.steps / c.sim.control_rate;
+    m.end = end;
+    double px = m.start.x, py = m.start.y, ms = 0;
+    std::vector<physics::Pose> path;
+    for (std::size_t i = 0; i < records.size(); ++i) {
+      const auto& r = records[i].result;
+      if (!end_reason(r)) m.offroad_return += K - r.turbulence_class;
+      m.distance_driven += std::hypot(r.pose.x - px, r.pose.y - py);
+      px = r.pose.x;
+      py = r.pose.y;
+      ms += info[i].plan_ms;
+      path.push_back(r.pose);
+    }
+    m.mean_plan_ms = records.empty() ? 0 : ms / static_cast<double>(records.size());
+    m.percent_completed = end == "time" || end == "goal" ? 100.0 : 100.0 * m.steps / max_steps;
+    if (goal) {
+      const double d0 = distance_to(*goal, m.start.x, m.start.y);
+      m.final_distance = distance_to(*goal, px, py);
+      const double route = std::max(1e-9, d0 - goal->radius);
+      m.route_percent = end == "goal" ? 100.0 : 100.0 * std::clamp((d0 - m.final_distance) / route, 0.0, 1.0);
+      m.rate_to_goal = m.seconds > 0 ? (d0 - m.final_distance) / m.seconds : 0.0;
+    }
+    result.episodes.push_back(m);
+    paths.push_back(path);
+
+    if (write) {
+      files::write_atomic((out / "episodes" / fmt::format("{:03d}_seed{}.csv", k, seed)).string(),
+                          trajectory_csv(records, c.sim.control_rate, world.classes()));
+      for (std::size_t i = 0; i < records.size(); ++i) {
+        const auto& a = records[i].action;
+        const auto& r = records[i].result;
+        steps_csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, seed, i, r.pose.x, r.pose.y, r.pose.yaw, r.speed, a.steer,
+                                 a.throttle, a.lock ? 1 : 0, r.terrain, r.turbulence_class, r.collision ? 1 : 0, info[i].plan_ms,
+                                 info[i].predicted);
+      }
+      if (!frames.empty()) write_png((out / fmt::format("frames_{:03d}.png", k)).string(), tile_sheet(frames, 4));
+    }
+  }
+  bar.finish();
+  result.summary = summarize(result.episodes, policy_name);
+  result.summary["world"] = world.id();
+  result.summary["checkpoint"] = o.checkpoint;
+  result.summary["seconds_per_episode"] = dc.seconds;
+  if (write) {
+    files::write_atomic((out / "episodes.csv").string(), episodes_csv(result.episodes));
+    files::write_atomic((out / "steps.csv").string(), steps_csv);
+    files::write_atomic((out / "summary.json").string(), result.summary.dump(2) + "\n");
+    if (o.pictures) write_png((out / "paths.png").string(), paths_picture(world, paths, result.episodes));
+  }
+  return result;
+}
+
+nlohmann::json tune(const TcvaConfig& c, const worldgen::World& world, const DriveOptions& o) {
+  const plan::TuneConfig& tc = c.tune;
+  const bool hill = world.data().goal.has_value();
+  const fs::path out(o.out_dir);
+  if (!o.out_dir.empty()) fs::create_directories(out);
+  int evaluation = 0;
+  plan::TuneResult r = plan::tune_cem(c.plan.cem, tc, [&](const plan::CemConfig& cem) {
+    TcvaConfig cc = c;
+    cc.plan.cem = cem;
+    cc.drive.policy = "planner";
+    cc.drive.seeds = tc.seeds;
+    cc.drive.seconds = tc.seconds;
+    DriveOptions d = o;
+    d.out_dir.clear();
+    d.progress = false;
+    DriveResult dr = drive(cc, world, d);
+    plan::Measurement m;
+    m.value = dr.summary[hill ? "route_percent" : "offroad_return"]["mean"].get<double>();
+    m.ms_per_plan = dr.summary["plan_ms"]["mean"].get<double>();
+    spdlog::info("tune evaluation {}: samples {} iterations {} elite_fraction {:.3f} init_std {:.3f} -> {} {:.2f}, {:.1f} ms/plan",
+                 evaluation++, cem.samples, cem.iterations, cem.elite_fraction, cem.init_std, hill ? "route %" : "return", m.value,
+                 m.ms_per_plan);
+    return m;
+  });
+  nlohmann::json j;
+  j["algorithm"] = tc.algorithm;
+  j["evaluations"] = r.trace.size();
+  j["stop_reason"] = r.stop_reason;
+  j["objective"] = hill ? "mean route_percent" : "mean offroad_return";
+  j["initial"] = {{"objective", r.trace.front().objective}, {"parameters", r.trace.front().parameters}};
+  j["best"] = {{"objective", r.trace[r.best].objective}, {"parameters", r.trace[r.best].parameters}, {"evaluation", r.best}};
+  if (!o.out_dir.empty()) {
+    files::write_atomic((out / "trace.csv").string(), plan::trace_csv(r, tc));
+    files::write_atomic((out / "best.yaml").string(), plan::best_yaml(r, tc));
+    files::write_atomic((out / "tune.json").string(), j.dump(2) + "\n");
+  }
+  return j;
+}
+
+nlohmann::json bench_plan(const TcvaConfig& c, const std::vector<int>& hidden, int threads, int repeats) {
+  const render::Camera cam(c.camera);
+  plan::BenchPlanOptions o;
+  o.threads = threads;
+  o.repeats = repeats;
+  o.image_height = c.camera.height;
+  o.image_width = c.camera.width;
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) o.camera_K.push_back(cam.K()(r, k));
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) o.camera_T_robot_camera.push_back(cam.T_robot_camera().matrix()(r, k));
+  nlohmann::json j = nlohmann::json::array();
+  for (int h : hidden) {
+    learn::ModelConfig m = c.model;
+    m.hidden = h;
+    j.push_back(plan::bench_plan(m, c.plan, o));
+  }
+  return j;
+}
+
+}  // namespace tcva::pipelines

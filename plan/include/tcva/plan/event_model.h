@@ -1,0 +1,34 @@
+#pragma once
+// what the planner asks of a model: encode the camera frame once, then
+// predict the events of many action sequences from that encoding. The learned
+// network (learn::TcvaModel from a checkpoint) is one EventModel; tests use
+// hand-written ones whose predictions are known functions of the actions.
+// Includes LibTorch: only plan/ sources and tests include it.
+#include <torch/torch.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tcva/learn/model.h"
+#include "tcva/learn/samples.h"
+
+namespace tcva::plan {
+
+class EventModel {
+ public:
+  virtual ~EventModel() = default;
+  virtual const std::vector<learn::EventInfo>& events() const = 0;
+  virtual int horizon() const = 0;
+  // image uint8 [1, H, W, 3]
+  virtual void observe(const torch::Tensor& image) = 0;
+  // actions [N, H, 3] (steer, throttle, lock) -> events of the last observed image
+  virtual learn::Prediction rollout(const torch::Tensor& actions) = 0;
+};
+
+// a network in memory, for images of this size
+std::unique_ptr<EventModel> wrap_model(learn::TcvaModel model, int image_height, int image_width);
+// a trained checkpoint folder (e.g. models/<...>/best), evaluated without gradients
+std::unique_ptr<EventModel> load_event_model(const std::string& checkpoint_dir);
+
+}  // namespace tcva::plan

@@ -1,0 +1,40 @@
+#include "tcva/plan/event_model.h"
+
+#include "tcva/learn/checkpoint.h"
+#include "tcva/learn/inference.h"
+
+namespace tcva::plan {
+
+namespace {
+
+class LearnedModel : public EventModel {
+ public:
+  LearnedModel(learn::TcvaModel model, int image_height, int image_width)
+      : engine_((model->eval(), std::move(model))), height_(image_height), width_(image_width) {}
+  const std::vector<learn::EventInfo>& events() const override { return engine_.model()->events(); }
+  int horizon() const override { return engine_.model()->config().horizon; }
+  void observe(const torch::Tensor& image) override {
+    if (image.size(1) != height_ || image.size(2) != width_)
+      throw std::invalid_argument("the camera gives " + std::to_string(image.size(2)) + "x" + std::to_string(image.size(1)) +
+                                  " images but the model was made for " + std::to_string(width_) + "x" + std::to_string(height_));
+    engine_.encode(image);
+  }
+  learn::Prediction rollout(const torch::Tensor& actions) override { return engine_.rollout(actions); }
+
+ private:
+  learn::RolloutEngine engine_;
+  int height_, width_;
+};
+
+}  // namespace
+
+std::unique_ptr<EventModel> wrap_model(learn::TcvaModel model, int image_height, int image_width) {
+  return std::make_unique<LearnedModel>(std::move(model), image_height, image_width);
+}
+
+std::unique_ptr<EventModel> load_event_model(const std::string& checkpoint_dir) {
+  learn::Checkpoint c = learn::load_checkpoint(checkpoint_dir);
+  return wrap_model(c.model, c.image_height, c.image_width);
+}
+
+}  // namespace tcva::plan

@@ -1,0 +1,156 @@
+#include "tcva/plan/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <optional>
+#include <thread>
+
+#include "tcva/plan/event_model.h"
+#include "tcva/plan/rewards.h"
+
+namespace tcva::plan {
+
+namespace {
+
+ActionDim lock_dim(const std::string& mode, bool lock_now) {
+  if (mode == "joint") return ActionDim::bernoulli();
+  if (mode == "on") return ActionDim::fixed(1);
+  if (mode == "two_stage") return ActionDim::fixed(lock_now ? 1 : 0);
+  return ActionDim::fixed(0);
+}
+
+// scores [n, H, 3] sequences with a model and a reward, without autograd
+struct ModelObjective {
+  EventModel& model;
+  const Reward& reward;
+  RewardContext ctx;
+  int H;
+  void operator()(const std::vector<float>& actions, int n, std::vector<float>& rewards) {
+    c10::InferenceMode guard;
+    torch::Tensor a = torch::from_blob(const_cast<float*>(actions.data()), {n, H, 3}, torch::kFloat32);
+    RewardContext c = ctx;
+    c.actions = a;
+    torch::Tensor r = reward(model.rollout(a), c).contiguous();
+    std::copy(r.data_ptr<float>(), r.data_ptr<float>() + n, rewards.begin());
+  }
+};
+
+}  // namespace
+
+struct Planner::Impl {
+  PlanConfig config;
+  std::unique_ptr<EventModel> model, lock_model;
+  Reward reward;
+  std::optional<Reward> lock_reward;
+  Cem cem, lock_cem;
+
+  Impl(const PlanConfig& c, std::unique_ptr<EventModel> m, std::unique_ptr<EventModel> lm)
+      : config(c),
+        model(std::move(m)),
+        lock_model(std::move(lm)),
+        reward(c.rewards, model->events()),
+        cem(c.cem, model->horizon(), {ActionDim::gaussian(c.steer_min, c.steer_max), ActionDim::fixed(1), lock_dim(c.lock, false)}),
+        lock_cem(c.lock_stage.cem, lock_model ? lock_model->horizon() : 1,
+                 {ActionDim::fixed(0), ActionDim::fixed(1), ActionDim::bernoulli()}) {
+    if (lock_model) lock_reward.emplace(c.lock_stage.rewards, lock_model->events());
+  }
+};
+
+Planner::Planner(const PlanConfig& c, std::unique_ptr<EventModel> model, std::unique_ptr<EventModel> lock_model) {
+  if (!model) throw std::invalid_argument("the planner needs a model");
+  if (c.steer_min > c.steer_max)
+    throw std::invalid_argument("plan.steer_min " + std::to_string(c.steer_min) + " is above plan.steer_max " + std::to_string(c.steer_max));
+  if (c.lock == "two_stage" && !lock_model) throw std::invalid_argument("plan.lock is two_stage but no lock model (checkpoint) was given");
+  if (c.lock != "two_stage" && lock_model)
+    throw std::invalid_argument("a lock model was given but plan.lock is '" + c.lock + "', not two_stage");
+  impl_ = std::make_unique<Impl>(c, std::move(model), std::move(lock_model));
+}
+Planner::~Planner() = default;
+Planner::Planner(Planner&&) noexcept = default;
+Planner& Planner::operator=(Planner&&) noexcept = default;
+
+int Planner::horizon() const { return impl_->model->horizon(); }
+bool Planner::needs_goal() const { return impl_->reward.needs_goal() || (impl_->lock_reward && impl_->lock_reward->needs_goal()); }
+const PlanConfig& Planner::config() const { return impl_->config; }
+const Cem& Planner::cem() const { return impl_->cem; }
+
+void Planner::reset() {
+  impl_->cem.reset();
+  impl_->lock_cem.reset();
+}
+
+PlanOutput Planner::plan(const PlanInput& in, Rng& rng) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& p = *impl_;
+  if (!in.rgb || in.height <= 0 || in.width <= 0) throw std::invalid_argument("the planner needs a camera frame");
+  c10::InferenceMode guard;
+  torch::Tensor image = torch::from_blob(const_cast<std::uint8_t*>(in.rgb), {1, in.height, in.width, 3}, torch::kUInt8);
+  RewardContext ctx;
+  if (in.goal) {
+    const double n = std::hypot((*in.goal)[0], (*in.goal)[1]);
+    if (n > 1e-9) ctx.goal = torch::tensor({static_cast<float>((*in.goal)[0] / n), static_cast<float>((*in.goal)[1] / n)});
+    else ctx.goal = torch::zeros({2});
+  }
+  if (needs_goal() && !ctx.goal.defined()) throw std::invalid_argument("the reward needs a goal, and none was given");
+
+  // stage 1: steering (and the lock when joint) over the full horizon
+  p.model->observe(image);
+  const int H = p.model->horizon();
+  p.cem.set_fixed(1, in.throttle);
+  if (p.config.lock != "joint") p.cem.set_fixed(2, p.config.lock == "on" || (p.config.lock == "two_stage" && in.lock_now) ? 1 : 0);
+  ModelObjective objective{*p.model, p.reward, ctx, H};
+  CemResult r = p.cem.optimize(std::ref(objective), rng, p.config.top_rollouts);
+
+  PlanOutput out;
+  out.plan = r.best;
+  out.reward = r.best_reward;
+  out.steer = r.best[0];
+  out.throttle = in.throttle;
+  out.lock = r.best[2] > 0.5f;
+
+  // stage 2: the lock over the lock model's short horizon, given the planned steering
+  if (p.lock_model) {
+    p.lock_model->observe(image);
+    const int Hl = p.lock_model->horizon();
+    p.lock_cem.set_fixed(1, in.throttle);
+    ModelObjective lock_objective{*p.lock_model, *p.lock_reward, ctx, Hl};
+    auto with_steering = [&](const std::vector<float>& actions, int n, std::vector<float>& rewards) {
+      std::vector<float> a = actions;
+      for (int k = 0; k < n; ++k)
+        for (int t = 0; t < Hl; ++t) a[(static_cast<std::size_t>(k) * Hl + t) * 3] = r.best[std::min(t, H - 1) * 3];
+      lock_objective(a, n, rewards);
+    };
+    CemResult lr = p.lock_cem.optimize(with_steering, rng);
+    out.lock = lr.best[2] > 0.5f;
+    for (int t = 0; t < std::min(H, Hl); ++t) out.plan[t * 3 + 2] = lr.best[t * 3 + 2];
+  }
+
+  // the best rollouts, with the ground points the model attends to
+  for (std::size_t k = 0; k < r.top.size(); ++k) out.top.push_back({r.top[k], r.top_rewards[k], {}});
+  if (in.want_paths && !out.top.empty()) {
+    std::vector<float> flat;
+    for (const auto& t : out.top) flat.insert(flat.end(), t.actions.begin(), t.actions.end());
+    const auto n = static_cast<std::int64_t>(out.top.size());
+    learn::Prediction pred = p.model->rollout(torch::from_blob(flat.data(), {n, H, 3}, torch::kFloat32));
+    if (pred.attention_xy.defined()) {
+      torch::Tensor xy = pred.attention_xy.contiguous();
+      const float* d = xy.data_ptr<float>();
+      for (std::int64_t k = 0; k < n; ++k)
+        for (int t = 0; t < H; ++t) out.top[k].path.push_back({d[(k * H + t) * 2], d[(k * H + t) * 2 + 1]});
+    }
+  }
+  out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+Planner load_planner(const PlanConfig& config, const std::string& checkpoint, const std::string& lock_checkpoint) {
+  return Planner(config, load_event_model(checkpoint), lock_checkpoint.empty() ? nullptr : load_event_model(lock_checkpoint));
+}
+
+void set_torch_threads(int threads) {
+  torch::set_num_threads(threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+}
+
+}  // namespace tcva::plan

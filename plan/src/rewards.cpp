@@ -1,0 +1,139 @@
+#include "tcva/plan/rewards.h"
+
+#include <stdexcept>
+
+namespace tcva::plan {
+
+torch::Tensor event_probability(const torch::Tensor& logits, int cls) { return torch::softmax(logits, -1).select(-1, cls); }
+
+torch::Tensor expected_class(const torch::Tensor& logits) {
+  torch::Tensor p = torch::softmax(logits, -1);
+  torch::Tensor k = torch::arange(p.size(-1), p.options());
+  return torch::matmul(p, k);
+}
+
+namespace {
+
+struct EventIndex {
+  const std::vector<learn::EventInfo>& events;
+  std::string term;
+  // index of an event in the model's outputs, checked for its kind
+  int find(const std::string& name, bool discrete) const {
+    std::string have;
+    for (std::size_t k = 0; k < events.size(); ++k) {
+      if (events[k].name == name) {
+        if (events[k].discrete != discrete)
+          throw std::invalid_argument("reward term '" + term + "' needs '" + name + "' as a " +
+                                      (discrete ? "class" : "continuous") + " event");
+        return static_cast<int>(k);
+      }
+      have += (have.empty() ? "" : ", ") + events[k].name;
+    }
+    throw std::invalid_argument("reward term '" + term + "' reads event '" + name + "', which the model does not predict (it predicts: " +
+                                have + ")");
+  }
+};
+
+// probability that any hazard happens at a step, the hazards independent
+class Hazards {
+ public:
+  Hazards(const std::vector<std::string>& names, const EventIndex& index) {
+    for (const auto& n : names) idx_.push_back(index.find(n, true));
+  }
+  torch::Tensor operator()(const learn::Prediction& p) const {
+    torch::Tensor safe;
+    for (int k : idx_) {
+      torch::Tensor s = 1 - event_probability(p.events[k]);
+      safe = safe.defined() ? safe * s : s;
+    }
+    return safe.defined() ? 1 - safe : torch::Tensor();
+  }
+
+ private:
+  std::vector<int> idx_;
+};
+
+// eq. 11: -(1 - c) E[class] - c K, class 0 the smoothest, K the number of classes
+class OffroadTerm : public RewardTerm {
+ public:
+  OffroadTerm(const RewardTermConfig& c, const EventIndex& idx)
+      : event_(idx.find(c.event.empty() ? "turbulence_class" : c.event, true)), hazards_(c.hazards, idx),
+        classes_(idx.events[event_].classes) {}
+  torch::Tensor per_step(const learn::Prediction& p, const RewardContext&) const override {
+    torch::Tensor cls = expected_class(p.events[event_]);
+    torch::Tensor c = hazards_(p);
+    if (!c.defined()) return -cls;
+    return -((1 - c) * cls + c * static_cast<double>(classes_));
+  }
+  std::string name() const override { return "offroad"; }
+
+ private:
+  int event_;
+  Hazards hazards_;
+  int classes_;
+};
+
+// eq. 12: (1 - c) (dp . g) - c
+class HillTerm : public RewardTerm {
+ public:
+  HillTerm(const RewardTermConfig& c, const EventIndex& idx)
+      : event_(idx.find(c.event.empty() ? "delta_position" : c.event, false)), hazards_(c.hazards, idx) {
+    if (idx.events[event_].dims != 2)
+      throw std::invalid_argument("reward term 'hill' needs a 2-d displacement event, '" + idx.events[event_].name + "' has " +
+                                  std::to_string(idx.events[event_].dims) + " values");
+  }
+  torch::Tensor per_step(const learn::Prediction& p, const RewardContext& ctx) const override {
+    if (!ctx.goal.defined()) throw std::invalid_argument("reward term 'hill' needs a goal, and the world has none");
+    torch::Tensor progress = torch::matmul(p.events[event_], ctx.goal.to(p.events[event_].dtype()));
+    torch::Tensor c = hazards_(p);
+    if (!c.defined()) return progress;
+    return (1 - c) * progress - c;
+  }
+  std::string name() const override { return "hill"; }
+
+ private:
+  int event_;
+  Hazards hazards_;
+};
+
+class SlipTerm : public RewardTerm {
+ public:
+  SlipTerm(const RewardTermConfig& c, const EventIndex& idx) : event_(idx.find(c.event.empty() ? "slip" : c.event, true)) {}
+  torch::Tensor per_step(const learn::Prediction& p, const RewardContext&) const override { return -event_probability(p.events[event_]); }
+  std::string name() const override { return "slip"; }
+
+ private:
+  int event_;
+};
+
+class LockUsageTerm : public RewardTerm {
+ public:
+  torch::Tensor per_step(const learn::Prediction&, const RewardContext& c) const override { return -c.actions.select(-1, 2); }
+  std::string name() const override { return "lock_usage"; }
+};
+
+}  // namespace
+
+Reward::Reward(const std::vector<RewardTermConfig>& terms, const std::vector<learn::EventInfo>& events) {
+  if (terms.empty()) throw std::invalid_argument("the planner needs at least one reward term");
+  for (const auto& t : terms) {
+    EventIndex idx{events, t.term};
+    if (t.term == "offroad") terms_.push_back(std::make_unique<OffroadTerm>(t, idx));
+    else if (t.term == "hill") terms_.push_back(std::make_unique<HillTerm>(t, idx)), needs_goal_ = true;
+    else if (t.term == "slip") terms_.push_back(std::make_unique<SlipTerm>(t, idx));
+    else if (t.term == "lock_usage") terms_.push_back(std::make_unique<LockUsageTerm>());
+    else throw std::invalid_argument("unknown reward term '" + t.term + "' (offroad, hill, slip, lock_usage)");
+    weights_.push_back(t.weight);
+  }
+}
+
+torch::Tensor Reward::operator()(const learn::Prediction& p, const RewardContext& c) const {
+  torch::Tensor total;
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    torch::Tensor r = terms_[k]->per_step(p, c).sum(-1) * weights_[k];
+    total = total.defined() ? total + r : r;
+  }
+  return total;
+}
+
+}  // namespace tcva::plan

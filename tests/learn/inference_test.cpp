@@ -1,0 +1,70 @@
+#include "tcva/learn/inference.h"
+
+#include <gtest/gtest.h>
+
+namespace tcva::learn {
+namespace {
+
+CameraGeometry default_geometry() {
+  const double d = 3.14159265358979323846 / 180 * 10, c = std::cos(d), s = std::sin(d);
+  std::vector<double> K{48, 0, 48, 0, 48, 36, 0, 0, 1};
+  std::vector<double> T{0, -s, c, 0.2, -1, 0, 0, 0, 0, -c, -s, 0.25, 0, 0, 0, 1};
+  return CameraGeometry::from(K, T, 72, 96, 8, -0.19);
+}
+
+struct Variant {
+  std::string type;
+  bool upper_init;
+};
+
+class EngineMatchesModel : public ::testing::TestWithParam<Variant> {};
+
+// the planner's fast rollout computes the same numbers as the training model
+TEST_P(EngineMatchesModel, OnEveryOutput) {
+  torch::manual_seed(3);
+  torch::set_num_threads(2);
+  ModelConfig c;
+  c.type = GetParam().type;
+  c.upper_init_from_image = GetParam().upper_init;
+  c.hidden = 32;
+  c.horizon = 7;
+  const std::vector<EventInfo> events{{"turbulence_class", true, 3, 1}, {"collision", true, 2, 1}, {"delta_position", false, 0, 2}};
+  TcvaModel model(c, events, default_geometry());
+  model->eval();
+  // a trained model's weights are not small: scale them so that the gates saturate somewhere
+  {
+    torch::NoGradGuard g;
+    for (auto& p : model->parameters()) p.mul_(3);
+  }
+  torch::Tensor image = torch::randint(0, 255, {1, 72, 96, 3}).to(torch::kUInt8);
+  torch::Tensor actions = torch::rand({50, c.horizon, 3}) * 2 - 1;
+  RolloutEngine engine(model);
+  engine.encode(image);
+  Prediction fast = engine.rollout(actions);
+  torch::NoGradGuard g;
+  Prediction ref = model->rollout(model->encode(image), actions);
+  ASSERT_EQ(fast.events.size(), ref.events.size());
+  for (std::size_t k = 0; k < ref.events.size(); ++k) {
+    const double scale = ref.events[k].abs().max().item<double>();
+    EXPECT_LT((fast.events[k] - ref.events[k]).abs().max().item<double>(), 1e-4 * std::max(1.0, scale)) << events[k].name;
+  }
+  if (c.type == "trajectory_attention") {
+    EXPECT_LT((fast.attention_xy - ref.attention_xy).abs().max().item<double>(), 1e-4);
+    EXPECT_LT((fast.log_sigma2 - ref.log_sigma2).abs().max().item<double>(), 1e-4);
+  }
+  // and a change of one late action changes only that rollout's later predictions
+  torch::Tensor changed = actions.clone();
+  changed[7][c.horizon - 1][0] = -changed[7][c.horizon - 1][0];
+  Prediction moved = engine.rollout(changed);
+  EXPECT_LT((moved.events[0][6] - fast.events[0][6]).abs().max().item<double>(), 1e-6);
+  EXPECT_LT((moved.events[0][7].narrow(0, 0, c.horizon - 1) - fast.events[0][7].narrow(0, 0, c.horizon - 1)).abs().max().item<double>(), 1e-6);
+  EXPECT_GT((moved.events[0][7][c.horizon - 1] - fast.events[0][7][c.horizon - 1]).abs().max().item<double>(), 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, EngineMatchesModel,
+                         ::testing::Values(Variant{"trajectory_attention", true}, Variant{"trajectory_attention", false},
+                                           Variant{"self_attention", true}, Variant{"no_attention", true}),
+                         [](const auto& info) { return info.param.type + (info.param.upper_init ? "" : "_no_upper_init"); });
+
+}  // namespace
+}  // namespace tcva::learn
