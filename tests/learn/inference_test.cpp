@@ -2,15 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "support/camera_geometry.h"
+
 namespace tcva::learn {
 namespace {
 
-CameraGeometry default_geometry() {
-  const double d = 3.14159265358979323846 / 180 * 10, c = std::cos(d), s = std::sin(d);
-  std::vector<double> K{48, 0, 48, 0, 48, 36, 0, 0, 1};
-  std::vector<double> T{0, -s, c, 0.2, -1, 0, 0, 0, 0, -c, -s, 0.25, 0, 0, 0, 1};
-  return CameraGeometry::from(K, T, 72, 96, 8, -0.19);
-}
+using tcva::testing::default_geometry;
 
 struct Variant {
   std::string type;

@@ -2,19 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "support/camera_geometry.h"
+
 #include "tcva/learn/loss.h"
 
 namespace tcva::learn {
 namespace {
 
-CameraGeometry default_geometry() {
-  // the default 96x72 camera, hfov 90, pitched 10 degrees down, 0.2 m forward and 0.25 m up
-  const double d = 3.14159265358979323846 / 180 * 10, c = std::cos(d), s = std::sin(d);
-  std::vector<double> K{48, 0, 48, 0, 48, 36, 0, 0, 1};
-  // columns: camera x (right) = -robot y; camera y (down); camera z (forward), pitched down
-  std::vector<double> T{0, -s, c, 0.2, -1, 0, 0, 0, 0, -c, -s, 0.25, 0, 0, 0, 1};
-  return CameraGeometry::from(K, T, 72, 96, 8, -0.19);
-}
+using tcva::testing::default_geometry;
 
 // a synthetic batch: terrain class = sign of the first steer; positions follow the actions
 Batch synthetic(int n, int H, int seed) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tcva/files/files.h"
 #include "tcva/pipelines/stages.h"
 #include "tcva/worldgen/world_io.h"
 
@@ -14,10 +15,7 @@ namespace fs = std::filesystem;
 namespace tcva::pipelines {
 namespace {
 
-std::string read(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
+std::string read(const fs::path& p) { return files::read(p.string()); }
 
 struct DriveFixture : ::testing::Test {
   fs::path dir = fs::temp_directory_path() / ("tcva_drive_test_" + std::to_string(::getpid()));
