@@ -36,23 +36,20 @@ RolloutEngine::RolloutEngine(TcvaModel model) : model_(std::move(model)) {
   torch::NoGradGuard no_grad;
   TcvaModelImpl& m = *model_;
   const std::int64_t h = m.config_.hidden;
+  // [W_ih^T; b_ih + b_hh]: the bias is the last input row, met by the actions' column of ones
   auto prepare = [&](torch::nn::LSTM& l) {
     auto p = l->named_parameters();
     Lstm o;
-    o.w_ih_t = double_g_gate(p["weight_ih_l0"], h).t().contiguous();
+    const torch::Tensor bias = (p["bias_ih_l0"] + p["bias_hh_l0"]).unsqueeze(1);  // [4h, 1]
+    o.w_ih_t = double_g_gate(torch::cat({p["weight_ih_l0"], bias}, 1), h).t().contiguous();
     o.w_hh_t = double_g_gate(p["weight_hh_l0"], h).t().contiguous();
-    o.bias = double_g_gate(p["bias_ih_l0"] + p["bias_hh_l0"], h);
     return o;
   };
-  // [W^T; b]: the action products add the bias through the column of ones
-  auto with_bias = [](const torch::Tensor& w_t, const torch::Tensor& b) { return torch::cat({w_t, b.view({1, -1})}, 0).contiguous(); };
-  if (m.lower_) {
-    lower_ = prepare(m.lower_);
-    lower_.w_ih_t = with_bias(lower_.w_ih_t, lower_.bias);
-  }
+  if (m.lower_) lower_ = prepare(m.lower_);
   upper_ = prepare(m.upper_);
+  // upper input rows: attended features, then actions, then the bias
   upper_w_att_t_ = upper_.w_ih_t.narrow(0, 0, kChannels).contiguous();
-  upper_w_act_t_ = with_bias(upper_.w_ih_t.narrow(0, kChannels, m.config_.action_embedding), upper_.bias);
+  upper_w_act_t_ = upper_.w_ih_t.narrow(0, kChannels, m.config_.action_embedding + 1).contiguous();
 }
 
 void RolloutEngine::encode(const torch::Tensor& image) {

@@ -368,7 +368,6 @@ std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, cons
   SampleSet s = build_samples(dataset::Dataset::open(data_dir), mc, rng);
   check_compatible(s, ck.camera_K, ck.camera_T_robot_camera, ck.class_names);
   TcvaModel model = ck.model;
-  model->eval();
   torch::NoGradGuard no_grad;
   const CameraGeometry& g = model->camera();
   const std::size_t frame = static_cast<std::size_t>(s.height) * s.width * 3;

@@ -60,10 +60,8 @@ dataset::ShardAttributes attributes_for(const TcvaConfig& c, const worldgen::Wor
   a.control_rate = c.sim.control_rate;
   a.physics_rate = c.sim.physics_rate;
   render::Camera cam(c.camera);
-  for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) a.camera_K.push_back(cam.K()(r, k));
-  for (int r = 0; r < 4; ++r)
-    for (int k = 0; k < 4; ++k) a.camera_T_robot_camera.push_back(cam.T_robot_camera().matrix()(r, k));
+  a.camera_K = cam.K_row_major();
+  a.camera_T_robot_camera = cam.T_robot_camera_row_major();
   a.image_height = c.camera.height;
   a.image_width = c.camera.width;
   for (const auto& cls : w.classes()) a.class_names.push_back(cls.name);

@@ -53,14 +53,6 @@ struct Frame {
 
 constexpr int kStripScale = 4;
 
-cv::Mat to_bgr_scaled(const render::Image& img) {
-  cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<std::uint8_t*>(img.rgb.data()));
-  cv::Mat bgr, big;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  cv::resize(bgr, big, cv::Size(), kStripScale, kStripScale, cv::INTER_NEAREST);
-  return big;
-}
-
 // robot-frame points of a rollout: the model's attention points when it has
 // them, else a kinematic bicycle at the current speed
 std::vector<Eigen::Vector3d> rollout_points(const plan::Rollout& r, const TcvaConfig& c, double speed) {
@@ -88,7 +80,8 @@ std::vector<Eigen::Vector3d> rollout_points(const plan::Rollout& r, const TcvaCo
 // a first-person frame with the best rollouts projected into it (paper fig. 7)
 cv::Mat strip_frame(const render::Image& img, const std::vector<plan::Rollout>& top, const render::Camera& cam, const TcvaConfig& c,
                     double speed, int step) {
-  cv::Mat big = to_bgr_scaled(img);
+  cv::Mat big;
+  cv::resize(to_bgr(img), big, cv::Size(), kStripScale, kStripScale, cv::INTER_NEAREST);
   for (int k = static_cast<int>(top.size()) - 1; k >= 0; --k) {
     std::vector<cv::Point> line;
     for (const auto& p : rollout_points(top[k], c, speed))
@@ -383,10 +376,8 @@ nlohmann::json bench_plan(const TcvaConfig& c, const std::vector<int>& hidden, i
   o.repeats = repeats;
   o.image_height = c.camera.height;
   o.image_width = c.camera.width;
-  for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) o.camera_K.push_back(cam.K()(r, k));
-  for (int r = 0; r < 4; ++r)
-    for (int k = 0; k < 4; ++k) o.camera_T_robot_camera.push_back(cam.T_robot_camera().matrix()(r, k));
+  o.camera_K = cam.K_row_major();
+  o.camera_T_robot_camera = cam.T_robot_camera_row_major();
   nlohmann::json j = nlohmann::json::array();
   for (int h : hidden) {
     learn::ModelConfig m = c.model;

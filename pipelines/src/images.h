@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tcva/files/files.h"
+#include "tcva/render/renderer.h"
 
 namespace tcva::pipelines {
 
@@ -17,6 +18,14 @@ inline void write_png(const std::string& path, const cv::Mat& image) {
   std::vector<uchar> png;
   if (!cv::imencode(".png", image, png)) throw std::runtime_error("cannot encode " + path);
   files::write_atomic(path, std::string(png.begin(), png.end()));
+}
+
+// a rendered RGB frame as an OpenCV BGR image (a copy)
+inline cv::Mat to_bgr(const render::Image& img) {
+  cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<std::uint8_t*>(img.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  return bgr;
 }
 
 // equal-sized tiles in rows of `cols`, the last row padded with black

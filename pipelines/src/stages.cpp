@@ -43,13 +43,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-cv::Mat to_bgr(const render::Image& img) {
-  cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<std::uint8_t*>(img.rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  return bgr;
-}
-
 // stage stamps: a stage is skipped when its stamp holds the digest of its inputs
 bool up_to_date(const fs::path& run, const std::string& stage, const std::string& key) {
   return files::read((run / "stages" / (stage + ".done")).string()) == key + "\n";

@@ -99,7 +99,7 @@ PlanOutput Planner::plan(const PlanInput& in, Rng& rng) {
   p.model->observe(image);
   const int H = p.model->horizon();
   p.cem.set_fixed(1, in.throttle);
-  if (p.config.lock != "joint") p.cem.set_fixed(2, p.config.lock == "on" || (p.config.lock == "two_stage" && in.lock_now) ? 1 : 0);
+  if (p.config.lock != "joint") p.cem.set_fixed(2, lock_dim(p.config.lock, in.lock_now).value);
   ModelObjective objective{*p.model, p.reward, ctx, H};
   CemResult r = p.cem.optimize(std::ref(objective), rng, p.config.top_rollouts);
 

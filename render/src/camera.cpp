@@ -53,4 +53,18 @@ Eigen::Matrix4d Camera::gl_projection() const {
   return P;
 }
 
+std::vector<double> Camera::K_row_major() const {
+  std::vector<double> v;
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) v.push_back(K_(r, k));
+  return v;
+}
+
+std::vector<double> Camera::T_robot_camera_row_major() const {
+  std::vector<double> v;
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) v.push_back(T_robot_camera_.matrix()(r, k));
+  return v;
+}
+
 }  // namespace tcva::render

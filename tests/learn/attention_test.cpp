@@ -8,12 +8,7 @@ namespace tcva::learn {
 namespace {
 
 CameraGeometry geometry_of(const render::Camera& cam, double ground_z) {
-  std::vector<double> K, T;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) K.push_back(cam.K()(r, c));
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) T.push_back(cam.T_robot_camera().matrix()(r, c));
-  return CameraGeometry::from(K, T, cam.height(), cam.width(), 8, ground_z);
+  return CameraGeometry::from(cam.K_row_major(), cam.T_robot_camera_row_major(), cam.height(), cam.width(), 8, ground_z);
 }
 
 render::CameraConfig tilted_camera() {

@@ -10,7 +10,7 @@
 //    the masks with it;
 //  - the Gaussian masks are built from separable row and column factors;
 //  - the g gate's weights are doubled once, so that one sigmoid serves all
-//    four gates (tanh x = 2 sigmoid(2x) - 1), and tanh c is a sigmoid too;
+//    four gates (tanh x = 2 sigmoid(2x) - 1);
 //  - biases ride in the action products as a column of ones (broadcast adds
 //    ran unvectorised).
 // Masks are not returned (Prediction::masks stays undefined).
@@ -31,7 +31,8 @@ class RolloutEngine {
 
  private:
   struct Lstm {
-    torch::Tensor w_ih_t, w_hh_t, bias;  // transposed weights [in, 4h], [h, 4h]; b_ih + b_hh [4h]; g gate doubled
+    // transposed, g gate doubled: [in + 1, 4h] with b_ih + b_hh as the last row, and [h, 4h]
+    torch::Tensor w_ih_t, w_hh_t;
   };
   TcvaModel model_;
   Lstm lower_, upper_;

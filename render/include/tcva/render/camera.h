@@ -9,6 +9,7 @@
 // Robot frame: x forward, y left, z up (see physics::VehicleSim).
 #include <Eigen/Geometry>
 #include <optional>
+#include <vector>
 
 #include "tcva/schema/spec.h"
 
@@ -58,6 +59,9 @@ class Camera {
   // pose of the camera frame in the robot frame (extrinsics: its inverse)
   const Eigen::Isometry3d& T_robot_camera() const { return T_robot_camera_; }
   Eigen::Isometry3d T_camera_robot() const { return T_robot_camera_.inverse(); }
+  // K (9 values) and T_robot_camera (16 values) row-major, the form datasets and checkpoints record
+  std::vector<double> K_row_major() const;
+  std::vector<double> T_robot_camera_row_major() const;
 
   // pixel of a point given in the robot frame; empty when behind the camera
   std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& p_robot) const;
