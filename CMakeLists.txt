@@ -10,6 +10,10 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TCVA_BUILD_TESTS "build the GoogleTest suite" ON)
+# the instruction set of the planner's LSTM kernel (learn/src/lstm_kernel.cpp);
+# empty builds it for the compiler's default x86-64 (its cell loop measured
+# 3.7x slower here)
+set(TCVA_KERNEL_ARCH native CACHE STRING "-march= of the planner's LSTM kernel")
 
 # every dependency comes from a Debian 12 package (scripts/setup.sh installs them)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -28,6 +32,15 @@ find_package(Torch REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 # a plain find_package(NLopt) finds the C library; the C++ one lives in cmake/nlopt_cxx
 find_package(NLopt CONFIG REQUIRED PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)
+# oneDNN (libdnnl-dev, the same 2.6 that LibTorch links) for the planner's
+# products: its C API only, found directly since its CMake config insists on
+# OpenCL, which the C API does not need
+find_path(DNNL_INCLUDE_DIR oneapi/dnnl/dnnl.h REQUIRED)
+find_library(DNNL_LIBRARY NAMES dnnl REQUIRED)
+add_library(tcva::dnnl INTERFACE IMPORTED)
+target_include_directories(tcva::dnnl INTERFACE ${DNNL_INCLUDE_DIR})
+target_link_libraries(tcva::dnnl INTERFACE ${DNNL_LIBRARY})
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # the git commit is recorded in run folders and dataset attributes
 execute_process(COMMAND git rev-parse --short=12 HEAD

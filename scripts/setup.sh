@@ -10,7 +10,7 @@ packages=(
   libbullet-dev libeigen3-dev libopencv-dev
   libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
-  libtorch-dev libopenblas0-openmp libhdf5-dev libnlopt-cxx-dev
+  libtorch-dev libopenblas0-openmp libdnnl-dev libhdf5-dev libnlopt-cxx-dev
   libssl-dev python3-h5py
   libgtest-dev libgmock-dev libbenchmark-dev
 )

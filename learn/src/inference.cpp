@@ -2,32 +2,46 @@
 
 #include <cmath>
 
+#include "tcva/learn/lstm_kernel.h"
+
 namespace tcva::learn {
 
 namespace {
 
 constexpr std::int64_t kChannels = 64;  // feature map channels (model.cpp)
 
-// rows [2h, 3h) of a gate-stacked tensor doubled: sigmoid(2x) gives tanh x = 2 sigmoid(2x) - 1
-torch::Tensor double_g_gate(const torch::Tensor& w, std::int64_t h) {
-  torch::Tensor out = w.detach().clone();
-  out.narrow(0, 2 * h, h).mul_(2);
-  return out;
+// [W_ih^T; b_ih + b_hh; W_hh^T] of a one-layer LSTM, [in + 1 + h, 4h] contiguous
+torch::Tensor stacked_weights(torch::nn::LSTM& lstm) {
+  auto p = lstm->named_parameters();
+  const torch::Tensor bias = (p["bias_ih_l0"] + p["bias_hh_l0"]).unsqueeze(0);
+  return torch::cat({p["weight_ih_l0"].t(), bias, p["weight_hh_l0"].t()}, 0).contiguous();
 }
 
-// one LSTM cell update from pre-activation gates [N, 4h] (g gate doubled);
-// c is updated in place, the new h written into h_out. Measured per
-// [2048, 64] step on 2 cores: any broadcast (a bias row added to the gates)
-// ran unvectorised and cost 0.3 ms, so biases ride in the action product as
-// a column of ones; tanh cost 4x more per element than sigmoid, hence
-// tanh x = 2 sigmoid(2x) - 1.
-void cell(torch::Tensor& gates, torch::Tensor& c, torch::Tensor& tmp, torch::Tensor& h_out, std::int64_t h) {
-  gates.sigmoid_();
-  const torch::Tensor i = gates.narrow(1, 0, h), f = gates.narrow(1, h, h), g = gates.narrow(1, 2 * h, h), o = gates.narrow(1, 3 * h, h);
-  // c' = f c + i (2 s_g - 1)
-  c.mul_(f).addcmul_(i, g, 2.0).sub_(i);
-  at::tanh_out(tmp, c);
-  at::mul_out(h_out, o, tmp);
+// x [H + 1, N, in + h] of one LSTM pass: the inputs of every step ([features |] actions | 1) and h_0
+torch::Tensor pass_input(const torch::Tensor& a, std::int64_t features, const torch::Tensor& h0, std::int64_t hidden) {
+  const std::int64_t H = a.size(0), N = a.size(1), Ea = a.size(2), in = features + Ea + 1;
+  torch::Tensor x = torch::empty({H + 1, N, in + hidden});
+  torch::Tensor steps = x.narrow(0, 0, H);
+  steps.narrow(-1, features, Ea).copy_(a);
+  steps.narrow(-1, features + Ea, 1).fill_(1.0f);
+  x[0].narrow(-1, in, hidden).copy_(h0.expand({N, hidden}));
+  return x;
+}
+
+// runs one LSTM over x, returns the hidden states [H, N, h] (a view into x)
+torch::Tensor run_pass(torch::Tensor& x, const torch::Tensor& weights, const torch::Tensor& c0, std::int64_t hidden) {
+  const std::int64_t H = x.size(0) - 1, N = x.size(1), in = x.size(2) - hidden;
+  torch::Tensor c = c0.expand({N, hidden}).contiguous();
+  kernel::LstmPass p;
+  p.weights = weights.data_ptr<float>();
+  p.inputs = in;
+  p.hidden = hidden;
+  p.steps = H;
+  p.rows = N;
+  p.x = x.data_ptr<float>();
+  p.c = c.data_ptr<float>();
+  kernel::run_lstm(p);
+  return x.narrow(0, 1, H).narrow(-1, in, hidden);
 }
 
 }  // namespace
@@ -35,21 +49,8 @@ void cell(torch::Tensor& gates, torch::Tensor& c, torch::Tensor& tmp, torch::Ten
 RolloutEngine::RolloutEngine(TcvaModel model) : model_(std::move(model)) {
   torch::NoGradGuard no_grad;
   TcvaModelImpl& m = *model_;
-  const std::int64_t h = m.config_.hidden;
-  // [W_ih^T; b_ih + b_hh]: the bias is the last input row, met by the actions' column of ones
-  auto prepare = [&](torch::nn::LSTM& l) {
-    auto p = l->named_parameters();
-    Lstm o;
-    const torch::Tensor bias = (p["bias_ih_l0"] + p["bias_hh_l0"]).unsqueeze(1);  // [4h, 1]
-    o.w_ih_t = double_g_gate(torch::cat({p["weight_ih_l0"], bias}, 1), h).t().contiguous();
-    o.w_hh_t = double_g_gate(p["weight_hh_l0"], h).t().contiguous();
-    return o;
-  };
-  if (m.lower_) lower_ = prepare(m.lower_);
-  upper_ = prepare(m.upper_);
-  // upper input rows: attended features, then actions, then the bias
-  upper_w_att_t_ = upper_.w_ih_t.narrow(0, 0, kChannels).contiguous();
-  upper_w_act_t_ = upper_.w_ih_t.narrow(0, kChannels, m.config_.action_embedding + 1).contiguous();
+  if (m.lower_) lower_w_ = stacked_weights(m.lower_);
+  upper_w_ = stacked_weights(m.upper_);  // rows: attended features, actions, bias, hidden
 }
 
 void RolloutEngine::encode(const torch::Tensor& image) {
@@ -72,13 +73,12 @@ void RolloutEngine::encode(const torch::Tensor& image) {
     upper_h0_ = torch::zeros({1, h});
     upper_c0_ = torch::zeros({1, h});
   }
-  const torch::Tensor f = encoding_.features[0];  // [G, C]
+  features_ = encoding_.features[0].contiguous();  // [G, C]
   if (m.config_.type == "no_attention") {
     // the mean feature's gates are the same every step: fold them into the bias row
-    no_attention_w_act_t_ = upper_w_act_t_.clone();
-    no_attention_w_act_t_[-1] += torch::matmul(f.mean(0), upper_w_att_t_);
-  } else {
-    feature_gates_ = torch::matmul(f, upper_w_att_t_);  // [G, 4h]
+    const std::int64_t Ea = m.config_.action_embedding;
+    no_attention_upper_w_ = upper_w_.narrow(0, kChannels, upper_w_.size(0) - kChannels).clone();
+    no_attention_upper_w_[Ea] += torch::matmul(features_.mean(0), upper_w_.narrow(0, 0, kChannels));
   }
 }
 
@@ -88,27 +88,19 @@ Prediction RolloutEngine::rollout(const torch::Tensor& actions) {
   const ModelConfig& c = m.config_;
   if (!encoding_.features.defined()) throw std::invalid_argument("RolloutEngine::rollout before encode");
   const std::int64_t N = actions.size(0), H = actions.size(1), h = c.hidden;
-  // time-major [H, N, ...] throughout: each step's slice is contiguous
-  const torch::Tensor a_only = m.action2_(torch::relu(m.action1_(actions.transpose(0, 1).contiguous())));  // [H, N, Ea]
-  // a column of ones carries the biases through the action products
-  const torch::Tensor a = torch::cat({a_only, torch::ones({H, N, 1})}, -1);  // [H, N, Ea + 1]
-  torch::Tensor gates = torch::empty({N, 4 * h}), tmp = torch::empty({N, h});
+  // time-major [H, N, ...] throughout: each step's rows are contiguous
+  const torch::Tensor a = m.action2_(torch::relu(m.action1_(actions.transpose(0, 1).contiguous())));  // [H, N, Ea]
+  const bool attention = c.type != "no_attention";
+  const std::int64_t features = attention ? kChannels : 0;
+  torch::Tensor upper_x = pass_input(a, features, upper_h0_, h);
   Prediction out;
 
-  // lower LSTM over the whole horizon, then every mask at once
-  torch::Tensor masks;  // [H, N, G]
-  if (c.type != "no_attention") {
-    torch::Tensor hs = torch::empty({H, N, h});
-    torch::Tensor cs = lower_c0_.expand({N, h}).contiguous();
-    torch::Tensor prev = lower_h0_.expand({N, h}).contiguous();
-    for (std::int64_t t = 0; t < H; ++t) {
-      at::mm_out(gates, a[t], lower_.w_ih_t);
-      gates.addmm_(prev, lower_.w_hh_t);
-      torch::Tensor next = hs[t];
-      cell(gates, cs, tmp, next, h);
-      prev = next;
-    }
-    torch::Tensor o = m.attention_head_(hs);  // [H, N, 3 or G]
+  if (attention) {
+    // lower LSTM over the whole horizon, then every mask at once
+    torch::Tensor lower_x = pass_input(a, 0, lower_h0_, h);
+    const torch::Tensor hs = run_pass(lower_x, lower_w_, lower_c0_, h);
+    const torch::Tensor o = m.attention_head_(hs);  // [H, N, 3 or G]
+    torch::Tensor masks;                            // [H, N, G]
     if (c.type == "trajectory_attention") {
       const CameraGeometry& g = m.camera_;
       const torch::Tensor xy = o.narrow(-1, 0, 2);
@@ -126,24 +118,14 @@ Prediction RolloutEngine::rollout(const torch::Tensor& actions) {
     } else {
       masks = torch::softmax(o, -1);
     }
+    // pooled features of every step, written into the upper LSTM's input columns
+    masks = masks.contiguous();
+    const std::int64_t G = features_.size(0);
+    kernel::gemm(H * N, kChannels, G, masks.data_ptr<float>(), G, features_.data_ptr<float>(), kChannels, upper_x.data_ptr<float>(),
+                 upper_x.size(2));
   }
 
-  // upper LSTM: attended features enter through masks x (F W_att^T)
-  torch::Tensor hs = torch::empty({H, N, h});
-  torch::Tensor cs = upper_c0_.expand({N, h}).contiguous();
-  torch::Tensor prev = upper_h0_.expand({N, h}).contiguous();
-  for (std::int64_t t = 0; t < H; ++t) {
-    if (masks.defined()) {
-      at::mm_out(gates, masks[t], feature_gates_);
-      gates.addmm_(a[t], upper_w_act_t_);
-    } else {
-      at::mm_out(gates, a[t], no_attention_w_act_t_);
-    }
-    gates.addmm_(prev, upper_.w_hh_t);
-    torch::Tensor next = hs[t];
-    cell(gates, cs, tmp, next, h);
-    prev = next;
-  }
+  const torch::Tensor hs = run_pass(upper_x, attention ? upper_w_ : no_attention_upper_w_, upper_c0_, h);
   for (auto& head : m.heads_) out.events.push_back(head(hs).transpose(0, 1));
   return out;
 }

@@ -14,6 +14,14 @@ namespace tcva::plan {
 
 namespace {
 
+// CEM ranks NaN last, so a model that predicts NaN everywhere would still
+// "plan": the first sample, blindly. Refuse instead.
+void require_finite(const CemResult& r, const char* stage) {
+  if (!std::isfinite(r.best_reward))
+    throw std::runtime_error(std::string("the ") + stage + " planner found no sequence with a finite reward (best " +
+                             std::to_string(r.best_reward) + "): the model's predictions are NaN or infinite");
+}
+
 ActionDim lock_dim(const std::string& mode, bool lock_now) {
   if (mode == "joint") return ActionDim::bernoulli();
   if (mode == "on") return ActionDim::fixed(1);
@@ -102,6 +110,7 @@ PlanOutput Planner::plan(const PlanInput& in, Rng& rng) {
   if (p.config.lock != "joint") p.cem.set_fixed(2, lock_dim(p.config.lock, in.lock_now).value);
   ModelObjective objective{*p.model, p.reward, ctx, H};
   CemResult r = p.cem.optimize(std::ref(objective), rng, p.config.top_rollouts);
+  require_finite(r, "steering");
 
   PlanOutput out;
   out.plan = r.best;
@@ -123,6 +132,7 @@ PlanOutput Planner::plan(const PlanInput& in, Rng& rng) {
       lock_objective(a, n, rewards);
     };
     CemResult lr = p.lock_cem.optimize(with_steering, rng);
+    require_finite(lr, "lock");
     out.lock = lr.best[2] > 0.5f;
     for (int t = 0; t < std::min(H, Hl); ++t) out.plan[t * 3 + 2] = lr.best[t * 3 + 2];
   }

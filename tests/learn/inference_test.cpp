@@ -12,6 +12,7 @@ using tcva::testing::default_geometry;
 struct Variant {
   std::string type;
   bool upper_init;
+  int hidden = 32;
 };
 
 class EngineMatchesModel : public ::testing::TestWithParam<Variant> {};
@@ -23,7 +24,7 @@ TEST_P(EngineMatchesModel, OnEveryOutput) {
   ModelConfig c;
   c.type = GetParam().type;
   c.upper_init_from_image = GetParam().upper_init;
-  c.hidden = 32;
+  c.hidden = GetParam().hidden;
   c.horizon = 7;
   const std::vector<EventInfo> events{{"turbulence_class", true, 3, 1}, {"collision", true, 2, 1}, {"delta_position", false, 0, 2}};
   TcvaModel model(c, events, default_geometry());
@@ -34,7 +35,8 @@ TEST_P(EngineMatchesModel, OnEveryOutput) {
     for (auto& p : model->parameters()) p.mul_(3);
   }
   torch::Tensor image = torch::randint(0, 255, {1, 72, 96, 3}).to(torch::kUInt8);
-  torch::Tensor actions = torch::rand({50, c.horizon, 3}) * 2 - 1;
+  // 300 rollouts: the kernel's row blocks of 128, the last one partial
+  torch::Tensor actions = torch::rand({300, c.horizon, 3}) * 2 - 1;
   RolloutEngine engine(model);
   engine.encode(image);
   Prediction fast = engine.rollout(actions);
@@ -51,17 +53,22 @@ TEST_P(EngineMatchesModel, OnEveryOutput) {
   }
   // and a change of one late action changes only that rollout's later predictions
   torch::Tensor changed = actions.clone();
-  changed[7][c.horizon - 1][0] = -changed[7][c.horizon - 1][0];
+  changed[207][c.horizon - 1][0] = -changed[207][c.horizon - 1][0];
   Prediction moved = engine.rollout(changed);
-  EXPECT_LT((moved.events[0][6] - fast.events[0][6]).abs().max().item<double>(), 1e-6);
-  EXPECT_LT((moved.events[0][7].narrow(0, 0, c.horizon - 1) - fast.events[0][7].narrow(0, 0, c.horizon - 1)).abs().max().item<double>(), 1e-6);
-  EXPECT_GT((moved.events[0][7][c.horizon - 1] - fast.events[0][7][c.horizon - 1]).abs().max().item<double>(), 1e-6);
+  EXPECT_TRUE(torch::equal(moved.events[0][206], fast.events[0][206]));
+  EXPECT_TRUE(torch::equal(moved.events[0][207].narrow(0, 0, c.horizon - 1), fast.events[0][207].narrow(0, 0, c.horizon - 1)));
+  EXPECT_GT((moved.events[0][207][c.horizon - 1] - fast.events[0][207][c.horizon - 1]).abs().max().item<double>(), 1e-6);
+  // and the same actions give the same bytes
+  EXPECT_TRUE(torch::equal(engine.rollout(actions).events[0], fast.events[0]));
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, EngineMatchesModel,
                          ::testing::Values(Variant{"trajectory_attention", true}, Variant{"trajectory_attention", false},
+                                           Variant{"trajectory_attention", true, 20},
                                            Variant{"self_attention", true}, Variant{"no_attention", true}),
-                         [](const auto& info) { return info.param.type + (info.param.upper_init ? "" : "_no_upper_init"); });
+                         [](const auto& info) {
+                           return info.param.type + (info.param.upper_init ? "" : "_no_upper_init") + "_hidden" + std::to_string(info.param.hidden);
+                         });
 
 }  // namespace
 }  // namespace tcva::learn

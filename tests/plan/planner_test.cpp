@@ -184,6 +184,23 @@ TEST(Planner, RefusesRewardsTheModelCannotScore) {
   }
 }
 
+TEST(Planner, RefusesAModelThatPredictsNaN) {
+  auto model = std::make_unique<StandIn>(kTerrainCollision, 8, [](const torch::Tensor& a) {
+    learn::Prediction p;
+    p.events.push_back(logits(torch::full_like(lateral(a), std::nanf(""))));
+    p.events.push_back(logits(torch::full_like(lateral(a), -10)));
+    return p;
+  });
+  Planner planner(offroad_config(), std::move(model));
+  Rng rng(1);
+  try {
+    planner.plan(input(), rng);
+    FAIL() << "planned on NaN predictions";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("NaN"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Rewards, OffroadMatchesEquationEleven) {
   // one rollout, one step: p(class 1 of 3) = 1, p(collision) = 0.25 -> -(0.75 * 1 + 0.25 * 3)
   learn::Prediction p;

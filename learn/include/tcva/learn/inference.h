@@ -2,17 +2,15 @@
 // the model's rollout specialised for planning: one image, N action
 // sequences, no gradients. It computes what TcvaModel::rollout computes (the
 // tests hold them to float rounding), restructured for speed on a CPU:
-//  - both LSTMs run step by step on cache-sized [N, 4h] gate buffers, with
-//    the input, attention and hidden products accumulated into them (addmm)
-//    instead of materialising [N*H, 4h] input projections;
-//  - the upper LSTM's input weights are applied to the feature map once per
-//    image (F W^T, [G, 4h]), so pooling and projecting become one product of
-//    the masks with it;
+//  - both LSTMs run on raw buffers (learn/src/lstm_kernel.h): oneDNN's sgemm
+//    on one [input_t | h_{t-1}] product per step, a fused vectorised cell,
+//    and rows in independent blocks, one thread each, through every step;
+//  - the lower LSTM runs over the whole horizon first, then every step's
+//    mask is made and pooled in one product written straight into the upper
+//    LSTM's input rows;
 //  - the Gaussian masks are built from separable row and column factors;
-//  - the g gate's weights are doubled once, so that one sigmoid serves all
-//    four gates (tanh x = 2 sigmoid(2x) - 1);
-//  - biases ride in the action products as a column of ones (broadcast adds
-//    ran unvectorised).
+//  - biases ride in the products as a column of ones; for the no-attention
+//    model the mean feature's gates are folded into that bias row per image.
 // Masks are not returned (Prediction::masks stays undefined).
 #include <torch/torch.h>
 
@@ -30,18 +28,13 @@ class RolloutEngine {
   const TcvaModel& model() const { return model_; }
 
  private:
-  struct Lstm {
-    // transposed, g gate doubled: [in + 1, 4h] with b_ih + b_hh as the last row, and [h, 4h]
-    torch::Tensor w_ih_t, w_hh_t;
-  };
   TcvaModel model_;
-  Lstm lower_, upper_;
-  // upper input weights split: attended features [C, 4h], actions with the bias row [Ea + 1, 4h]
-  torch::Tensor upper_w_att_t_, upper_w_act_t_;
+  // [W_ih^T; b_ih + b_hh; W_hh^T] ([in + 1 + h, 4h]); the upper input is [attended features | actions]
+  torch::Tensor lower_w_, upper_w_;
   // per image
   Encoding encoding_;
-  torch::Tensor feature_gates_;          // [G, 4h] = F W_att^T (attention models)
-  torch::Tensor no_attention_w_act_t_;   // upper_w_act_t_ with the mean feature's gates in its bias row
+  torch::Tensor features_;                 // [G, C] contiguous
+  torch::Tensor no_attention_upper_w_;     // upper_w_ without the feature rows, the mean feature's gates in its bias row
   torch::Tensor lower_h0_, lower_c0_, upper_h0_, upper_c0_;  // [1, h]
 };
 

@@ -1,0 +1,36 @@
+#pragma once
+// the planner's LSTM recurrence on raw float buffers (no torch): oneDNN's
+// sgemm for the gate products and one fused loop for the cell, with rows
+// (rollouts) processed in independent blocks, one OpenMP thread per block,
+// through every step. A block's gates stay in cache between the product and
+// the cell, and no thread waits for another until the pass ends.
+// Its source is compiled apart with -O3 -ffast-math -march=<TCVA_KERNEL_ARCH>
+// (CMake), so that exp and tanh vectorise through glibc's libmvec; it holds
+// nothing else, and -ffast-math never reaches the link (no FTZ/DAZ elsewhere).
+#include <cstdint>
+
+namespace tcva::learn::kernel {
+
+struct LstmPass {
+  // [inputs + hidden, 4 hidden] row-major, gates i, f, g, o (PyTorch's order):
+  // the input rows (a bias row among them meets a column of ones), then W_hh^T
+  const float* weights = nullptr;
+  std::int64_t inputs = 0;  // input columns of x, before the hidden state
+  std::int64_t hidden = 0;
+  std::int64_t steps = 0;
+  std::int64_t rows = 0;
+  // [steps + 1, rows, inputs + hidden]: step t's row is [input_t | h_{t-1}].
+  // The caller fills every step's inputs and step 0's h; the pass writes h_t
+  // into step t + 1's hidden columns.
+  float* x = nullptr;
+  // [rows, hidden]: the initial cell state, left holding the last one
+  float* c = nullptr;
+};
+
+void run_lstm(const LstmPass& pass);
+
+// C[m, n] (ldc) = A[m, k] (lda) B[k, n] (ldb), row-major, on all OpenMP threads
+void gemm(std::int64_t m, std::int64_t n, std::int64_t k, const float* a, std::int64_t lda, const float* b, std::int64_t ldb, float* c,
+          std::int64_t ldc);
+
+}  // namespace tcva::learn::kernel

@@ -1,0 +1,75 @@
+#include "tcva/learn/lstm_kernel.h"
+
+#include <oneapi/dnnl/dnnl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace tcva::learn::kernel {
+
+namespace {
+
+// rows per block: a [128, 4h] gate block stays in L2 up to h = 256
+constexpr std::int64_t kBlock = 128;
+
+void check(dnnl_status_t s, const char* what) {
+  if (s != dnnl_success) throw std::runtime_error(std::string("oneDNN ") + what + " failed with status " + std::to_string(static_cast<int>(s)));
+}
+
+// under -ffast-math exp(-x) must stay finite: exp(90) overflows, and the
+// vectorised 1 / (1 + inf) came out NaN (measured); sigmoid(-80) is 2e-35
+inline float sigmoid(float x) { return 1.0f / (1.0f + std::exp(-std::clamp(x, -80.0f, 80.0f))); }
+
+// c' = s(f) c + s(i) tanh(g); h' = s(o) tanh(c'), for one block of rows
+void cell(const float* __restrict gates, float* __restrict c, float* __restrict h_out, std::int64_t rows, std::int64_t h, std::int64_t ld_h) {
+  for (std::int64_t r = 0; r < rows; ++r) {
+    const float* g = gates + r * 4 * h;
+    float* cr = c + r * h;
+    float* hr = h_out + r * ld_h;
+#pragma omp simd
+    for (std::int64_t j = 0; j < h; ++j) {
+      const float c_next = sigmoid(g[h + j]) * cr[j] + sigmoid(g[j]) * std::tanh(g[2 * h + j]);
+      cr[j] = c_next;
+      hr[j] = sigmoid(g[3 * h + j]) * std::tanh(c_next);
+    }
+  }
+}
+
+}  // namespace
+
+void run_lstm(const LstmPass& p) {
+  const std::int64_t h = p.hidden, k = p.inputs + p.hidden, blocks = (p.rows + kBlock - 1) / kBlock;
+  const std::int64_t step_stride = p.rows * k;
+  // first error of any thread, rethrown after the parallel region
+  dnnl_status_t status = dnnl_success;
+#pragma omp parallel
+  {
+    std::vector<float> gates(static_cast<std::size_t>(kBlock * 4 * h));
+#pragma omp for schedule(static)
+    for (std::int64_t b = 0; b < blocks; ++b) {
+      const std::int64_t r0 = b * kBlock, rows = std::min(kBlock, p.rows - r0);
+      for (std::int64_t t = 0; t < p.steps; ++t) {
+        float* x = p.x + t * step_stride + r0 * k;
+        // inside a parallel region oneDNN runs the product on this thread alone
+        const dnnl_status_t s = dnnl_sgemm('N', 'N', rows, 4 * h, k, 1.0f, x, k, p.weights, 4 * h, 0.0f, gates.data(), 4 * h);
+        if (s != dnnl_success) {
+#pragma omp critical
+          status = s;
+          break;
+        }
+        cell(gates.data(), p.c + r0 * h, x + step_stride + p.inputs, rows, h, k);
+      }
+    }
+  }
+  check(status, "sgemm in the LSTM pass");
+}
+
+void gemm(std::int64_t m, std::int64_t n, std::int64_t k, const float* a, std::int64_t lda, const float* b, std::int64_t ldb, float* c,
+          std::int64_t ldc) {
+  check(dnnl_sgemm('N', 'N', m, n, k, 1.0f, a, lda, b, ldb, 0.0f, c, ldc), "sgemm");
+}
+
+}  // namespace tcva::learn::kernel
