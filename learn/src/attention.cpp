@@ -49,13 +49,13 @@ torch::Tensor pixels_to_grid(const torch::Tensor& uv, const CameraGeometry& g) {
 
 torch::Tensor gaussian_mask(const torch::Tensor& grid_xy, const torch::Tensor& log_sigma2, int grid_h, int grid_w) {
   auto opts = grid_xy.options();
-  torch::Tensor cols = torch::arange(grid_w, opts).repeat({grid_h});                         // j of each cell
-  torch::Tensor rows = torch::arange(grid_h, opts).repeat_interleave(grid_w);                // i of each cell
-  torch::Tensor du = grid_xy.narrow(-1, 0, 1) - cols;                                        // [..., G]
-  torch::Tensor dv = grid_xy.narrow(-1, 1, 1) - rows;
-  torch::Tensor ls = log_sigma2.unsqueeze(-1);
-  torch::Tensor inv_var = torch::exp(-ls);
-  return torch::exp(-0.5 * (du * du + dv * dv) * inv_var) * inv_var / (2 * M_PI);
+  // exp(-(du^2 + dv^2) / 2 sigma^2) / (2 pi sigma^2) = row factor x column factor
+  torch::Tensor inv_var = torch::exp(-log_sigma2).unsqueeze(-1);              // [..., 1]
+  torch::Tensor du = grid_xy.narrow(-1, 0, 1) - torch::arange(grid_w, opts);  // [..., grid_w]
+  torch::Tensor dv = grid_xy.narrow(-1, 1, 1) - torch::arange(grid_h, opts);  // [..., grid_h]
+  torch::Tensor col = torch::exp(-0.5 * du.square() * inv_var);
+  torch::Tensor row = torch::exp(-0.5 * dv.square() * inv_var) * inv_var / (2 * M_PI);
+  return (row.unsqueeze(-1) * col.unsqueeze(-2)).flatten(-2);  // cells row-major
 }
 
 torch::Tensor pool(const torch::Tensor& masks, const torch::Tensor& features) { return torch::matmul(masks, features); }

@@ -8,8 +8,6 @@ namespace tcva::learn {
 
 namespace {
 
-constexpr std::int64_t kChannels = 64;  // feature map channels (model.cpp)
-
 // [W_ih^T; b_ih + b_hh; W_hh^T] of a one-layer LSTM, [in + 1 + h, 4h] contiguous
 torch::Tensor stacked_weights(torch::nn::LSTM& lstm) {
   auto p = lstm->named_parameters();
@@ -58,8 +56,8 @@ void RolloutEngine::encode(const torch::Tensor& image) {
   TcvaModelImpl& m = *model_;
   if (image.size(0) != 1) throw std::invalid_argument("RolloutEngine encodes one image at a time");
   const std::int64_t h = m.config_.hidden;
-  encoding_ = m.encode(image);
-  const torch::Tensor& e = encoding_.embedding;  // [1, E]
+  const Encoding enc = m.encode(image);
+  const torch::Tensor& e = enc.embedding;  // [1, E]
   if (m.lower_) {
     torch::Tensor init = m.lower_init_(e);
     lower_h0_ = init.narrow(1, 0, h);
@@ -73,12 +71,12 @@ void RolloutEngine::encode(const torch::Tensor& image) {
     upper_h0_ = torch::zeros({1, h});
     upper_c0_ = torch::zeros({1, h});
   }
-  features_ = encoding_.features[0].contiguous();  // [G, C]
+  features_ = enc.features[0].contiguous();  // [G, C]
   if (m.config_.type == "no_attention") {
     // the mean feature's gates are the same every step: fold them into the bias row
-    const std::int64_t Ea = m.config_.action_embedding;
-    no_attention_upper_w_ = upper_w_.narrow(0, kChannels, upper_w_.size(0) - kChannels).clone();
-    no_attention_upper_w_[Ea] += torch::matmul(features_.mean(0), upper_w_.narrow(0, 0, kChannels));
+    const std::int64_t C = features_.size(1), Ea = m.config_.action_embedding;
+    no_attention_upper_w_ = upper_w_.narrow(0, C, upper_w_.size(0) - C).clone();
+    no_attention_upper_w_[Ea] += torch::matmul(features_.mean(0), upper_w_.narrow(0, 0, C));
   }
 }
 
@@ -86,13 +84,12 @@ Prediction RolloutEngine::rollout(const torch::Tensor& actions) {
   torch::NoGradGuard no_grad;
   TcvaModelImpl& m = *model_;
   const ModelConfig& c = m.config_;
-  if (!encoding_.features.defined()) throw std::invalid_argument("RolloutEngine::rollout before encode");
-  const std::int64_t N = actions.size(0), H = actions.size(1), h = c.hidden;
+  if (!features_.defined()) throw std::invalid_argument("RolloutEngine::rollout before encode");
+  const std::int64_t N = actions.size(0), H = actions.size(1), h = c.hidden, G = features_.size(0), C = features_.size(1);
   // time-major [H, N, ...] throughout: each step's rows are contiguous
   const torch::Tensor a = m.action2_(torch::relu(m.action1_(actions.transpose(0, 1).contiguous())));  // [H, N, Ea]
   const bool attention = c.type != "no_attention";
-  const std::int64_t features = attention ? kChannels : 0;
-  torch::Tensor upper_x = pass_input(a, features, upper_h0_, h);
+  torch::Tensor upper_x = pass_input(a, attention ? C : 0, upper_h0_, h);
   Prediction out;
 
   if (attention) {
@@ -107,21 +104,13 @@ Prediction RolloutEngine::rollout(const torch::Tensor& actions) {
       const torch::Tensor ls = o.select(-1, 2).clamp_max(2 * std::log(c.sigma_max));
       out.attention_xy = xy.transpose(0, 1);
       out.log_sigma2 = ls.transpose(0, 1);
-      const torch::Tensor grid = pixels_to_grid(project_to_pixels(xy, g), g);  // [H, N, 2]
-      const torch::Tensor inv_var = torch::exp(-ls).unsqueeze(-1);               // [H, N, 1]
-      const torch::Tensor du = grid.narrow(-1, 0, 1) - torch::arange(g.grid_w, grid.options());
-      const torch::Tensor dv = grid.narrow(-1, 1, 1) - torch::arange(g.grid_h, grid.options());
-      // exp(-(du^2 + dv^2) / 2 sigma^2) / (2 pi sigma^2) = row factor x column factor
-      const torch::Tensor col = torch::exp(du.square().mul_(inv_var).mul_(-0.5));
-      const torch::Tensor row = torch::exp(dv.square().mul_(inv_var).mul_(-0.5)).mul_(inv_var).mul_(1.0 / (2 * M_PI));
-      masks = (row.unsqueeze(-1) * col.unsqueeze(-2)).view({H, N, g.grid_h * g.grid_w});
+      masks = gaussian_mask(pixels_to_grid(project_to_pixels(xy, g), g), ls, g.grid_h, g.grid_w);
     } else {
       masks = torch::softmax(o, -1);
     }
     // pooled features of every step, written into the upper LSTM's input columns
     masks = masks.contiguous();
-    const std::int64_t G = features_.size(0);
-    kernel::gemm(H * N, kChannels, G, masks.data_ptr<float>(), G, features_.data_ptr<float>(), kChannels, upper_x.data_ptr<float>(),
+    kernel::gemm(H * N, C, G, masks.data_ptr<float>(), G, features_.data_ptr<float>(), C, upper_x.data_ptr<float>(),
                  upper_x.size(2));
   }
 

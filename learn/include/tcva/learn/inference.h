@@ -2,13 +2,12 @@
 // the model's rollout specialised for planning: one image, N action
 // sequences, no gradients. It computes what TcvaModel::rollout computes (the
 // tests hold them to float rounding), restructured for speed on a CPU:
-//  - both LSTMs run on raw buffers (learn/src/lstm_kernel.h): oneDNN's sgemm
+//  - both LSTMs run on raw buffers (learn/lstm_kernel.h): oneDNN's sgemm
 //    on one [input_t | h_{t-1}] product per step, a fused vectorised cell,
 //    and rows in independent blocks, one thread each, through every step;
 //  - the lower LSTM runs over the whole horizon first, then every step's
 //    mask is made and pooled in one product written straight into the upper
 //    LSTM's input rows;
-//  - the Gaussian masks are built from separable row and column factors;
 //  - biases ride in the products as a column of ones; for the no-attention
 //    model the mean feature's gates are folded into that bias row per image.
 // Masks are not returned (Prediction::masks stays undefined).
@@ -32,8 +31,7 @@ class RolloutEngine {
   // [W_ih^T; b_ih + b_hh; W_hh^T] ([in + 1 + h, 4h]); the upper input is [attended features | actions]
   torch::Tensor lower_w_, upper_w_;
   // per image
-  Encoding encoding_;
-  torch::Tensor features_;                 // [G, C] contiguous
+  torch::Tensor features_;                 // [G, C] feature map, contiguous
   torch::Tensor no_attention_upper_w_;     // upper_w_ without the feature rows, the mean feature's gates in its bias row
   torch::Tensor lower_h0_, lower_c0_, upper_h0_, upper_c0_;  // [1, h]
 };
