@@ -5,11 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <type_traits>
 #include <nlohmann/json.hpp>
 
 #include "h5_util.h"
+#include "shard_layout.h"
 #include "tcva/files/files.h"
 
 namespace fs = std::filesystem;
@@ -72,14 +75,14 @@ ShardRecord from_json(const nlohmann::json& j) {
 }
 
 // the attributes every shard must carry
-const char* const kRequiredAttrs[] = {"format_version", "world_id", "world_seed", "shard_index", "shard_count",
-                                      "control_rate", "physics_rate", "camera_K", "camera_T_robot_camera",
-                                      "image_height", "image_width", "class_names", "action_names", "action_low",
-                                      "action_high", "turbulence_bins", "config_hash", "tcva_version", "git_commit",
-                                      "episodes", "samples"};
-const char* const kEpisodeDatasets[] = {"image", "action", "pose", "pose_after", "speed", "terrain", "terrain_now", "scenery_class",
-                                        "turbulence", "turbulence_class", "collision", "stuck", "slip", "slip_fraction",
-                                        "out_of_bounds", "flipped", "done"};
+// every root attribute a shard must have, in file order
+std::vector<std::string> required_attributes() {
+  std::vector<std::string> names{"format_version"};
+  ShardAttributes a;
+  visit_attributes(a, [&](const char* name, const auto&, std::initializer_list<std::size_t>) { names.emplace_back(name); });
+  names.insert(names.end(), {"episodes", "samples"});
+  return names;
+}
 
 // opens and checks one shard; throws DatasetError naming it
 ShardInfo inspect_shard(const fs::path& dir, const ShardRecord& rec, bool verify) {
@@ -96,34 +99,23 @@ ShardInfo inspect_shard(const fs::path& dir, const ShardRecord& rec, bool verify
   hid_t fid = H5Fopen(info.path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (fid < 0) throw DatasetError(where, "not a readable HDF5 file");
   h5::Handle file(fid, H5Fclose);
-  for (const char* a : kRequiredAttrs)
-    if (!h5::has_attr(file.id, a)) throw DatasetError(where, std::string("missing attribute '") + a + "'");
+  for (const std::string& a : required_attributes())
+    if (!h5::has_attr(file.id, a.c_str())) throw DatasetError(where, "missing attribute '" + a + "'");
   ShardAttributes& at = info.attributes;
   std::int64_t i64 = 0;
   h5::read_attr(file.id, "format_version", i64);
   if (i64 != kFormatVersion)
     throw DatasetError(where, "format_version " + std::to_string(i64) + ", this tcva reads " + std::to_string(kFormatVersion));
-  h5::read_attr(file.id, "world_id", at.world_id);
-  h5::read_attr(file.id, "world_seed", i64);
-  at.world_seed = static_cast<std::uint64_t>(i64);
-  h5::read_attr(file.id, "shard_index", at.shard_index);
-  h5::read_attr(file.id, "shard_count", at.shard_count);
-  h5::read_attr(file.id, "control_rate", at.control_rate);
-  h5::read_attr(file.id, "physics_rate", at.physics_rate);
-  h5::read_attr(file.id, "camera_K", at.camera_K);
-  h5::read_attr(file.id, "camera_T_robot_camera", at.camera_T_robot_camera);
-  h5::read_attr(file.id, "image_height", i64);
-  at.image_height = static_cast<int>(i64);
-  h5::read_attr(file.id, "image_width", i64);
-  at.image_width = static_cast<int>(i64);
-  h5::read_attr(file.id, "class_names", at.class_names);
-  h5::read_attr(file.id, "action_names", at.action_names);
-  h5::read_attr(file.id, "action_low", at.action_low);
-  h5::read_attr(file.id, "action_high", at.action_high);
-  h5::read_attr(file.id, "turbulence_bins", at.turbulence_bins);
-  h5::read_attr(file.id, "config_hash", at.config_hash);
-  h5::read_attr(file.id, "tcva_version", at.tcva_version);
-  h5::read_attr(file.id, "git_commit", at.git_commit);
+  visit_attributes(at, [&](const char* name, auto& field, std::initializer_list<std::size_t>) {
+    using T = std::decay_t<decltype(field)>;
+    if constexpr (std::is_same_v<T, std::uint64_t> || std::is_same_v<T, int>) {
+      std::int64_t v = 0;
+      h5::read_attr(file.id, name, v);
+      field = static_cast<T>(v);
+    } else {
+      h5::read_attr(file.id, name, field);
+    }
+  });
   if (at.camera_K.size() != 9 || at.camera_T_robot_camera.size() != 16)
     throw DatasetError(where, "camera_K must be 3x3 and camera_T_robot_camera 4x4");
   for (std::int64_t e = 0; e < rec.episodes; ++e) {
@@ -293,27 +285,12 @@ Episode Dataset::read_episode(std::size_t shard, std::size_t episode, bool with_
   const std::size_t T = e.speed.size();
   if (T == 0) throw DatasetError(where, "empty episode");
   if (with_images) read_array(g.id, where, "image", e.image, T * e.height * e.width * 3);
-  read_array(g.id, where, "action", e.action, T * kActionDims);
-  read_array(g.id, where, "pose", e.pose, T * kPoseDims);
-  read_array(g.id, where, "pose_after", e.pose_after, T * kPoseDims);
-  read_array(g.id, where, "terrain", e.terrain, T);
-  read_array(g.id, where, "terrain_now", e.terrain_now, T);
-  read_array(g.id, where, "scenery_class", e.scenery_class, T);
-  read_array(g.id, where, "turbulence", e.turbulence, T);
-  read_array(g.id, where, "turbulence_class", e.turbulence_class, T);
-  read_array(g.id, where, "collision", e.collision, T);
-  read_array(g.id, where, "stuck", e.stuck, T);
-  read_array(g.id, where, "slip", e.slip, T);
-  read_array(g.id, where, "slip_fraction", e.slip_fraction, T);
-  read_array(g.id, where, "out_of_bounds", e.out_of_bounds, T);
-  read_array(g.id, where, "flipped", e.flipped, T);
-  read_array(g.id, where, "done", e.done, T);
-  check_finite(e.action, where, "action");
-  check_finite(e.pose, where, "pose");
-  check_finite(e.pose_after, where, "pose_after");
-  check_finite(e.speed, where, "speed");
-  check_finite(e.turbulence, where, "turbulence");
-  check_finite(e.slip_fraction, where, "slip_fraction");
+  visit_arrays(e, [&](const char* name, auto& data, int per_step) {
+    if (std::strcmp(name, "speed") != 0) read_array(g.id, where, name, data, T * static_cast<std::size_t>(per_step));  // speed gave T
+  });
+  visit_arrays(e, [&](const char* name, const auto& data, int) {
+    if constexpr (std::is_same_v<typename std::decay_t<decltype(data)>::value_type, float>) check_finite(data, where, name);
+  });
   const auto K = static_cast<std::int32_t>(info.attributes.class_names.size());
   for (std::size_t k = 0; k < T; ++k) {
     if (e.terrain[k] < 0 || e.terrain[k] >= K || e.terrain_now[k] < 0 || e.terrain_now[k] >= K || e.scenery_class[k] < -1 ||

@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "h5_util.h"
+#include "shard_layout.h"
 #include "tcva/dataset/shard.h"
 
 namespace tcva::dataset {
@@ -45,24 +47,16 @@ ShardWriter::ShardWriter(const std::string& final_path, const ShardAttributes& a
   if (file_ < 0) throw std::runtime_error("cannot create HDF5 file " + temp_);
   hid_t root = static_cast<hid_t>(file_);
   h5::attr(root, "format_version", static_cast<std::int64_t>(kFormatVersion));
-  h5::attr(root, "world_id", a.world_id);
-  h5::attr(root, "world_seed", static_cast<std::int64_t>(a.world_seed));
-  h5::attr(root, "shard_index", a.shard_index);
-  h5::attr(root, "shard_count", a.shard_count);
-  h5::attr(root, "control_rate", a.control_rate);
-  h5::attr(root, "physics_rate", a.physics_rate);
-  h5::attr(root, "camera_K", a.camera_K, {3, 3});
-  h5::attr(root, "camera_T_robot_camera", a.camera_T_robot_camera, {4, 4});
-  h5::attr(root, "image_height", static_cast<std::int64_t>(a.image_height));
-  h5::attr(root, "image_width", static_cast<std::int64_t>(a.image_width));
-  h5::attr(root, "class_names", a.class_names);
-  h5::attr(root, "action_names", a.action_names);
-  h5::attr(root, "action_low", a.action_low, {a.action_low.size()});
-  h5::attr(root, "action_high", a.action_high, {a.action_high.size()});
-  h5::attr(root, "turbulence_bins", a.turbulence_bins, {a.turbulence_bins.size()});
-  h5::attr(root, "config_hash", a.config_hash);
-  h5::attr(root, "tcva_version", a.tcva_version);
-  h5::attr(root, "git_commit", a.git_commit);
+  visit_attributes(a, [&](const char* name, const auto& field, std::initializer_list<std::size_t> shape) {
+    using T = std::decay_t<decltype(field)>;
+    if constexpr (std::is_same_v<T, std::uint64_t> || std::is_same_v<T, int>) {
+      h5::attr(root, name, static_cast<std::int64_t>(field));
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      h5::attr(root, name, field, shape.size() ? std::vector<hsize_t>(shape.begin(), shape.end()) : std::vector<hsize_t>{field.size()});
+    } else {
+      h5::attr(root, name, field);
+    }
+  });
 }
 
 ShardWriter::~ShardWriter() {
@@ -76,30 +70,25 @@ void ShardWriter::add(const Episode& e) {
   const hsize_t T = static_cast<hsize_t>(e.steps());
   const hsize_t H = static_cast<hsize_t>(e.height), W = static_cast<hsize_t>(e.width);
   if (T == 0) throw std::invalid_argument("an episode needs at least one step");
-  if (e.image.size() != T * H * W * 3 || e.action.size() != T * kActionDims || e.pose.size() != T * kPoseDims)
-    throw std::invalid_argument("episode arrays do not agree in length");
+  // every array checked before anything is written
+  auto check = [&](const char* name, std::size_t size, hsize_t per_step) {
+    if (size != T * per_step)
+      throw std::invalid_argument("episode array '" + std::string(name) + "' has " + std::to_string(size) + " values for " +
+                                  std::to_string(T) + " steps, expected " + std::to_string(T * per_step));
+  };
+  check("image", e.image.size(), H * W * 3);
+  visit_arrays(e, [&](const char* name, const auto& data, int per_step) { check(name, data.size(), static_cast<hsize_t>(per_step)); });
   char name[32];
   std::snprintf(name, sizeof name, "episode_%05lld", static_cast<long long>(episodes_));
   h5::Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
   H5Pset_obj_track_times(gcpl.id, false);
   h5::Handle g(H5Gcreate2(static_cast<hid_t>(file_), name, H5P_DEFAULT, gcpl.id, H5P_DEFAULT), H5Gclose);
   h5::write(g.id, "image", e.image, {T, H, W, 3}, compression_, {1, H, W, 3});
-  h5::write(g.id, "action", e.action, {T, kActionDims});
-  h5::write(g.id, "pose", e.pose, {T, kPoseDims});
-  h5::write(g.id, "pose_after", e.pose_after, {T, kPoseDims});
-  h5::write(g.id, "speed", e.speed, {T});
-  h5::write(g.id, "terrain", e.terrain, {T});
-  h5::write(g.id, "terrain_now", e.terrain_now, {T});
-  h5::write(g.id, "scenery_class", e.scenery_class, {T});
-  h5::write(g.id, "turbulence", e.turbulence, {T});
-  h5::write(g.id, "turbulence_class", e.turbulence_class, {T});
-  h5::write(g.id, "collision", e.collision, {T});
-  h5::write(g.id, "stuck", e.stuck, {T});
-  h5::write(g.id, "slip", e.slip, {T});
-  h5::write(g.id, "slip_fraction", e.slip_fraction, {T});
-  h5::write(g.id, "out_of_bounds", e.out_of_bounds, {T});
-  h5::write(g.id, "flipped", e.flipped, {T});
-  h5::write(g.id, "done", e.done, {T});
+  visit_arrays(e, [&](const char* name, const auto& data, int per_step) {
+    std::vector<hsize_t> dims{T};
+    if (per_step > 1) dims.push_back(static_cast<hsize_t>(per_step));
+    h5::write(g.id, name, data, dims);
+  });
   h5::attr(g.id, "index", e.index);
   h5::attr(g.id, "start_pose", std::vector<double>{e.start_x, e.start_y, e.start_yaw}, {3});
   h5::attr(g.id, "end_reason", e.end_reason);
