@@ -69,6 +69,7 @@ experiment:
   models: [no_attention, self_attention, trajectory_attention]
   seeds: [1]
   overlays: 8
+  paper: table_I         # the paper's figures beside ours (a toy-size run does not reproduce them)
 
 # `tcva drive configs/quickstart.yaml --checkpoint runs/quickstart/models/<model>/best`
 plan:

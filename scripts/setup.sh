@@ -12,6 +12,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libtorch-dev libopenblas0-openmp libdnnl-dev libhdf5-dev libnlopt-cxx-dev
   libssl-dev python3-h5py
+  gnuplot-nox fonts-dejavu-core chromium
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -8,6 +8,10 @@ function(tcva_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+tcva_test(files_tests
+  SOURCES files/files_test.cpp
+  LIBS tcva_files)
+
 tcva_test(physics_tests
   SOURCES physics/drivetrain_test.cpp physics/vehicle_sim_test.cpp
   LIBS tcva_physics)
@@ -43,6 +47,11 @@ set_tests_properties(quickstart_run PROPERTIES TIMEOUT 900 FIXTURES_SETUP quicks
 add_test(NAME quickstart_drive_and_tune
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/drive_tune_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs)
 set_tests_properties(quickstart_drive_and_tune PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED quickstart)
+
+# the run's report (table I, plots, overlays, HTML in Chromium) and a second run that skips every stage
+add_test(NAME quickstart_report
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/run_report_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs)
+set_tests_properties(quickstart_report PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED quickstart)
 
 tcva_test(dataset_tests
   SOURCES dataset/dataset_test.cpp

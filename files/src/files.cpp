@@ -27,8 +27,18 @@ void write_atomic(const std::string& path, const std::string& content) {
 }
 
 std::string read(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw std::runtime_error("cannot read " + path + ": it is a folder");
   std::ifstream f(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(f), {});
+  if (!f) throw std::runtime_error("cannot read " + path + (fs::exists(path, ec) ? ": permission denied or unreadable" : ": no such file"));
+  std::string s(std::istreambuf_iterator<char>(f), {});
+  if (f.bad()) throw std::runtime_error("cannot read " + path + ": read error");
+  return s;
+}
+
+std::string read_if_exists(const std::string& path) {
+  std::error_code ec;
+  return fs::exists(path, ec) ? read(path) : std::string();
 }
 
 std::string digest(const std::string& text) {

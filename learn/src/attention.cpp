@@ -21,6 +21,27 @@ CameraGeometry CameraGeometry::from(const std::vector<double>& K, const std::vec
   g.grid_h = (image_h + stride - 1) / stride;
   g.grid_w = (image_w + stride - 1) / stride;
   g.ground_z = ground_z;
+  // a pixel is above the horizon when its ray, turned into the robot frame, does not point down
+  std::vector<double> above(static_cast<std::size_t>(image_h * image_w));
+  const double fx = K[0], cx = K[2], fy = K[4], cy = K[5];
+  for (int v = 0; v < image_h; ++v)
+    for (int u = 0; u < image_w; ++u) {
+      const double rx = (u + 0.5 - cx) / fx, ry = (v + 0.5 - cy) / fy;  // camera frame ray (x right, y down, z forward)
+      const double z_robot = T[8] * rx + T[9] * ry + T[10];              // third row of R_robot_camera times the ray
+      above[static_cast<std::size_t>(v * image_w + u)] = z_robot >= 0 ? 1.0 : 0.0;
+    }
+  std::vector<double> sky(static_cast<std::size_t>(g.grid_h * g.grid_w));
+  for (int i = 0; i < g.grid_h; ++i)
+    for (int j = 0; j < g.grid_w; ++j) {
+      double n = 0, a = 0;
+      for (int v = std::max(0, stride * i - stride); v <= std::min(image_h - 1, stride * i + stride); ++v)
+        for (int u = std::max(0, stride * j - stride); u <= std::min(image_w - 1, stride * j + stride); ++u) {
+          a += above[static_cast<std::size_t>(v * image_w + u)];
+          n += 1;
+        }
+      sky[static_cast<std::size_t>(i * g.grid_w + j)] = a / n;
+    }
+  g.sky_fraction = torch::tensor(sky, opts);
   return g;
 }
 
@@ -29,6 +50,7 @@ CameraGeometry CameraGeometry::to(torch::Dtype dtype) const {
   g.K = K.to(dtype);
   g.R_camera_robot = R_camera_robot.to(dtype);
   g.t_camera_robot = t_camera_robot.to(dtype);
+  g.sky_fraction = sky_fraction.to(dtype);
   return g;
 }
 
@@ -47,15 +69,48 @@ torch::Tensor pixels_to_grid(const torch::Tensor& uv, const CameraGeometry& g) {
   return uv / static_cast<double>(g.stride) - 0.5;
 }
 
-torch::Tensor gaussian_mask(const torch::Tensor& grid_xy, const torch::Tensor& log_sigma2, int grid_h, int grid_w) {
+torch::Tensor ground_depth(const torch::Tensor& xy, const CameraGeometry& g) {
+  // depth = third row of R_camera_robot . [x, y, ground_z] + t_z
+  torch::Tensor r = g.R_camera_robot[2];
+  return (xy.select(-1, 0) * r[0] + xy.select(-1, 1) * r[1] + (r[2] * g.ground_z + g.t_camera_robot[2])).clamp_min(0.05);
+}
+
+torch::Tensor gaussian_mask(const torch::Tensor& grid_xy, const torch::Tensor& log_sigma2, int grid_h, int grid_w,
+                            double cutoff) {
   auto opts = grid_xy.options();
-  // exp(-(du^2 + dv^2) / 2 sigma^2) / (2 pi sigma^2) = row factor x column factor
-  torch::Tensor inv_var = torch::exp(-log_sigma2).unsqueeze(-1);              // [..., 1]
-  torch::Tensor du = grid_xy.narrow(-1, 0, 1) - torch::arange(grid_w, opts);  // [..., grid_w]
-  torch::Tensor dv = grid_xy.narrow(-1, 1, 1) - torch::arange(grid_h, opts);  // [..., grid_h]
-  torch::Tensor col = torch::exp(-0.5 * du.square() * inv_var);
-  torch::Tensor row = torch::exp(-0.5 * dv.square() * inv_var) * inv_var / (2 * M_PI);
-  return (row.unsqueeze(-1) * col.unsqueeze(-2)).flatten(-2);  // cells row-major
+  // the mass in cell [j - 1/2, j + 1/2] x [i - 1/2, i + 1/2] = column factor x row factor,
+  // each a difference of normal CDFs: (erf((j + 1/2 - u) / (sigma sqrt 2)) - erf((j - 1/2 - u) / (sigma sqrt 2))) / 2
+  torch::Tensor inv = torch::exp(-0.5 * log_sigma2).unsqueeze(-1) * M_SQRT1_2;  // 1 / (sigma sqrt 2), [..., 1]
+  auto factor = [&](const torch::Tensor& centre, int cells) {
+    torch::Tensor d = torch::arange(cells, opts) - centre;  // [..., cells]
+    return 0.5 * (torch::erf((d + 0.5) * inv) - torch::erf((d - 0.5) * inv));
+  };
+  torch::Tensor col = factor(grid_xy.narrow(-1, 0, 1), grid_w);
+  torch::Tensor row = factor(grid_xy.narrow(-1, 1, 1), grid_h);
+  torch::Tensor m = (row.unsqueeze(-1) * col.unsqueeze(-2)).flatten(-2);  // cells row-major
+  if (cutoff > 0) m = m * (m >= cutoff).to(m.scalar_type());
+  return m;
+}
+
+TrajectoryMasks trajectory_masks(const torch::Tensor& head, const ModelConfig& c, const CameraGeometry& g) {
+  TrajectoryMasks out;
+  out.xy = head.narrow(-1, 0, 2);
+  torch::Tensor predicted = head.select(-1, 2);
+  const std::string& rule = c.trajectory.sigma;
+  if (rule == "predicted") {
+    // a free sigma, capped (a large one lets far steps see the scenery)
+    out.log_sigma2 = predicted.clamp_max(2 * std::log(c.sigma_max));
+  } else {
+    // the footprint's size on the feature grid at the point's depth: footprint * fx / (depth * stride) cells
+    const double fx = g.K[0][0].item<double>();
+    torch::Tensor footprint = 2 * torch::log(c.trajectory.footprint * fx / (ground_depth(out.xy, g) * g.stride));
+    out.log_sigma2 = rule == "footprint" ? footprint : torch::minimum(predicted, footprint);
+  }
+  torch::Tensor grid = pixels_to_grid(project_to_pixels(out.xy, g), g);
+  out.masks = gaussian_mask(grid, out.log_sigma2, g.grid_h, g.grid_w, c.trajectory.mask_cutoff);
+  // cells that see too much above the horizon are never attended: their features would carry the scenery
+  if (c.trajectory.max_sky_fraction < 1) out.masks = out.masks * (g.sky_fraction <= c.trajectory.max_sky_fraction).to(out.masks.scalar_type());
+  return out;
 }
 
 torch::Tensor pool(const torch::Tensor& masks, const torch::Tensor& features) { return torch::matmul(masks, features); }

@@ -58,19 +58,14 @@ void RolloutEngine::encode(const torch::Tensor& image) {
   const std::int64_t h = m.config_.hidden;
   const Encoding enc = m.encode(image);
   const torch::Tensor& e = enc.embedding;  // [1, E]
-  if (m.lower_) {
-    torch::Tensor init = m.lower_init_(e);
-    lower_h0_ = init.narrow(1, 0, h);
-    lower_c0_ = init.narrow(1, h, h);
-  }
-  if (m.upper_init_) {
-    torch::Tensor init = m.upper_init_(e);
-    upper_h0_ = init.narrow(1, 0, h);
-    upper_c0_ = init.narrow(1, h, h);
-  } else {
-    upper_h0_ = torch::zeros({1, h});
-    upper_c0_ = torch::zeros({1, h});
-  }
+  // (h_0, c_0) from the image embedding, or zero as in torch's LSTM without an initial state
+  auto initial = [&](torch::nn::Linear& init, torch::Tensor& h0, torch::Tensor& c0) {
+    torch::Tensor hc = init ? init(e) : torch::zeros({1, 2 * h});
+    h0 = hc.narrow(1, 0, h);
+    c0 = hc.narrow(1, h, h);
+  };
+  if (m.lower_) initial(m.lower_init_, lower_h0_, lower_c0_);
+  initial(m.upper_init_, upper_h0_, upper_c0_);
   features_ = enc.features[0].contiguous();  // [G, C]
   if (m.config_.type == "no_attention") {
     // the mean feature's gates are the same every step: fold them into the bias row
@@ -99,12 +94,10 @@ Prediction RolloutEngine::rollout(const torch::Tensor& actions) {
     const torch::Tensor o = m.attention_head_(hs);  // [H, N, 3 or G]
     torch::Tensor masks;                            // [H, N, G]
     if (c.type == "trajectory_attention") {
-      const CameraGeometry& g = m.camera_;
-      const torch::Tensor xy = o.narrow(-1, 0, 2);
-      const torch::Tensor ls = o.select(-1, 2).clamp_max(2 * std::log(c.sigma_max));
-      out.attention_xy = xy.transpose(0, 1);
-      out.log_sigma2 = ls.transpose(0, 1);
-      masks = gaussian_mask(pixels_to_grid(project_to_pixels(xy, g), g), ls, g.grid_h, g.grid_w);
+      TrajectoryMasks t = trajectory_masks(o, c, m.camera_);
+      out.attention_xy = t.xy.transpose(0, 1);
+      out.log_sigma2 = t.log_sigma2.transpose(0, 1);
+      masks = t.masks;
     } else {
       masks = torch::softmax(o, -1);
     }

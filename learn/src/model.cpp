@@ -5,7 +5,16 @@
 
 namespace tcva::learn {
 
-namespace F = torch::nn::functional;
+namespace {
+
+// (h_0, c_0) of a one-layer LSTM from the image embedding through `init`
+std::tuple<torch::Tensor, torch::Tensor> initial_state(torch::nn::Linear& init, const torch::Tensor& embedding) {
+  const std::int64_t N = embedding.size(0);
+  auto hc = init(embedding).view({N, 2, -1}).transpose(0, 1).contiguous();
+  return {hc[0].unsqueeze(0), hc[1].unsqueeze(0)};
+}
+
+}  // namespace
 
 TcvaModelImpl::TcvaModelImpl(const ModelConfig& c, const std::vector<EventInfo>& events, const CameraGeometry& camera)
     : config_(c), events_(events), camera_(camera.to(torch::kFloat32)) {
@@ -22,12 +31,12 @@ TcvaModelImpl::TcvaModelImpl(const ModelConfig& c, const std::vector<EventInfo>&
   action2_ = register_module("action2", torch::nn::Linear(c.action_embedding, c.action_embedding));
   if (c.type != "no_attention") {
     lower_ = register_module("lower", torch::nn::LSTM(torch::nn::LSTMOptions(c.action_embedding, c.hidden).batch_first(true)));
-    lower_init_ = register_module("lower_init", torch::nn::Linear(c.image_embedding, 2 * c.hidden));
+    if (lower_init_from_image(c)) lower_init_ = register_module("lower_init", torch::nn::Linear(c.image_embedding, 2 * c.hidden));
     // trajectory attention: x, y, log sigma^2; self attention: one logit per feature cell
     attention_head_ = register_module("attention_head", torch::nn::Linear(c.hidden, c.type == "trajectory_attention" ? 3 : G));
   }
   upper_ = register_module("upper", torch::nn::LSTM(torch::nn::LSTMOptions(C + c.action_embedding, c.hidden).batch_first(true)));
-  if (c.upper_init_from_image) upper_init_ = register_module("upper_init", torch::nn::Linear(c.image_embedding, 2 * c.hidden));
+  if (upper_init_from_image(c)) upper_init_ = register_module("upper_init", torch::nn::Linear(c.image_embedding, 2 * c.hidden));
   for (std::size_t k = 0; k < events.size(); ++k) {
     int out = events[k].discrete ? events[k].classes : events[k].dims;
     heads_.push_back(register_module("head_" + events[k].name, torch::nn::Linear(c.hidden, out)));
@@ -36,8 +45,11 @@ TcvaModelImpl::TcvaModelImpl(const ModelConfig& c, const std::vector<EventInfo>&
 
 Encoding TcvaModelImpl::encode(const torch::Tensor& images) {
   // uint8 NHWC -> float NCHW in [-0.5, 0.5]
-  torch::Tensor x = images.permute({0, 3, 1, 2}).to(torch::kFloat32).div(255.0).sub(0.5);
-  x = torch::relu(conv1_(x));
+  return encode_pixels(images.permute({0, 3, 1, 2}).to(torch::kFloat32).div(255.0).sub(0.5));
+}
+
+Encoding TcvaModelImpl::encode_pixels(const torch::Tensor& pixels) {
+  torch::Tensor x = torch::relu(conv1_(pixels));
   x = torch::relu(conv2_(x));
   torch::Tensor f = torch::relu(conv3_(x));  // [B, C, gh, gw]
   if (f.size(2) != camera_.grid_h || f.size(3) != camera_.grid_w)
@@ -64,15 +76,13 @@ Prediction TcvaModelImpl::rollout(const Encoding& enc, const torch::Tensor& acti
   if (config_.type == "no_attention") {
     attended = repeat(enc.features.mean(1)).unsqueeze(1).expand({N, H, enc.features.size(2)});
   } else {
-    auto init = lower_init_(embedding).view({N, 2, config_.hidden}).transpose(0, 1).contiguous();
-    auto lower = lower_->forward(a, std::make_tuple(init[0].unsqueeze(0), init[1].unsqueeze(0)));
+    auto lower = lower_init_ ? lower_->forward(a, initial_state(lower_init_, embedding)) : lower_->forward(a);
     torch::Tensor o = attention_head_(std::get<0>(lower));  // [N, H, 3 or G]
     if (config_.type == "trajectory_attention") {
-      out.attention_xy = o.narrow(-1, 0, 2);
-      // cap sigma (DESIGN.md: a large sigma lets far steps see the scenery)
-      out.log_sigma2 = o.select(-1, 2).clamp_max(2 * std::log(config_.sigma_max));
-      torch::Tensor grid = pixels_to_grid(project_to_pixels(out.attention_xy, camera_), camera_);
-      out.masks = gaussian_mask(grid, out.log_sigma2, camera_.grid_h, camera_.grid_w);
+      TrajectoryMasks t = trajectory_masks(o, config_, camera_);
+      out.attention_xy = t.xy;
+      out.log_sigma2 = t.log_sigma2;
+      out.masks = t.masks;
     } else {
       out.masks = torch::softmax(o, -1);
     }
@@ -81,13 +91,7 @@ Prediction TcvaModelImpl::rollout(const Encoding& enc, const torch::Tensor& acti
     attended = pool(m, enc.features).view({N, H, -1});
   }
   torch::Tensor upper_in = torch::cat({attended, a}, -1);
-  torch::Tensor hs;
-  if (upper_init_) {
-    auto init = upper_init_(embedding).view({N, 2, config_.hidden}).transpose(0, 1).contiguous();
-    hs = std::get<0>(upper_->forward(upper_in, std::make_tuple(init[0].unsqueeze(0), init[1].unsqueeze(0))));
-  } else {
-    hs = std::get<0>(upper_->forward(upper_in));
-  }
+  torch::Tensor hs = std::get<0>(upper_init_ ? upper_->forward(upper_in, initial_state(upper_init_, embedding)) : upper_->forward(upper_in));
   for (auto& head : heads_) out.events.push_back(head(hs));
   return out;
 }

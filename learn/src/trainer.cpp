@@ -49,6 +49,22 @@ Split split(std::size_t n, const TrainConfig& c) {
   return s;
 }
 
+// the samples of a subset, for a checkpoint's own training config
+std::vector<std::int64_t> subset_indices(const SampleSet& s, const nlohmann::json& state, const std::string& where, Subset subset) {
+  std::vector<std::int64_t> idx;
+  if (subset == Subset::all) {
+    for (std::size_t k = 0; k < s.size(); ++k) idx.push_back(static_cast<std::int64_t>(k));
+    return idx;
+  }
+  TrainConfig tc = schema::load_node<TrainConfig>(YAML::Load(state.at("train_config").get<std::string>()), where);
+  Split sp = split(s.size(), tc);
+  idx = subset == Subset::train ? sp.train : sp.validation;
+  std::sort(idx.begin(), idx.end());
+  return idx;
+}
+
+const char* subset_name(Subset s) { return s == Subset::all ? "all" : s == Subset::train ? "train" : "validation"; }
+
 // metrics of a model over samples, without gradients
 struct Metrics {
   double loss = 0, attention = 0;
@@ -295,7 +311,8 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
   return r;
 }
 
-nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& data_dir, const std::string& out_dir) {
+nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& data_dir, const std::string& out_dir,
+                        Subset subset) {
   Checkpoint ck = load_checkpoint(checkpoint_dir);
   const ModelConfig& mc = ck.config;
   const nlohmann::json& st = ck.state;
@@ -303,13 +320,13 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
   SampleSet s = build_samples(dataset::Dataset::open(data_dir), mc, rng);
   check_compatible(s, ck.camera_K, ck.camera_T_robot_camera, ck.class_names);
   TcvaModel model = ck.model;
-  std::vector<std::int64_t> all(s.size());
-  for (std::size_t k = 0; k < s.size(); ++k) all[k] = static_cast<std::int64_t>(k);
-  Metrics m = measure(model, s, all, 64);
+  const std::vector<std::int64_t> idx = subset_indices(s, st, checkpoint_dir + "/state.json", subset);
+  Metrics m = measure(model, s, idx, 64);
   nlohmann::json j;
   j["checkpoint"] = checkpoint_dir;
   j["data"] = data_dir;
-  j["samples"] = s.size();
+  j["subset"] = subset_name(subset);
+  j["samples"] = idx.size();
   j["model"] = mc.type;
   j["loss"] = m.loss;
   for (std::size_t k = 0; k < s.events.size(); ++k) {
@@ -324,7 +341,7 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
       const auto majority = static_cast<float>(std::max_element(pr.begin(), pr.end()) - pr.begin());
       double hit_major = 0, hit_const = 0, hit_scenery = 0, n = 0;
       bool scenery = false;
-      for (std::size_t i = 0; i < s.size(); ++i)
+      for (const std::int64_t i : idx)
         for (int t = 0; t < s.horizon; ++t) {
           if (s.mask[i * s.horizon + t] <= 0) continue;
           const float label = s.labels[k][i * s.horizon + t];
@@ -358,12 +375,11 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
 }
 
 std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, const std::string& data_dir, int count,
-                                         bool validation_only) {
+                                         Subset subset) {
   Checkpoint ck = load_checkpoint(checkpoint_dir);
   const ModelConfig& mc = ck.config;
   const nlohmann::json& st = ck.state;
   std::vector<AttentionMap> out;
-  if (mc.type == "no_attention") return out;
   Rng rng(0xa77e);
   SampleSet s = build_samples(dataset::Dataset::open(data_dir), mc, rng);
   check_compatible(s, ck.camera_K, ck.camera_T_robot_camera, ck.class_names);
@@ -371,15 +387,7 @@ std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, cons
   torch::NoGradGuard no_grad;
   const CameraGeometry& g = model->camera();
   const std::size_t frame = static_cast<std::size_t>(s.height) * s.width * 3;
-  std::vector<std::int64_t> pool_idx;
-  if (validation_only) {
-    // the same split as training: same sample count, same seed
-    TrainConfig tc = schema::load_node<TrainConfig>(YAML::Load(st.at("train_config").get<std::string>()), checkpoint_dir + "/state.json");
-    pool_idx = split(s.size(), tc).validation;
-    std::sort(pool_idx.begin(), pool_idx.end());
-  } else {
-    for (std::size_t k = 0; k < s.size(); ++k) pool_idx.push_back(static_cast<std::int64_t>(k));
-  }
+  const std::vector<std::int64_t> pool_idx = subset_indices(s, st, checkpoint_dir + "/state.json", subset);
   for (int k = 0; k < count && !pool_idx.empty(); ++k) {
     const std::int64_t i = pool_idx[static_cast<std::size_t>(k) * pool_idx.size() / static_cast<std::size_t>(count)];
     Batch b = make_batch(s, {i});
@@ -397,8 +405,10 @@ std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, cons
       torch::Tensor pred = project_to_pixels(p.attention_xy[0], g);
       for (int t = 0; t < s.horizon; ++t) m.predicted_uv.push_back({pred[t][0].item<double>(), pred[t][1].item<double>()});
     }
-    torch::Tensor sum = p.masks[0].sum(0).contiguous();
-    m.mask_sum.assign(sum.data_ptr<float>(), sum.data_ptr<float>() + sum.numel());
+    if (p.masks.defined()) {
+      torch::Tensor sum = p.masks[0].sum(0).contiguous();
+      m.mask_sum.assign(sum.data_ptr<float>(), sum.data_ptr<float>() + sum.numel());
+    }
     out.push_back(std::move(m));
   }
   return out;

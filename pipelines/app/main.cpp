@@ -125,6 +125,9 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--checkpoint", checkpoint, "checkpoint folder (e.g. .../best)")->required();
   eval_cmd->add_option("--data", eval_data, "dataset folder")->required();
   eval_cmd->add_option("--out", eval_out, "where evaluation.json and .csv go (default: the checkpoint's folder)");
+  std::string eval_subset = "all";
+  eval_cmd->add_option("--subset", eval_subset, "samples: all, or the checkpoint's own train or validation split")
+      ->check(CLI::IsMember({"all", "train", "validation"}));
   int overlays = 8;
   eval_cmd->add_option("--overlays", overlays, "attention overlays to draw (attention models)")->check(CLI::Range(0, 10000));
   eval_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
@@ -163,7 +166,12 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--runs", runs_dir, "parent folder of run folders");
   drive_cmd->add_option("--runs", runs_dir, "parent folder of run folders (for the default world and output)");
   tune_cmd->add_option("--runs", runs_dir, "parent folder of run folders (for the default world and output)");
+  train_cmd->add_option("--runs", runs_dir, "parent folder of run folders (for the default data and output)");
   run_cmd->add_flag("--force", force, "redo stages that are up to date");
+  auto* report_cmd = app.add_subcommand("report", "write report.md and report.html from what a run folder holds now");
+  report_cmd->add_option("CONFIG", config_path, "YAML config")->required();
+  report_cmd->add_option("--runs", runs_dir, "parent folder of run folders");
+  report_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
   run_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
 
   std::string bench_target, bench_world, bench_config;
@@ -178,6 +186,7 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--samples", bench_samples, "collect: samples per worker")->check(CLI::Range(10, 10000000));
   bench_cmd->add_option("--data", train_data, "train: dataset folder (default: runs/<name>/data/<train.world>)");
   bench_cmd->add_flag("--json", json, "print one JSON object");
+  bench_cmd->add_option("--runs", runs_dir, "train: parent folder of run folders (for the default data)");
   std::vector<int> bench_hidden{64, 128};
   int bench_threads = 2;
   bench_cmd->add_option("--hidden", bench_hidden, "plan: LSTM widths to measure")->delimiter(',');
@@ -250,8 +259,12 @@ int main(int argc, char** argv) {
     } else if (eval_cmd->parsed()) {
       pipelines::load_config(config_path, overrides);
       const std::string out = eval_out.empty() ? checkpoint : eval_out;
-      auto j = learn::evaluate(checkpoint, eval_data, out);
-      if (overlays > 0) pipelines::write_attention_overlays(checkpoint, eval_data, (std::filesystem::path(out) / "overlays").string(), overlays);
+      const learn::Subset subset = eval_subset == "train"        ? learn::Subset::train
+                                   : eval_subset == "validation" ? learn::Subset::validation
+                                                                 : learn::Subset::all;
+      auto j = learn::evaluate(checkpoint, eval_data, out, subset);
+      if (overlays > 0)
+        pipelines::write_attention_overlays(checkpoint, eval_data, (std::filesystem::path(out) / "overlays").string(), overlays, subset);
       std::cout << j.dump(2) << "\n";
     } else if (drive_cmd->parsed() || tune_cmd->parsed()) {
       auto cfg = pipelines::load_config(config_path, overrides, includes).config;
@@ -285,6 +298,8 @@ int main(int argc, char** argv) {
       }
     } else if (run_cmd->parsed()) {
       pipelines::run(pipelines::load_config(config_path, overrides), runs_dir, force);
+    } else if (report_cmd->parsed()) {
+      pipelines::report(pipelines::load_config(config_path, overrides), runs_dir);
     } else if (bench_cmd->parsed()) {
       if (json) spdlog::set_level(spdlog::level::warn);
       auto cfg = pipelines::load_config(bench_config, overrides).config;

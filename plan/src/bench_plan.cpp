@@ -19,12 +19,12 @@ double rollout_flops(const learn::ModelConfig& m, const std::vector<learn::Event
   double per_rollout = 0;
   if (m.type != "no_attention") {
     step += 2 * 4 * h * (ea + h);
-    per_rollout += 2 * e * 2 * h;
+    if (learn::lower_init_from_image(m)) per_rollout += 2 * e * 2 * h;
     step += m.type == "trajectory_attention" ? 2 * h * 3 + 10 * G : 2 * h * G + 3 * G;
     step += 2 * G * C;
   }
   step += 2 * 4 * h * (C + ea + h);
-  if (m.upper_init_from_image) per_rollout += 2 * e * 2 * h;
+  if (learn::upper_init_from_image(m)) per_rollout += 2 * e * 2 * h;
   for (const auto& ev : events) step += 2 * h * (ev.discrete ? ev.classes : ev.dims);
   return step * H + per_rollout;
 }

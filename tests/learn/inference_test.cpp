@@ -11,7 +11,8 @@ using tcva::testing::default_geometry;
 
 struct Variant {
   std::string type;
-  bool upper_init;
+  std::string image_init;  // trajectory attention: model.trajectory.image_init; baselines: "upper" or "none"
+  std::string sigma = "footprint";
   int hidden = 32;
 };
 
@@ -23,7 +24,9 @@ TEST_P(EngineMatchesModel, OnEveryOutput) {
   torch::set_num_threads(2);
   ModelConfig c;
   c.type = GetParam().type;
-  c.upper_init_from_image = GetParam().upper_init;
+  c.upper_init_from_image = GetParam().image_init == "upper";
+  c.trajectory.image_init = GetParam().image_init;
+  c.trajectory.sigma = GetParam().sigma;
   c.hidden = GetParam().hidden;
   c.horizon = 7;
   const std::vector<EventInfo> events{{"turbulence_class", true, 3, 1}, {"collision", true, 2, 1}, {"delta_position", false, 0, 2}};
@@ -63,11 +66,14 @@ TEST_P(EngineMatchesModel, OnEveryOutput) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, EngineMatchesModel,
-                         ::testing::Values(Variant{"trajectory_attention", true}, Variant{"trajectory_attention", false},
-                                           Variant{"trajectory_attention", true, 20},
-                                           Variant{"self_attention", true}, Variant{"no_attention", true}),
+                         ::testing::Values(Variant{"trajectory_attention", "none"}, Variant{"trajectory_attention", "both"},
+                                           Variant{"trajectory_attention", "lower", "predicted"},
+                                           Variant{"trajectory_attention", "upper", "footprint_cap", 20},
+                                           Variant{"self_attention", "upper"}, Variant{"self_attention", "none"},
+                                           Variant{"no_attention", "upper"}),
                          [](const auto& info) {
-                           return info.param.type + (info.param.upper_init ? "" : "_no_upper_init") + "_hidden" + std::to_string(info.param.hidden);
+                           return info.param.type + "_init_" + info.param.image_init + "_" + info.param.sigma + "_hidden" +
+                                  std::to_string(info.param.hidden);
                          });
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "support/camera_geometry.h"
 
+#include "tcva/learn/attention.h"
 #include "tcva/learn/loss.h"
 
 namespace tcva::learn {
@@ -91,6 +92,109 @@ TEST(Model, OneEncodingServesManyRollouts) {
   EXPECT_EQ(many.events[0].sizes(), (std::vector<std::int64_t>{7, 5, 2}));
   EXPECT_TRUE(torch::allclose(many.events[0], one.events[0], 1e-5, 1e-5));
   EXPECT_TRUE(torch::allclose(many.masks, one.masks, 1e-6, 1e-6));
+}
+
+
+// which pixels an image's event predictions depend on: d(sum of weighted
+// predictions)/d(pixel), absolute and summed over the colour channels [72, 96],
+// and the mask support of the rollout [H, G] (attention models)
+struct PixelDependence {
+  torch::Tensor gradient, masks;
+};
+PixelDependence pixel_dependence(const ModelConfig& c, std::uint64_t seed) {
+  torch::manual_seed(seed);
+  TcvaModel model(c, terrain_event(), default_geometry());
+  if (c.type == "trajectory_attention") {
+    // points ~2 m ahead, as after training (an untrained head puts them under the camera, off the image)
+    torch::NoGradGuard g;
+    auto p = model->named_parameters();
+    p["attention_head.weight"].mul_(0.3);
+    p["attention_head.bias"].copy_(torch::tensor({2.0, 0.3, 0.0}));
+  }
+  torch::Tensor pixels = (torch::rand({1, 3, 72, 96}) - 0.5).requires_grad_(true);
+  torch::Tensor actions = torch::rand({1, c.horizon, 3}) * 2 - 1;
+  Prediction p = model->rollout(model->encode_pixels(pixels), actions);
+  (p.events[0] * torch::randn_like(p.events[0])).sum().backward();
+  return {pixels.grad().abs().sum(1)[0], p.masks.defined() ? p.masks[0].detach() : torch::Tensor()};
+}
+
+// pixels inside the receptive fields of the feature cells a trajectory mask
+// weights (conv 5x5/2, 3x3/2, 3x3/2: cell (i, j) sees pixels 8i-8..8i+8, 8j-8..8j+8)
+torch::Tensor receptive_support(const torch::Tensor& masks, int grid_h, int grid_w) {
+  torch::Tensor used = (masks > 0).any(0).view({grid_h, grid_w});
+  torch::Tensor inside = torch::zeros({72, 96}, torch::kBool);
+  for (int i = 0; i < grid_h; ++i)
+    for (int j = 0; j < grid_w; ++j)
+      if (used[i][j].item<bool>())
+        inside.index_put_({torch::indexing::Slice(std::max(0, 8 * i - 8), 8 * i + 9), torch::indexing::Slice(std::max(0, 8 * j - 8), 8 * j + 9)},
+                          true);
+  return inside;
+}
+
+// the property that lets trajectory attention generalise: its predictions read
+// the image only through the cells its masks weight, so scenery elsewhere in
+// the frame cannot move them (the gradient there is exactly zero)
+TEST(Model, TrajectoryAttentionReadsOnlyThePixelsUnderItsMasks) {
+  ModelConfig c;
+  c.horizon = 6;
+  auto [gradient, masks] = pixel_dependence(c, 11);
+  const auto g = default_geometry();
+  torch::Tensor inside = receptive_support(masks, g.grid_h, g.grid_w);
+  const auto cells = (masks > 0).any(0).sum().item<std::int64_t>();
+  ASSERT_GT(cells, 0) << "the masks must land on the image for this test to mean anything";
+  ASSERT_LT(inside.sum().item<std::int64_t>(), 72 * 96 / 2) << cells << " cells: the masks cover most of the image";
+  EXPECT_EQ(gradient.masked_select(inside.logical_not()).abs().max().item<double>(), 0.0);
+  EXPECT_GT(gradient.masked_select(inside).abs().max().item<double>(), 0.0);
+}
+
+// the same pixels do move the baselines' predictions, and the trajectory model's
+// when one of its LSTMs starts from the image embedding (the route the default closes)
+class ImageRoute : public ::testing::TestWithParam<std::pair<std::string, std::string>> {};
+TEST_P(ImageRoute, ReachesPixelsOutsideTheTrajectoryMasks) {
+  ModelConfig traj;
+  traj.horizon = 6;
+  auto [unused, masks] = pixel_dependence(traj, 11);
+  const auto g = default_geometry();
+  torch::Tensor outside = receptive_support(masks, g.grid_h, g.grid_w).logical_not();
+  ModelConfig c = traj;
+  c.type = GetParam().first;
+  c.trajectory.image_init = GetParam().second;
+  auto dep = pixel_dependence(c, 11);
+  EXPECT_GT(dep.gradient.masked_select(outside).abs().max().item<double>(), 0.0) << c.type << " " << c.trajectory.image_init;
+}
+INSTANTIATE_TEST_SUITE_P(Models, ImageRoute,
+                         ::testing::Values(std::make_pair("no_attention", "none"), std::make_pair("self_attention", "none"),
+                                           std::make_pair("trajectory_attention", "upper"),
+                                           std::make_pair("trajectory_attention", "lower")),
+                         [](const auto& info) { return info.param.first + "_" + info.param.second; });
+
+TEST(Model, FootprintSigmaShrinksWithDepthAndMasksStayNormalised) {
+  ModelConfig c;
+  c.trajectory.max_sky_fraction = 1;  // every cell may be attended (the horizon rule is tested below)
+  const auto g = default_geometry().to(torch::kFloat32);
+  // points 3 m and 12 m straight ahead
+  torch::Tensor head = torch::tensor({{3.0, 0.0, 5.0}, {12.0, 0.0, 5.0}});
+  TrajectoryMasks t = trajectory_masks(head, c, g);
+  const double fx = 48, near_depth = ground_depth(head.narrow(-1, 0, 2), g)[0].item<double>();
+  EXPECT_NEAR(std::exp(0.5 * t.log_sigma2[0].item<double>()), c.trajectory.footprint * fx / (near_depth * 8), 1e-5);
+  EXPECT_GT(t.log_sigma2[0].item<double>(), t.log_sigma2[1].item<double>() + 2);  // sigma far << sigma near
+  // inside the image a mask holds (nearly) all the mass, less what the cutoff drops; the far one sits on few cells
+  EXPECT_NEAR(t.masks[0].sum().item<double>(), 1.0, 0.05);
+  EXPECT_NEAR(t.masks[1].sum().item<double>(), 1.0, 0.05);
+  c.trajectory.mask_cutoff = 0;
+  EXPECT_NEAR(trajectory_masks(head, c, g).masks[0].sum().item<double>(), 1.0, 0.005);
+  EXPECT_LE((t.masks[1] > 0).sum().item<std::int64_t>(), 4);
+  // with the horizon rule, a mask keeps only cells whose receptive field lies wholly below the horizon:
+  // the 12 m point sits just under the horizon, so its mask is empty and the upper LSTM reads nothing there
+  c.trajectory.max_sky_fraction = 0;
+  c.trajectory.mask_cutoff = ModelConfig().trajectory.mask_cutoff;
+  TrajectoryMasks ground = trajectory_masks(head, c, g);
+  EXPECT_EQ(ground.masks[1].sum().item<double>(), 0.0);
+  EXPECT_TRUE(torch::equal(ground.masks[0] > 0, (t.masks[0] > 0) & (g.sky_fraction == 0)));
+  EXPECT_GT(ground.masks[0].sum().item<double>(), 0.0);
+  // the predicted rule takes the head's sigma, capped at sigma_max
+  c.trajectory.sigma = "predicted";
+  EXPECT_NEAR(trajectory_masks(head, c, g).log_sigma2[0].item<double>(), 2 * std::log(c.sigma_max), 1e-6);
 }
 
 }  // namespace

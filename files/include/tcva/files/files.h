@@ -8,8 +8,12 @@ namespace tcva::files {
 // file under the final name; creates missing parent folders
 void write_atomic(const std::string& path, const std::string& content);
 
-// the whole file; empty when it cannot be read
+// the whole file; throws std::runtime_error naming the path when it is
+// missing or cannot be read
 std::string read(const std::string& path);
+
+// the whole file, or "" when there is no file at `path` (other failures throw)
+std::string read_if_exists(const std::string& path);
 
 // stable 64-bit FNV-1a digest as 16 hex digits (stage stamps, config hashes)
 std::string digest(const std::string& text);

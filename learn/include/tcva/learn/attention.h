@@ -7,6 +7,8 @@
 
 #include <vector>
 
+#include "tcva/learn/config.h"
+
 namespace tcva::learn {
 
 struct CameraGeometry {
@@ -16,6 +18,10 @@ struct CameraGeometry {
   int stride = 8;              // encoder output stride
   int grid_h = 9, grid_w = 12; // feature map size
   double ground_z = -0.19;     // attention points lie on this plane of the robot frame
+  // [G] share of each feature cell's receptive field (pixels 8i-8..8i+8, 8j-8..8j+8
+  // for the encoder's three stride-2 convolutions) whose rays never meet the ground
+  // plane ahead: sky, canopies, the horizon's scenery
+  torch::Tensor sky_fraction;
 
   // from a dataset's camera_K (3x3) and camera_T_robot_camera (4x4), row-major; float64
   static CameraGeometry from(const std::vector<double>& K, const std::vector<double>& T_robot_camera, int image_h,
@@ -30,9 +36,28 @@ torch::Tensor project_to_pixels(const torch::Tensor& xy, const CameraGeometry& g
 // pixels -> continuous feature-grid coordinates: cell (row i, column j) is centred at (j, i)
 torch::Tensor pixels_to_grid(const torch::Tensor& uv, const CameraGeometry& g);
 
-// eq. (6) with Sigma = sigma^2 I, divided by 2 pi so that it integrates to one:
-// grid coordinates [..., 2] and log sigma^2 [...] -> masks [..., grid_h * grid_w]
-torch::Tensor gaussian_mask(const torch::Tensor& grid_xy, const torch::Tensor& log_sigma2, int grid_h, int grid_w);
+// camera-frame depth [m] of robot-frame ground points [..., 2] -> [...] (clamped at 5 cm like the projection)
+torch::Tensor ground_depth(const torch::Tensor& xy, const CameraGeometry& g);
+
+// eq. (6) with Sigma = sigma^2 I, integrated over each feature cell: grid
+// coordinates [..., 2] and log sigma^2 [...] -> masks [..., grid_h * grid_w]
+// holding the Gaussian's mass inside each cell. A mask sums to one while the
+// Gaussian lies inside the grid and fades as it leaves it; it stays well scaled
+// for any sigma (a sub-cell sigma selects the cell under the point). Cells
+// with less mass than `cutoff` are exactly zero, so that a mask has compact
+// support and nothing outside it reaches the prediction.
+torch::Tensor gaussian_mask(const torch::Tensor& grid_xy, const torch::Tensor& log_sigma2, int grid_h, int grid_w,
+                            double cutoff = 0);
+
+// the trajectory-attention masks from the attention head's output [..., 3]
+// (x, y on the ground in the robot frame, log sigma^2): the one place that
+// applies model.trajectory's sigma rule and cutoff, for training and planning
+struct TrajectoryMasks {
+  torch::Tensor xy;          // [..., 2]
+  torch::Tensor log_sigma2;  // [...] the sigma the mask used [feature cells^2]
+  torch::Tensor masks;       // [..., G]
+};
+TrajectoryMasks trajectory_masks(const torch::Tensor& head, const ModelConfig& config, const CameraGeometry& g);
 
 // attended features: masks [N, H, G] times features [N or 1, G, C] -> [N, H, C]
 // (one matrix product; broadcasting a mask over the channels was ~60x slower)

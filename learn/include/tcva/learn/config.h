@@ -20,6 +20,39 @@ struct EventConfig {
   }
 };
 
+// what only the trajectory-attention model has: how it is kept to the ground
+// along the path (docs/attention.md, measured on development worlds). By
+// default nothing but its masks reads the image: neither LSTM starts from the
+// image embedding; every mask has compact support; sigma is capped at the
+// vehicle's footprint on the ground projected at each step's depth, so far
+// steps get small masks instead of the horizon band; and feature cells whose
+// receptive field reaches above the horizon are never attended, since at this
+// resolution their features carry the scenery (far steps then rely on what the
+// upper LSTM carries over from the near ones).
+struct TrajectoryAttentionConfig {
+  std::string image_init = "none";  // none | lower | upper | both: LSTMs started from the image embedding
+  std::string sigma = "footprint_cap";  // predicted | footprint_cap | footprint
+  double footprint = 0.45;          // ground footprint of a mask [m] (sigma = footprint * fx / (depth * stride))
+  double mask_cutoff = 0.005;       // cells with less mask mass than this are zero: compact support
+  double max_sky_fraction = 0.0;    // cells whose receptive field is more above the horizon than this are never attended (1: off)
+  template <class V>
+  void visit(V& v) {
+    v("image_init", image_init,
+      "LSTMs of trajectory attention started from the image embedding (the paper's fig. 2: lower; each is a route for the scenery)",
+      schema::Spec().one_of({"none", "lower", "upper", "both"}));
+    v("sigma", sigma,
+      "mask sigma: predicted (capped at model.sigma_max), footprint_cap (predicted, capped at the footprint's projection) "
+      "or footprint (the footprint's projection)",
+      schema::Spec().one_of({"predicted", "footprint_cap", "footprint"}));
+    v("footprint", footprint, "ground footprint of a mask [m]: sigma = footprint * fx / (depth * stride) [cells]",
+      schema::Spec().above(0).max(100));
+    v("mask_cutoff", mask_cutoff, "cells with less mask mass are zero (compact support; 0 = off)", schema::Spec().range(0, 0.5));
+    v("max_sky_fraction", max_sky_fraction,
+      "feature cells whose receptive field lies more than this share above the horizon are never attended (1 = off)",
+      schema::Spec().range(0, 1));
+  }
+};
+
 struct ModelConfig {
   std::string type = "trajectory_attention";  // no_attention | self_attention | trajectory_attention
   int horizon = 12;
@@ -27,10 +60,11 @@ struct ModelConfig {
   int action_embedding = 16;
   int image_embedding = 128;
   std::vector<EventConfig> events{EventConfig{}};
-  double sigma_max = 3.0;     // cap on the attention Gaussian's sigma [feature cells]
+  double sigma_max = 3.0;     // cap on a predicted attention sigma [feature cells]
   double ground_z = -0.19;    // the ground plane in the robot frame [m] (attention points lie on it)
-  bool upper_init_from_image = true;  // start the upper LSTM from the image embedding
+  bool upper_init_from_image = true;  // no_attention, self_attention: start the upper LSTM from the image embedding
   double attention_weight = 1.0;      // weight of the trajectory loss (eq. 10)
+  TrajectoryAttentionConfig trajectory;
   template <class V>
   void visit(V& v) {
     v("type", type, "model variant", schema::Spec().one_of({"no_attention", "self_attention", "trajectory_attention"}));
@@ -39,11 +73,26 @@ struct ModelConfig {
     v("action_embedding", action_embedding, "action embedding size", schema::Spec().range(1, 1024));
     v("image_embedding", image_embedding, "image embedding size", schema::Spec().range(4, 4096));
     v("events", events, "events the model predicts");
-    v("sigma_max", sigma_max, "cap on the attention sigma [feature cells]", schema::Spec().above(0).max(100));
+    v("sigma_max", sigma_max, "cap on a predicted attention sigma [feature cells]", schema::Spec().above(0).max(100));
     v("ground_z", ground_z, "height of the ground plane in the robot frame [m]", schema::Spec().range(-10, 10));
-    v("upper_init_from_image", upper_init_from_image, "initialise the upper LSTM from the image embedding");
+    v("upper_init_from_image", upper_init_from_image,
+      "no_attention and self_attention: initialise the upper LSTM from the image embedding (BADGR)");
     v("attention_weight", attention_weight, "weight of the trajectory attention loss", schema::Spec().min(0));
+    v("trajectory", trajectory, "trajectory_attention only: what keeps it on the ground along the path");
   }
 };
+
+// the one rule for which LSTMs start from the image embedding: self-attention's
+// lower LSTM always (its masks are read off the image), the baselines' upper
+// LSTM by upper_init_from_image, trajectory attention's by trajectory.image_init
+inline bool lower_init_from_image(const ModelConfig& c) {
+  if (c.type == "self_attention") return true;
+  if (c.type == "trajectory_attention") return c.trajectory.image_init == "lower" || c.trajectory.image_init == "both";
+  return false;
+}
+inline bool upper_init_from_image(const ModelConfig& c) {
+  if (c.type == "trajectory_attention") return c.trajectory.image_init == "upper" || c.trajectory.image_init == "both";
+  return c.upper_init_from_image;
+}
 
 }  // namespace tcva::learn

@@ -4,6 +4,8 @@
 //   trajectory_attention: the lower LSTM predicts a ground point x_r and
 //     log sigma^2 per step; Coord-to-Mask turns them into a Gaussian mask on the
 //     feature map (attention.h); trained with the trajectory loss (eq. 10).
+//     By default (model.trajectory) the image reaches its predictions only
+//     through those masks: no LSTM starts from the image embedding.
 //   self_attention: the lower LSTM predicts mask logits, softmax over space.
 //   no_attention: the pooled feature map goes straight to the upper LSTM.
 // The encoder runs once per image; rollout() takes one encoding and many
@@ -38,6 +40,8 @@ class TcvaModelImpl : public torch::nn::Module {
 
   // images uint8 [B, H, W, 3]
   Encoding encode(const torch::Tensor& images);
+  // float pixels NCHW in [-0.5, 0.5] (what encode feeds the encoder; gradient tests take derivatives here)
+  Encoding encode_pixels(const torch::Tensor& pixels);
   // actions [N, H, 3]; N a multiple of the encoding's batch (N rollouts per image when it is 1)
   Prediction rollout(const Encoding& encoding, const torch::Tensor& actions);
   Prediction forward(const torch::Tensor& images, const torch::Tensor& actions) { return rollout(encode(images), actions); }

@@ -66,7 +66,11 @@ TrainResult train(const ModelConfig& model, const TrainConfig& config, const Tra
 // averaged over the horizon and the dataset, per-step accuracy, confusion
 // matrices, MSE of continuous events, and the majority-class and
 // constant-class baselines; writes evaluation.json and evaluation.csv to out_dir
-nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& data_dir, const std::string& out_dir);
+// which samples of a dataset: all, or the training or validation split the
+// checkpoint was trained with (the same sample count and seed give the same split)
+enum class Subset { all, train, validation };
+nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& data_dir, const std::string& out_dir,
+                        Subset subset = Subset::all);
 
 // what the fig. 5 overlays show for one sample: its image, the true future
 // trajectory in pixels, and the predicted masks summed over the horizon
@@ -77,10 +81,10 @@ struct AttentionMap {
   std::vector<std::array<double, 2>> predicted_uv;  // trajectory attention's points, projected
   std::vector<float> mask_sum;                   // [grid_h * grid_w]
 };
-// `count` samples spread evenly over a dataset, or with `validation_only` over
-// the validation split the checkpoint was trained with (attention models only)
+// `count` samples spread evenly over a subset of a dataset; for no_attention
+// the maps hold the image and the true trajectory only (mask_sum empty)
 std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, const std::string& data_dir, int count,
-                                         bool validation_only = false);
+                                         Subset subset = Subset::all);
 
 // `tcva bench train`: training samples per second through the real batching code
 nlohmann::json bench_train(const ModelConfig& model, const std::string& data_dir, int batch, int threads, int steps);

@@ -64,13 +64,18 @@ struct CollectConfig {
 struct ExperimentConfig {
   std::vector<std::string> models{"no_attention", "self_attention", "trajectory_attention"};
   std::vector<std::uint64_t> seeds{1};
-  int overlays = 8;  // attention overlays per model on the test world
+  int overlays = 8;  // fig. 5 rows: validation and test images, every model side by side
+  std::string paper;  // the paper's table to set beside ours in the report ("" none)
+  std::string about;  // what the experiment shows and which world served which purpose (the report's opening)
   template <class V>
   void visit(V& v) {
     v("models", models, "model types to train and compare (empty: no training)",
       schema::Spec().one_of({"no_attention", "self_attention", "trajectory_attention"}));
     v("seeds", seeds, "training seeds; results are reported as mean +- sigma over them");
-    v("overlays", overlays, "attention overlays drawn per model", schema::Spec().range(0, 1000));
+    v("overlays", overlays, "attention overlay rows (validation and test images, every model side by side)",
+      schema::Spec().range(0, 1000));
+    v("paper", paper, "the paper's table set beside ours in the report (empty: none)", schema::Spec().one_of({"", "table_I"}));
+    v("about", about, "the report's opening: what the experiment shows, which world served which purpose");
   }
 };
 

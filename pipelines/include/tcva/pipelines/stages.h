@@ -29,6 +29,10 @@ nlohmann::json bench_collect(const TcvaConfig& config, int samples_per_worker);
 // inputs did not change since the last run are skipped unless `force`
 void run(const LoadedConfig& config, const std::string& runs_dir, bool force);
 
+// `tcva report`: the report of what a run folder holds now (a run still going,
+// or cut short: only seeds that every model finished are counted, and it says so)
+void report(const LoadedConfig& config, const std::string& runs_dir);
+
 // `tcva bench sim`: control steps (render + physics), frames and physics steps
 // per second on one core, medians over blocks
 nlohmann::json bench_sim(const TcvaConfig& config, const std::string& world, int blocks, int steps_per_block);

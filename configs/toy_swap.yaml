@@ -1,0 +1,76 @@
+# the paper's toy experiment (IV-C, table I) at the paper's scale:
+#   build/tcva run configs/toy_swap.yaml
+# A 150 m trail of smooth and rough sections whose scenery announces the terrain
+# (trees and foliage by the smooth ground, rocky outcrops and open sky by the
+# rough); its twin `test` swaps the terrain and keeps the scenery. 14,000 samples
+# per world, 80/20 train/validation split reshuffled per seed, 6 seeds, three models.
+# Design decisions were made on a development pair (another trail seed and its
+# twin, docs/attention.md), never on these worlds.
+name: toy_swap
+seed: 1
+
+worlds:
+  - name: train
+    generate:
+      generator: trail
+      seed: 7
+      cell: 0.25
+      hills: {amplitude: 0.3, wavelength: 40}
+      classes:
+        - name: smooth
+          friction: 0.9
+          scenery: forest
+          appearance: {color: [0.42, 0.36, 0.27], pattern: noise, scale: 1.5, contrast: 0.15}
+        - name: rough
+          friction: 0.8
+          roughness_amplitude: 0.04
+          roughness_wavelength: 0.6
+          scenery: rocky
+          appearance: {color: [0.42, 0.36, 0.27], pattern: cobble, scale: 0.35, contrast: 0.45}
+      trail:
+        length: 150
+        width: 20
+        sections: [smooth, rough, smooth]
+  # the generalisation twin: the classes trade places, the scenery stays
+  - name: test
+    from: train
+    swap_classes: [1, 0]
+
+vehicle:
+  no_load_speed: 7.5   # cruises at ~6.9 m/s on firm ground
+
+sim:
+  physics_rate: 120
+  control_rate: 6
+
+camera:
+  width: 96
+  height: 72
+  hfov_deg: 90
+  mount: {x: 0.2, z: 0.25, pitch_deg: 10}
+
+collect:
+  samples: 14000         # per world, as in the paper
+  shard_samples: 1000
+  episode_seconds: 30
+  exploration:
+    steering: {mode: hold, hold_steps: 3}
+    throttle: {mode: constant, value: 1.0}   # the paper: throttle constant, steering explored
+
+model:
+  horizon: 12            # 2 s at 6 Hz, ~14 m at 6.9 m/s
+  hidden: 64
+  events: [{name: terrain}]
+
+train:
+  world: train
+  test_world: test
+  epochs: 15
+  batch: 32
+  validation_fraction: 0.2
+
+experiment:
+  models: [no_attention, self_attention, trajectory_attention]
+  seeds: [1, 2, 3, 4, 5, 6]
+  overlays: 8
+  paper: table_I

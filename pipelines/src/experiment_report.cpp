@@ -1,0 +1,354 @@
+// the report of `tcva run`: results.json (every number, per seed), plots/
+// (gnuplot), report.md and a self-contained report.html with the paper's
+// table layout, the baselines, the curves and fig. 5's side-by-side overlays
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "build_info.h"
+#include "paper_figures.h"
+#include "run_folder.h"
+#include "tcva/files/files.h"
+#include "tcva/pipelines/inspect.h"
+#include "tcva/pipelines/report.h"
+
+namespace fs = std::filesystem;
+
+namespace tcva::pipelines {
+
+namespace {
+
+const char* const kSets[] = {"train", "validation", "test"};
+
+// one model's numbers for one set and one discrete event, over seeds
+struct SetResult {
+  std::vector<double> accuracy;
+  std::vector<std::vector<double>> per_step;  // per seed, per horizon step
+  std::vector<double> majority, constant, scenery;
+};
+
+// per epoch, per seed: a metrics.csv column
+std::vector<std::vector<double>> csv_column(const fs::path& csv, const std::string& column) {
+  std::istringstream in(files::read(csv.string()));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string cell; std::getline(hs, cell, ',');) header.push_back(cell);
+  const auto it = std::find(header.begin(), header.end(), column);
+  if (it == header.end()) return {};
+  const std::size_t col = static_cast<std::size_t>(it - header.begin());
+  std::vector<std::vector<double>> rows;  // [epoch] -> {epoch, value}
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string cell; std::getline(ls, cell, ',');) cells.push_back(cell);
+    if (cells.size() > col) rows.push_back({std::stod(cells[0]), std::stod(cells[col])});
+  }
+  return rows;
+}
+
+// "m ± s" in percent; one value has no spread to show
+std::string percent(const MeanSd& m) {
+  if (m.n == 0) return "–";
+  return m.n == 1 ? fmt::format("{:.1f}", 100 * m.mean) : fmt::format("{:.1f} ± {:.1f}", 100 * m.mean, 100 * m.sd);
+}
+
+std::string machine_summary() {
+  std::string cpu = "unknown CPU", mem;
+  std::ifstream ci("/proc/cpuinfo");
+  for (std::string l; std::getline(ci, l);)
+    if (l.rfind("model name", 0) == 0) {
+      cpu = l.substr(l.find(':') + 2);
+      break;
+    }
+  std::ifstream mi("/proc/meminfo");
+  for (std::string l; std::getline(mi, l);)
+    if (l.rfind("MemTotal", 0) == 0) {
+      std::istringstream ls(l.substr(9));
+      double kb = 0;
+      ls >> kb;
+      mem = fmt::format(", {:.0f} GiB", kb / 1024 / 1024);
+    }
+  return fmt::format("{} cores of {}{}", std::max(1u, std::thread::hardware_concurrency()), cpu, mem);
+}
+
+struct Results {
+  std::vector<std::uint64_t> seeds;  // the seeds every model finished
+  std::vector<std::string> events;   // discrete events evaluated
+  // type -> set -> event -> numbers over seeds
+  std::map<std::string, std::map<std::string, std::map<std::string, SetResult>>> sets;
+  std::map<std::string, std::vector<int>> best_epoch;
+};
+
+Results gather(const TcvaConfig& c, const RunFolder& rf) {
+  Results r;
+  // the seeds every model has finished (a report of a run still going, `tcva report`)
+  for (auto seed : c.experiment.seeds) {
+    bool all = true;
+    for (const auto& type : c.experiment.models)
+      all = all && fs::exists(rf.model(type, seed) / "best" / "state.json") &&
+            (c.train.test_world.empty() || fs::exists(rf.model(type, seed) / "test" / "evaluation.json"));
+    if (all) r.seeds.push_back(seed);
+  }
+  for (const auto& type : c.experiment.models)
+    for (auto seed : r.seeds) {
+      const fs::path dir = rf.model(type, seed);
+      const nlohmann::json best = nlohmann::json::parse(files::read((dir / "best" / "state.json").string()));
+      r.best_epoch[type].push_back(best.at("epoch").get<int>());
+      for (const char* set : kSets) {
+        const fs::path f = dir / set / "evaluation.json";
+        if (!fs::exists(f)) continue;
+        const nlohmann::json j = nlohmann::json::parse(files::read(f.string()));
+        for (auto& [name, ej] : j.at("events").items()) {
+          if (!ej.contains("accuracy")) continue;
+          if (std::find(r.events.begin(), r.events.end(), name) == r.events.end()) r.events.push_back(name);
+          SetResult& s = r.sets[type][set][name];
+          s.accuracy.push_back(ej["accuracy"].get<double>());
+          s.per_step.push_back(ej["accuracy_per_step"].get<std::vector<double>>());
+          s.majority.push_back(ej["baseline_majority"].get<double>());
+          if (ej.contains("baseline_constant_class")) s.constant.push_back(ej["baseline_constant_class"].get<double>());
+          if (ej.contains("baseline_scenery_only")) s.scenery.push_back(ej["baseline_scenery_only"].get<double>());
+        }
+      }
+    }
+  return r;
+}
+
+nlohmann::json results_json(const TcvaConfig& c, const Results& r) {
+  nlohmann::json j;
+  j["seeds"] = r.seeds;
+  j["seeds_configured"] = c.experiment.seeds;
+  j["statistic"] = "mean ± sample standard deviation (n - 1) over seeds";
+  for (const auto& [type, sets] : r.sets) {
+    j["models"][type]["best_epoch"] = r.best_epoch.at(type);
+    for (const auto& [set, events] : sets)
+      for (const auto& [event, s] : events) {
+        nlohmann::json& e = j["models"][type][set][event];
+        e["accuracy"] = s.accuracy;
+        e["accuracy_mean"] = mean_sd(s.accuracy).mean;
+        e["accuracy_sd"] = mean_sd(s.accuracy).sd;
+        e["accuracy_per_step"] = s.per_step;
+        e["baseline_majority"] = s.majority;
+        if (!s.constant.empty()) e["baseline_constant_class"] = s.constant;
+        if (!s.scenery.empty()) e["baseline_scenery_only"] = s.scenery;
+      }
+  }
+  return j;
+}
+
+// table I's layout: rows train / validation / test (and the paper's rows), columns the models, then the baselines
+void accuracy_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, const std::string& event) {
+  const auto& models = c.experiment.models;
+  const PaperTable* paper = c.experiment.paper.empty() ? nullptr : paper_table(c.experiment.paper);
+  if (paper && paper->event != event) paper = nullptr;
+  std::vector<std::string> header{"set"};
+  for (const auto& m : models) header.push_back(model_label(m));
+  for (const char* b : {"majority class", "constant class", "scenery only"}) header.push_back(b);
+  std::vector<std::vector<std::string>> rows;
+  for (const char* set : kSets) {
+    std::vector<std::string> row{set};
+    double best = -1;
+    std::vector<MeanSd> stats;
+    for (const auto& m : models) {
+      auto it = r.sets.find(m);
+      const SetResult* s = nullptr;
+      if (it != r.sets.end() && it->second.count(set) && it->second.at(set).count(event)) s = &it->second.at(set).at(event);
+      stats.push_back(s ? mean_sd(s->accuracy) : MeanSd{});
+      if (stats.back().n) best = std::max(best, stats.back().mean);
+    }
+    if (best < 0) continue;
+    for (const auto& st : stats) row.push_back(st.n && st.mean == best && models.size() > 1 ? "**" + percent(st) + "**" : percent(st));
+    // the baselines are the same rule on the same samples for every model: the first model's evaluations
+    const SetResult& first = r.sets.at(models.front()).at(set).at(event);
+    row.push_back(percent(mean_sd(first.majority)));
+    row.push_back(percent(mean_sd(first.constant)));
+    row.push_back(percent(mean_sd(first.scenery)));
+    rows.push_back(row);
+    if (paper && paper->cells.count(set)) {
+      std::vector<std::string> prow{std::string(set) + ", paper"};
+      for (const auto& m : models) prow.push_back(paper->cells.at(set).count(m) ? paper->cells.at(set).at(m) : "–");
+      prow.insert(prow.end(), 3, "");
+      rows.push_back(prow);
+    }
+  }
+  doc.table(header, rows);
+}
+
+Panel per_epoch_panel(const TcvaConfig& c, const Results& r, const RunFolder& rf, const std::string& set, const std::string& event) {
+  Panel p{fmt::format("{} accuracy per epoch ({})", event, set), "epoch", "accuracy [%]", {}, 0, 100};
+  for (const auto& type : c.experiment.models) {
+    std::vector<std::vector<double>> by_epoch;  // [epoch] -> values over seeds
+    for (auto seed : r.seeds)
+      for (const auto& row : csv_column(rf.model(type, seed) / "metrics.csv", fmt::format("{}_{}_accuracy", set, event))) {
+        const auto e = static_cast<std::size_t>(row[0]);
+        if (by_epoch.size() < e) by_epoch.resize(e);
+        by_epoch[e - 1].push_back(100 * row[1]);
+      }
+    Series s{model_label(type), {}, {}, {}, false};
+    for (std::size_t e = 0; e < by_epoch.size(); ++e) {
+      if (by_epoch[e].empty()) continue;
+      const MeanSd m = mean_sd(by_epoch[e]);
+      s.x.push_back(static_cast<double>(e + 1));
+      s.mean.push_back(m.mean);
+      s.sd.push_back(m.sd);
+    }
+    if (!s.x.empty()) p.series.push_back(s);
+  }
+  return p;
+}
+
+Panel per_step_panel(const TcvaConfig& c, const Results& r, const std::string& set, const std::string& event) {
+  Panel p{fmt::format("{} accuracy per horizon step ({})", event, set), "horizon step", "accuracy [%]", {}, 0, 100};
+  const SetResult* any = nullptr;
+  for (const auto& type : c.experiment.models) {
+    if (!r.sets.count(type) || !r.sets.at(type).count(set) || !r.sets.at(type).at(set).count(event)) continue;
+    const SetResult& s = r.sets.at(type).at(set).at(event);
+    any = &s;
+    Series se{model_label(type), {}, {}, {}, false};
+    for (std::size_t t = 0; t < s.per_step.front().size(); ++t) {
+      std::vector<double> v;
+      for (const auto& seed : s.per_step) v.push_back(100 * seed[t]);
+      se.x.push_back(static_cast<double>(t + 1));
+      se.mean.push_back(mean_sd(v).mean);
+      se.sd.push_back(mean_sd(v).sd);
+    }
+    p.series.push_back(se);
+  }
+  if (any) {
+    Series major{"majority class", {}, {}, {}, true};
+    for (std::size_t t = 0; t < any->per_step.front().size(); ++t) {
+      major.x.push_back(static_cast<double>(t + 1));
+      major.mean.push_back(100 * mean_sd(any->majority).mean);
+    }
+    p.series.push_back(major);
+  }
+  return p;
+}
+
+}  // namespace
+
+void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
+  const TcvaConfig& c = lc.config;
+  ReportDocument doc;
+  doc.heading(1, c.name);
+  doc.paragraph(fmt::format("Config `{}`, tcva {} (commit `{}`); resolved config in `config.yaml`, provenance in "
+                            "`provenance.yaml`.",
+                            lc.file, build::kVersion, build::kGitCommit));
+  if (!c.experiment.about.empty()) doc.paragraph(c.experiment.about);
+
+  // worlds: which served which purpose
+  doc.heading(2, "Worlds");
+  std::vector<std::vector<std::string>> world_rows;
+  for (const auto& w : c.worlds) {
+    std::string role = "collected, not used for training";
+    if (w.name == c.train.world) role = fmt::format("trains: {:.0f}/{:.0f} train/validation split, reshuffled per seed",
+                                                    100 * (1 - c.train.validation_fraction), 100 * c.train.validation_fraction);
+    else if (w.name == c.train.test_world) role = "tests generalisation only (never used to choose a model or an epoch)";
+    std::string how = w.from.empty() ? fmt::format("generated ({})", w.generate ? w.generate->generator : "?")
+                                     : (w.swap_classes.empty() ? "reseeded from " : "classes swapped from ") + w.from;
+    world_rows.push_back({w.name, how, role});
+  }
+  doc.table({"world", "how", "purpose"}, world_rows);
+  for (const auto& w : c.worlds)
+    if (fs::exists(rf.worlds() / w.name / "preview.png"))
+      doc.image("worlds/" + w.name + "/preview.png", "world " + w.name + ": classes, trees, rocks, scenery, spawn region");
+
+  // datasets
+  doc.heading(2, "Datasets");
+  for (const auto& w : c.worlds) {
+    const fs::path j = rf.data(w.name) / "inspect.json";
+    if (!fs::exists(j)) continue;
+    doc.heading(3, w.name);
+    doc.preformatted(inspect_summary(nlohmann::json::parse(files::read(j.string()))));
+    doc.image("data/" + w.name + "/contact_sheet.png", "frames of " + w.name + ", spread evenly over the dataset");
+  }
+
+  const Results r = c.experiment.models.empty() ? Results{} : gather(c, rf);
+  if (!r.seeds.empty()) {
+    files::write_atomic((rf.dir / "results.json").string(), results_json(c, r).dump(2) + "\n");
+    fs::create_directories(rf.plots());
+    doc.heading(2, fmt::format("Predictive accuracy ({} seed{}, {} epochs, horizon {})", r.seeds.size(),
+                               r.seeds.size() == 1 ? "" : "s", c.train.epochs, c.model.horizon));
+    if (r.seeds.size() < c.experiment.seeds.size())
+      doc.paragraph(fmt::format("**Partial**: {} of the {} configured seeds have finished for every model; the numbers below are "
+                                "over those seeds only.",
+                                r.seeds.size(), c.experiment.seeds.size()));
+    doc.paragraph(
+        "Accuracy of each discrete event, averaged over the horizon's steps and the samples, at each seed's "
+        "best-validation epoch (chosen on validation only), as mean ± σ over seeds, σ the sample standard deviation. "
+        "train and validation are the two parts of the training world's data; test is the test world. Baselines on the "
+        "same samples: the training split's majority class; the constant class (the class under the vehicle now, "
+        "for the whole horizon); the scenery-only rule (the class the nearest scenery announces now). Best model per row in bold.");
+    const PaperTable* paper = c.experiment.paper.empty() ? nullptr : paper_table(c.experiment.paper);
+    for (const auto& event : r.events) {
+      doc.heading(3, event + (paper && paper->event == event ? " — " + paper->caption : ""));
+      accuracy_table(doc, c, r, event);
+      const bool has_test = !c.train.test_world.empty();
+      std::vector<Panel> epochs{per_epoch_panel(c, r, rf, "validation", event)};
+      if (has_test) epochs.push_back(per_epoch_panel(c, r, rf, "test", event));
+      plot(epochs, (rf.plots() / (event + "_accuracy_per_epoch")).string());
+      doc.image("plots/" + event + "_accuracy_per_epoch.svg",
+                "accuracy per training epoch, mean ± σ over seeds (band): validation cannot reveal a model that learned the scenery, the test world can");
+      std::vector<Panel> steps{per_step_panel(c, r, "validation", event)};
+      if (has_test) steps.push_back(per_step_panel(c, r, "test", event));
+      plot(steps, (rf.plots() / (event + "_accuracy_per_step")).string());
+      doc.image("plots/" + event + "_accuracy_per_step.svg", "accuracy per horizon step at the best-validation epoch, mean ± σ over seeds");
+    }
+    // per seed, for the record
+    std::vector<std::vector<std::string>> seed_rows;
+    for (const auto& type : c.experiment.models)
+      for (std::size_t k = 0; k < r.seeds.size(); ++k) {
+        std::vector<std::string> row{model_label(type), std::to_string(r.seeds[k]), std::to_string(r.best_epoch.at(type)[k])};
+        for (const char* set : {"validation", "test"})
+          for (const auto& event : r.events) {
+            const auto& m = r.sets.at(type);
+            row.push_back(m.count(set) && m.at(set).count(event) ? fmt::format("{:.1f}", 100 * m.at(set).at(event).accuracy[k]) : "–");
+          }
+        seed_rows.push_back(row);
+      }
+    std::vector<std::string> header{"model", "seed", "best epoch"};
+    for (const char* set : {"validation", "test"})
+      for (const auto& event : r.events) header.push_back(std::string(set) + " " + event);
+    doc.heading(3, "Per seed");
+    doc.table(header, seed_rows);
+
+    doc.heading(2, "Attention (fig. 5)");
+    doc.paragraph("The same images for every model (seed " + std::to_string(c.experiment.seeds.front()) +
+                  "): the true future trajectory (white), the masks summed over the horizon (red) and trajectory "
+                  "attention's predicted ground points (yellow). No-attention has no mask.");
+    for (const char* set : {"validation", "test"})
+      if (fs::exists(rf.overlays() / (std::string(set) + ".png")))
+        doc.image("overlays/" + std::string(set) + ".png", std::string(set) + " images, models side by side");
+  }
+
+  // where the time went
+  doc.heading(2, "Machine and wall time");
+  std::vector<std::vector<std::string>> time_rows;
+  if (fs::exists(rf.dir / "timing.json")) {
+    std::map<std::string, double> by_stage;
+    double total = 0;
+    const nlohmann::json timing = nlohmann::json::parse(files::read((rf.dir / "timing.json").string()));
+    for (auto& [stage, s] : timing.items()) {
+      by_stage[stage.substr(0, stage.find('_'))] += s.get<double>();
+      total += s.get<double>();
+    }
+    for (const auto& [stage, s] : by_stage) time_rows.push_back({stage, fmt::format("{:.0f}", s)});
+    time_rows.push_back({"**total**", fmt::format("**{:.0f}**", total)});
+  }
+  doc.paragraph(machine_summary() + ". Seconds of work per stage, summed over the runs that did it (a resumed run "
+                "adds its part; a skipped stage adds nothing).");
+  doc.table({"stage", "seconds"}, time_rows);
+
+  files::write_atomic((rf.dir / "report.md").string(), doc.markdown());
+  files::write_atomic((rf.dir / "report.html").string(), doc.html(rf.dir.string(), c.name));
+  spdlog::info("report: {} and report.html", (rf.dir / "report.md").string());
+}
+
+}  // namespace tcva::pipelines

@@ -1,0 +1,49 @@
+#include "tcva/files/files.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace tcva::files {
+namespace {
+
+fs::path scratch(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("tcva_files_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+
+TEST(Files, ReadGivesBackWhatWasWritten) {
+  const fs::path p = scratch("a/b.txt");
+  write_atomic(p.string(), std::string("one\0two", 7));
+  EXPECT_EQ(read(p.string()), std::string("one\0two", 7));
+  EXPECT_EQ(read_if_exists(p.string()), std::string("one\0two", 7));
+}
+
+TEST(Files, AMissingFileIsAnErrorNamingItsPath) {
+  const fs::path p = scratch("missing.txt");
+  try {
+    read(p.string());
+    FAIL() << "read of a missing file returned";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_if_exists(p.string()), "");
+  // a folder is not a file either
+  EXPECT_THROW(read(p.parent_path().string()), std::runtime_error);
+}
+
+TEST(Files, AnUnreadableFileIsAnError) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root reads every file";
+  const fs::path p = scratch("locked.txt");
+  write_atomic(p.string(), "x");
+  fs::permissions(p, fs::perms::none);
+  EXPECT_THROW(read(p.string()), std::runtime_error);
+  EXPECT_THROW(read_if_exists(p.string()), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace tcva::files

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# tcva run's report on the quickstart run (quickstart_run made it): report.md
+# and report.html with table I and the plots, every image rendering in
+# headless Chromium, and a second run that skips every stage.
+set -euo pipefail
+tcva=$1; src=$2; runs=$3
+run=$runs/quickstart
+fail() { echo "run_report_test: $*"; exit 1; }
+for f in report.md report.html results.json timing.json overlays/validation.png overlays/test.png \
+         plots/terrain_accuracy_per_epoch.svg plots/terrain_accuracy_per_epoch.png plots/terrain_accuracy_per_epoch.gp \
+         plots/terrain_accuracy_per_step.svg plots/terrain_accuracy_per_step.png; do
+  test -s "$run/$f" || fail "the run wrote no $f"
+done
+# table I's layout: one row per set, the paper's rows beside ours, the three models and the baselines as columns
+grep -q '^| set | no-attention | self-attention | trajectory attention | majority class | constant class | scenery only |$' "$run/report.md" \
+  || fail "report.md has no table I header"
+for row in '| train |' '| validation |' '| test |' '| validation, paper | 93.40 ± 0.91 |' '| test, paper | 46.16 ± 4.44 |'; do
+  grep -qF "$row" "$run/report.md" || fail "report.md has no row starting '$row'"
+done
+grep -q '<svg' "$run/plots/terrain_accuracy_per_epoch.svg" || fail "the epoch plot is not an SVG"
+# the plots carry a curve per model
+for m in no-attention self-attention 'trajectory attention'; do
+  grep -q "$m" "$run/plots/terrain_accuracy_per_step.svg" || fail "the horizon plot has no curve for $m"
+done
+# the HTML is self-contained and renders: every image decodes in Chromium
+"$src/scripts/check_report.sh" "$run/report.html" || fail "report.html does not render"
+if grep -q 'src="[^d]' "$run/report.html"; then fail "report.html links an image instead of embedding it"; fi
+# a second run skips every stage and rewrites nothing
+cp "$run/report.md" "$run.report-before.md"
+"$tcva" run "$src/configs/quickstart.yaml" --runs "$runs" > "$run.second.log" 2>&1
+if grep -q 'done in' "$run.second.log"; then grep 'done in' "$run.second.log"; fail "a second run redid a stage"; fi
+for stage in worldgen collect inspect train_no_attention_seed1 train_self_attention_seed1 train_trajectory_attention_seed1 \
+             evaluate_trajectory_attention_seed1_test evaluate_no_attention_seed1_validation overlays report; do
+  grep -q "stage $stage: up to date, skipped" "$run.second.log" || fail "the second run did not skip $stage"
+done
+cmp -s "$run/report.md" "$run.report-before.md" || fail "the second run changed report.md"
+echo ok
