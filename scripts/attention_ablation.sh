@@ -18,14 +18,14 @@ data=$runs/toy_dev/data
 
 # name | model type | --set overrides
 variants=(
-  "landed: both LSTMs from the image, free sigma|trajectory_attention|model.trajectory.image_init=both model.trajectory.sigma=predicted model.trajectory.mask_cutoff=0"
-  "paper fig. 2: lower LSTM from the image|trajectory_attention|model.trajectory.image_init=lower model.trajectory.sigma=predicted model.trajectory.mask_cutoff=0"
-  "no image init, free sigma|trajectory_attention|model.trajectory.image_init=none model.trajectory.sigma=predicted model.trajectory.mask_cutoff=0"
-  "no image init, sigma capped by a 0.45 m footprint|trajectory_attention|model.trajectory.sigma=footprint_cap"
-  "no image init, sigma = 0.45 m footprint (default)|trajectory_attention|model.trajectory.sigma=footprint"
-  "no image init, sigma = 0.9 m footprint|trajectory_attention|model.trajectory.sigma=footprint model.trajectory.footprint=0.9"
+  "landed: both LSTMs from the image, free sigma|trajectory_attention|model.trajectory.image_init=both model.trajectory.sigma=predicted model.trajectory.mask_cutoff=0 model.trajectory.max_sky_fraction=1"
+  "paper fig. 2: lower LSTM from the image|trajectory_attention|model.trajectory.image_init=lower model.trajectory.sigma=predicted model.trajectory.mask_cutoff=0 model.trajectory.max_sky_fraction=1"
+  "no image init, free sigma|trajectory_attention|model.trajectory.image_init=none model.trajectory.sigma=predicted model.trajectory.mask_cutoff=0 model.trajectory.max_sky_fraction=1"
+  "no image init, sigma capped by a 0.45 m footprint|trajectory_attention|model.trajectory.sigma=footprint_cap model.trajectory.max_sky_fraction=1"
+  "no image init, sigma = 0.45 m footprint|trajectory_attention|model.trajectory.sigma=footprint model.trajectory.max_sky_fraction=1"
+  "no image init, sigma = 0.9 m footprint|trajectory_attention|model.trajectory.sigma=footprint model.trajectory.footprint=0.9 model.trajectory.max_sky_fraction=1"
   "no image init, footprint cap, no cell more than 25 % above the horizon|trajectory_attention|model.trajectory.sigma=footprint_cap model.trajectory.max_sky_fraction=0.25"
-  "no image init, footprint cap, only cells wholly below the horizon|trajectory_attention|model.trajectory.sigma=footprint_cap model.trajectory.max_sky_fraction=0"
+  "no image init, footprint cap, only cells wholly below the horizon (default)|trajectory_attention|model.trajectory.sigma=footprint_cap model.trajectory.max_sky_fraction=0"
   "no-attention (reference)|no_attention|"
   "self-attention (reference)|self_attention|"
 )

@@ -107,6 +107,8 @@ TrajectoryMasks trajectory_masks(const torch::Tensor& head, const ModelConfig& c
     out.log_sigma2 = rule == "footprint" ? footprint : torch::minimum(predicted, footprint);
   }
   torch::Tensor grid = pixels_to_grid(project_to_pixels(out.xy, g), g);
+  // below 0.05 cells a mask is one cell already; the floor keeps 1 / sigma finite
+  out.log_sigma2 = out.log_sigma2.clamp_min(2 * std::log(0.05));
   out.masks = gaussian_mask(grid, out.log_sigma2, g.grid_h, g.grid_w, c.trajectory.mask_cutoff);
   // cells that see too much above the horizon are never attended: their features would carry the scenery
   if (c.trajectory.max_sky_fraction < 1) out.masks = out.masks * (g.sky_fraction <= c.trajectory.max_sky_fraction).to(out.masks.scalar_type());

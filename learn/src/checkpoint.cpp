@@ -24,7 +24,16 @@ Checkpoint load_checkpoint(const std::string& dir) {
   Checkpoint c;
   try {
     c.state = nlohmann::json::parse(files::read(state_file.string()));
-    c.config = schema::load_node<ModelConfig>(YAML::Load(c.state.at("model_config").get<std::string>()), state_file.string());
+    const YAML::Node model_yaml = YAML::Load(c.state.at("model_config").get<std::string>());
+    c.config = schema::load_node<ModelConfig>(model_yaml, state_file.string());
+    // a trajectory model trained before model.trajectory existed computed other masks from other inputs:
+    // loading it with today's defaults would run a function it was never trained as
+    if (c.config.type == "trajectory_attention" && !model_yaml["trajectory"])
+      throw dataset::DatasetError(state_file.string(),
+                                  "a trajectory_attention checkpoint from before model.trajectory (its masks and initial "
+                                  "states differ from today's model); retrain it");
+    // keys added since a checkpoint was written take the value its model was trained with, not today's default
+    if (model_yaml["trajectory"] && !model_yaml["trajectory"]["max_sky_fraction"]) c.config.trajectory.max_sky_fraction = 1.0;
     c.camera_K = c.state.at("camera_K").get<std::vector<double>>();
     c.camera_T_robot_camera = c.state.at("camera_T_robot_camera").get<std::vector<double>>();
     c.image_height = c.state.at("image").at(0).get<int>();

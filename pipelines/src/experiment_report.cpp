@@ -93,8 +93,9 @@ Results gather(const TcvaConfig& c, const RunFolder& rf) {
   for (auto seed : c.experiment.seeds) {
     bool all = true;
     for (const auto& type : c.experiment.models)
-      all = all && fs::exists(rf.model(type, seed) / "best" / "state.json") &&
-            (c.train.test_world.empty() || fs::exists(rf.model(type, seed) / "test" / "evaluation.json"));
+      for (const char* set : kSets)
+        all = all && (std::string(set) == "test" && c.train.test_world.empty() ? true
+                                                                                 : fs::exists(rf.model(type, seed) / set / "evaluation.json"));
     if (all) r.seeds.push_back(seed);
   }
   for (const auto& type : c.experiment.models)
@@ -104,7 +105,7 @@ Results gather(const TcvaConfig& c, const RunFolder& rf) {
       r.best_epoch[type].push_back(best.at("epoch").get<int>());
       for (const char* set : kSets) {
         const fs::path f = dir / set / "evaluation.json";
-        if (!fs::exists(f)) continue;
+        if (!fs::exists(f)) continue;  // no test world
         const nlohmann::json j = nlohmann::json::parse(files::read(f.string()));
         for (auto& [name, ej] : j.at("events").items()) {
           if (!ej.contains("accuracy")) continue;
@@ -267,7 +268,8 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
     if (!fs::exists(j)) continue;
     doc.heading(3, w.name);
     doc.preformatted(inspect_summary(nlohmann::json::parse(files::read(j.string()))));
-    doc.image("data/" + w.name + "/contact_sheet.png", "frames of " + w.name + ", spread evenly over the dataset");
+    if (fs::exists(rf.data(w.name) / "contact_sheet.png"))
+      doc.image("data/" + w.name + "/contact_sheet.png", "frames of " + w.name + ", spread evenly over the dataset");
   }
 
   const Results r = c.experiment.models.empty() ? Results{} : gather(c, rf);
@@ -293,13 +295,15 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
       const bool has_test = !c.train.test_world.empty();
       std::vector<Panel> epochs{per_epoch_panel(c, r, rf, "validation", event)};
       if (has_test) epochs.push_back(per_epoch_panel(c, r, rf, "test", event));
-      plot(epochs, (rf.plots() / (event + "_accuracy_per_epoch")).string());
-      doc.image("plots/" + event + "_accuracy_per_epoch.svg",
+      epochs.erase(std::remove_if(epochs.begin(), epochs.end(), [](const Panel& p) { return p.series.empty(); }), epochs.end());
+      if (!epochs.empty()) plot(epochs, (rf.plots() / (event + "_accuracy_per_epoch")).string());
+      if (!epochs.empty()) doc.image("plots/" + event + "_accuracy_per_epoch.svg",
                 "accuracy per training epoch, mean ± σ over seeds (band): validation cannot reveal a model that learned the scenery, the test world can");
       std::vector<Panel> steps{per_step_panel(c, r, "validation", event)};
       if (has_test) steps.push_back(per_step_panel(c, r, "test", event));
-      plot(steps, (rf.plots() / (event + "_accuracy_per_step")).string());
-      doc.image("plots/" + event + "_accuracy_per_step.svg", "accuracy per horizon step at the best-validation epoch, mean ± σ over seeds");
+      steps.erase(std::remove_if(steps.begin(), steps.end(), [](const Panel& p) { return p.series.empty(); }), steps.end());
+      if (!steps.empty()) plot(steps, (rf.plots() / (event + "_accuracy_per_step")).string());
+      if (!steps.empty()) doc.image("plots/" + event + "_accuracy_per_step.svg", "accuracy per horizon step at the best-validation epoch, mean ± σ over seeds");
     }
     // per seed, for the record
     std::vector<std::vector<std::string>> seed_rows;

@@ -178,9 +178,9 @@ void plot(const std::vector<Panel>& panels, const std::string& out_stem, int wid
     std::string b = fmt::format("set multiplot layout 1,{}\n", panels.size());
     for (std::size_t p = 0; p < panels.size(); ++p) {
       const Panel& pa = panels[p];
-      b += "set title " + quoted(pa.title) + "\nset xlabel " + quoted(pa.xlabel) + "\nset ylabel " + quoted(pa.ylabel) + "\n";
+      b += "set title " + quoted(pa.title) + " noenhanced" + "\nset xlabel " + quoted(pa.xlabel) + "\nset ylabel " + quoted(pa.ylabel) + "\n";
       b += pa.ymax > pa.ymin ? fmt::format("set yrange [{}:{}]\n", pa.ymin, pa.ymax) : "set autoscale y\n";
-      b += "set key bottom left box opaque\nset grid\nplot ";
+      b += "set key bottom left box opaque noenhanced\nset grid\nplot ";
       std::vector<std::string> items;
       for (std::size_t s = 0; s < pa.series.size(); ++s) {
         const Series& se = pa.series[s];
@@ -203,7 +203,10 @@ void plot(const std::vector<Panel>& panels, const std::string& out_stem, int wid
                     height, quoted(out_stem + ".png"));
   gp += body() + "unset output\n";
   files::write_atomic(out_stem + ".gp", gp);
-  const std::string cmd = "gnuplot " + quoted(out_stem + ".gp") + " 2>&1";
+  // the script's path in single quotes for the shell (a quote inside becomes '\'')
+  std::string arg = "'";
+  for (char ch : out_stem + ".gp") arg += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  const std::string cmd = "gnuplot " + arg + "' 2>&1";
   std::string out;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) throw std::runtime_error("cannot start gnuplot for " + out_stem + " (Debian package gnuplot-nox)");
@@ -211,7 +214,7 @@ void plot(const std::vector<Panel>& panels, const std::string& out_stem, int wid
   std::size_t n;
   while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
   const int status = ::pclose(pipe);
-  if (status != 0 || !fs::exists(out_stem + ".png"))
+  if (status != 0 || !fs::exists(out_stem + ".png") || !fs::exists(out_stem + ".svg"))
     throw std::runtime_error(fmt::format("gnuplot failed on {}.gp (exit {}; is the Debian package gnuplot-nox installed?): {}",
                                          out_stem, WIFEXITED(status) ? WEXITSTATUS(status) : -1, out));
 }

@@ -90,10 +90,19 @@ void write_provenance(const LoadedConfig& lc, const fs::path& run) {
     files::write_atomic((run / "git.diff").string(), shell_output(std::string("git -C '") + build::kSourceDir + "' diff HEAD 2>/dev/null") + "\n");
 }
 
-// one model of one seed: what trains it, and where it lives
+// one model of one seed: what trains it. Settings a type does not use are
+// left at their defaults, so that changing them retrains only the models that do
 learn::ModelConfig model_config(const TcvaConfig& c, const std::string& type) {
   learn::ModelConfig mc = c.model;
   mc.type = type;
+  const learn::ModelConfig defaults;
+  if (type == "trajectory_attention") {
+    mc.upper_init_from_image = defaults.upper_init_from_image;
+  } else {
+    mc.trajectory = defaults.trajectory;
+    mc.sigma_max = defaults.sigma_max;
+    mc.attention_weight = defaults.attention_weight;
+  }
   return mc;
 }
 learn::TrainConfig train_config(const TcvaConfig& c, std::uint64_t seed) {
@@ -115,7 +124,9 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
   if (force) {
     // --force redoes every stage; data of another config is replaced rather than mixed
     spdlog::info("--force: redoing every stage, replacing data/ and models/");
-    for (const fs::path p : {rf.dir / "data", rf.dir / "models", rf.dir / "stages", rf.dir / "timing.json"}) fs::remove_all(p);
+    for (const fs::path p : {rf.dir / "data", rf.dir / "models", rf.dir / "stages", rf.dir / "timing.json", rf.overlays(),
+                             rf.plots(), rf.dir / "results.json"})
+      fs::remove_all(p);
   }
   Stages stages(rf.dir, force);
 
@@ -147,6 +158,7 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
   const auto& ex = c.experiment;
   const bool has_test = !c.train.test_world.empty();
   if (!ex.models.empty()) {
+    if (ex.seeds.empty()) throw std::invalid_argument("experiment.models names models but experiment.seeds is empty");
     if (!fs::exists(rf.data(c.train.world) / "manifest.json"))
       throw std::invalid_argument("train.world '" + c.train.world + "' has no dataset in " + rf.data().string());
     const std::size_t total = ex.models.size() * ex.seeds.size();
@@ -178,12 +190,16 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
         // evaluation per set, keyed by the best checkpoint it reads
         const std::string best = (out / "best").string();
         const std::string best_key = files::digest(files::read(best + "/state.json") + collect_key);
-        for (const auto& [set, subset, world] :
-             {std::tuple{"train", learn::Subset::train, c.train.world}, std::tuple{"validation", learn::Subset::validation, c.train.world},
-              std::tuple{"test", learn::Subset::all, c.train.test_world}}) {
-          if (world.empty()) continue;
-          stages.run(fmt::format("evaluate_{}_seed{}_{}", type, seed, set), best_key,
-                     [&] { learn::evaluate(best, rf.data(world).string(), (out / set).string(), subset); });
+        struct Set {
+          const char* name;
+          learn::Subset subset;
+          std::string world;
+        };
+        for (const Set& set : {Set{"train", learn::Subset::train, c.train.world}, Set{"validation", learn::Subset::validation, c.train.world},
+                               Set{"test", learn::Subset::all, c.train.test_world}}) {
+          if (set.world.empty()) continue;
+          stages.run(fmt::format("evaluate_{}_seed{}_{}", type, seed, set.name), best_key,
+                     [&] { learn::evaluate(best, rf.data(set.world).string(), (out / set.name).string(), set.subset); });
         }
       }
     // fig. 5: every model on the same validation and test images, side by side (the first seed)

@@ -1,5 +1,11 @@
 #include "tcva/learn/train.h"
 
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "tcva/dataset/dataset.h"
+#include "tcva/learn/checkpoint.h"
+
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -164,6 +170,26 @@ TEST_F(Train, AChangedConfigDoesNotResumeAnotherRunsCheckpoints) {
   train(model_, config_, options("other", false));
   model_.hidden = 8;
   EXPECT_THROW(train(model_, config_, options("other", false)), std::invalid_argument);
+}
+
+// a trajectory checkpoint written before model.trajectory existed was trained
+// as another function: it is refused, never loaded with today's defaults
+TEST_F(Train, ATrajectoryCheckpointFromBeforeModelTrajectoryIsRefused) {
+  config_.epochs = 1;
+  train(model_, config_, options("legacy", false));
+  const fs::path state = root_ / "legacy" / "best" / "state.json";
+  EXPECT_NO_THROW(load_checkpoint((root_ / "legacy" / "best").string()));
+  nlohmann::json st = nlohmann::json::parse(read(state));
+  YAML::Node mc = YAML::Load(st["model_config"].get<std::string>());
+  mc.remove("trajectory");
+  st["model_config"] = YAML::Dump(mc);
+  std::ofstream(state) << st.dump(2);
+  try {
+    load_checkpoint((root_ / "legacy" / "best").string());
+    FAIL() << "a legacy trajectory checkpoint was loaded";
+  } catch (const dataset::DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find("retrain"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
