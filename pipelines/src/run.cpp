@@ -7,6 +7,7 @@
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
@@ -124,7 +125,7 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
   if (force) {
     // --force redoes every stage; data of another config is replaced rather than mixed
     spdlog::info("--force: redoing every stage, replacing data/ and models/");
-    for (const fs::path p : {rf.dir / "data", rf.dir / "models", rf.dir / "stages", rf.dir / "timing.json", rf.overlays(),
+    for (const fs::path& p : {rf.dir / "data", rf.dir / "models", rf.dir / "stages", rf.dir / "timing.json", rf.overlays(),
                              rf.plots(), rf.dir / "results.json"})
       fs::remove_all(p);
   }
@@ -223,8 +224,24 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
 }
 
 void report(const LoadedConfig& lc, const std::string& runs_dir) {
-  const RunFolder rf(fs::path(runs_dir) / lc.config.name);
+  const TcvaConfig& c = lc.config;
+  const RunFolder rf(fs::path(runs_dir) / c.name);
   if (!fs::exists(rf.worlds())) throw std::invalid_argument("no run folder with worlds at " + rf.dir.string() + " (tcva run first)");
+  // fig. 5 as soon as the first seed's models exist (tcva run draws it after the last seed)
+  const auto& ex = c.experiment;
+  if (ex.overlays > 0 && !ex.seeds.empty() && !ex.models.empty() && !fs::exists(rf.overlays() / "validation.png")) {
+    std::vector<LabelledCheckpoint> models;
+    for (const auto& type : ex.models) models.push_back({model_label(type), (rf.model(type, ex.seeds.front()) / "best").string()});
+    const bool ready = std::all_of(models.begin(), models.end(),
+                                   [](const LabelledCheckpoint& m) { return fs::exists(m.checkpoint_dir + "/state.json"); });
+    if (ready) {
+      write_side_by_side_overlays(models, rf.data(c.train.world).string(), learn::Subset::validation, ex.overlays,
+                                  (rf.overlays() / "validation.png").string());
+      if (!c.train.test_world.empty())
+        write_side_by_side_overlays(models, rf.data(c.train.test_world).string(), learn::Subset::all, ex.overlays,
+                                    (rf.overlays() / "test.png").string());
+    }
+  }
   write_experiment_report(lc, rf);
 }
 
