@@ -36,6 +36,6 @@ while read -r href; do
   [ -e "$dir/$href" ] || { echo "check_report: broken link $href"; exit 1; }
 done < <(grep -o 'href="[^"]*"' "$report" | sed 's/^href="//; s/"$//')
 if [ -n "$shot" ]; then
-  "$browser" "${flags[@]}" --hide-scrollbars --window-size=1200,2400 --screenshot="$shot" "file://$report" > /dev/null 2>&1
+  "$browser" "${flags[@]}" --hide-scrollbars --window-size=1200,2400 --screenshot="$shot" "file://$dir/$(basename "$report")" > /dev/null 2>&1
   [ -s "$shot" ] || { echo "check_report: no screenshot written"; exit 1; }
 fi

@@ -9,6 +9,7 @@ run=${1:?usage: publish_results.sh RUN_DIR DEST}
 dest=${2:?usage: publish_results.sh RUN_DIR DEST}
 [ -s "$run/report.md" ] || { echo "publish_results: $run has no report.md (tcva run or tcva report first)"; exit 2; }
 mkdir -p "$dest"
+dest=$(cd "$dest" && pwd)
 cd "$run"
 # the report and every file it links, then the numbers behind it
 {
