@@ -112,6 +112,15 @@ learn::TrainConfig train_config(const TcvaConfig& c, std::uint64_t seed) {
   return tc;
 }
 
+// fig. 5: the models on the same validation images and test-world images, side by side
+void write_fig5(const TcvaConfig& c, const RunFolder& rf, const std::vector<LabelledCheckpoint>& models) {
+  write_side_by_side_overlays(models, rf.data(c.train.world).string(), learn::Subset::validation, c.experiment.overlays,
+                              (rf.overlays() / "validation.png").string());
+  if (!c.train.test_world.empty())
+    write_side_by_side_overlays(models, rf.data(c.train.test_world).string(), learn::Subset::all, c.experiment.overlays,
+                                (rf.overlays() / "test.png").string());
+}
+
 }  // namespace
 
 void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
@@ -211,13 +220,7 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
         models.push_back({model_label(type), (rf.model(type, ex.seeds.front()) / "best").string()});
         key += files::read(models.back().checkpoint_dir + "/state.json");
       }
-      stages.run("overlays", files::digest(key), [&] {
-        write_side_by_side_overlays(models, rf.data(c.train.world).string(), learn::Subset::validation, ex.overlays,
-                                    (rf.overlays() / "validation.png").string());
-        if (has_test)
-          write_side_by_side_overlays(models, rf.data(c.train.test_world).string(), learn::Subset::all, ex.overlays,
-                                      (rf.overlays() / "test.png").string());
-      });
+      stages.run("overlays", files::digest(key), [&] { write_fig5(c, rf, models); });
     }
   }
   stages.run("report", files::digest(stages.history() + dump(c) + build::kVersion), [&] { write_experiment_report(lc, rf); });
@@ -234,13 +237,7 @@ void report(const LoadedConfig& lc, const std::string& runs_dir) {
     for (const auto& type : ex.models) models.push_back({model_label(type), (rf.model(type, ex.seeds.front()) / "best").string()});
     const bool ready = std::all_of(models.begin(), models.end(),
                                    [](const LabelledCheckpoint& m) { return fs::exists(m.checkpoint_dir + "/state.json"); });
-    if (ready) {
-      write_side_by_side_overlays(models, rf.data(c.train.world).string(), learn::Subset::validation, ex.overlays,
-                                  (rf.overlays() / "validation.png").string());
-      if (!c.train.test_world.empty())
-        write_side_by_side_overlays(models, rf.data(c.train.test_world).string(), learn::Subset::all, ex.overlays,
-                                    (rf.overlays() / "test.png").string());
-    }
+    if (ready) write_fig5(c, rf, models);
   }
   write_experiment_report(lc, rf);
 }
