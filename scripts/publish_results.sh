@@ -15,9 +15,10 @@ cd "$run"
 {
   echo report.md; echo report.html
   grep -o '](\([^)]*\))' report.md | sed 's/^](//; s/)$//'
-  for f in results.json timing.json config.yaml provenance.yaml; do [ -e "$f" ] && echo "$f"; done
+  for f in results.json headline.md timing.json config.yaml provenance.yaml; do [ -e "$f" ] && echo "$f"; done
   ls plots/*.gp 2>/dev/null || true
   ls data/*/inspect.json models/*/metrics.csv models/*/*/evaluation.json 2>/dev/null || true
+  ls drive/*/*/summary.json drive/*/*/episodes.csv tune/*/trace.csv tune/*/tune.json tune/*/best.yaml 2>/dev/null || true
 } | sort -u | while read -r f; do
   case "$f" in *.h5|*/checkpoints/*|*/best/*) continue ;; esac
   [ -e "$f" ] || { echo "publish_results: the report links $f, which does not exist"; exit 1; }

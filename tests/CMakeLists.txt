@@ -58,6 +58,11 @@ tcva_test(dataset_tests
   LIBS tcva_dataset ${HDF5_C_LIBRARIES})
 target_include_directories(dataset_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 
+# the off-road experiment end to end at toy size: drive, tune, sweep, table II, fig. 6, maps
+add_test(NAME offroad_run
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/offroad_run_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs)
+set_tests_properties(offroad_run PROPERTIES TIMEOUT 1200)
+
 add_test(NAME dataset_opens_in_h5py
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dataset/h5py_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR})
 

@@ -14,7 +14,9 @@ Loss compute_loss(const Prediction& p, const Batch& b, const ModelConfig& config
       torch::Tensor ce = torch::nn::functional::cross_entropy(
           p.events[k].flatten(0, 1), b.labels[k].flatten(),
           torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone));
-      term = (ce.view_as(b.mask) * b.mask).sum() / B;
+      // a crashed vehicle stays crashed: the collision term also counts the padded steps after a crash
+      const torch::Tensor& mask = events[k].name == "collision" ? b.crash_mask : b.mask;
+      term = (ce.view_as(mask) * mask).sum() / B;
     } else {
       term = ((p.events[k] - b.labels[k]).pow(2).sum(-1) * b.mask).sum() / B;
     }
@@ -37,16 +39,19 @@ Batch make_batch(const SampleSet& s, const std::vector<std::int64_t>& idx) {
   b.images = torch::empty({n, s.height, s.width, 3}, torch::kUInt8);
   b.actions = torch::empty({n, T, 3});
   b.mask = torch::empty({n, T});
+  b.crash_mask = torch::empty({n, T});
   b.positions = torch::empty({n, T, 2});
   auto* img = b.images.data_ptr<std::uint8_t>();
   auto* act = b.actions.data_ptr<float>();
   auto* msk = b.mask.data_ptr<float>();
+  auto* crash = b.crash_mask.data_ptr<float>();
   auto* pos = b.positions.data_ptr<float>();
   for (std::int64_t r = 0; r < n; ++r) {
     const std::int64_t i = idx[r];
     std::memcpy(img + r * frame, s.images.data() + s.frame[i] * frame, frame);
     std::memcpy(act + r * T * 3, s.actions.data() + i * T * 3, sizeof(float) * T * 3);
     std::memcpy(msk + r * T, s.mask.data() + i * T, sizeof(float) * T);
+    std::memcpy(crash + r * T, s.crash_mask.data() + i * T, sizeof(float) * T);
     std::memcpy(pos + r * T * 2, s.positions.data() + i * T * 2, sizeof(float) * T * 2);
   }
   for (std::size_t k = 0; k < s.events.size(); ++k) {

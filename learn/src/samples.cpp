@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "tcva/dataset/episode_end.h"
+
 namespace tcva::learn {
 
 namespace {
@@ -57,7 +59,7 @@ SampleSet build_samples(const dataset::Dataset& data, const ModelConfig& model, 
       const int T = e.steps();
       const auto first_frame = static_cast<std::int64_t>(s.images.size() / frame_bytes);
       s.images.insert(s.images.end(), e.image.begin(), e.image.end());
-      const bool crashed = e.end_reason == "collision";
+      const bool crashed = dataset::is_crash(e.end_reason);
       for (int t = 0; t < T; ++t) {
         s.frame.push_back(first_frame + t);
         s.terrain_now.push_back(e.terrain_now[t]);
@@ -69,6 +71,7 @@ SampleSet build_samples(const dataset::Dataset& data, const ModelConfig& model, 
           const bool real = k < T;
           const int kk = real ? k : T - 1;
           s.mask.push_back(real ? 1.f : 0.f);
+          s.crash_mask.push_back(real || crashed ? 1.f : 0.f);
           if (real) {
             s.actions.insert(s.actions.end(), e.action.begin() + k * 3, e.action.begin() + k * 3 + 3);
           } else {
@@ -84,7 +87,7 @@ SampleSet build_samples(const dataset::Dataset& data, const ModelConfig& model, 
           for (std::size_t v = 0; v < s.events.size(); ++v) {
             float out[2] = {0, 0};
             label_at(e, s.events[v], kk, t, out);
-            // a collision that ended the episode stays 1 to the end of the horizon
+            // after a crash the collision label stays 1 to the end of the horizon
             if (!real && s.events[v].name == "collision") out[0] = crashed ? 1.f : 0.f;
             for (int d = 0; d < s.events[v].dims; ++d) s.labels[v].push_back(out[d]);
           }

@@ -144,8 +144,8 @@ int main(int argc, char** argv) {
   drive_cmd->add_option("--world", drive_world, "world folder (default: runs/<name>/worlds/<drive.world>)");
   drive_cmd->add_option("--episodes", drive_episodes, "episodes (the first N seeds)")->check(CLI::Range(1, 1000000));
   drive_cmd->add_option("--seconds", drive_seconds, "episode length [s] (overrides drive.seconds)")->check(CLI::PositiveNumber);
-  drive_cmd->add_option("--policy", drive_policy, "planner, random or scripted (overrides drive.policy)")
-      ->check(CLI::IsMember({"planner", "random", "scripted"}));
+  drive_cmd->add_option("--policy", drive_policy, "planner, random, straight or scripted (overrides drive.policy)")
+      ->check(CLI::IsMember({"planner", "random", "straight", "scripted"}));
   drive_cmd->add_option("--actions", drive_actions, "policy scripted: CSV with columns t,steer,throttle,lock");
   drive_cmd->add_option("--out", drive_out, "output folder (default: runs/<name>/drive/<policy>)");
   drive_cmd->add_option("--include", includes, "merge a YAML fragment (e.g. tune's best.yaml) before --set (repeatable)");
@@ -271,13 +271,7 @@ int main(int argc, char** argv) {
       const bool tuning = tune_cmd->parsed();
       if (!drive_policy.empty()) cfg.drive.policy = drive_policy;
       if (drive_seconds) cfg.drive.seconds = *drive_seconds;
-      if (drive_episodes) {
-        std::vector<std::uint64_t> seeds = pipelines::episode_seeds(cfg.drive);
-        if (*drive_episodes > static_cast<int>(seeds.size()))
-          for (auto k = seeds.size() + 1; k <= static_cast<std::size_t>(*drive_episodes); ++k) seeds.push_back(k);
-        seeds.resize(static_cast<std::size_t>(*drive_episodes));
-        cfg.drive.seeds = seeds;
-      }
+      if (drive_episodes) cfg.drive.seeds = pipelines::episode_seeds(cfg.drive, *drive_episodes);
       const std::filesystem::path run = std::filesystem::path(runs_dir) / cfg.name;
       const std::string world_dir = !drive_world.empty() ? drive_world : (run / "worlds" / (tuning ? cfg.tune.world : cfg.drive.world)).string();
       worldgen::World world = worldgen::load_world(world_dir);

@@ -93,14 +93,6 @@ std::int32_t scenery_class_at(const worldgen::World& w, double x, double y) {
   return -1;
 }
 
-std::string end_reason(const physics::StepResult& r) {
-  if (r.collision) return "collision";
-  if (r.flipped) return "flipped";
-  if (r.out_of_bounds) return "out_of_bounds";
-  if (r.stuck) return "stuck";
-  return "";
-}
-
 // a worker's simulator and renderer for one world, kept across that world's
 // shards (building a renderer compiles shaders; reset() makes reuse exact)
 struct WorldRig {
@@ -166,11 +158,11 @@ dataset::ShardRecord make_shard(const TcvaConfig& c, const worldgen::World& worl
       e.out_of_bounds.push_back(r.out_of_bounds);
       e.flipped.push_back(r.flipped);
       e.done.push_back(0);
-      reason = end_reason(r);
+      if (auto end = episode_end(r)) reason = dataset::end_name(*end);
       return reason.empty();
     });
     if (!reason.empty()) e.done.back() = 1;
-    e.end_reason = !reason.empty() ? reason : e.steps() == episode_steps ? "time_limit" : "budget";
+    e.end_reason = !reason.empty() ? reason : e.steps() == episode_steps ? dataset::kTimeLimit : dataset::kBudget;
     writer.add(e);
     remaining -= e.steps();
     progress(e.steps());

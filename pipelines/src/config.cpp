@@ -76,15 +76,40 @@ void validate(const LoadedConfig& lc) {
     if (!w.from.empty()) {
       if (!seen.count(w.from)) fail(lc, at + ".from", "'" + w.from + "' is not a world defined before '" + w.name + "'");
       if (w.generate) fail(lc, at + ".generate", "a world derived with 'from' takes no 'generate' section");
-      if (w.swap_classes.empty() && !w.reseed) fail(lc, at + ".from", "a derived world needs swap_classes or reseed");
+      if (w.swap_classes.empty() && !w.reseed && !w.palette)
+        fail(lc, at + ".from", "a derived world needs swap_classes, reseed or palette");
     } else {
       if (!w.swap_classes.empty()) fail(lc, at + ".swap_classes", "swap_classes needs 'from'");
       if (w.reseed) fail(lc, at + ".reseed", "reseed needs 'from'");
+      if (w.palette) fail(lc, at + ".palette", "a generated world sets its palette in generate.palette");
       if (!w.generate) fail(lc, at, "world '" + w.name + "' needs a 'generate' section or 'from'");
       if (w.generate->classes.empty()) fail(lc, at + ".generate.classes", "a generated world needs at least one terrain class");
     }
     seen.insert(w.name);
   }
+  // what tcva run drives and tunes, checked now rather than after hours of training
+  const auto& ex = c.experiment;
+  auto world_named = [&](const std::string& n) {
+    return std::any_of(c.worlds.begin(), c.worlds.end(), [&](const WorldSpec& w) { return w.name == n; });
+  };
+  for (std::size_t k = 0; k < ex.drive_worlds.size(); ++k)
+    if (!world_named(ex.drive_worlds[k]))
+      fail(lc, "experiment.drive_worlds." + std::to_string(k), "'" + ex.drive_worlds[k] + "' is not a world of the run");
+  if (!ex.drive_worlds.empty()) {
+    if (ex.drive_seeds.size() != 1)
+      fail(lc, "experiment.drive_seeds", fmt::format("give one training seed (the report's table II shows one seed's models), not {}",
+                                                     ex.drive_seeds.size()));
+    if (std::find(ex.seeds.begin(), ex.seeds.end(), ex.drive_seeds.front()) == ex.seeds.end())
+      fail(lc, "experiment.drive_seeds", fmt::format("seed {} is not one of experiment.seeds", ex.drive_seeds.front()));
+    if (ex.tune && !world_named(c.tune.world)) fail(lc, "tune.world", "'" + c.tune.world + "' is not a world of the run");
+  }
+  if (!ex.fractions.empty() && ex.fraction_seeds.empty())
+    fail(lc, "experiment.fraction_seeds", "experiment.fractions asks for a sweep but no seed is given");
+  // an episode seed twice would count one episode twice
+  for (const auto& [key, seeds] : {std::pair{"drive.seeds", &c.drive.seeds}, std::pair{"tune.seeds", &c.tune.seeds}})
+    for (std::size_t k = 0; k < seeds->size(); ++k)
+      if (std::find(seeds->begin(), seeds->begin() + static_cast<std::ptrdiff_t>(k), (*seeds)[k]) != seeds->begin() + static_cast<std::ptrdiff_t>(k))
+        fail(lc, key, fmt::format("episode seed {} appears twice", (*seeds)[k]));
   double ratio = c.sim.physics_rate / c.sim.control_rate;
   if (std::abs(ratio - std::round(ratio)) > 1e-9)
     fail(lc, "sim.physics_rate",

@@ -30,14 +30,6 @@ namespace {
 // stream labels of an episode seed's random generators
 constexpr std::uint64_t kStartStream = 0x57a27, kPlanStream = 0x91a2, kRandomStream = 0xe8b1;
 
-const char* end_reason(const physics::StepResult& r) {
-  if (r.collision) return "collision";
-  if (r.stuck) return "stuck";
-  if (r.out_of_bounds) return "out_of_bounds";
-  if (r.flipped) return "flipped";
-  return nullptr;
-}
-
 double distance_to(const worldgen::Goal& g, double x, double y) { return std::hypot(g.x - x, g.y - y); }
 
 // what the policy leaves for the pictures and steps.csv
@@ -82,6 +74,19 @@ cv::Mat strip_frame(const render::Image& img, const std::vector<plan::Rollout>& 
                     double speed, int step) {
   cv::Mat big;
   cv::resize(to_bgr(img), big, cv::Size(), kStripScale, kStripScale, cv::INTER_NEAREST);
+  // the chosen rollout's attention, summed over the horizon, in red over its cells
+  if (!top.empty() && !top[0].mask.empty()) {
+    const auto& m = top[0].mask;
+    const float peak = *std::max_element(m.begin(), m.end());
+    const double ch = static_cast<double>(big.rows) / top[0].mask_rows, cw = static_cast<double>(big.cols) / top[0].mask_cols;
+    for (int r = 0; r < top[0].mask_rows && peak > 0; ++r)
+      for (int q = 0; q < top[0].mask_cols; ++q) {
+        const double a = 0.65 * m[static_cast<std::size_t>(r * top[0].mask_cols + q)] / peak;
+        if (a < 0.02) continue;
+        cv::Mat cell = big(cv::Rect(static_cast<int>(q * cw), static_cast<int>(r * ch), static_cast<int>(cw), static_cast<int>(ch)));
+        cv::addWeighted(cell, 1 - a, cv::Mat(cell.size(), cell.type(), cv::Scalar(40, 40, 255)), a, 0, cell);
+      }
+  }
   for (int k = static_cast<int>(top.size()) - 1; k >= 0; --k) {
     std::vector<cv::Point> line;
     for (const auto& p : rollout_points(top[k], c, speed))
@@ -112,7 +117,7 @@ cv::Mat paths_picture(const worldgen::World& world, const std::vector<std::vecto
     for (const auto& p : paths[k]) line.push_back(px(p.x, p.y));
     cv::polylines(img, line, false, col, 2, cv::LINE_AA);
     cv::circle(img, line.front(), 4, col, cv::FILLED, cv::LINE_AA);
-    if (episodes[k].end != "time" && episodes[k].end != "goal") {
+    if (episodes[k].end != dataset::kTimeLimit && episodes[k].end != dataset::kGoal) {
       cv::drawMarker(img, line.back(), cv::Scalar(0, 0, 255), cv::MARKER_TILTED_CROSS, 12, 2, cv::LINE_AA);
     }
   }
@@ -182,6 +187,14 @@ std::vector<std::uint64_t> episode_seeds(const DriveConfig& c) {
   return s;
 }
 
+std::vector<std::uint64_t> episode_seeds(const DriveConfig& c, int n) {
+  std::vector<std::uint64_t> s = episode_seeds(c);
+  if (n < static_cast<int>(s.size())) s.resize(static_cast<std::size_t>(std::max(0, n)));
+  for (std::uint64_t k = 1; static_cast<int>(s.size()) < n; ++k)
+    if (std::find(s.begin(), s.end(), k) == s.end()) s.push_back(k);
+  return s;
+}
+
 worldgen::Pose2 episode_start(const worldgen::World& world, std::uint64_t seed) {
   Rng rng(derive_seed(seed, kStartStream));
   return world.sample_spawn(rng);
@@ -240,6 +253,8 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
     const Policy policy = [&](const Observation& obs) -> physics::Action {
       if (policy_name == "scripted") return replay(obs);
       if (policy_name == "random") return explorer(obs);
+      if (policy_name == "straight")
+        return physics::Action{0.0, throttle_command(c.collect.exploration.throttle, obs.speed, c.vehicle.no_load_speed), false};
       plan::PlanInput in;
       in.rgb = obs.image->rgb.data();
       in.height = obs.image->height;
@@ -254,7 +269,7 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
       last = planner->plan(in, plan_rng);
       return physics::Action{last.steer, last.throttle, last.lock};
     };
-    std::string end = "time";
+    std::string end = dataset::kTimeLimit;
     const int steps_allowed = policy_name == "scripted" ? std::min<int>(max_steps, static_cast<int>(script.size())) : max_steps;
     auto records = run_episode(sim, planner || strip ? renderer.get() : nullptr, policy, steps_allowed,
                                [&](const Observation& obs, const StepRecord& rec) {
@@ -264,12 +279,12 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
                                    frames.push_back(strip_frame(*obs.image, planner ? last.top : std::vector<plan::Rollout>{}, camera, c,
                                                                 obs.speed, obs.step));
                                  bar.update(++done_steps, static_cast<long long>(seeds.size()) * max_steps);
-                                 if (const char* why = end_reason(rec.result)) {
-                                   end = why;
+                                 if (auto why = episode_end(rec.result)) {
+                                   end = dataset::end_name(*why);
                                    return false;
                                  }
                                  if (goal && distance_to(*goal, rec.result.pose.x, rec.result.pose.y) <= goal->radius) {
-                                   end = "goal";
+                                   end = dataset::kGoal;
                                    return false;
                                  }
                                  return true;
@@ -284,7 +299,7 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
     std::vector<physics::Pose> path;
     for (std::size_t i = 0; i < records.size(); ++i) {
       const auto& r = records[i].result;
-      if (!end_reason(r)) m.offroad_return += K - r.turbulence_class;
+      if (!episode_end(r)) m.offroad_return += K - r.turbulence_class;
       m.distance_driven += std::hypot(r.pose.x - px, r.pose.y - py);
       px = r.pose.x;
       py = r.pose.y;
@@ -292,12 +307,12 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
       path.push_back(r.pose);
     }
     m.mean_plan_ms = records.empty() ? 0 : ms / static_cast<double>(records.size());
-    m.percent_completed = end == "time" || end == "goal" ? 100.0 : 100.0 * m.steps / max_steps;
+    m.percent_completed = end == dataset::kTimeLimit || end == dataset::kGoal ? 100.0 : 100.0 * m.steps / max_steps;
     if (goal) {
       const double d0 = distance_to(*goal, m.start.x, m.start.y);
       m.final_distance = distance_to(*goal, px, py);
       const double route = std::max(1e-9, d0 - goal->radius);
-      m.route_percent = end == "goal" ? 100.0 : 100.0 * std::clamp((d0 - m.final_distance) / route, 0.0, 1.0);
+      m.route_percent = end == dataset::kGoal ? 100.0 : 100.0 * std::clamp((d0 - m.final_distance) / route, 0.0, 1.0);
       m.rate_to_goal = m.seconds > 0 ? (d0 - m.final_distance) / m.seconds : 0.0;
     }
     result.episodes.push_back(m);
@@ -315,6 +330,7 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
       }
       if (!frames.empty()) write_png((out / fmt::format("frames_{:03d}.png", k)).string(), tile_sheet(frames, 4));
     }
+    if (o.on_episode) o.on_episode(static_cast<int>(k + 1), static_cast<int>(seeds.size()));
   }
   bar.finish();
   result.summary = summarize(result.episodes, policy_name);

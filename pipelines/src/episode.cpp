@@ -35,6 +35,13 @@ Policy scripted(const std::vector<physics::Action>& actions) {
   };
 }
 
-bool episode_over(const physics::StepResult& r) { return r.collision || r.stuck || r.out_of_bounds || r.flipped; }
+std::optional<dataset::EpisodeEnd> episode_end(const physics::StepResult& r) {
+  using dataset::EpisodeEnd;
+  if (r.collision) return EpisodeEnd::collision;
+  if (r.out_of_bounds) return EpisodeEnd::out_of_bounds;
+  if (r.flipped) return EpisodeEnd::flipped;
+  if (r.stuck) return EpisodeEnd::stuck;
+  return std::nullopt;
+}
 
 }  // namespace tcva::pipelines

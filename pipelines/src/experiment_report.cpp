@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "build_info.h"
+#include "drive_report.h"
 #include "paper_figures.h"
 #include "run_folder.h"
 #include "tcva/files/files.h"
@@ -254,6 +255,7 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
     else if (w.name == c.train.test_world) role = "tests generalisation only (never used to choose a model or an epoch)";
     std::string how = w.from.empty() ? fmt::format("generated ({})", w.generate ? w.generate->generator : "?")
                                      : (w.swap_classes.empty() ? "reseeded from " : "classes swapped from ") + w.from;
+    if (w.palette) how += ", its own colours and tree species";
     world_rows.push_back({w.name, how, role});
   }
   doc.table({"world", "how", "purpose"}, world_rows);
@@ -273,8 +275,8 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
   }
 
   const Results r = c.experiment.models.empty() ? Results{} : gather(c, rf);
+  nlohmann::json results = r.seeds.empty() ? nlohmann::json::object() : results_json(c, r);
   if (!r.seeds.empty()) {
-    files::write_atomic((rf.dir / "results.json").string(), results_json(c, r).dump(2) + "\n");
     fs::create_directories(rf.plots());
     doc.heading(2, fmt::format("Predictive accuracy ({} seed{}, {} epochs, horizon {})", r.seeds.size(),
                                r.seeds.size() == 1 ? "" : "s", c.train.epochs, c.model.horizon));
@@ -332,6 +334,12 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
         doc.image("overlays/" + std::string(set) + ".png", std::string(set) + " images, models side by side");
   }
 
+  // table II, the tuning, fig. 6
+  if (nlohmann::json d = drive_section(doc, c, rf); !d.is_null()) results["drive"] = d;
+  if (nlohmann::json t = tune_section(doc, c, rf); !t.is_null()) results["tune"] = t;
+  if (nlohmann::json s = sweep_section(doc, c, rf); !s.is_null()) results["sweep"] = s;
+  if (!results.empty()) files::write_atomic((rf.dir / "results.json").string(), results.dump(2) + "\n");
+
   // where the time went
   doc.heading(2, "Machine and wall time");
   std::vector<std::vector<std::string>> time_rows;
@@ -340,15 +348,29 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
     double total = 0;
     const nlohmann::json timing = nlohmann::json::parse(files::read((rf.dir / "timing.json").string()));
     for (auto& [stage, s] : timing.items()) {
-      by_stage[stage.substr(0, stage.find('_'))] += s.get<double>();
+      // a kind of stage: train, evaluate, drive, tune, ...; the sweep's and the tuned drives apart
+      std::string kind = stage.substr(0, stage.find('_'));
+      if (stage.find("_frac") != std::string::npos) kind += " (fig. 6 sweep)";
+      if (stage.size() > 6 && stage.compare(stage.size() - 6, 6, "_tuned") == 0) kind += " (tuned CEM)";
+      by_stage[kind] += s.get<double>();
       total += s.get<double>();
     }
-    for (const auto& [stage, s] : by_stage) time_rows.push_back({stage, fmt::format("{:.0f}", s)});
-    time_rows.push_back({"**total**", fmt::format("**{:.0f}**", total)});
+    for (const auto& [stage, s] : by_stage) time_rows.push_back({stage, fmt::format("{:.0f}", s), fmt::format("{:.1f}", s / 60)});
+    time_rows.push_back({"**total**", fmt::format("**{:.0f}**", total), fmt::format("**{:.1f}**", total / 60)});
   }
-  doc.paragraph(machine_summary() + ". Seconds of work per stage, summed over the runs that did it (a resumed run "
-                "adds its part; a skipped stage adds nothing).");
-  doc.table({"stage", "seconds"}, time_rows);
+  const std::string time_note = machine_summary() + ". Seconds of work per stage, summed over the runs that did it (a resumed run "
+                                "adds its part; a skipped stage adds nothing).";
+  doc.paragraph(time_note);
+  doc.table({"stage", "seconds", "minutes"}, time_rows);
+
+  // headline.md: the closed-loop table and the wall time alone, for the README (scripts/readme_table.py pastes it)
+  if (results.contains("drive")) {
+    ReportDocument headline;
+    drive_tables(headline, c, rf);
+    headline.paragraph(time_note);
+    headline.table({"stage", "seconds", "minutes"}, time_rows);
+    files::write_atomic((rf.dir / "headline.md").string(), headline.markdown());
+  }
 
   files::write_atomic((rf.dir / "report.md").string(), doc.markdown());
   files::write_atomic((rf.dir / "report.html").string(), doc.html(rf.dir.string(), c.name));

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
@@ -38,6 +39,9 @@ nlohmann::json inspect_dataset(const std::string& dir, const InspectOptions& o) 
   const auto& classes = attrs.class_names;
   const std::size_t K = classes.size(), TB = attrs.turbulence_bins.size() + 1;
   std::vector<long long> terrain(K, 0), turb(TB, 0);
+  // per terrain class: its turbulence values, and how often each turbulence class
+  std::vector<std::vector<float>> turb_values(K);
+  std::vector<std::vector<long long>> turb_by_terrain(K, std::vector<long long>(TB, 0));
   std::map<std::string, long long> per_world, end_reasons;
   long long samples = 0, episodes = 0, collisions = 0, stuck = 0, slip = 0, lock = 0, oob = 0;
   std::vector<long long> steer_h(10, 0), throttle_h(10, 0);
@@ -58,6 +62,8 @@ nlohmann::json inspect_dataset(const std::string& dir, const InspectOptions& o) 
       for (int t = 0; t < T; ++t) {
         ++terrain[ep.terrain[t]];
         ++turb[ep.turbulence_class[t]];
+        turb_values[ep.terrain[t]].push_back(ep.turbulence[t]);
+        ++turb_by_terrain[ep.terrain[t]][ep.turbulence_class[t]];
         collisions += ep.collision[t];
         stuck += ep.stuck[t];
         slip += ep.slip[t];
@@ -102,6 +108,17 @@ nlohmann::json inspect_dataset(const std::string& dir, const InspectOptions& o) 
   std::vector<double> tshare;
   for (auto v : turb) tshare.push_back(samples ? static_cast<double>(v) / samples : 0.0);
   j["turbulence_class_share"] = tshare;
+  // does turbulence separate the terrain classes? quantiles of its value, and the turbulence-class shares, per class
+  nlohmann::json per_class = nlohmann::json::object();
+  for (std::size_t k = 0; k < K; ++k) {
+    std::vector<float>& v = turb_values[k];
+    std::sort(v.begin(), v.end());
+    auto q = [&](double p) { return v.empty() ? 0.0 : static_cast<double>(v[static_cast<std::size_t>(p * (v.size() - 1))]); };
+    std::vector<double> share;
+    for (auto n : turb_by_terrain[k]) share.push_back(v.empty() ? 0.0 : static_cast<double>(n) / v.size());
+    per_class[classes[k]] = {{"samples", v.size()}, {"p10", q(0.1)}, {"p50", q(0.5)}, {"p90", q(0.9)}, {"class_share", share}};
+  }
+  j["turbulence_by_terrain"] = per_class;
   j["event_rates"] = {{"collision", samples ? double(collisions) / samples : 0.0},
                       {"stuck", samples ? double(stuck) / samples : 0.0},
                       {"slip", samples ? double(slip) / samples : 0.0},
@@ -127,6 +144,11 @@ std::string inspect_summary(const nlohmann::json& j) {
   for (auto& [name, v] : j["terrain_share"].items()) s += fmt::format(" {} {:.1f}%", name, 100 * v.get<double>());
   s += "\n  turbulence classes:";
   for (auto& v : j["turbulence_class_share"]) s += fmt::format(" {:.1f}%", 100 * v.get<double>());
+  for (auto& [name, v] : j["turbulence_by_terrain"].items()) {
+    s += fmt::format("\n    on {}: turbulence p10 {:.2f} p50 {:.2f} p90 {:.2f}, classes", name, v["p10"].get<double>(),
+                     v["p50"].get<double>(), v["p90"].get<double>());
+    for (auto& x : v["class_share"]) s += fmt::format(" {:.1f}%", 100 * x.get<double>());
+  }
   s += "\n  event rates per sample:";
   for (auto& [name, v] : j["event_rates"].items()) s += fmt::format(" {} {:.3f}", name, v.get<double>());
   s += "\n  episodes ended by:";

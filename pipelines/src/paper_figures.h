@@ -26,4 +26,26 @@ inline const PaperTable* paper_table(const std::string& name) {
   return it == tables.end() ? nullptr : &it->second;
 }
 
+// the paper's closed-loop table: metric -> world (train, test) -> model type -> "mean ± sigma" as printed
+struct PaperDriveTable {
+  std::string name, caption;
+  std::map<std::string, std::map<std::string, std::map<std::string, std::string>>> cells;
+};
+
+inline const PaperDriveTable* paper_drive_table(const std::string& name) {
+  static const std::map<std::string, PaperDriveTable> tables{
+      {"table_II",
+       {"table_II",
+        "Table II (off-road, 90 episodes of 30 s from random starts shared by all models, ± σ over episodes)",
+        {{"offroad_return",
+          {{"train", {{"no_attention", "482.1 ± 89.6"}, {"self_attention", "502.5 ± 61.2"}, {"trajectory_attention", "507.5 ± 72.5"}}},
+           {"test", {{"no_attention", "380.9 ± 101.6"}, {"self_attention", "396.0 ± 120.6"}, {"trajectory_attention", "444.8 ± 113.1"}}}}},
+         {"percent_completed",
+          {{"train", {{"no_attention", "96.9 ± 12.4"}, {"self_attention", "99.5 ± 5.9"}, {"trajectory_attention", "98.4 ± 11.8"}}},
+           {"test", {{"no_attention", "87.3 ± 21.0"}, {"self_attention", "87.9 ± 24.6"}, {"trajectory_attention", "90.8 ± 19.2"}}}}}}}},
+  };
+  auto it = tables.find(name);
+  return it == tables.end() ? nullptr : &it->second;
+}
+
 }  // namespace tcva::pipelines

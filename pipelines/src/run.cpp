@@ -2,7 +2,8 @@
 // when the digest of its inputs matches its stamp, so an interrupted run
 // resumes and a finished one is a no-op. The stages, in order: provenance,
 // worldgen, collect, inspect, train (per model and seed), evaluate (per model,
-// seed and set), overlays, report (experiment_report.cpp).
+// seed and set), overlays, drive and tune (table II, run_drive.cpp), the
+// training-set sweep (fig. 6), report (experiment_report.cpp).
 #include <fmt/format.h>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/spdlog.h>
@@ -13,6 +14,7 @@
 
 #include "build_info.h"
 #include "run_folder.h"
+#include "run_stages.h"
 #include "tcva/files/files.h"
 #include "tcva/learn/train.h"
 #include "tcva/pipelines/collect.h"
@@ -40,42 +42,6 @@ std::string shell_output(const std::string& cmd) {
   while (!out.empty() && out.back() == '\n') out.pop_back();
   return out;
 }
-
-// a run folder's stages: stamps (stages/<stage>.done holds the digest of the
-// stage's inputs) and wall times (timing.json: seconds of work per stage,
-// summed over the runs that did it)
-class Stages {
- public:
-  Stages(fs::path dir, bool force) : dir_(std::move(dir)), force_(force) {
-    const fs::path t = dir_ / "timing.json";
-    if (!force && fs::exists(t)) timing_ = nlohmann::json::parse(files::read(t.string()));
-  }
-  // runs `work` unless the stage's stamp holds `key`; returns whether it ran
-  template <class F>
-  bool run(const std::string& stage, const std::string& key, F&& work) {
-    history_ += stage + "=" + key + "\n";
-    if (!force_ && files::read_if_exists((dir_ / "stages" / (stage + ".done")).string()) == key + "\n") {
-      spdlog::info("stage {}: up to date, skipped", stage);
-      return false;
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    work();
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    timing_[stage] = timing_.value(stage, 0.0) + s;
-    files::write_atomic((dir_ / "timing.json").string(), timing_.dump(2) + "\n");
-    files::write_atomic((dir_ / "stages" / (stage + ".done")).string(), key + "\n");
-    spdlog::info("stage {}: done in {:.1f} s", stage, s);
-    return true;
-  }
-  // the digest of every stage's inputs so far: a stage that depends on all of them (the report) keys on it
-  std::string history() const { return files::digest(history_); }
-
- private:
-  fs::path dir_;
-  bool force_;
-  nlohmann::json timing_ = nlohmann::json::object();
-  std::string history_;
-};
 
 void write_provenance(const LoadedConfig& lc, const fs::path& run) {
   // the resolved config, the code version and its uncommitted changes
@@ -121,6 +87,104 @@ void write_fig5(const TcvaConfig& c, const RunFolder& rf, const std::vector<Labe
                                 (rf.overlays() / "test.png").string());
 }
 
+// trains one model of one seed on a share of the training split, then
+// evaluates it on each set, each step a stamped stage
+void train_and_evaluate_one(const TcvaConfig& c, const RunFolder& rf, const std::string& collect_key, Stages& stages,
+                            const std::string& type, std::uint64_t seed, double fraction, bool train_sets) {
+  const learn::ModelConfig mc = model_config(c, type);
+  learn::TrainConfig tc = train_config(c, seed);
+  tc.fraction = fraction;
+  const fs::path out = rf.model(type, seed, fraction);
+  const std::string key = files::digest(schema::to_yaml_string(mc) + schema::to_yaml_string(tc) + collect_key);
+  const std::string item = out.filename().string();
+  stages.run("train_" + item, key, [&] {
+    learn::TrainOptions o;
+    o.train_dir = rf.data(c.train.world).string();
+    // the sweep's smaller sets are tested once, by the evaluate stage, not per epoch
+    o.test_dir = c.train.test_world.empty() || fraction < 1.0 ? "" : rf.data(c.train.test_world).string();
+    o.out_dir = out.string();
+    Progress bar(0, true, "train " + item);
+    o.on_batch = [&bar](long long d, long long n) { bar.update(d, n); };
+    learn::train(mc, tc, o);
+    bar.finish();
+  });
+  // evaluation per set, keyed by the best checkpoint it reads
+  const std::string best = (out / "best").string();
+  const std::string best_key = files::digest(files::read(best + "/state.json") + collect_key);
+  struct Set {
+    const char* name;
+    learn::Subset subset;
+    std::string world;
+  };
+  for (const Set& set : {Set{"train", learn::Subset::train, c.train.world}, Set{"validation", learn::Subset::validation, c.train.world},
+                         Set{"test", learn::Subset::all, c.train.test_world}}) {
+    if (set.world.empty() || (!train_sets && std::string(set.name) == "train")) continue;
+    stages.run(fmt::format("evaluate_{}_{}", item, set.name), best_key,
+               [&] { learn::evaluate(best, rf.data(set.world).string(), (out / set.name).string(), set.subset); });
+  }
+}
+
+// every model of every seed on the whole training split, each evaluated on
+// its training and validation split and on the test world; then fig. 5
+void train_and_evaluate(const TcvaConfig& c, const RunFolder& rf, const std::string& collect_key, Stages& stages) {
+  const auto& ex = c.experiment;
+  if (ex.models.empty()) return;
+  if (ex.seeds.empty()) throw std::invalid_argument("experiment.models names models but experiment.seeds is empty");
+  if (!fs::exists(rf.data(c.train.world) / "manifest.json"))
+    throw std::invalid_argument("train.world '" + c.train.world + "' has no dataset in " + rf.data().string());
+  const std::size_t total = ex.models.size() * ex.seeds.size();
+  std::size_t done = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  // seed by seed, every model of a seed before the next seed, so that a run cut short
+  // still compares all models (over fewer seeds)
+  for (auto seed : ex.seeds)
+    for (const auto& type : ex.models) {
+      train_and_evaluate_one(c, rf, collect_key, stages, type, seed, 1.0, true);
+      ++done;
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      spdlog::info("train: {}/{} models, {:.0f} s elapsed, ETA {:.0f} s", done, total, elapsed,
+                   elapsed / static_cast<double>(done) * static_cast<double>(total - done));
+    }
+  // fig. 5: every model on the same validation and test images, side by side (the first seed)
+  if (ex.overlays > 0) {
+    std::vector<LabelledCheckpoint> models;
+    std::string key = collect_key + std::to_string(ex.overlays);
+    for (const auto& type : ex.models) {
+      models.push_back({model_label(type), (rf.model(type, ex.seeds.front()) / "best").string()});
+      key += files::read(models.back().checkpoint_dir + "/state.json");
+    }
+    stages.run("overlays", files::digest(key), [&] { write_fig5(c, rf, models); });
+  }
+}
+
+// fig. 6: every model again on smaller shares of the training split, smallest
+// first within a seed, each evaluated on validation and the test world
+void sweep_training_sets(const TcvaConfig& c, const RunFolder& rf, const std::string& collect_key, Stages& stages) {
+  const auto& ex = c.experiment;
+  if (ex.fractions.empty() || ex.models.empty()) return;
+  std::vector<double> fractions = ex.fractions;
+  std::sort(fractions.begin(), fractions.end());
+  // the whole split is the main run's model (when that seed is one of the main seeds)
+  auto is_main = [&](std::uint64_t seed, double f) {
+    return f >= 1.0 && std::find(ex.seeds.begin(), ex.seeds.end(), seed) != ex.seeds.end();
+  };
+  std::size_t total = 0;
+  for (auto seed : ex.fraction_seeds)
+    for (double f : fractions) total += is_main(seed, f) ? 0 : ex.models.size();
+  std::size_t done = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto seed : ex.fraction_seeds)
+    for (double f : fractions)
+      for (const auto& type : ex.models) {
+        if (is_main(seed, f)) continue;
+        train_and_evaluate_one(c, rf, collect_key, stages, type, seed, f, false);
+        ++done;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        spdlog::info("sweep: {}/{} models, {:.0f} s elapsed, ETA {:.0f} s", done, total, elapsed,
+                     elapsed / static_cast<double>(done) * static_cast<double>(total - done));
+      }
+}
+
 }  // namespace
 
 void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
@@ -133,9 +197,9 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
   write_provenance(lc, rf.dir);
   if (force) {
     // --force redoes every stage; data of another config is replaced rather than mixed
-    spdlog::info("--force: redoing every stage, replacing data/ and models/");
+    spdlog::info("--force: redoing every stage, replacing data/, models/, drive/ and tune/");
     for (const fs::path& p : {rf.dir / "data", rf.dir / "models", rf.dir / "stages", rf.dir / "timing.json", rf.overlays(),
-                             rf.plots(), rf.dir / "results.json"})
+                             rf.plots(), rf.dir / "results.json", rf.dir / "drive", rf.dir / "tune"})
       fs::remove_all(p);
   }
   Stages stages(rf.dir, force);
@@ -163,66 +227,9 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
       if (fs::exists(rf.data(w.name) / "manifest.json")) inspect_dataset(rf.data(w.name).string(), InspectOptions{});
   });
 
-  // every model of every seed, then each evaluated on its training and
-  // validation split and on the test world, beside the baselines
-  const auto& ex = c.experiment;
-  const bool has_test = !c.train.test_world.empty();
-  if (!ex.models.empty()) {
-    if (ex.seeds.empty()) throw std::invalid_argument("experiment.models names models but experiment.seeds is empty");
-    if (!fs::exists(rf.data(c.train.world) / "manifest.json"))
-      throw std::invalid_argument("train.world '" + c.train.world + "' has no dataset in " + rf.data().string());
-    const std::size_t total = ex.models.size() * ex.seeds.size();
-    std::size_t done = 0;
-    const auto t0 = std::chrono::steady_clock::now();
-    // seed by seed, every model of a seed before the next seed, so that a run cut short
-    // still compares all models (over fewer seeds)
-    for (auto seed : ex.seeds)
-      for (const auto& type : ex.models) {
-        const learn::ModelConfig mc = model_config(c, type);
-        const learn::TrainConfig tc = train_config(c, seed);
-        const fs::path out = rf.model(type, seed);
-        const std::string key = files::digest(schema::to_yaml_string(mc) + schema::to_yaml_string(tc) + collect_key);
-        const std::string item = fmt::format("train_{}_seed{}", type, seed);
-        stages.run(item, key, [&] {
-          learn::TrainOptions o;
-          o.train_dir = rf.data(c.train.world).string();
-          o.test_dir = has_test ? rf.data(c.train.test_world).string() : "";
-          o.out_dir = out.string();
-          Progress bar(0, true, fmt::format("train {} seed {}", type, seed));
-          o.on_batch = [&bar](long long d, long long n) { bar.update(d, n); };
-          learn::train(mc, tc, o);
-          bar.finish();
-        });
-        ++done;
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        spdlog::info("train: {}/{} models, {:.0f} s elapsed, ETA {:.0f} s", done, total, elapsed,
-                     elapsed / static_cast<double>(done) * static_cast<double>(total - done));
-        // evaluation per set, keyed by the best checkpoint it reads
-        const std::string best = (out / "best").string();
-        const std::string best_key = files::digest(files::read(best + "/state.json") + collect_key);
-        struct Set {
-          const char* name;
-          learn::Subset subset;
-          std::string world;
-        };
-        for (const Set& set : {Set{"train", learn::Subset::train, c.train.world}, Set{"validation", learn::Subset::validation, c.train.world},
-                               Set{"test", learn::Subset::all, c.train.test_world}}) {
-          if (set.world.empty()) continue;
-          stages.run(fmt::format("evaluate_{}_seed{}_{}", type, seed, set.name), best_key,
-                     [&] { learn::evaluate(best, rf.data(set.world).string(), (out / set.name).string(), set.subset); });
-        }
-      }
-    // fig. 5: every model on the same validation and test images, side by side (the first seed)
-    if (ex.overlays > 0) {
-      std::vector<LabelledCheckpoint> models;
-      std::string key = collect_key + std::to_string(ex.overlays);
-      for (const auto& type : ex.models) {
-        models.push_back({model_label(type), (rf.model(type, ex.seeds.front()) / "best").string()});
-        key += files::read(models.back().checkpoint_dir + "/state.json");
-      }
-      stages.run("overlays", files::digest(key), [&] { write_fig5(c, rf, models); });
-    }
-  }
+  train_and_evaluate(c, rf, collect_key, stages);
+  run_drive_stages(lc, rf, worlds, world_key, stages);
+  sweep_training_sets(c, rf, collect_key, stages);
   stages.run("report", files::digest(stages.history() + dump(c) + build::kVersion), [&] { write_experiment_report(lc, rf); });
 }
 

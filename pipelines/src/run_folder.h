@@ -18,18 +18,32 @@ struct RunFolder {
   std::filesystem::path data() const { return dir / "data"; }
   std::filesystem::path data(const std::string& world) const { return dir / "data" / world; }
   // models/<type>_seed<s>/: checkpoints/, best/, metrics.csv, {train,validation,test}/evaluation.json
-  std::filesystem::path model(const std::string& type, std::uint64_t seed) const {
-    return dir / "models" / fmt::format("{}_seed{}", type, seed);
+  // (a smaller training set of fig. 6: models/<type>_seed<s>_frac<percent>/)
+  std::filesystem::path model(const std::string& type, std::uint64_t seed, double fraction = 1.0) const {
+    if (fraction >= 1.0) return dir / "models" / fmt::format("{}_seed{}", type, seed);
+    return dir / "models" / fmt::format("{}_seed{}_frac{}", type, seed, fraction_percent(fraction));
   }
+  // drive/<world>/<who>[_tuned]/: tcva drive's output (who: a reference policy, or <type>_seed<s>)
+  std::filesystem::path drive(const std::string& world, const std::string& who, bool tuned = false) const {
+    return dir / "drive" / world / (who + (tuned ? "_tuned" : ""));
+  }
+  // tune/<type>_seed<s>/: trace.csv, best.yaml, tune.json
+  std::filesystem::path tune(const std::string& who) const { return dir / "tune" / who; }
+  static std::string fraction_percent(double f) { return fmt::format("{:g}", f * 100); }
   std::filesystem::path overlays() const { return dir / "overlays"; }
   std::filesystem::path plots() const { return dir / "plots"; }
 };
 
-// a model type as the paper's tables name it
+// who drives: a model of a seed, as drive/ and tune/ name it
+inline std::string driver_name(const std::string& type, std::uint64_t seed) { return fmt::format("{}_seed{}", type, seed); }
+
+// a model type (or reference policy) as the paper's tables name it
 inline std::string model_label(const std::string& type) {
   if (type == "no_attention") return "no-attention";
   if (type == "self_attention") return "self-attention";
   if (type == "trajectory_attention") return "trajectory attention";
+  if (type == "random") return "random exploration";
+  if (type == "straight") return "straight ahead";
   return type;
 }
 

@@ -114,7 +114,7 @@ nlohmann::json bench_sim(const TcvaConfig& config, const std::string& world_name
                              std::min(episode_steps, steps - done), [&](const Observation&, const StepRecord& r) {
                                poses.push_back(sim.chassis_pose());
                                if (render) triangles += renderer.last_frame().triangles;
-                               return !episode_over(r.result);
+                               return !episode_end(r.result);
                              });
       done += static_cast<int>(rec.size());
     }

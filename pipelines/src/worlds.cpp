@@ -15,6 +15,7 @@ worldgen::WorldGenConfig generator_settings(const TcvaConfig& config, const std:
     }
     worldgen::WorldGenConfig g = generator_settings(config, w.from);
     if (w.reseed) g.seed = *w.reseed;
+    if (w.palette) g.palette = *w.palette;
     return g;
   }
   throw std::invalid_argument("no world named '" + world + "'");
@@ -25,7 +26,7 @@ std::vector<NamedWorld> build_worlds(const TcvaConfig& config) {
   for (std::size_t i = 0; i < config.worlds.size(); ++i) try {
     const WorldSpec& w = config.worlds[i];
     const std::string id = config.name + "/" + w.name;
-    if (w.from.empty() || w.reseed) {
+    if (w.from.empty() || w.reseed || w.palette) {
       worldgen::World world = worldgen::generate(generator_settings(config, w.name), id);
       if (!w.swap_classes.empty()) world = worldgen::swap_classes(world, w.swap_classes, id);
       out.push_back({w.name, std::move(world)});

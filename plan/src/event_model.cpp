@@ -18,11 +18,23 @@ class LearnedModel : public EventModel {
       throw std::invalid_argument("the camera gives " + std::to_string(image.size(2)) + "x" + std::to_string(image.size(1)) +
                                   " images but the model was made for " + std::to_string(width_) + "x" + std::to_string(height_));
     engine_.encode(image);
+    image_ = image.clone();
   }
   learn::Prediction rollout(const torch::Tensor& actions) override { return engine_.rollout(actions); }
+  learn::Prediction explain(const torch::Tensor& actions) override {
+    torch::NoGradGuard no_grad;
+    learn::TcvaModel m = engine_.model();
+    return m->rollout(m->encode(image_), actions);
+  }
+  std::array<int, 2> attention_grid() const override {
+    const auto& m = engine_.model();
+    if (m->config().type == "no_attention") return {0, 0};
+    return {m->camera().grid_h, m->camera().grid_w};
+  }
 
  private:
   learn::RolloutEngine engine_;
+  torch::Tensor image_;
   int height_, width_;
 };
 

@@ -137,21 +137,31 @@ PlanOutput Planner::plan(const PlanInput& in, Rng& rng) {
     for (int t = 0; t < std::min(H, Hl); ++t) out.plan[t * 3 + 2] = lr.best[t * 3 + 2];
   }
 
-  // the best rollouts, with the ground points the model attends to
-  for (std::size_t k = 0; k < r.top.size(); ++k) out.top.push_back({r.top[k], r.top_rewards[k], {}});
+  // the plan's time: what follows is for pictures only
+  out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  // the best rollouts, with the ground points the model attends to and its attention masks
+  for (std::size_t k = 0; k < r.top.size(); ++k) out.top.push_back({r.top[k], r.top_rewards[k], {}, {}, 0, 0});
   if (in.want_paths && !out.top.empty()) {
     std::vector<float> flat;
     for (const auto& t : out.top) flat.insert(flat.end(), t.actions.begin(), t.actions.end());
     const auto n = static_cast<std::int64_t>(out.top.size());
-    learn::Prediction pred = p.model->rollout(torch::from_blob(flat.data(), {n, H, 3}, torch::kFloat32));
+    learn::Prediction pred = p.model->explain(torch::from_blob(flat.data(), {n, H, 3}, torch::kFloat32));
     if (pred.attention_xy.defined()) {
       torch::Tensor xy = pred.attention_xy.contiguous();
       const float* d = xy.data_ptr<float>();
       for (std::int64_t k = 0; k < n; ++k)
         for (int t = 0; t < H; ++t) out.top[k].path.push_back({d[(k * H + t) * 2], d[(k * H + t) * 2 + 1]});
     }
+    const auto grid = p.model->attention_grid();
+    if (pred.masks.defined() && grid[0] * grid[1] == pred.masks.size(-1)) {
+      torch::Tensor m = pred.masks.sum(1).contiguous();  // [n, G]
+      for (std::int64_t k = 0; k < n; ++k) {
+        out.top[k].mask.assign(m[k].data_ptr<float>(), m[k].data_ptr<float>() + m.size(1));
+        out.top[k].mask_rows = grid[0];
+        out.top[k].mask_cols = grid[1];
+      }
+    }
   }
-  out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 

@@ -43,7 +43,6 @@ TuneResult tune_cem(const CemConfig& initial, const TuneConfig& c, const std::fu
   opt.set_upper_bounds(std::vector<double>(n, 1.0));
   opt.set_maxeval(c.evaluations);
   opt.set_xtol_rel(1e-4);
-  if (algo != nlopt::GN_DIRECT_L) opt.set_initial_step(std::vector<double>(n, 0.25));
 
   TuneResult r;
   auto apply = [&](const std::vector<double>& u, std::vector<double>& applied) {
@@ -76,12 +75,16 @@ TuneResult tune_cem(const CemConfig& initial, const TuneConfig& c, const std::fu
   };
   opt.set_max_objective(f, &ctx);
 
-  std::vector<double> u(n);
+  std::vector<double> u(n), step(n);
   CemConfig start = initial;
   for (std::size_t k = 0; k < n; ++k) {
     const TuneParameter& p = c.parameters[k];
     u[k] = std::clamp((schema::get_parameter(start, p.name) - p.lo) / (p.hi - p.lo), 0.0, 1.0);
+    // BOBYQA moves a start closer to a bound than its first step away from it: keep the
+    // step inside the bounds, so that evaluation 0 is the configured CEM
+    step[k] = std::max(0.02, std::min({0.25, u[k], 1 - u[k]}));
   }
+  if (algo != nlopt::GN_DIRECT_L) opt.set_initial_step(step);
   double best = 0;
   try {
     const nlopt::result res = opt.optimize(u, best);

@@ -396,24 +396,25 @@ struct Renderer::Impl {
       for (auto& v : c) v *= 0.8 + 0.4 * s;
       return c;
     };
+    const worldgen::Palette& pal = world.data().palette;
     for (const auto& o : world.obstacles()) {
       double ground = world.height_at(o.x, o.y);
       if (o.kind == "tree") {
         add_instance({o.x, o.y, ground + o.height / 2 - 0.25}, {o.radius, o.radius, o.height / 2 + 0.25},
-                     shade({0.24, 0.16, 0.09}, o.shade), o.shade, false);
-        if (o.canopy_radius > 0)
-          add_instance({o.x, o.y, ground + o.height + o.canopy_radius * 0.5},
-                       {o.canopy_radius, o.canopy_radius, o.canopy_radius * 0.85}, shade({0.09, 0.25, 0.07}, o.shade),
-                       o.shade + 1, true);
+                     shade(pal.trunk, o.shade), o.shade, false);
+        // the crown: round for a broadleaf (shape 0.85), tall and narrow for a conifer
+        if (o.canopy_radius > 0) {
+          const double r = pal.canopy_shape > 1.5 ? o.canopy_radius * 0.6 : o.canopy_radius, h = r * pal.canopy_shape;
+          add_instance({o.x, o.y, ground + o.height + h * 0.5 - (pal.canopy_shape > 1.5 ? h * 0.6 : 0)}, {r, r, h},
+                       shade(pal.canopy, o.shade), o.shade + 1, true);
+        }
       } else {
         add_instance({o.x, o.y, ground + o.height - o.radius}, {o.radius, o.radius, o.radius},
-                     shade({0.33, 0.32, 0.30}, o.shade), o.shade + 2, true);
+                     shade(pal.rock, o.shade), o.shade + 2, true);
       }
     }
     for (const auto& s : world.scenery()) {
-      std::array<double, 3> col = s.kind == "canopy"    ? std::array<double, 3>{0.08, 0.24, 0.06}
-                                  : s.kind == "foliage" ? std::array<double, 3>{0.14, 0.34, 0.10}
-                                                        : std::array<double, 3>{0.36, 0.31, 0.26};
+      const std::array<double, 3> col = s.kind == "canopy" ? pal.scenery_canopy : s.kind == "foliage" ? pal.foliage : pal.outcrop;
       add_instance({s.x, s.y, world.height_at(s.x, s.y) + s.z}, {s.rx, s.ry, s.rz}, shade(col, s.shade), s.shade + 3, true);
     }
   }
@@ -541,7 +542,8 @@ struct Renderer::Impl {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     const Eigen::Vector3f sun = Eigen::Vector3d(config.sun_direction[0], config.sun_direction[1], config.sun_direction[2]).normalized().cast<float>();
-    auto horizon = to3(config.sky_horizon), zenith = to3(config.sky_zenith);
+    // the sky is the world's (worldgen::Palette)
+    auto horizon = to3(world.data().palette.sky_horizon), zenith = to3(world.data().palette.sky_zenith);
     const Eigen::Vector3f eye = fr.eye.cast<float>();
     auto common = [&](GLuint prog) {
       glUseProgram(prog);

@@ -19,6 +19,7 @@ Batch synthetic(int n, int H, int seed) {
   b.images = torch::randint(0, 255, {n, 72, 96, 3}).to(torch::kUInt8);
   b.actions = torch::rand({n, H, 3}) * 2 - 1;
   b.mask = torch::ones({n, H});
+  b.crash_mask = b.mask;
   torch::Tensor steer = b.actions.select(-1, 0);
   b.positions = torch::stack({torch::arange(1, H + 1).to(torch::kFloat32).expand({n, H}) * 1.1, steer.cumsum(1) * 0.3}, -1);
   b.labels.push_back((steer > 0).to(torch::kInt64));

@@ -6,14 +6,18 @@
 #include <filesystem>
 
 #include "tcva/dataset/shard.h"
+#include "tcva/learn/loss.h"
 
 namespace fs = std::filesystem;
 
 namespace tcva::learn {
 namespace {
 
-// one episode driving straight along +x at 1 m per step, ending in a collision
-fs::path straight_dataset(const std::string& name) {
+// `episodes` episodes of T steps driving straight at 1 m per step, ending
+// with `end` (a collision on the last step when end is "collision"); frame t
+// is a flat image of brightness 40 t
+fs::path straight_dataset(const std::string& name, int T = 5, int episodes = 1, const std::string& end = "collision", int height = 4,
+                          int width = 4) {
   fs::path dir = fs::temp_directory_path() / ("tcva_samples_" + name);
   fs::remove_all(dir);
   dataset::ShardAttributes a;
@@ -21,17 +25,19 @@ fs::path straight_dataset(const std::string& name) {
   a.camera_K = {48, 0, 48, 0, 48, 36, 0, 0, 1};
   a.camera_T_robot_camera.assign(16, 0.0);
   for (int k = 0; k < 4; ++k) a.camera_T_robot_camera[k * 5] = 1;
-  a.image_height = 4;
-  a.image_width = 4;
+  a.image_height = height;
+  a.image_width = width;
   a.class_names = {"smooth", "rough"};
   a.turbulence_bins = {1.0};
   dataset::ShardWriter w((dir / "shard_00000.h5").string(), a, 0);
+  for (int n = 0; n < episodes; ++n) {
   dataset::Episode e;
-  e.height = e.width = 4;
-  const int T = 5;
+  e.index = n;
+  e.height = height;
+  e.width = width;
   const double yaw = 0.5;  // heading, so that the robot-frame conversion matters
   for (int t = 0; t < T; ++t) {
-    e.image.insert(e.image.end(), 48, static_cast<std::uint8_t>(t));
+    e.image.insert(e.image.end(), static_cast<std::size_t>(height) * width * 3, static_cast<std::uint8_t>(height == 4 ? t : 40 * t));
     e.action.insert(e.action.end(), {0.1f * t, 1.f, 0.f});
     auto pose = [&](int k) {
       return std::vector<float>{static_cast<float>(k * std::cos(yaw)), static_cast<float>(k * std::sin(yaw)), 0, 0, 0,
@@ -46,16 +52,17 @@ fs::path straight_dataset(const std::string& name) {
     e.scenery_class.push_back(0);
     e.turbulence.push_back(0.5f);
     e.turbulence_class.push_back(0);
-    e.collision.push_back(t == T - 1);
+    e.collision.push_back(end == "collision" && t == T - 1);
     e.stuck.push_back(0);
     e.slip.push_back(0);
     e.slip_fraction.push_back(0);
     e.out_of_bounds.push_back(0);
     e.flipped.push_back(0);
-    e.done.push_back(t == T - 1);
+    e.done.push_back(end == "collision" && t == T - 1);
   }
-  e.end_reason = "collision";
+  e.end_reason = end;
   w.add(e);
+  }
   dataset::write_sidecar(dir.string(), w.finish(), "");
   dataset::Manifest m = dataset::scan_manifest(dir.string());
   m.expected_shards = 1;
@@ -86,6 +93,9 @@ TEST(Samples, FuturePositionsLabelsAndBadgrPadding) {
   EXPECT_EQ(s.labels[1][i * 3 + 1], 1.f);
   EXPECT_EQ(s.labels[1][i * 3 + 2], 1.f);
   EXPECT_EQ(s.labels[1][0 * 3 + 0], 0.f);
+  // and counts in the collision loss there (crash_mask), while the other events stay masked
+  EXPECT_EQ(s.crash_mask[i * 3 + 1], 1.f);
+  EXPECT_EQ(s.crash_mask[i * 3 + 2], 1.f);
   // delta position, robot frame: 1 m forward per step
   EXPECT_NEAR(s.labels[2][(i * 3 + 0) * 2], 1.0, 1e-5);
   EXPECT_NEAR(s.labels[2][(i * 3 + 0) * 2 + 1], 0.0, 1e-5);
@@ -95,6 +105,55 @@ TEST(Samples, FuturePositionsLabelsAndBadgrPadding) {
   EXPECT_EQ(s.frame[4], 4);
   EXPECT_EQ(s.images[s.frame[4] * 48], 4);
   fs::remove_all(dir);
+}
+
+TEST(Samples, AfterATimeLimitThePaddedStepsTeachNothing) {
+  fs::path dir = straight_dataset("time", 5, 1, "time_limit");
+  dataset::Dataset d = dataset::Dataset::open(dir.string());
+  ModelConfig mc;
+  mc.horizon = 3;
+  mc.events = {EventConfig{"collision", 1}};
+  Rng rng(1);
+  SampleSet s = build_samples(d, mc, rng);
+  // sample t = 3: steps 3, 4 real, step 5 padded and unknown
+  EXPECT_EQ(s.crash_mask[3 * 3 + 1], 1.f);
+  EXPECT_EQ(s.crash_mask[3 * 3 + 2], 0.f);
+  EXPECT_EQ(s.labels[0][3 * 3 + 2], 0.f);
+  fs::remove_all(dir);
+}
+
+// the effect of the crash padding on learning: the collision loss pulls the
+// prediction towards "collision" on the padded steps after a crash (a model
+// trained on crashes learns the vehicle stays crashed), and leaves the padded
+// steps after a time limit, and every other event's padded steps, alone
+TEST(Samples, TheCollisionLossTeachesThatACrashedVehicleStaysCrashed) {
+  const int T = 3, H = 4;
+  fs::path crash = straight_dataset("loss_crash", T, 1, "collision"), timeout = straight_dataset("loss_time", T, 1, "time_limit");
+  ModelConfig mc;
+  mc.type = "no_attention";  // no attention term
+  mc.horizon = H;
+  mc.events = {EventConfig{"collision", 1}, EventConfig{"terrain", 1}};
+  // d(loss)/d(logits) at every step of sample t = 2 (step 0 real, steps 1..3 padded)
+  auto gradients = [&](const fs::path& dir) {
+    dataset::Dataset d = dataset::Dataset::open(dir.string());
+    Rng rng(1);
+    SampleSet s = build_samples(d, mc, rng);
+    Batch b = make_batch(s, {2});
+    Prediction p;
+    for (int k = 0; k < 2; ++k) p.events.push_back(torch::zeros({1, H, 2}, torch::requires_grad()));
+    compute_loss(p, b, mc, s.events).total.backward();
+    return std::vector<torch::Tensor>{p.events[0].grad()[0], p.events[1].grad()[0]};
+  };
+  const auto after_crash = gradients(crash), after_time = gradients(timeout);
+  for (int k = 1; k < H; ++k) {
+    // after the crash: raising the collision logit lowers the loss
+    EXPECT_LT(after_crash[0][k][1].item<double>(), 0) << "step " << k;
+    // nothing is known after a time limit, and terrain stays masked after a crash
+    EXPECT_EQ(after_time[0][k].abs().sum().item<double>(), 0) << "step " << k;
+    EXPECT_EQ(after_crash[1][k].abs().sum().item<double>(), 0) << "step " << k;
+  }
+  fs::remove_all(crash);
+  fs::remove_all(timeout);
 }
 
 TEST(Samples, ADatasetThatDoesNotMatchTheModelIsRejected) {

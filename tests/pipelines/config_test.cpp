@@ -32,7 +32,8 @@ std::string error_of(const std::string& path, const std::vector<std::string>& ov
 }
 
 TEST(Config, ShippedConfigsLoadAndResolve) {
-  for (const char* f : {"configs/quickstart.yaml", "tests/pipelines/data/tiny.yaml"}) {
+  for (const char* f : {"configs/quickstart.yaml", "configs/toy_swap.yaml", "configs/offroad.yaml", "configs/offroad_tiny.yaml",
+                        "tests/pipelines/data/tiny.yaml"}) {
     LoadedConfig lc = load_config(kSource + "/" + f);
     EXPECT_FALSE(lc.config.worlds.empty()) << f;
     // the dump is itself a valid config that resolves to the same text
@@ -80,6 +81,36 @@ TEST(Config, SemanticErrorsNameTheFileLineAndKey) {
   e = error_of(base, {"vehicle.mas=3"});
   EXPECT_NE(e.find("did you mean 'mass'"), std::string::npos) << e;
   EXPECT_NE(error_of(kSource + "/configs/missing.yaml").find("cannot open file"), std::string::npos);
+  e = error_of(base, {"drive.seeds=[4, 7, 4]"});
+  EXPECT_NE(e.find("drive.seeds: episode seed 4 appears twice"), std::string::npos) << e;
+  EXPECT_NE(error_of(base, {"tune.seeds=[1, 1]"}).find("tune.seeds: episode seed 1 appears twice"), std::string::npos);
+  // tcva run's drive and tune settings fail at load, not after the training
+  const std::string offroad = kSource + "/configs/offroad_tiny.yaml";
+  e = error_of(offroad, {"experiment.drive_worlds=[train, moon]"});
+  EXPECT_NE(e.find("experiment.drive_worlds[1]: 'moon' is not a world of the run"), std::string::npos) << e;
+  e = error_of(offroad, {"experiment.drive_seeds=[2]"});
+  EXPECT_NE(e.find("experiment.drive_seeds: seed 2 is not one of experiment.seeds"), std::string::npos) << e;
+  EXPECT_NE(error_of(offroad, {"tune.world=moon"}).find("tune.world: 'moon' is not a world of the run"), std::string::npos);
+}
+
+// the off-road test world: the train world's settings, another seed and its own colours and trees
+TEST(Config, OffroadTestWorldIsAVisuallyDistinctTwin) {
+  TcvaConfig c = load_config(kSource + "/configs/offroad_tiny.yaml").config;
+  auto worlds = build_worlds(c);
+  ASSERT_EQ(worlds.size(), 2u);
+  const auto &train = worlds[0].world.data(), &test = worlds[1].world.data();
+  EXPECT_EQ(train.classes.size(), 3u);
+  for (std::size_t k = 0; k < train.classes.size(); ++k) {
+    EXPECT_EQ(train.classes[k].roughness_amplitude, test.classes[k].roughness_amplitude);
+    EXPECT_EQ(train.classes[k].friction, test.classes[k].friction);
+  }
+  EXPECT_NE(train.class_map, test.class_map);          // another layout
+  EXPECT_NE(train.palette.canopy_shape, test.palette.canopy_shape);  // other trees
+  EXPECT_NE(train.palette.rock, test.palette.rock);
+  EXPECT_NE(train.palette.sky_zenith, test.palette.sky_zenith);
+  // a palette on a generated world belongs in generate.palette
+  EXPECT_NE(error_of(kSource + "/configs/offroad_tiny.yaml", {"worlds.0.palette={canopy_shape: 2}"}).find("generate.palette"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "tcva/pipelines/drive.h"
 
 #include <gtest/gtest.h>
+
+#include <sstream>
 #include <unistd.h>
 
 #include <filesystem>
@@ -44,7 +46,7 @@ TEST_F(DriveFixture, ScriptedDriveReproducesSimOnTheSameActions) {
   o.progress = false;
   DriveResult r = drive(c, world, o);
   ASSERT_EQ(r.episodes.size(), 1u);
-  EXPECT_EQ(r.episodes[0].end, "time");
+  EXPECT_EQ(r.episodes[0].end, "time_limit");
   EXPECT_EQ(r.episodes[0].steps, 18);
 
   SimOptions s;
@@ -87,6 +89,54 @@ TEST_F(DriveFixture, StartsDependOnlyOnTheSeedAndRunsReplayExactly) {
   }
   EXPECT_EQ(a.summary["episodes"].get<int>(), 2);
   EXPECT_TRUE(a.summary["offroad_return"].contains("std"));
+}
+
+// the straight-ahead reference runs through the same loop: the same starts,
+// the wheel held straight at the exploration's throttle
+TEST_F(DriveFixture, TheStraightAheadReferenceHoldsTheWheelOnTheSharedStarts) {
+  const worldgen::World world = worldgen::load_world((dir / "worlds" / "train").string());
+  c.drive.policy = "straight";
+  c.drive.seeds = {3, 11};
+  c.drive.seconds = 2;
+  DriveOptions o;
+  o.progress = false;
+  o.out_dir = (dir / "straight").string();
+  int episodes = 0;
+  o.on_episode = [&](int done, int total) {
+    EXPECT_EQ(done, ++episodes);
+    EXPECT_EQ(total, 2);
+  };
+  DriveResult r = drive(c, world, o);
+  EXPECT_EQ(episodes, 2);
+  EXPECT_EQ(r.episodes[0].start.x, episode_start(world, 3).x);
+  EXPECT_EQ(r.episodes[1].start.yaw, episode_start(world, 11).yaw);
+  EXPECT_EQ(r.summary["policy"], "straight");
+  // steps.csv: episode,seed,step,x,y,yaw,speed,steer,throttle,...
+  std::istringstream in(read(dir / "straight" / "steps.csv"));
+  std::string line;
+  std::getline(in, line);
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string cell; std::getline(ls, cell, ',');) cells.push_back(cell);
+    EXPECT_EQ(std::stod(cells[7]), 0.0) << line;
+    EXPECT_GT(std::stod(cells[8]), 0.0) << line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 0);
+}
+
+TEST(EpisodeSeeds, MoreEpisodesThanSeedsAddUnusedSeedsAndNeverRepeatOne) {
+  DriveConfig d;
+  d.seeds = {3};
+  EXPECT_EQ(episode_seeds(d, 3), (std::vector<std::uint64_t>{3, 1, 2}));
+  d.seeds = {2, 5, 1};
+  EXPECT_EQ(episode_seeds(d, 2), (std::vector<std::uint64_t>{2, 5}));
+  EXPECT_EQ(episode_seeds(d, 5), (std::vector<std::uint64_t>{2, 5, 1, 3, 4}));
+  d.seeds.clear();
+  d.episodes = 4;
+  EXPECT_EQ(episode_seeds(d, 2), (std::vector<std::uint64_t>{1, 2}));
 }
 
 TEST_F(DriveFixture, MissingInputsAreClearErrors) {

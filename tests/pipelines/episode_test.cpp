@@ -23,6 +23,27 @@ std::string read(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
+// the one rule for how an episode ended: collection, drive and sim all ask episode_end()
+TEST(Episode, OneRuleNamesTheEventThatEndedAnEpisode) {
+  physics::StepResult r;
+  EXPECT_FALSE(episode_end(r));
+  r.slip = true;  // not an ending event
+  EXPECT_FALSE(episode_end(r));
+  r.stuck = true;
+  EXPECT_STREQ(dataset::end_name(*episode_end(r)), "stuck");
+  r.flipped = true;
+  EXPECT_STREQ(dataset::end_name(*episode_end(r)), "flipped");
+  r.out_of_bounds = true;
+  EXPECT_STREQ(dataset::end_name(*episode_end(r)), "out_of_bounds");
+  r.collision = true;
+  EXPECT_STREQ(dataset::end_name(*episode_end(r)), "collision");
+  // the crashes: the learner keeps their collision label on after the end
+  EXPECT_TRUE(dataset::is_crash("collision"));
+  EXPECT_TRUE(dataset::is_crash("out_of_bounds"));
+  for (const char* other : {"flipped", "stuck", dataset::kTimeLimit, dataset::kBudget, dataset::kGoal})
+    EXPECT_FALSE(dataset::is_crash(other)) << other;
+}
+
 TEST(Episode, TheLoopWithAScriptedPolicyReproducesDirectStepping) {
   TcvaConfig c = load_config(std::string(TCVA_SOURCE_DIR) + "/tests/pipelines/data/tiny.yaml").config;
   auto worlds = build_worlds(c);

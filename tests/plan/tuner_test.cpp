@@ -71,6 +71,26 @@ TEST(Tune, ThePenaltyTradesReturnForTime) {
   EXPECT_LT(r.best_cem.samples, 200);
 }
 
+// the table's "default" row is the configured CEM: evaluation 0 measures it,
+// even when it sits near a bound (BOBYQA would move such a start inward)
+TEST_P(Tune, TheFirstEvaluationIsTheConfiguredCem) {
+  CemConfig initial;
+  initial.warm_start = false;
+  initial.samples = 16;
+  initial.iterations = 1;
+  initial.elite_fraction = 0.05;
+  initial.init_std = 0.5;
+  TuneConfig tc;
+  tc.algorithm = GetParam();
+  tc.parameters = {{"init_std", 0.1, 1.2}, {"elite_fraction", 0.01, 0.2}};
+  tc.evaluations = 3;
+  TuneResult r = tune_cem(initial, tc, cem_quality);
+  if (tc.algorithm == "GN_DIRECT_L") GTEST_SKIP() << "DIRECT starts at the centre of the box by design";
+  ASSERT_FALSE(r.trace.empty());
+  EXPECT_DOUBLE_EQ(r.trace[0].parameters[0], 0.5);
+  EXPECT_NEAR(r.trace[0].parameters[1], 0.05, 1e-12);
+}
+
 TEST(Tune, RejectsUnknownParametersAndBadBounds) {
   CemConfig cem;
   TuneConfig tc;

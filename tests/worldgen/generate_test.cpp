@@ -115,6 +115,35 @@ TEST(Generate, PatchesMatchTheirFractionsAndHillHasItsGoalOnTop) {
   }
 }
 
+// the off-road world's visible end: a wall of trees and rocks just outside the
+// drivable bounds, with no gap the buggy (1.2 m wide) could pass between two of its objects
+TEST(Generate, APatchesBorderIsAWallJustOutsideTheBounds) {
+  WorldGenConfig c = testing::small_trail();
+  c.generator = "patches";
+  c.cell = 0.5;
+  c.patches.size = 80;
+  c.patches.border = 5;
+  c.patches.tree_density = c.patches.rock_density = 0;
+  World w = generate(c, "bordered");
+  const Bounds& b = w.data().bounds;
+  EXPECT_DOUBLE_EQ(b.x_max, 35);
+  EXPECT_DOUBLE_EQ(b.y_min, -35);
+  ASSERT_GT(w.obstacles().size(), 100u);
+  for (const auto& o : w.obstacles()) EXPECT_FALSE(b.contains(o.x, o.y)) << o.x << ", " << o.y;
+  // walking the bounds' edge, an obstacle surface is always near
+  for (double a = -34; a <= 34; a += 0.5)
+    for (auto [x, y] : {std::pair{a, 35.0}, std::pair{35.0, a}, std::pair{a, -35.0}, std::pair{-35.0, a}})
+      EXPECT_LT(w.obstacle_clearance(x, y), 2.0) << x << ", " << y;
+  // and the starts keep away from it
+  Rng rng(3);
+  for (int k = 0; k < 50; ++k) {
+    Pose2 s = w.sample_spawn(rng);
+    EXPECT_LE(std::max(std::abs(s.x), std::abs(s.y)), 35 - 12 + 1e-9);
+  }
+  c.patches.border = 30;  // leaves nothing inside
+  EXPECT_THROW(generate(c, "x"), std::invalid_argument);
+}
+
 TEST(Generate, BadParametersAreRejectedWithTheirValues) {
   WorldGenConfig c = testing::small_trail();
   c.trail.sections = {"smooth", "mud"};

@@ -34,7 +34,10 @@ class WorldIo : public ::testing::Test {
 };
 
 TEST_F(WorldIo, SavedWorldLoadsBackBitIdentical) {
-  World a = generate(testing::small_trail(), "quick/train");
+  WorldGenConfig wc = testing::small_trail();
+  wc.palette.canopy_shape = 2.4;  // a conifer world
+  wc.palette.sky_zenith = {0.4, 0.5, 0.6};
+  World a = generate(wc, "quick/train");
   save_world(a, (dir_ / "train").string());
   for (const char* f : {"world.yaml", "heightmap.png", "classes.png", "preview.png"}) EXPECT_TRUE(fs::exists(dir_ / "train" / f)) << f;
   World b = load_world((dir_ / "train").string());
@@ -48,6 +51,8 @@ TEST_F(WorldIo, SavedWorldLoadsBackBitIdentical) {
     EXPECT_EQ(a.obstacles()[k].canopy_radius, b.obstacles()[k].canopy_radius);
   }
   EXPECT_EQ(a.scenery().size(), b.scenery().size());
+  EXPECT_EQ(b.data().palette.canopy_shape, 2.4);
+  EXPECT_EQ(b.data().palette.sky_zenith, a.data().palette.sky_zenith);
   // and saving the loaded world writes the same bytes
   save_world(b, (dir_ / "again").string());
   auto read = [](const fs::path& p) {

@@ -13,7 +13,7 @@ namespace tcva::worldgen {
 namespace {
 
 // independent random streams of one world seed
-enum Stream : std::uint64_t { kHills = 1, kClasses, kObjects, kScenery, kRoughness, kBig };
+enum Stream : std::uint64_t { kHills = 1, kClasses, kObjects, kScenery, kRoughness, kBig, kBorder };
 
 Grid make_grid(double width, double depth, double cell, double x0, double y0) {
   Grid g;
@@ -219,8 +219,38 @@ void scatter_scenery(WorldData& w, const WorldGenConfig& c, Rng& rng, double fol
   }
 }
 
+// a wall of trees and rocks filling the band between `inner` and `outer` half sizes of a square
+void border_wall(WorldData& w, Rng& rng, double inner, double outer, double spacing) {
+  const double depth = outer - inner;
+  const int rows = std::max(1, static_cast<int>(std::floor(depth / spacing)));
+  for (int r = 0; r < rows; ++r) {
+    const double d = inner + (r + 0.5) * depth / rows;  // half size of this row's square
+    const int per_side = static_cast<int>(std::ceil(2 * d / spacing));
+    for (int side = 0; side < 4; ++side)
+      for (int k = 0; k < per_side; ++k) {
+        // along the side, staggered by row so the rows close each other's gaps
+        const double a = -d + (k + 0.5 * (r % 2) + rng.uniform(-0.15, 0.15)) * 2 * d / per_side;
+        const double x = side == 0 ? a : side == 1 ? d : side == 2 ? -a : -d;
+        const double y = side == 0 ? -d : side == 1 ? a : side == 2 ? d : -a;
+        if (rng.uniform() < 0.6) w.obstacles.push_back(make_tree(rng, x, y));
+        else w.obstacles.push_back(make_rock(rng, x, y, 0.5, 0.9));
+      }
+  }
+}
+
 WorldData generate_patches(const WorldGenConfig& c) {
   const PatchesParams& p = c.patches;
+  if (p.border > 0 && p.border > p.size / 2 - 15) {
+    std::ostringstream s;
+    s << "patches.border " << p.border << " leaves no room inside a world of size " << p.size;
+    throw std::invalid_argument(s.str());
+  }
+  if (p.border > 0 && p.border < p.border_spacing + 1.8) {
+    std::ostringstream s;
+    s << "patches.border " << p.border << " is too thin for one row of its objects (at least border_spacing + 1.8 = "
+      << p.border_spacing + 1.8 << " m)";
+    throw std::invalid_argument(s.str());
+  }
   WorldData w;
   w.grid = make_grid(p.size, p.size, c.cell, -p.size / 2, -p.size / 2);
   const Grid& g = w.grid;
@@ -228,15 +258,22 @@ WorldData generate_patches(const WorldGenConfig& c) {
   w.class_map = quantile_patches(g, static_cast<int>(c.classes.size()), p.fractions, p.patch_wavelength,
                                  derive_seed(c.seed, kClasses));
   Rng rng(derive_seed(c.seed, kObjects));
-  double hectares = p.size * p.size / 1e4, lo = g.x0 + 3, hi = g.x_max() - 3;
+  // inside the border: the drivable square
+  const double inner = p.size / 2 - (p.border > 0 ? p.border : 0);
+  double hectares = 4 * inner * inner / 1e4, lo = -inner + 3, hi = inner - 3;
   auto trees = scatter(rng, static_cast<int>(p.tree_density * hectares), lo, hi, lo, hi, 4.0);
   for (auto [x, y] : trees) w.obstacles.push_back(make_tree(rng, x, y));
   for (auto [x, y] : scatter(rng, static_cast<int>(p.rock_density * hectares), lo, hi, lo, hi, 4.0, trees))
     w.obstacles.push_back(make_rock(rng, x, y, 0.4, 1.2));
+  if (p.border > 0) {
+    Rng brng(derive_seed(c.seed, kBorder));
+    border_wall(w, brng, inner + 0.8, p.size / 2 - 1, p.border_spacing);
+    w.bounds = Bounds{-inner, inner, -inner, inner};
+  }
   Rng srng(derive_seed(c.seed, kScenery));
   scatter_scenery(w, c, srng, p.foliage_density, p.outcrop_density, p.scenery_correlation);
   w.spawn.shape = "rect";
-  w.spawn.half_x = w.spawn.half_y = p.size / 2 - 12;
+  w.spawn.half_x = w.spawn.half_y = inner - 12;
   w.spawn.heading = "random";
   w.spawn.clearance = 3.0;
   return w;
@@ -297,6 +334,7 @@ World generate(const WorldGenConfig& c, const std::string& id) {
   w.seed = c.seed;
   w.generator = c.generator;
   w.classes = c.classes;
+  w.palette = c.palette;
   w.roughness_seed = derive_seed(c.seed, kRoughness);
   return World(std::move(w));
 }

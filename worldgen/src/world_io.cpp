@@ -35,6 +35,7 @@ struct WorldFile {
   std::optional<Goal> goal;
   std::vector<Obstacle> obstacles;
   std::vector<SceneryObject> scenery;
+  Palette palette;
 
   template <class V>
   void visit(V& v) {
@@ -52,6 +53,7 @@ struct WorldFile {
     v("goal", goal, "optional goal");
     v("obstacles", obstacles, "colliding objects");
     v("scenery", scenery, "non-colliding objects");
+    v("palette", palette, "colours of objects and sky");
   }
 };
 
@@ -183,6 +185,7 @@ void save_world(const World& world, const std::string& dir) {
   f.goal = d.goal;
   f.obstacles = d.obstacles;
   f.scenery = d.scenery;
+  f.palette = d.palette;
   write_text((tmp / "world.yaml").string(), schema::to_yaml_string(f));
 
   std::vector<std::uint16_t> q(g.size());
@@ -246,6 +249,7 @@ World load_world(const std::string& dir) {
   d.classes = f.classes;
   d.obstacles = f.obstacles;
   d.scenery = f.scenery;
+  d.palette = f.palette;
   d.spawn = f.spawn;
   d.bounds = f.bounds;
   d.goal = f.goal;

@@ -13,7 +13,8 @@ namespace tcva::learn {
 struct Batch {
   torch::Tensor images;     // uint8 [B, H, W, 3]
   torch::Tensor actions;    // [B, T, 3]
-  torch::Tensor mask;       // [B, T]
+  torch::Tensor mask;       // [B, T] 1 for real steps
+  torch::Tensor crash_mask; // [B, T] also 1 for the padded steps after a crash (the collision loss's mask)
   torch::Tensor positions;  // [B, T, 2]
   std::vector<torch::Tensor> labels;  // per event: int64 [B, T] or float [B, T, dims]
 };

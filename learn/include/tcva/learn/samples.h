@@ -4,8 +4,11 @@
 //
 // Step k of an episode carries the events of [k, k+1), i.e. e_{k+1}. A sample
 // at t uses steps t .. t+H-1. Past the episode's end it is padded the BADGR
-// way: `mask` is 0, a collision that ended the episode stays 1, actions are
-// random (drawn once, from the Rng passed in, so samples are reproducible).
+// way: `mask` is 0, actions are random (drawn once, from the Rng passed in, so
+// samples are reproducible), and after a crash (dataset::is_crash: a collision,
+// or leaving the world) the collision label stays 1 with `crash_mask` 1, so
+// the collision loss learns that a crashed vehicle stays crashed; every other
+// event stays masked past the end (BADGR's cost: gkahn13/badgr).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,6 +33,7 @@ struct SampleSet {
   std::vector<std::int64_t> frame;         // sample -> frame index
   std::vector<float> actions;              // [N, H, 3]
   std::vector<float> mask;                 // [N, H] 1 for real steps
+  std::vector<float> crash_mask;           // [N, H] 1 for real steps and for the padded steps after a crash
   std::vector<float> positions;            // [N, H, 2] future positions in the robot frame at t
   std::vector<EventInfo> events;
   std::vector<std::vector<float>> labels;  // per event: [N, H] class ids or [N, H, dims] values

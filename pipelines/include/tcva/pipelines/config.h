@@ -30,6 +30,7 @@ struct WorldSpec {
   std::vector<int> swap_classes;        // with `from`: class c becomes swap_classes[c]
   std::optional<std::uint64_t> reseed;  // with `from`: the same generator settings, another seed
   std::optional<worldgen::WorldGenConfig> generate;  // without `from`
+  std::optional<worldgen::Palette> palette;          // with `from`: other colours and tree species (a visually distinct twin)
   template <class V>
   void visit(V& v) {
     v("name", name, "world name; also its folder name", schema::Spec().required());
@@ -37,6 +38,7 @@ struct WorldSpec {
     v("swap_classes", swap_classes, "with 'from': permutation of class ids (the generalisation twin)");
     v("reseed", reseed, "with 'from': regenerate with the same settings and this seed");
     v("generate", generate, "generator settings (worlds without 'from')");
+    v("palette", palette, "with 'from': the derived world's colours and tree species (a visually distinct twin)");
   }
 };
 
@@ -67,6 +69,14 @@ struct ExperimentConfig {
   int overlays = 8;  // fig. 5 rows: validation and test images, every model side by side
   std::string paper;  // the paper's table to set beside ours in the report ("" none)
   std::string about;  // what the experiment shows and which world served which purpose (the report's opening)
+  // fig. 6: every model retrained on these shares of the training split (1.0, the full set, is the main run)
+  std::vector<double> fractions;
+  std::vector<std::uint64_t> fraction_seeds{1};
+  // table II: the models of drive_seeds drive drive.episodes on each of drive_worlds, and so do the references
+  std::vector<std::string> drive_worlds;
+  std::vector<std::uint64_t> drive_seeds{1};
+  std::vector<std::string> references;
+  bool tune = false;  // NLopt on tune.world per driven model, then every drive again with the tuned CEM
   template <class V>
   void visit(V& v) {
     v("models", models, "model types to train and compare (empty: no training)",
@@ -74,8 +84,17 @@ struct ExperimentConfig {
     v("seeds", seeds, "training seeds; results are reported as mean +- sigma over them");
     v("overlays", overlays, "attention overlay rows (validation and test images, every model side by side)",
       schema::Spec().range(0, 1000));
-    v("paper", paper, "the paper's table set beside ours in the report (empty: none)", schema::Spec().one_of({"", "table_I"}));
+    v("paper", paper, "the paper's table set beside ours in the report (empty: none)",
+      schema::Spec().one_of({"", "table_I", "table_II"}));
     v("about", about, "the report's opening: what the experiment shows, which world served which purpose");
+    v("fractions", fractions, "fig. 6: shares of the training split every model is also trained on (the full set is the main run)",
+      schema::Spec().above(0).max(1));
+    v("fraction_seeds", fraction_seeds, "fig. 6: the seeds of the smaller training sets");
+    v("drive_worlds", drive_worlds, "table II: worlds every model and reference policy drives in (empty: no drive stage)");
+    v("drive_seeds", drive_seeds, "table II: the training seeds whose models drive");
+    v("references", references, "table II: reference policies driven on the same starts",
+      schema::Spec().one_of({"random", "straight"}));
+    v("tune", tune, "NLopt-tune each driven model's CEM on tune.world, then drive again with the tuned parameters");
   }
 };
 
@@ -86,7 +105,7 @@ struct DriveConfig {
   int episodes = 4;                  // episodes when `seeds` is empty (seeds 1..episodes)
   std::vector<std::uint64_t> seeds;  // episode seeds
   double seconds = 30;               // episode length [s]
-  std::string policy = "planner";    // planner | random (the collection's exploration) | scripted
+  std::string policy = "planner";    // planner | random (the collection's exploration) | straight | scripted
   int frame_strips = 2;              // episodes drawn as first-person frame strips
   int strip_frames = 8;              // frames per strip
   int strip_every = 6;               // control steps between strip frames
@@ -96,7 +115,8 @@ struct DriveConfig {
     v("episodes", episodes, "episodes when seeds is empty", schema::Spec().range(1, 1000000));
     v("seeds", seeds, "episode seeds (start poses and all randomness); empty: 1..episodes");
     v("seconds", seconds, "episode length [s]", schema::Spec().above(0).max(36000));
-    v("policy", policy, "who drives", schema::Spec().one_of({"planner", "random", "scripted"}));
+    v("policy", policy, "who drives: the planner, the collection's random exploration, straight ahead at the "
+      "exploration's throttle, or a scripted action list", schema::Spec().one_of({"planner", "random", "straight", "scripted"}));
     v("frame_strips", frame_strips, "episodes drawn as frame strips with the best rollouts", schema::Spec().range(0, 1000));
     v("strip_frames", strip_frames, "frames per strip", schema::Spec().range(1, 1000));
     v("strip_every", strip_every, "control steps between strip frames", schema::Spec().range(1, 100000));

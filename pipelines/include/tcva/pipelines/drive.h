@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,7 @@ struct EpisodeMetrics {
   worldgen::Pose2 start;
   int steps = 0;
   double seconds = 0;
-  std::string end;                 // time | goal | collision | stuck | out_of_bounds | flipped
+  std::string end;                 // time_limit | goal | collision | out_of_bounds | flipped | stuck (tcva/dataset/episode_end.h)
   double offroad_return = 0;       // sum over traversed steps of K - turbulence class (+3 smooth ... +1 roughest)
   double percent_completed = 0;    // share of the episode's time driven before an ending event [%]
   bool has_goal = false;
@@ -36,6 +37,7 @@ struct DriveOptions {
   std::string out_dir;                      // empty: nothing written
   bool pictures = true;                     // paths.png and frame strips (with out_dir)
   bool progress = true;
+  std::function<void(int done, int total)> on_episode;  // after each episode (tune: of every evaluation)
 };
 
 struct DriveResult {
@@ -45,6 +47,8 @@ struct DriveResult {
 
 // the episode seeds a config drives: drive.seeds, else 1..drive.episodes
 std::vector<std::uint64_t> episode_seeds(const DriveConfig& config);
+// the first n of them (`tcva drive --episodes n`); past the end, the smallest seeds not yet used, so no episode repeats
+std::vector<std::uint64_t> episode_seeds(const DriveConfig& config, int n);
 // the start pose of an episode seed: the same for every policy and model
 worldgen::Pose2 episode_start(const worldgen::World& world, std::uint64_t seed);
 

@@ -4,7 +4,10 @@
 // scripted policy; collection and planning run it with theirs, so the loops
 // cannot drift apart.
 #include <functional>
+#include <optional>
 #include <vector>
+
+#include "tcva/dataset/episode_end.h"
 
 #include "tcva/physics/vehicle_sim.h"
 #include "tcva/render/renderer.h"
@@ -36,7 +39,8 @@ std::vector<StepRecord> run_episode(physics::VehicleSim& sim, render::Renderer* 
 // a policy that replays a fixed action list
 Policy scripted(const std::vector<physics::Action>& actions);
 
-// true for the events that end an episode (collision, stuck, out of bounds, flipped)
-bool episode_over(const physics::StepResult& r);
+// the one rule for the event that ends an episode at this step, if any:
+// collision, then out_of_bounds, then flipped, then stuck (dataset::EpisodeEnd's order)
+std::optional<dataset::EpisodeEnd> episode_end(const physics::StepResult& r);
 
 }  // namespace tcva::pipelines

@@ -6,6 +6,7 @@
 // Includes LibTorch: only plan/ sources and tests include it.
 #include <torch/torch.h>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,11 @@ class EventModel {
   virtual void observe(const torch::Tensor& image) = 0;
   // actions [N, H, 3] (steer, throttle, lock) -> events of the last observed image
   virtual learn::Prediction rollout(const torch::Tensor& actions) = 0;
+  // the same with the attention masks [N, H, G] filled in (the slow path, for
+  // pictures of a few rollouts); models without masks return rollout()
+  virtual learn::Prediction explain(const torch::Tensor& actions) { return rollout(actions); }
+  // the attention grid, rows x columns (0 x 0: no attention)
+  virtual std::array<int, 2> attention_grid() const { return {0, 0}; }
 };
 
 // a network in memory, for images of this size

@@ -37,6 +37,8 @@ struct Rollout {
   std::vector<float> actions;  // [H, 3]
   float reward = 0;
   std::vector<std::array<double, 2>> path;  // robot-frame points the model attends to (trajectory attention), else empty
+  std::vector<float> mask;                   // attention summed over the horizon, [rows x columns] (attention models), else empty
+  int mask_rows = 0, mask_cols = 0;
 };
 
 struct PlanOutput {

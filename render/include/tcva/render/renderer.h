@@ -24,8 +24,6 @@ namespace tcva::render {
 
 struct RenderConfig {
   double fog_start = 30, fog_end = 80;   // [m]; nothing is drawn beyond fog_end
-  std::array<double, 3> sky_zenith{0.33, 0.52, 0.82};
-  std::array<double, 3> sky_horizon{0.74, 0.80, 0.86};  // also the fog colour
   std::array<double, 3> sun_direction{0.45, 0.30, 0.84};  // towards the sun (normalised)
   double ambient = 0.50, diffuse = 0.60;
   int chunk_cells = 32;                  // terrain chunk side in grid cells
@@ -36,8 +34,6 @@ struct RenderConfig {
   void visit(V& v) {
     v("fog_start", fog_start, "distance where fog begins [m]", schema::Spec().min(0));
     v("fog_end", fog_end, "distance of full fog; nothing is drawn beyond [m]", schema::Spec().above(0));
-    v("sky_zenith", sky_zenith, "sky colour overhead (linear RGB)", schema::Spec().range(0, 1));
-    v("sky_horizon", sky_horizon, "sky colour at the horizon, and fog colour", schema::Spec().range(0, 1));
     v("sun_direction", sun_direction, "direction towards the sun", schema::Spec().range(-1, 1));
     v("ambient", ambient, "ambient light", schema::Spec().range(0, 2));
     v("diffuse", diffuse, "sun light", schema::Spec().range(0, 2));

@@ -66,6 +66,8 @@ struct PatchesParams {
   double foliage_density = 30;    // scenery bushes per hectare
   double outcrop_density = 4;     // scenery outcrops per hectare
   double scenery_correlation = 0; // probability a scenery object follows its class's scenery kind
+  double border = 0;              // width of the wall of trees and rocks along the edge [m] (0: none)
+  double border_spacing = 1.6;    // spacing of the border's trees and rocks [m]
   template <class V>
   void visit(V& v) {
     v("size", size, "side of the square world [m]", schema::Spec().range(10, 2000));
@@ -77,6 +79,9 @@ struct PatchesParams {
     v("outcrop_density", outcrop_density, "rocky outcrops per hectare (scenery)", schema::Spec().range(0, 1000));
     v("scenery_correlation", scenery_correlation, "probability that scenery follows the class under it",
       schema::Spec().range(0, 1));
+    v("border", border, "width of a wall of trees and rocks along the edge, the world's visible end: "
+      "crossing its inner side leaves the bounds [m] (0: none)", schema::Spec().range(0, 100));
+    v("border_spacing", border_spacing, "spacing of the border's trees and rocks [m]", schema::Spec().range(0.5, 20));
   }
 };
 
@@ -115,6 +120,7 @@ struct WorldGenConfig {
   TrailParams trail;
   PatchesParams patches;
   HillParams hill;
+  Palette palette;
   template <class V>
   void visit(V& v) {
     v("generator", generator, "world generator", schema::Spec().one_of({"trail", "patches", "hill"}));
@@ -125,6 +131,7 @@ struct WorldGenConfig {
     v("trail", trail, "parameters of the 'trail' generator");
     v("patches", patches, "parameters of the 'patches' generator");
     v("hill", hill, "parameters of the 'hill' generator");
+    v("palette", palette, "colours of objects and sky, and the tree species");
   }
 };
 

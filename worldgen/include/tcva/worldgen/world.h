@@ -10,6 +10,7 @@
 // vertices; vertex (i, j) sits at (x0 + i*cell, y0 + j*cell) and carries a
 // height and a class id. Heights are quantised to 16 bits at construction so
 // that a world saved to PNG and loaded back is bit-identical.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -86,6 +87,35 @@ struct SceneryObject {
   }
 };
 
+// the colours of a world's objects and sky (linear RGB) and its tree species:
+// a visually distinct test world changes these and keeps the physics
+struct Palette {
+  std::array<double, 3> trunk{0.24, 0.16, 0.09};
+  std::array<double, 3> canopy{0.09, 0.25, 0.07};          // tree crowns
+  double canopy_shape = 0.85;                              // crown height / crown radius (0.85 broadleaf, 2+ conifer)
+  std::array<double, 3> rock{0.33, 0.32, 0.30};
+  std::array<double, 3> scenery_canopy{0.08, 0.24, 0.06};  // overhanging canopies
+  std::array<double, 3> foliage{0.14, 0.34, 0.10};
+  std::array<double, 3> outcrop{0.36, 0.31, 0.26};
+  std::array<double, 3> sky_zenith{0.33, 0.52, 0.82};
+  std::array<double, 3> sky_horizon{0.74, 0.80, 0.86};     // also the fog colour
+
+  template <class V>
+  void visit(V& v) {
+    const auto rgb = schema::Spec().range(0, 1);
+    v("trunk", trunk, "tree trunk colour", rgb);
+    v("canopy", canopy, "tree crown colour", rgb);
+    v("canopy_shape", canopy_shape, "tree crown height over its radius (0.85 broadleaf, 2 and up conifer)",
+      schema::Spec().range(0.2, 5));
+    v("rock", rock, "rock colour", rgb);
+    v("scenery_canopy", scenery_canopy, "overhanging canopy colour (scenery)", rgb);
+    v("foliage", foliage, "bush colour (scenery)", rgb);
+    v("outcrop", outcrop, "rocky outcrop colour (scenery)", rgb);
+    v("sky_zenith", sky_zenith, "sky colour overhead", rgb);
+    v("sky_horizon", sky_horizon, "sky colour at the horizon, and the fog colour", rgb);
+  }
+};
+
 struct Pose2 {
   double x = 0, y = 0, yaw = 0;  // yaw [rad], counter-clockwise from +x
 };
@@ -157,6 +187,7 @@ struct WorldData {
   Bounds bounds;                   // leaving it ends an episode (out_of_bounds)
   std::optional<Goal> goal;
   std::uint64_t roughness_seed = 0;  // seed of the micro-roughness field
+  Palette palette;                 // colours of objects and sky (render only)
 };
 
 class World {

@@ -1,0 +1,25 @@
+#pragma once
+// the report's closed-loop and data-efficiency sections (private to pipelines):
+// table II from drive/, the tuning from tune/, fig. 6 from the sweep's models
+#include <nlohmann/json.hpp>
+
+#include "run_folder.h"
+#include "tcva/pipelines/report.h"
+
+namespace tcva::pipelines {
+
+// table II (default and tuned CEM, with the reference policies and the
+// paper's figures), how episodes ended, the planner's ms per step, the maps
+// and frame strips; returns what it showed, for results.json (null: nothing driven yet)
+nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run);
+
+// table II alone: return and percent completed, per world, default and tuned, beside the paper's
+void drive_tables(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run);
+
+// each tuned model's NLopt trace and the parameters it chose
+nlohmann::json tune_section(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run);
+
+// fig. 6: accuracy averaged over the horizon versus training-set share, per set and event
+nlohmann::json sweep_section(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run);
+
+}  // namespace tcva::pipelines

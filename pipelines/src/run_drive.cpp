@@ -1,0 +1,160 @@
+// `tcva run`'s drive and tune stages (table II): see run_stages.h
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+#include "run_stages.h"
+#include "tcva/pipelines/drive.h"
+#include "tcva/schema/yaml_archive.h"
+
+namespace fs = std::filesystem;
+
+namespace tcva::pipelines {
+
+namespace {
+
+// one stage of the drive phase: who drives where, and how much simulated time it is
+struct DriveJob {
+  std::string stage, who, world;  // world: empty for a tune job
+  std::string policy;             // planner | random | straight
+  std::string checkpoint;         // planner: best/ of the model
+  bool tuned = false;             // with the CEM parameters tune found for `who`
+  bool tune = false;              // a tune job (on tune.world)
+  double sim_seconds = 0;         // episodes x episode length
+};
+
+// what a drive stage depends on: the vehicle, the loop, the camera, the
+// planner (for the planner), the episodes, the world and the model
+std::string drive_key(const TcvaConfig& c, const DriveJob& j, const std::string& world_key) {
+  std::string k = schema::to_yaml_string(c.vehicle) + schema::to_yaml_string(c.sim) + schema::to_yaml_string(c.camera) +
+                  schema::to_yaml_string(c.render) + schema::to_yaml_string(c.drive) + j.policy + j.world + world_key;
+  if (j.policy == "random" || j.policy == "straight") k += schema::to_yaml_string(c.collect.exploration);
+  if (j.policy == "planner") k += schema::to_yaml_string(c.plan) + files::read(j.checkpoint + "/state.json");
+  if (j.tune) k += schema::to_yaml_string(c.tune);
+  return files::digest(k);
+}
+
+// the run's ETA over the drive phase: wall seconds per simulated second,
+// measured apart for the planner and for the cheap reference policies
+class DriveClock {
+ public:
+  explicit DriveClock(double planner_left, double reference_left) : left_{reference_left, planner_left} {}
+  void started(const DriveJob& j) {
+    job_ = j.policy == "planner";
+    job_t0_ = std::chrono::steady_clock::now();
+    job_done_ = 0;
+  }
+  // after each finished episode of the current job
+  void episode(double sim_seconds) {
+    job_done_ += sim_seconds;
+    left_[job_] -= sim_seconds;
+    sim_[job_] += sim_seconds;
+    wall_[job_] = wall_before_[job_] + elapsed();
+  }
+  void finished() { wall_before_[job_] = wall_[job_]; }
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - job_t0_).count(); }
+  double eta() const {
+    // until the planner has a rate, guess it at 20x the reference's (a plan costs ~45 ms per 167 ms step)
+    const double planner = sim_[1] > 0 ? wall_[1] / sim_[1] : sim_[0] > 0 ? 20 * wall_[0] / sim_[0] : 0.5;
+    const double reference = sim_[0] > 0 ? wall_[0] / sim_[0] : planner / 20;
+    return std::max(0.0, left_[1]) * planner + std::max(0.0, left_[0]) * reference;
+  }
+
+ private:
+  double left_[2], sim_[2] = {0, 0}, wall_[2] = {0, 0}, wall_before_[2] = {0, 0};
+  int job_ = 0;
+  double job_done_ = 0;
+  std::chrono::steady_clock::time_point job_t0_;
+};
+
+const worldgen::World& find_world(const std::vector<NamedWorld>& worlds, const std::string& name, const char* key) {
+  for (const auto& w : worlds)
+    if (w.name == name) return w.world;
+  throw std::invalid_argument(fmt::format("{} names world '{}', which the run does not define", key, name));
+}
+
+// the config a job drives with: the run's, or the run's with tune's best.yaml merged in
+TcvaConfig job_config(const LoadedConfig& lc, const RunFolder& rf, const DriveJob& j) {
+  if (!j.tuned) return lc.config;
+  return load_config(lc.file, lc.overrides, {(rf.tune(j.who) / "best.yaml").string()}).config;
+}
+
+void run_job(const LoadedConfig& lc, const RunFolder& rf, const std::vector<NamedWorld>& worlds, const DriveJob& j,
+             DriveClock& clock) {
+  TcvaConfig c = job_config(lc, rf, j);
+  c.drive.policy = j.policy;
+  DriveOptions o;
+  o.checkpoint = j.checkpoint;
+  o.progress = false;
+  const int episodes = static_cast<int>(j.tune ? c.tune.seeds.size() * static_cast<std::size_t>(c.tune.evaluations)
+                                               : episode_seeds(c.drive).size());
+  const double seconds = j.tune ? c.tune.seconds : c.drive.seconds;
+  const int block = std::max(1, episodes / 10);
+  int done = 0;
+  clock.started(j);
+  o.on_episode = [&](int, int) {
+    clock.episode(seconds);
+    if (++done % block == 0 || done == episodes)
+      spdlog::info("{} {}: {} episodes of {}{}, {:.0f} s elapsed, run ETA {:.1f} min", j.stage, j.who, done, episodes,
+                   j.tune ? " at most" : "", clock.elapsed(), clock.eta() / 60);
+  };
+  if (j.tune) {
+    o.out_dir = rf.tune(j.who).string();
+    tune(c, find_world(worlds, c.tune.world, "tune.world"), o);
+  } else {
+    o.out_dir = rf.drive(j.world, j.who, j.tuned).string();
+    fs::remove_all(o.out_dir);  // a redone drive leaves no episodes of the last one
+    drive(c, find_world(worlds, j.world, "experiment.drive_worlds"), o);
+  }
+  clock.finished();
+}
+
+}  // namespace
+
+void run_drive_stages(const LoadedConfig& lc, const RunFolder& rf, const std::vector<NamedWorld>& worlds,
+                      const std::string& world_key, Stages& stages) {
+  const TcvaConfig& c = lc.config;
+  const auto& ex = c.experiment;
+  if (ex.drive_worlds.empty()) return;
+  const double episode_s = static_cast<double>(episode_seeds(c.drive).size()) * c.drive.seconds;
+  const double tune_s = static_cast<double>(c.tune.seeds.size()) * c.tune.evaluations * c.tune.seconds;
+  // every job, in order: references and models per world, then tune, then the tuned models per world
+  std::vector<DriveJob> jobs;
+  auto add_models = [&](bool tuned) {
+    for (const auto& world : ex.drive_worlds)
+      for (auto seed : ex.drive_seeds)
+        for (const auto& type : ex.models) {
+          const std::string who = driver_name(type, seed);
+          jobs.push_back({fmt::format("drive_{}_{}{}", who, world, tuned ? "_tuned" : ""), who, world, "planner",
+                          (rf.model(type, seed) / "best").string(), tuned, false, episode_s});
+        }
+  };
+  for (const auto& world : ex.drive_worlds)
+    for (const auto& policy : ex.references) jobs.push_back({fmt::format("drive_{}_{}", policy, world), policy, world, policy, "", false, false, episode_s});
+  add_models(false);
+  if (ex.tune) {
+    for (auto seed : ex.drive_seeds)
+      for (const auto& type : ex.models) {
+        const std::string who = driver_name(type, seed);
+        jobs.push_back({"tune_" + who, who, "", "planner", (rf.model(type, seed) / "best").string(), false, true, tune_s});
+      }
+    add_models(true);
+  }
+  for (const auto& j : jobs)
+    if (j.policy == "planner" && !fs::exists(j.checkpoint + "/state.json"))
+      throw std::invalid_argument(fmt::format("stage {}: no trained model at {}", j.stage, j.checkpoint));
+
+  // the ETA counts the work of the jobs not yet stamped (a tuned job's key needs its tune first: counted as to do)
+  double planner_left = 0, reference_left = 0;
+  for (const auto& j : jobs)
+    if (j.tuned || !stages.done(j.stage, drive_key(job_config(lc, rf, j), j, world_key)))
+      (j.policy == "planner" ? planner_left : reference_left) += j.sim_seconds;
+  DriveClock clock(planner_left, reference_left);
+  for (const auto& j : jobs)
+    stages.run(j.stage, drive_key(job_config(lc, rf, j), j, world_key), [&] { run_job(lc, rf, worlds, j, clock); });
+}
+
+}  // namespace tcva::pipelines

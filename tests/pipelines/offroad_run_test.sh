@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# the off-road experiment at toy size (configs/offroad_tiny.yaml): every stage,
+# drive, tune and the training-set sweep included; the report with table II,
+# fig. 6, the tuning trace and the maps; shared starts identical across models,
+# reference policies and two runs; a reference policy from the command line
+# (`tcva drive --policy`) through the same loop; a second run skips everything.
+set -euo pipefail
+tcva=$1; src=$2; runs=$3
+config=$src/configs/offroad_tiny.yaml
+run=$runs/offroad_tiny
+fail() { echo "offroad_run_test: $*"; exit 1; }
+rm -rf "$run"
+"$tcva" run "$config" --runs "$runs" > "$run.log" 2>&1 || { tail -30 "$run.log"; fail "tcva run failed"; }
+
+# every stage ran, and the drive stages printed progress lines with the run's ETA
+for stage in worldgen collect train_trajectory_attention_seed1 evaluate_no_attention_seed1_test \
+             drive_random_train drive_straight_test drive_trajectory_attention_seed1_test tune_self_attention_seed1 \
+             drive_no_attention_seed1_train_tuned train_self_attention_seed1_frac50 evaluate_self_attention_seed1_frac50_test report; do
+  grep -q "stage $stage: done in" "$run.log" || fail "stage $stage did not run"
+done
+grep -q 'drive_trajectory_attention_seed1_test trajectory_attention_seed1: 2 episodes of 2, .* s elapsed, run ETA' "$run.log" \
+  || fail "no progress line for a drive stage"
+
+# the report: table II in the paper's layout, fig. 6, the tuning trace, the maps and frame strips
+md=$run/report.md
+grep -q '^## Closed loop — table II' "$md" || fail "report.md has no table II section"
+grep -q '^| world | no-attention | self-attention | trajectory attention | random exploration | straight ahead |$' "$md" \
+  || fail "table II's header is not models then references"
+for row in '| train |' '| test |' '| train, tuned CEM |' '| test, tuned CEM |' '| test, paper (90 episodes) | 380.9 ± 101.6 |' \
+           '| train, paper (90 episodes) | 96.9 ± 12.4 |'; do
+  grep -qF "$row" "$md" || fail "report.md has no row starting '$row'"
+done
+grep -q '^| trajectory attention − no-attention | [+-][0-9.]* ± [0-9.]* | [+-][0-9.]* ± [0-9.]* |$' "$md" \
+  || fail "report.md has no paired differences by start"
+grep -q '^### Paired differences in return' "$run/headline.md" || fail "headline.md lacks the paired differences"
+for f in plots/turbulence_class_data_efficiency.svg plots/collision_data_efficiency.svg plots/tune_trace.svg \
+         drive/test/trajectory_attention_seed1/paths.png drive/train/straight/paths.png drive/test/no_attention_seed1/frames_000.png; do
+  test -s "$run/$f" || fail "the run wrote no $f"
+  grep -qF "($f)" "$md" || fail "report.md does not show $f"
+done
+grep -q 'on rocky: turbulence p10' "$md" || fail "report.md does not give the turbulence distribution per class"
+"$src/scripts/check_report.sh" "$run/report.html" || fail "report.html does not render"
+
+# shared starts: every policy and model met the same start poses on a world
+starts() { cut -d, -f2-5 "$1"; }
+ref=$run/drive/test/random/episodes.csv
+for who in straight no_attention_seed1 self_attention_seed1 trajectory_attention_seed1 trajectory_attention_seed1_tuned; do
+  cmp -s <(starts "$ref") <(starts "$run/drive/test/$who/episodes.csv") || fail "$who started elsewhere than random on the test world"
+done
+# a reference policy from the command line, in a separate run, drives the same starts and the same steps
+"$tcva" drive "$config" --runs "$runs" --world "$run/worlds/test" --policy straight --out "$run.cli-straight" > /dev/null 2>&1 \
+  || fail "tcva drive --policy straight failed"
+cmp -s <(starts "$run/drive/test/straight/episodes.csv") <(starts "$run.cli-straight/episodes.csv") \
+  || fail "tcva drive --policy straight started elsewhere than the run's straight stage"
+cmp -s "$run/drive/test/straight/steps.csv" "$run.cli-straight/steps.csv" || fail "the command line's straight drive differs from the run's"
+
+# a second run skips every stage and rewrites nothing
+cp "$md" "$run.report-before.md"
+"$tcva" run "$config" --runs "$runs" > "$run.second.log" 2>&1
+if grep -q 'done in' "$run.second.log"; then grep 'done in' "$run.second.log"; fail "a second run redid a stage"; fi
+cmp -s "$md" "$run.report-before.md" || fail "the second run changed report.md"
+echo ok
