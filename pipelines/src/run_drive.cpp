@@ -26,14 +26,21 @@ struct DriveJob {
   double sim_seconds = 0;         // episodes x episode length
 };
 
-// what a drive stage depends on: the vehicle, the loop, the camera, the
-// planner (for the planner), the episodes, the world and the model
+// what a drive or tune stage depends on: the vehicle, the loop, the camera,
+// the exploration (the references' policy, and the planner's throttle), the
+// planner and model (for the planner), the world, and the episodes: drive's
+// (who drives is the job's, not drive.policy) or, for a tune job, tune's alone
 std::string drive_key(const TcvaConfig& c, const DriveJob& j, const std::string& world_key) {
   std::string k = schema::to_yaml_string(c.vehicle) + schema::to_yaml_string(c.sim) + schema::to_yaml_string(c.camera) +
-                  schema::to_yaml_string(c.render) + schema::to_yaml_string(c.drive) + j.policy + j.world + world_key;
-  if (j.policy == "random" || j.policy == "straight") k += schema::to_yaml_string(c.collect.exploration);
+                  schema::to_yaml_string(c.render) + schema::to_yaml_string(c.collect.exploration) + j.policy + j.world + world_key;
   if (j.policy == "planner") k += schema::to_yaml_string(c.plan) + files::read(j.checkpoint + "/state.json");
-  if (j.tune) k += schema::to_yaml_string(c.tune);
+  if (j.tune) {
+    k += schema::to_yaml_string(c.tune);
+  } else {
+    DriveConfig d = c.drive;
+    d.policy.clear();
+    k += schema::to_yaml_string(d);
+  }
   return files::digest(k);
 }
 

@@ -59,4 +59,11 @@ cp "$md" "$run.report-before.md"
 "$tcva" run "$config" --runs "$runs" > "$run.second.log" 2>&1
 if grep -q 'done in' "$run.second.log"; then grep 'done in' "$run.second.log"; fail "a second run redid a stage"; fi
 cmp -s "$md" "$run.report-before.md" || fail "the second run changed report.md"
+
+# a change to drive's pictures redoes the drives, and only them: tuning never reads drive's settings
+"$tcva" run "$config" --runs "$runs" --set drive.frame_strips=0 > "$run.third.log" 2>&1 || fail "the third run failed"
+grep -q "stage drive_random_train: done in" "$run.third.log" || fail "a changed drive.frame_strips did not redo the drives"
+for stage in tune_no_attention_seed1 tune_trajectory_attention_seed1 train_self_attention_seed1 collect; do
+  grep -q "stage $stage: up to date, skipped" "$run.third.log" || fail "a changed drive.frame_strips redid $stage"
+done
 echo ok
