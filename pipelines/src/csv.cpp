@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tcva/files/files.h"
 #include "tcva/schema/errors.h"
 
 namespace tcva::pipelines {
@@ -28,6 +29,22 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 }  // namespace
+
+int CsvTable::column(const std::string& name) const {
+  for (std::size_t k = 0; k < header.size(); ++k)
+    if (header[k] == name) return static_cast<int>(k);
+  return -1;
+}
+
+CsvTable read_csv_table(const std::string& path) {
+  std::istringstream in(files::read(path));
+  CsvTable t;
+  std::string line;
+  if (std::getline(in, line)) t.header = split(line);
+  while (std::getline(in, line))
+    if (!line.empty()) t.rows.push_back(split(line));
+  return t;
+}
 
 std::vector<physics::Action> read_actions_csv(const std::string& path, double control_rate) {
   std::ifstream in(path);

@@ -16,6 +16,7 @@
 #include "tcva/pipelines/episode.h"
 #include "tcva/pipelines/exploration.h"
 #include "tcva/pipelines/progress.h"
+#include "tcva/pipelines/report.h"
 #include "tcva/plan/planner.h"
 #include "tcva/render/camera.h"
 #include "tcva/render/renderer.h"
@@ -126,14 +127,9 @@ cv::Mat paths_picture(const worldgen::World& world, const std::vector<std::vecto
 
 nlohmann::json stats(const std::vector<double>& v) {
   nlohmann::json j;
-  const double n = static_cast<double>(v.size());
-  double m = 0;
-  for (double x : v) m += x;
-  m /= std::max(1.0, n);
-  double s2 = 0;
-  for (double x : v) s2 += (x - m) * (x - m);
-  j["mean"] = m;
-  j["std"] = v.size() > 1 ? std::sqrt(s2 / (n - 1)) : 0.0;
+  const MeanSd m = mean_sd(v);  // the report's one definition: sample σ, 0 for one value
+  j["mean"] = m.mean;
+  j["std"] = m.sd;
   j["min"] = v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
   j["max"] = v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
   j["n"] = v.size();

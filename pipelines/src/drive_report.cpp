@@ -10,6 +10,7 @@
 
 #include "paper_figures.h"
 #include "tcva/files/files.h"
+#include "tcva/pipelines/csv.h"
 #include "tcva/pipelines/drive.h"
 
 namespace fs = std::filesystem;
@@ -38,26 +39,35 @@ std::string mean_pm(const nlohmann::json& stat, int digits = 1) {
                                      : fmt::format("{:.{}f}", stat.at("mean").get<double>(), digits);
 }
 
-// the summary of a finished drive stage (null when it has not run)
-nlohmann::json summary(const RunFolder& rf, const std::string& world, const Driver& d, bool tuned) {
-  if (tuned && !d.model) return nullptr;  // references have nothing to tune
-  const fs::path f = rf.drive(world, d.who, tuned) / "summary.json";
-  return fs::exists(f) ? read_json(f) : nlohmann::json();
+std::string drive_key(const Driver& d, bool tuned) { return d.who + (tuned ? "_tuned" : ""); }
+
+// every finished drive stage's summary.json, read once: [world][who, or who_tuned]
+nlohmann::json read_summaries(const TcvaConfig& c, const RunFolder& rf, const std::vector<Driver>& who) {
+  nlohmann::json all;
+  for (const auto& world : c.experiment.drive_worlds)
+    for (bool tuned : {false, true})
+      for (const auto& d : who) {
+        if (tuned && !d.model) continue;  // references have nothing to tune
+        const fs::path f = rf.drive(world, d.who, tuned) / "summary.json";
+        if (fs::exists(f)) all[world][drive_key(d, tuned)] = read_json(f);
+      }
+  return all;
+}
+
+// the summary of one drive (null when it has not run)
+nlohmann::json summary(const nlohmann::json& all, const std::string& world, const Driver& d, bool tuned) {
+  const std::string key = drive_key(d, tuned);
+  return all.contains(world) && all[world].contains(key) ? all[world][key] : nlohmann::json();
 }
 
 // return per episode seed from a drive's episodes.csv (empty when it has not run)
 std::map<std::uint64_t, double> returns_by_seed(const fs::path& csv) {
   std::map<std::uint64_t, double> out;
   if (!fs::exists(csv)) return out;
-  std::istringstream in(files::read(csv.string()));
-  std::string line;
-  std::getline(in, line);  // episode,seed,start_x,start_y,start_yaw,steps,seconds,end,offroad_return,...
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    for (std::string cell; std::getline(ls, cell, ',');) cells.push_back(cell);
-    if (cells.size() > 8) out[std::stoull(cells[1])] = std::stod(cells[8]);
-  }
+  const CsvTable t = read_csv_table(csv.string());
+  const int seed = t.column("seed"), ret = t.column("offroad_return");
+  if (seed < 0 || ret < 0) throw std::runtime_error(csv.string() + " has no seed or offroad_return column");
+  for (const auto& cells : t.rows) out[std::stoull(cells.at(seed))] = std::stod(cells.at(ret));
   return out;
 }
 
@@ -78,6 +88,7 @@ void drive_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf)
   const auto& ex = c.experiment;
   if (ex.drive_worlds.empty() || ex.drive_seeds.empty()) return;
   const std::vector<Driver> who = drivers(c, ex.drive_seeds.front());
+  const nlohmann::json all = read_summaries(c, rf, who);
   const PaperDriveTable* paper = ex.paper.empty() ? nullptr : paper_drive_table(ex.paper);
   struct Metric {
     const char* key;
@@ -96,11 +107,11 @@ void drive_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf)
         double best = -1e300;
         bool any = false;
         for (const auto& d : who) {
-          const nlohmann::json s = summary(rf, world, d, tuned);
+          const nlohmann::json s = summary(all, world, d, tuned);
           if (!s.is_null()) best = std::max(best, s.at(m.key).at("mean").get<double>());
         }
         for (const auto& d : who) {
-          const nlohmann::json s = summary(rf, world, d, tuned);
+          const nlohmann::json s = summary(all, world, d, tuned);
           if (s.is_null()) {
             row.push_back(tuned && !d.model ? "" : "–");
             continue;
@@ -147,15 +158,9 @@ nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const Run
   if (ex.drive_worlds.empty() || ex.drive_seeds.empty()) return nullptr;
   const std::uint64_t seed = ex.drive_seeds.front();
   const std::vector<Driver> who = drivers(c, seed);
-  nlohmann::json out;
   // everything that has been driven so far
-  for (const auto& world : ex.drive_worlds)
-    for (bool tuned : {false, true})
-      for (const auto& d : who) {
-        nlohmann::json s = summary(rf, world, d, tuned);
-        if (!s.is_null()) out[world][d.who + (tuned ? "_tuned" : "")] = s;
-      }
-  if (out.is_null()) return nullptr;
+  const nlohmann::json all = read_summaries(c, rf, who);
+  if (all.is_null()) return nullptr;
 
   const int episodes = static_cast<int>(episode_seeds(c.drive).size());
   const PaperDriveTable* paper = ex.paper.empty() ? nullptr : paper_drive_table(ex.paper);
@@ -183,7 +188,7 @@ nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const Run
   for (const auto& world : ex.drive_worlds)
     for (bool tuned : {false, true})
       for (const auto& d : who) {
-        const nlohmann::json s = summary(rf, world, d, tuned);
+        const nlohmann::json s = summary(all, world, d, tuned);
         if (s.is_null()) continue;
         std::string ends;
         for (auto& [name, n] : s.at("ends").items()) ends += fmt::format("{}{} {}", ends.empty() ? "" : ", ", name, n.get<int>());
@@ -211,7 +216,7 @@ nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const Run
       const fs::path p = rf.drive(world, d.who) / "frames_000.png";
       if (d.model && fs::exists(p)) doc.image(fs::relative(p, rf.dir).string(), fmt::format("{} on the {} world", d.label, world));
     }
-  return out;
+  return all;
 }
 
 nlohmann::json tune_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
@@ -227,18 +232,16 @@ nlohmann::json tune_section(ReportDocument& doc, const TcvaConfig& c, const RunF
     const nlohmann::json t = read_json(dir / "tune.json");
     out[who] = t;
     // trace.csv: evaluation, the parameters..., value, ms_per_plan, objective
-    std::istringstream in(files::read((dir / "trace.csv").string()));
-    std::string line;
-    std::getline(in, line);
+    const CsvTable trace = read_csv_table((dir / "trace.csv").string());
+    const int evaluation = trace.column("evaluation"), objective = trace.column("objective");
+    if (evaluation < 0 || objective < 0) throw std::runtime_error((dir / "trace.csv").string() + " has no evaluation or objective column");
     Series s{model_label(type), {}, {}, {}, false}, best{model_label(type) + ", best so far", {}, {}, {}, true};
-    while (std::getline(in, line)) {
-      std::vector<double> v;
-      std::stringstream ls(line);
-      for (std::string cell; std::getline(ls, cell, ',');) v.push_back(std::stod(cell));
-      s.x.push_back(v.front());
-      s.mean.push_back(v.back());
-      best.x.push_back(v.front());
-      best.mean.push_back(best.mean.empty() ? v.back() : std::max(best.mean.back(), v.back()));
+    for (const auto& cells : trace.rows) {
+      const double x = std::stod(cells.at(evaluation)), y = std::stod(cells.at(objective));
+      s.x.push_back(x);
+      s.mean.push_back(y);
+      best.x.push_back(x);
+      best.mean.push_back(best.mean.empty() ? y : std::max(best.mean.back(), y));
     }
     series.push_back(s);
     series.push_back(best);

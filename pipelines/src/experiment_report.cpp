@@ -16,6 +16,7 @@
 #include "paper_figures.h"
 #include "run_folder.h"
 #include "tcva/files/files.h"
+#include "tcva/pipelines/csv.h"
 #include "tcva/pipelines/inspect.h"
 #include "tcva/pipelines/report.h"
 
@@ -36,22 +37,12 @@ struct SetResult {
 
 // per epoch, per seed: a metrics.csv column
 std::vector<std::vector<double>> csv_column(const fs::path& csv, const std::string& column) {
-  std::istringstream in(files::read(csv.string()));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string cell; std::getline(hs, cell, ',');) header.push_back(cell);
-  const auto it = std::find(header.begin(), header.end(), column);
-  if (it == header.end()) return {};
-  const std::size_t col = static_cast<std::size_t>(it - header.begin());
+  const CsvTable t = read_csv_table(csv.string());
+  const int col = t.column(column);
+  if (col < 0) return {};
   std::vector<std::vector<double>> rows;  // [epoch] -> {epoch, value}
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    for (std::string cell; std::getline(ls, cell, ',');) cells.push_back(cell);
-    if (cells.size() > col) rows.push_back({std::stod(cells[0]), std::stod(cells[col])});
-  }
+  for (const auto& cells : t.rows)
+    if (static_cast<int>(cells.size()) > col) rows.push_back({std::stod(cells[0]), std::stod(cells[col])});
   return rows;
 }
 

@@ -52,11 +52,9 @@ class DriveClock {
   void started(const DriveJob& j) {
     job_ = j.policy == "planner";
     job_t0_ = std::chrono::steady_clock::now();
-    job_done_ = 0;
   }
   // after each finished episode of the current job
   void episode(double sim_seconds) {
-    job_done_ += sim_seconds;
     left_[job_] -= sim_seconds;
     sim_[job_] += sim_seconds;
     wall_[job_] = wall_before_[job_] + elapsed();
@@ -73,7 +71,6 @@ class DriveClock {
  private:
   double left_[2], sim_[2] = {0, 0}, wall_[2] = {0, 0}, wall_before_[2] = {0, 0};
   int job_ = 0;
-  double job_done_ = 0;
   std::chrono::steady_clock::time_point job_t0_;
 };
 

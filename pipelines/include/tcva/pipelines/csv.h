@@ -1,5 +1,6 @@
 #pragma once
-// the CSV files users write and read: scripted actions in, trajectories out
+// the CSV files users write and read: scripted actions in, trajectories out;
+// and the tables the stages write (metrics.csv, episodes.csv, trace.csv) read back
 #include <string>
 #include <vector>
 
@@ -18,5 +19,15 @@ std::vector<physics::Action> read_actions_csv(const std::string& path, double co
 // end of the step and the events during it; numbers in shortest round-trip form
 std::string trajectory_csv(const std::vector<StepRecord>& records, double control_rate,
                            const std::vector<worldgen::TerrainClass>& classes);
+
+// a comma-separated table with a header line, cells trimmed
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  // index of a named column, or -1
+  int column(const std::string& name) const;
+};
+// reads a table a stage wrote; a missing file is an error naming it (files::read)
+CsvTable read_csv_table(const std::string& path);
 
 }  // namespace tcva::pipelines
