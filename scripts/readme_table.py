@@ -4,6 +4,7 @@ markers, from the experiment's results.json (so that the README's figures are
 the measured ones, never typed by hand).
     scripts/readme_table.py toy_swap
     scripts/readme_table.py offroad    (pastes the run's own headline.md, which tcva report writes)
+    scripts/readme_table.py ablations/lock_matters
 """
 import json
 import re
@@ -26,8 +27,9 @@ def paste(lines):
 
 headline = root / "docs" / "results" / name / "headline.md"
 if headline.exists():
-    # the report's own tables: nothing here restates a figure
-    paste([("#" + l if l.startswith("### ") else l) for l in headline.read_text().rstrip("\n").splitlines()])
+    # the report's own tables: nothing here restates a figure; its images are linked from the README's folder
+    lines = [("#" + l if l.startswith("### ") else l) for l in headline.read_text().rstrip("\n").splitlines()]
+    paste([l.replace("](plots/", f"](docs/results/{name}/plots/") for l in lines])
     sys.exit(0)
 results = json.loads((root / "docs" / "results" / name / "results.json").read_text())
 timing = json.loads((root / "docs" / "results" / name / "timing.json").read_text())

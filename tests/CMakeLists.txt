@@ -62,6 +62,9 @@ target_include_directories(dataset_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_I
 add_test(NAME offroad_run
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/offroad_run_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs)
 set_tests_properties(offroad_run PROPERTIES TIMEOUT 1200)
+add_test(NAME icy_hill_run
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/icy_hill_run_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs)
+set_tests_properties(icy_hill_run PROPERTIES TIMEOUT 1200)
 
 add_test(NAME dataset_opens_in_h5py
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dataset/h5py_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR})

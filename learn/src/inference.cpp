@@ -51,21 +51,22 @@ RolloutEngine::RolloutEngine(TcvaModel model) : model_(std::move(model)) {
   upper_w_ = stacked_weights(m.upper_);  // rows: attended features, actions, bias, hidden
 }
 
-void RolloutEngine::encode(const torch::Tensor& image) {
+void RolloutEngine::encode(const torch::Tensor& image, const History& history) {
   torch::NoGradGuard no_grad;
   TcvaModelImpl& m = *model_;
   if (image.size(0) != 1) throw std::invalid_argument("RolloutEngine encodes one image at a time");
   const std::int64_t h = m.config_.hidden;
-  const Encoding enc = m.encode(image);
+  const Encoding enc = m.encode(image, history);
   const torch::Tensor& e = enc.embedding;  // [1, E]
-  // (h_0, c_0) from the image embedding, or zero as in torch's LSTM without an initial state
-  auto initial = [&](torch::nn::Linear& init, torch::Tensor& h0, torch::Tensor& c0) {
+  // (h_0, c_0) from the image embedding and the history state, or zero as in torch's LSTM without an initial state
+  auto initial = [&](torch::nn::Linear& init, torch::nn::Linear& from_history, torch::Tensor& h0, torch::Tensor& c0) {
     torch::Tensor hc = init ? init(e) : torch::zeros({1, 2 * h});
+    if (from_history) hc = hc + from_history(enc.history);
     h0 = hc.narrow(1, 0, h);
     c0 = hc.narrow(1, h, h);
   };
-  if (m.lower_) initial(m.lower_init_, lower_h0_, lower_c0_);
-  initial(m.upper_init_, upper_h0_, upper_c0_);
+  if (m.lower_) initial(m.lower_init_, m.history_lower_, lower_h0_, lower_c0_);
+  initial(m.upper_init_, m.history_upper_, upper_h0_, upper_c0_);
   features_ = enc.features[0].contiguous();  // [G, C]
   if (m.config_.type == "no_attention") {
     // the mean feature's gates are the same every step: fold them into the bias row

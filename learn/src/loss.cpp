@@ -54,6 +54,19 @@ Batch make_batch(const SampleSet& s, const std::vector<std::int64_t>& idx) {
     std::memcpy(crash + r * T, s.crash_mask.data() + i * T, sizeof(float) * T);
     std::memcpy(pos + r * T * 2, s.positions.data() + i * T * 2, sizeof(float) * T * 2);
   }
+  // the history network's past frames and points
+  if (s.history > 0) {
+    const std::int64_t P = s.history;
+    b.history.images = torch::empty({n, P, s.height, s.width, 3}, torch::kUInt8);
+    b.history.points = torch::empty({n, P, 2});
+    auto* himg = b.history.images.data_ptr<std::uint8_t>();
+    auto* hpt = b.history.points.data_ptr<float>();
+    for (std::int64_t r = 0; r < n; ++r)
+      for (std::int64_t j = 0; j < P; ++j) {
+        std::memcpy(himg + (r * P + j) * frame, s.images.data() + s.history_frame[idx[r] * P + j] * frame, frame);
+        std::memcpy(hpt + (r * P + j) * 2, s.history_points.data() + (idx[r] * P + j) * 2, sizeof(float) * 2);
+      }
+  }
   for (std::size_t k = 0; k < s.events.size(); ++k) {
     const int d = s.events[k].dims;
     torch::Tensor l = torch::empty({n, T, d});

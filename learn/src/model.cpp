@@ -14,6 +14,13 @@ std::tuple<torch::Tensor, torch::Tensor> initial_state(torch::nn::Linear& init, 
   return {hc[0].unsqueeze(0), hc[1].unsqueeze(0)};
 }
 
+// the same from a precomputed [N, 2 hidden] (h_0 | c_0) row per rollout
+std::tuple<torch::Tensor, torch::Tensor> split_state(const torch::Tensor& hc_rows) {
+  const std::int64_t N = hc_rows.size(0);
+  auto hc = hc_rows.view({N, 2, -1}).transpose(0, 1).contiguous();
+  return {hc[0].unsqueeze(0), hc[1].unsqueeze(0)};
+}
+
 }  // namespace
 
 TcvaModelImpl::TcvaModelImpl(const ModelConfig& c, const std::vector<EventInfo>& events, const CameraGeometry& camera)
@@ -37,15 +44,49 @@ TcvaModelImpl::TcvaModelImpl(const ModelConfig& c, const std::vector<EventInfo>&
   }
   upper_ = register_module("upper", torch::nn::LSTM(torch::nn::LSTMOptions(C + c.action_embedding, c.hidden).batch_first(true)));
   if (upper_init_from_image(c)) upper_init_ = register_module("upper_init", torch::nn::Linear(c.image_embedding, 2 * c.hidden));
+  if (c.history > 0) {
+    if (c.type == "self_attention") history_attention_ = register_module("history_attention", torch::nn::Linear(c.image_embedding, G));
+    history_lstm_ = register_module("history_lstm", torch::nn::LSTM(torch::nn::LSTMOptions(C, c.history_hidden).batch_first(true)));
+    if (c.type != "no_attention") history_lower_ = register_module("history_lower", torch::nn::Linear(c.history_hidden, 2 * c.hidden));
+    history_upper_ = register_module("history_upper", torch::nn::Linear(c.history_hidden, 2 * c.hidden));
+  }
   for (std::size_t k = 0; k < events.size(); ++k) {
     int out = events[k].discrete ? events[k].classes : events[k].dims;
     heads_.push_back(register_module("head_" + events[k].name, torch::nn::Linear(c.hidden, out)));
   }
 }
 
-Encoding TcvaModelImpl::encode(const torch::Tensor& images) {
+Encoding TcvaModelImpl::encode(const torch::Tensor& images, const History& history) {
   // uint8 NHWC -> float NCHW in [-0.5, 0.5]
-  return encode_pixels(images.permute({0, 3, 1, 2}).to(torch::kFloat32).div(255.0).sub(0.5));
+  Encoding enc = encode_pixels(images.permute({0, 3, 1, 2}).to(torch::kFloat32).div(255.0).sub(0.5));
+  if (config_.history > 0) {
+    if (!history.defined()) throw std::invalid_argument("model.history is " + std::to_string(config_.history) + " but no history images were given");
+    enc.history = encode_history(history);
+  }
+  return enc;
+}
+
+torch::Tensor TcvaModelImpl::history_masks(const torch::Tensor& embeddings, const torch::Tensor& points) {
+  const std::int64_t n = embeddings.size(0), G = camera_.grid_h * camera_.grid_w;
+  if (config_.type == "self_attention") return torch::softmax(history_attention_(embeddings), -1);
+  if (config_.type == "trajectory_attention") {
+    // the current location is known: a Gaussian of the ground footprint there, no prediction
+    ModelConfig fixed = config_;
+    fixed.trajectory.sigma = "footprint";
+    return trajectory_masks(torch::cat({points.reshape({n, 2}), torch::zeros({n, 1}, points.options())}, -1), fixed, camera_).masks;
+  }
+  return torch::full({n, G}, 1.0 / static_cast<double>(G), embeddings.options());
+}
+
+torch::Tensor TcvaModelImpl::encode_history(const History& h) {
+  const std::int64_t B = h.images.size(0), P = h.images.size(1);
+  if (P != config_.history) throw std::invalid_argument("history of " + std::to_string(P) + " images, model.history is " + std::to_string(config_.history));
+  const torch::Tensor flat = h.images.reshape({B * P, h.images.size(2), h.images.size(3), 3});
+  const Encoding past = encode_pixels(flat.permute({0, 3, 1, 2}).to(torch::kFloat32).div(255.0).sub(0.5));
+  // each past image pooled by its mask: [B*P, 1, G] x [B*P, G, C]
+  const torch::Tensor masks = history_masks(past.embedding, h.points.to(torch::kFloat32));
+  const torch::Tensor pooled = torch::bmm(masks.unsqueeze(1), past.features).view({B, P, -1});
+  return std::get<0>(std::get<1>(history_lstm_->forward(pooled))).squeeze(0);  // h_n [B, history_hidden]
 }
 
 Encoding TcvaModelImpl::encode_pixels(const torch::Tensor& pixels) {
@@ -71,12 +112,22 @@ Prediction TcvaModelImpl::rollout(const Encoding& enc, const torch::Tensor& acti
   auto repeat = [&](const torch::Tensor& t) { return per == 1 ? t : t.repeat_interleave(per, 0); };
   torch::Tensor embedding = repeat(enc.embedding);
   torch::Tensor a = action2_(torch::relu(action1_(actions)));  // [N, H, Ea]
+  if (config_.history > 0 && !enc.history.defined()) throw std::invalid_argument("model.history > 0 but the encoding has no history state");
+  const torch::Tensor history = config_.history > 0 ? repeat(enc.history) : torch::Tensor();
+  // an LSTM's (h_0, c_0): from the image embedding and/or the history state (zeros without either)
+  auto start = [&](torch::nn::Linear& from_image, torch::nn::Linear& from_history) {
+    torch::Tensor hc;
+    if (from_image) hc = from_image(embedding);
+    if (from_history) hc = hc.defined() ? hc + from_history(history) : from_history(history);
+    if (!hc.defined()) hc = torch::zeros({N, 2 * config_.hidden}, a.options());
+    return split_state(hc);
+  };
   Prediction out;
   torch::Tensor attended;
   if (config_.type == "no_attention") {
     attended = repeat(enc.features.mean(1)).unsqueeze(1).expand({N, H, enc.features.size(2)});
   } else {
-    auto lower = lower_init_ ? lower_->forward(a, initial_state(lower_init_, embedding)) : lower_->forward(a);
+    auto lower = lower_->forward(a, start(lower_init_, history_lower_));
     torch::Tensor o = attention_head_(std::get<0>(lower));  // [N, H, 3 or G]
     if (config_.type == "trajectory_attention") {
       TrajectoryMasks t = trajectory_masks(o, config_, camera_);
@@ -91,7 +142,7 @@ Prediction TcvaModelImpl::rollout(const Encoding& enc, const torch::Tensor& acti
     attended = pool(m, enc.features).view({N, H, -1});
   }
   torch::Tensor upper_in = torch::cat({attended, a}, -1);
-  torch::Tensor hs = std::get<0>(upper_init_ ? upper_->forward(upper_in, initial_state(upper_init_, embedding)) : upper_->forward(upper_in));
+  torch::Tensor hs = std::get<0>(upper_->forward(upper_in, start(upper_init_, history_upper_)));
   for (auto& head : heads_) out.events.push_back(head(hs));
   return out;
 }

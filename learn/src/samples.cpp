@@ -1,5 +1,6 @@
 #include "tcva/learn/samples.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -50,7 +51,8 @@ SampleSet build_samples(const dataset::Dataset& data, const ModelConfig& model, 
   s.class_names = attrs.class_names;
   for (const auto& ev : model.events) s.events.push_back(describe(ev.name, attrs));
   s.labels.resize(s.events.size());
-  const int H = model.horizon;
+  const int H = model.horizon, P = model.history;
+  s.history = P;
   const std::size_t frame_bytes = static_cast<std::size_t>(s.height) * s.width * 3;
   s.images.reserve(static_cast<std::size_t>(data.samples()) * frame_bytes);
   for (std::size_t sh = 0; sh < data.shards().size(); ++sh)
@@ -66,6 +68,14 @@ SampleSet build_samples(const dataset::Dataset& data, const ModelConfig& model, 
         s.scenery_now.push_back(e.scenery_class[t]);
         const double yaw = e.pose[t * 6 + 5], c = std::cos(yaw), sn = std::sin(yaw);
         const double x0 = e.pose[t * 6], y0 = e.pose[t * 6 + 1];
+        // the history network's frames before t and where the vehicle is now in each
+        for (int j = 0; j < P; ++j) {
+          const int k = std::max(0, t - P + j);
+          s.history_frame.push_back(first_frame + k);
+          const auto xy = in_robot_frame(e.pose[k * 6], e.pose[k * 6 + 1], e.pose[k * 6 + 5], x0, y0);
+          s.history_points.push_back(static_cast<float>(xy[0]));
+          s.history_points.push_back(static_cast<float>(xy[1]));
+        }
         for (int i = 0; i < H; ++i) {
           const int k = t + i;
           const bool real = k < T;

@@ -91,7 +91,7 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
   for (std::size_t b0 = 0; b0 < idx.size(); b0 += batch) {
     std::vector<std::int64_t> part(idx.begin() + b0, idx.begin() + std::min(idx.size(), b0 + batch));
     Batch b = make_batch(s, part);
-    Prediction p = model->forward(b.images, b.actions);
+    Prediction p = model->forward(b.images, b.actions, b.history);
     Loss l = compute_loss(p, b, model->config(), ev);
     loss_sum += l.total.item<double>() * part.size();
     att_sum += l.attention.item<double>() * part.size();
@@ -237,7 +237,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     for (std::size_t b0 = 0; b0 < order.size(); b0 += tc.batch) {
       std::vector<std::int64_t> part(order.begin() + b0, order.begin() + std::min(order.size(), b0 + tc.batch));
       Batch b = make_batch(s, part);
-      Loss l = compute_loss(model->forward(b.images, b.actions), b, mc, model->events());
+      Loss l = compute_loss(model->forward(b.images, b.actions, b.history), b, mc, model->events());
       opt.zero_grad();
       l.total.backward();
       opt.step();
@@ -391,7 +391,7 @@ std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, cons
   for (int k = 0; k < count && !pool_idx.empty(); ++k) {
     const std::int64_t i = pool_idx[static_cast<std::size_t>(k) * pool_idx.size() / static_cast<std::size_t>(count)];
     Batch b = make_batch(s, {i});
-    Prediction p = model->forward(b.images, b.actions);
+    Prediction p = model->forward(b.images, b.actions, b.history);
     AttentionMap m;
     m.height = s.height;
     m.width = s.width;
@@ -432,7 +432,7 @@ nlohmann::json bench_train(const ModelConfig& mc, const std::string& data_dir, i
     return make_batch(s, part);
   };
   auto step = [&](const Batch& b) {
-    Loss l = compute_loss(model->forward(b.images, b.actions), b, mc, model->events());
+    Loss l = compute_loss(model->forward(b.images, b.actions, b.history), b, mc, model->events());
     opt.zero_grad();
     l.total.backward();
     opt.step();

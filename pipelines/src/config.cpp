@@ -39,11 +39,31 @@ YAML::Node node_at(const YAML::Node& root, const std::string& path) {
   return chain.back();
 }
 
+// the file and line that set a dotted path: the last layer holding it (or its
+// deepest parent that some layer holds)
+struct Location {
+  std::string file;
+  int line = 0, col = 0;
+};
+Location locate(const LoadedConfig& lc, std::string path) {
+  for (;;) {
+    if (const schema::YamlLayer* layer = schema::layer_setting(lc.layers, path)) {
+      const YAML::Mark m = schema::mark_of(layer->root, path);
+      return {layer->file, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1};
+    }
+    const std::size_t dot = path.rfind('.');
+    if (dot == std::string::npos) break;
+    path.resize(dot);
+  }
+  const YAML::Node n = node_at(lc.root, path);
+  return {lc.file, n.Mark().is_null() ? 0 : n.Mark().line + 1, n.Mark().is_null() ? 0 : n.Mark().column + 1};
+}
+
 [[noreturn]] void fail(const LoadedConfig& lc, const std::string& path, const std::string& what) {
-  YAML::Node n = node_at(lc.root, path);
-  int line = n.Mark().is_null() ? 0 : n.Mark().line + 1, col = n.Mark().is_null() ? 0 : n.Mark().column + 1;
+  Location where = locate(lc, path);
+  std::string file = where.file;
+  int line = where.line, col = where.col;
   // a value that came from the command line has no line in the file
-  std::string file = lc.file;
   for (std::size_t k = 0; k < lc.overrides.size(); ++k)
     if (lc.overrides[k].compare(0, path.size() + 1, path + "=") == 0) {
       file = lc.sources[k];
@@ -103,6 +123,23 @@ void validate(const LoadedConfig& lc) {
       fail(lc, "experiment.drive_seeds", fmt::format("seed {} is not one of experiment.seeds", ex.drive_seeds.front()));
     if (ex.tune && !world_named(c.tune.world)) fail(lc, "tune.world", "'" + c.tune.world + "' is not a world of the run");
   }
+  for (std::size_t k = 0; k < ex.drive_fractions.size(); ++k)
+    if (std::find(ex.fractions.begin(), ex.fractions.end(), ex.drive_fractions[k]) == ex.fractions.end())
+      fail(lc, "experiment.drive_fractions." + std::to_string(k),
+           fmt::format("{} is not one of experiment.fractions (only trained shares can drive)", ex.drive_fractions[k]));
+  for (std::size_t g = 0; g < ex.world_groups.size(); ++g)
+    for (std::size_t k = 0; k < ex.world_groups[g].worlds.size(); ++k) {
+      const std::string& w = ex.world_groups[g].worlds[k];
+      if (std::find(ex.drive_worlds.begin(), ex.drive_worlds.end(), w) == ex.drive_worlds.end())
+        fail(lc, fmt::format("experiment.world_groups.{}.worlds.{}", g, k), "'" + w + "' is not one of experiment.drive_worlds");
+    }
+  if (!ex.friction_sweep.values.empty() && ex.friction_sweep.terrain.empty())
+    fail(lc, "experiment.friction_sweep.terrain", "friction_sweep.values is given but no terrain class");
+  if (c.plan.lock == "two_stage" && !ex.models.empty()) {
+    const auto& ev = c.lock_model.events;
+    if (std::none_of(ev.begin(), ev.end(), [](const learn::EventConfig& e) { return e.name == "slip"; }))
+      fail(lc, "lock_model.events", "plan.lock two_stage plans the lock on predicted slip: the lock model must predict slip");
+  }
   if (!ex.fractions.empty() && ex.fraction_seeds.empty())
     fail(lc, "experiment.fraction_seeds", "experiment.fractions asks for a sweep but no seed is given");
   // an episode seed twice would count one episode twice
@@ -131,38 +168,15 @@ void validate(const LoadedConfig& lc) {
 
 }  // namespace
 
-namespace {
-
-// a YAML fragment as "a.b.c=value" assignments, one per scalar or list
-void flatten(const YAML::Node& n, const std::string& prefix, std::vector<std::string>& out) {
-  if (n.IsMap() && n.size() > 0) {
-    for (const auto& kv : n) flatten(kv.second, prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>(), out);
-    return;
-  }
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  out.push_back(prefix + "=" + e.c_str());
-}
-
-}  // namespace
-
 LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides, const std::vector<std::string>& includes) {
   LoadedConfig lc;
   lc.file = path;
-  lc.root = schema::parse_file(path);
-  if (lc.root.IsNull()) lc.root = YAML::Node(YAML::NodeType::Map);
-  // included fragments first, then --set, each remembering where it came from
-  for (const auto& inc : includes) {
-    YAML::Node frag = schema::parse_file(inc);
-    if (frag.IsNull()) continue;
-    if (!frag.IsMap()) throw schema::ConfigError(inc, 1, 1, "", "an included fragment must be a mapping");
-    std::vector<std::string> flat;
-    flatten(frag, "", flat);
-    for (auto& f : flat) {
-      lc.overrides.push_back(f);
-      lc.sources.push_back(inc + " (" + f.substr(0, f.find('=')) + ")");
-    }
-  }
+  // the file over its includes, then each extra include (with its own includes) over that
+  lc.layers = schema::load_layers(path);
+  for (const auto& inc : includes)
+    for (auto& layer : schema::load_layers(inc)) lc.layers.push_back(std::move(layer));
+  lc.root = YAML::Node(YAML::NodeType::Map);
+  for (const auto& layer : lc.layers) schema::merge_into(lc.root, layer.root);
   for (const auto& o : overrides) {
     lc.overrides.push_back(o);
     lc.sources.push_back("--set " + o);
@@ -171,13 +185,17 @@ LoadedConfig load_config(const std::string& path, const std::vector<std::string>
   try {
     lc.config = schema::load_node<TcvaConfig>(lc.root, path);
   } catch (const schema::ConfigError& e) {
-    // a key or value that came from --set has no line in the file: say where it came from
+    // name the file (or --set) that set the key: "worlds[0].seed" is looked up as "worlds.0.seed"
     std::string dotted;
     for (char ch : e.key()) dotted += ch == '[' ? '.' : ch == ']' ? '\0' : ch;
     dotted.erase(std::remove(dotted.begin(), dotted.end(), '\0'), dotted.end());
     for (std::size_t k = 0; k < lc.overrides.size(); ++k)
       if (lc.overrides[k].compare(0, dotted.size() + 1, dotted + "=") == 0)
         throw schema::ConfigError(lc.sources[k], 0, 0, e.key(), e.reason());
+    if (!dotted.empty()) {
+      const Location where = locate(lc, dotted);
+      throw schema::ConfigError(where.file, where.line, where.col, e.key(), e.reason());
+    }
     throw;
   }
   validate(lc);

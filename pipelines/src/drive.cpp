@@ -103,8 +103,10 @@ cv::Mat strip_frame(const render::Image& img, const std::vector<plan::Rollout>& 
   return big;
 }
 
+// every episode's path over the world's preview: a colour per episode, or on a
+// world with a goal (where the lock is the question) blue, and orange where locked
 cv::Mat paths_picture(const worldgen::World& world, const std::vector<std::vector<physics::Pose>>& paths,
-                      const std::vector<EpisodeMetrics>& episodes) {
+                      const std::vector<std::vector<bool>>& locks, const std::vector<EpisodeMetrics>& episodes) {
   cv::Mat img = worldgen::preview_image(world, 900);
   const worldgen::PreviewFrame f = worldgen::preview_frame(world, 900);
   auto px = [&](double x, double y) {
@@ -113,10 +115,14 @@ cv::Mat paths_picture(const worldgen::World& world, const std::vector<std::vecto
   };
   static const cv::Scalar palette[] = {{255, 80, 80}, {80, 80, 255}, {255, 255, 80}, {255, 80, 255}, {80, 255, 255}, {255, 160, 40}};
   for (std::size_t k = 0; k < paths.size(); ++k) {
-    const cv::Scalar col = palette[k % 6];
+    const bool by_lock = world.data().goal.has_value();
+    const cv::Scalar col = by_lock ? cv::Scalar(220, 110, 30) : palette[k % 6], locked(0, 140, 255);
     std::vector<cv::Point> line{px(episodes[k].start.x, episodes[k].start.y)};
     for (const auto& p : paths[k]) line.push_back(px(p.x, p.y));
     cv::polylines(img, line, false, col, 2, cv::LINE_AA);
+    if (by_lock)
+      for (std::size_t i = 0; i + 1 < line.size(); ++i)
+        if (locks[k][i]) cv::line(img, line[i], line[i + 1], locked, 3, cv::LINE_AA);
     cv::circle(img, line.front(), 4, col, cv::FILLED, cv::LINE_AA);
     if (episodes[k].end != dataset::kTimeLimit && episodes[k].end != dataset::kGoal) {
       cv::drawMarker(img, line.back(), cv::Scalar(0, 0, 255), cv::MARKER_TILTED_CROSS, 12, 2, cv::LINE_AA);
@@ -136,7 +142,8 @@ nlohmann::json stats(const std::vector<double>& v) {
   return j;
 }
 
-nlohmann::json summarize(const std::vector<EpisodeMetrics>& eps, const std::string& policy) {
+nlohmann::json summarize(const std::vector<EpisodeMetrics>& eps, const std::string& policy,
+                         const std::vector<worldgen::TerrainClass>& classes) {
   nlohmann::json j;
   j["policy"] = policy;
   j["episodes"] = eps.size();
@@ -153,6 +160,21 @@ nlohmann::json summarize(const std::vector<EpisodeMetrics>& eps, const std::stri
     j["route_percent"] = column([](const EpisodeMetrics& e) { return e.route_percent; });
     j["rate_to_goal"] = column([](const EpisodeMetrics& e) { return e.rate_to_goal; });
   }
+  j["lock_usage"] = column([](const EpisodeMetrics& e) { return e.lock_usage; });
+  j["slips_per_100m"] = column([](const EpisodeMetrics& e) { return e.slips_per_100m; });
+  // pooled over all episodes' steps: where the lock was used and where it slipped
+  for (std::size_t t = 0; t < classes.size(); ++t) {
+    long long steps = 0, locked = 0, slips = 0;
+    for (const auto& e : eps) {
+      steps += e.steps_by_terrain[t];
+      locked += e.locked_by_terrain[t];
+      slips += e.slips_by_terrain[t];
+    }
+    nlohmann::json& tj = j["by_terrain"][classes[t].name];
+    tj["steps"] = steps;
+    tj["lock_usage"] = steps > 0 ? static_cast<double>(locked) / steps : 0.0;
+    tj["slip_rate"] = steps > 0 ? static_cast<double>(slips) / steps : 0.0;
+  }
   if (policy == "planner") j["plan_ms"] = column([](const EpisodeMetrics& e) { return e.mean_plan_ms; });
   std::map<std::string, int> ends;
   for (const auto& e : eps) ends[e.end] += 1;
@@ -163,15 +185,62 @@ nlohmann::json summarize(const std::vector<EpisodeMetrics>& eps, const std::stri
 std::string episodes_csv(const std::vector<EpisodeMetrics>& eps) {
   std::string s =
       "episode,seed,start_x,start_y,start_yaw,steps,seconds,end,offroad_return,percent_completed,route_percent,rate_to_goal,"
-      "final_distance,distance_driven,mean_plan_ms\n";
+      "final_distance,distance_driven,mean_plan_ms,lock_usage,slips_per_100m\n";
   for (std::size_t k = 0; k < eps.size(); ++k) {
     const auto& e = eps[k];
-    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, e.seed, e.start.x, e.start.y, e.start.yaw, e.steps, e.seconds,
-                     e.end, e.offroad_return, e.percent_completed, e.has_goal ? fmt::format("{}", e.route_percent) : "",
+    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, e.seed, e.start.x, e.start.y, e.start.yaw, e.steps,
+                     e.seconds, e.end, e.offroad_return, e.percent_completed, e.has_goal ? fmt::format("{}", e.route_percent) : "",
                      e.has_goal ? fmt::format("{}", e.rate_to_goal) : "", e.has_goal ? fmt::format("{}", e.final_distance) : "",
-                     e.distance_driven, e.mean_plan_ms);
+                     e.distance_driven, e.mean_plan_ms, e.lock_usage, e.slips_per_100m);
   }
   return s;
+}
+
+// steering towards the goal, as a driver who sees the hill top would
+double goal_steer(const physics::Pose& pose, const worldgen::Goal& g, double gain) {
+  const double bearing = std::remainder(std::atan2(g.y - pose.y, g.x - pose.x) - pose.yaw, 2 * M_PI);
+  return std::clamp(gain * bearing, -1.0, 1.0);
+}
+
+// the metrics of one finished episode (m carries its seed and start)
+void score_episode(EpisodeMetrics& m, const std::vector<StepRecord>& records, const std::vector<StepInfo>& info,
+                   const std::string& end, int max_steps, int K, int n_terrain, const std::optional<worldgen::Goal>& goal,
+                   double control_rate) {
+  // K turbulence classes: the offroad return counts +K for class 0 ... +1 for the roughest
+  m.steps = static_cast<int>(records.size());
+  m.seconds = m.steps / control_rate;
+  m.end = end;
+  m.steps_by_terrain.assign(static_cast<std::size_t>(n_terrain), 0);
+  m.locked_by_terrain = m.slips_by_terrain = m.steps_by_terrain;
+  double px = m.start.x, py = m.start.y, ms = 0;
+  int locked = 0, slips = 0;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const auto& r = records[i].result;
+    if (!episode_end(r)) m.offroad_return += K - r.turbulence_class;
+    m.distance_driven += std::hypot(r.pose.x - px, r.pose.y - py);
+    px = r.pose.x;
+    py = r.pose.y;
+    ms += info[i].plan_ms;
+    locked += records[i].action.lock;
+    slips += r.slip;
+    if (r.terrain >= 0 && r.terrain < n_terrain) {
+      const auto t = static_cast<std::size_t>(r.terrain);
+      m.steps_by_terrain[t] += 1;
+      m.locked_by_terrain[t] += records[i].action.lock;
+      m.slips_by_terrain[t] += r.slip;
+    }
+  }
+  m.mean_plan_ms = records.empty() ? 0 : ms / static_cast<double>(records.size());
+  m.lock_usage = records.empty() ? 0 : static_cast<double>(locked) / static_cast<double>(records.size());
+  m.slips_per_100m = m.distance_driven > 1 ? 100.0 * slips / m.distance_driven : 0.0;
+  m.percent_completed = end == dataset::kTimeLimit || end == dataset::kGoal ? 100.0 : 100.0 * m.steps / max_steps;
+  if (goal) {
+    const double d0 = distance_to(*goal, m.start.x, m.start.y);
+    m.final_distance = distance_to(*goal, px, py);
+    const double route = std::max(1e-9, d0 - goal->radius);
+    m.route_percent = end == dataset::kGoal ? 100.0 : 100.0 * std::clamp((d0 - m.final_distance) / route, 0.0, 1.0);
+    m.rate_to_goal = m.seconds > 0 ? (d0 - m.final_distance) / m.seconds : 0.0;
+  }
 }
 
 }  // namespace
@@ -210,6 +279,8 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
     planner.emplace(plan::load_planner(c.plan, o.checkpoint, o.lock_checkpoint));
     if (planner->needs_goal() && !world.data().goal)
       throw std::invalid_argument("the reward needs a goal, and world '" + world.id() + "' has none");
+  } else if (policy_name == "goal" && !world.data().goal) {
+    throw std::invalid_argument("drive.policy goal steers to the world's goal, and world '" + world.id() + "' has none");
   }
   const bool write = !o.out_dir.empty();
   const fs::path out(o.out_dir);
@@ -225,7 +296,8 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
 
   DriveResult result;
   std::vector<std::vector<physics::Pose>> paths;
-  std::string steps_csv = "episode,seed,step,x,y,yaw,speed,steer,throttle,lock,terrain,turbulence_class,collision,plan_ms,predicted_reward\n";
+  std::vector<std::vector<bool>> locks;  // per episode and step: driven locked
+  std::string steps_csv = "episode,seed,step,x,y,yaw,speed,steer,throttle,lock,terrain,turbulence_class,collision,slip,plan_ms,predicted_reward\n";
   Progress bar(static_cast<long long>(seeds.size()) * max_steps, o.progress, "drive " + policy_name, "steps");
   long long done_steps = 0;
   for (std::size_t k = 0; k < seeds.size(); ++k) {
@@ -244,13 +316,18 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
 
     bool lock_now = false;
     plan::PlanOutput last;
+    std::vector<std::vector<std::uint8_t>> seen_frames;  // this episode's frames so far (models with a history network)
+    std::vector<physics::Pose> seen_poses;
     std::vector<StepInfo> info;
     std::vector<cv::Mat> frames;
-    const Policy policy = [&](const Observation& obs) -> physics::Action {
+    ExpertLock expert(c.collect.exploration.lock.expert_hold_steps);
+    // the policy's action, then drive.lock's rule over its lock
+    const Policy chosen = [&](const Observation& obs) -> physics::Action {
       if (policy_name == "scripted") return replay(obs);
       if (policy_name == "random") return explorer(obs);
-      if (policy_name == "straight")
-        return physics::Action{0.0, throttle_command(c.collect.exploration.throttle, obs.speed, c.vehicle.no_load_speed), false};
+      const double throttle = throttle_command(c.collect.exploration.throttle, obs.speed, c.vehicle.no_load_speed);
+      if (policy_name == "straight") return physics::Action{0.0, throttle, false};
+      if (policy_name == "goal") return physics::Action{goal_steer(obs.pose, *goal, dc.goal_gain), throttle, false};
       plan::PlanInput in;
       in.rgb = obs.image->rgb.data();
       in.height = obs.image->height;
@@ -262,8 +339,25 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
         in.goal = std::array<double, 2>{cy * dx + sy * dy, -sy * dx + cy * dy};
       }
       in.want_paths = strip && obs.step % dc.strip_every == 0;
+      // the history network's input: the frames of steps t-P .. t-1 (clamped at the start, as in training)
+      if (const int P = planner->history(); P > 0) {
+        seen_frames.push_back(obs.image->rgb);
+        seen_poses.push_back(obs.pose);
+        for (int j = 0; j < P; ++j) {
+          const auto k = static_cast<std::size_t>(std::max(0, obs.step - P + j));
+          in.history_rgb.push_back(seen_frames[k].data());
+          in.history_points.push_back(learn::in_robot_frame(seen_poses[k].x, seen_poses[k].y, seen_poses[k].yaw, obs.pose.x, obs.pose.y));
+        }
+      }
       last = planner->plan(in, plan_rng);
       return physics::Action{last.steer, last.throttle, last.lock};
+    };
+    const Policy policy = [&](const Observation& obs) {
+      physics::Action a = chosen(obs);
+      if (dc.lock == "off") a.lock = false;
+      else if (dc.lock == "on") a.lock = true;
+      else if (dc.lock == "expert") a.lock = expert(obs.last);
+      return a;
     };
     std::string end = dataset::kTimeLimit;
     const int steps_allowed = policy_name == "scripted" ? std::min<int>(max_steps, static_cast<int>(script.size())) : max_steps;
@@ -287,30 +381,14 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
                                });
     done_steps = static_cast<long long>(k + 1) * max_steps;
 
-    // metrics of the episode
-    m.steps = static_cast<int>(records.size());
-    m.seconds = m.steps / c.sim.control_rate;
-    m.end = end;
-    double px = m.start.x, py = m.start.y, ms = 0;
+    score_episode(m, records, info, end, max_steps, K, static_cast<int>(world.classes().size()), goal, c.sim.control_rate);
     std::vector<physics::Pose> path;
-    for (std::size_t i = 0; i < records.size(); ++i) {
-      const auto& r = records[i].result;
-      if (!episode_end(r)) m.offroad_return += K - r.turbulence_class;
-      m.distance_driven += std::hypot(r.pose.x - px, r.pose.y - py);
-      px = r.pose.x;
-      py = r.pose.y;
-      ms += info[i].plan_ms;
-      path.push_back(r.pose);
+    std::vector<bool> locked;
+    for (const auto& rec : records) {
+      path.push_back(rec.result.pose);
+      locked.push_back(rec.action.lock);
     }
-    m.mean_plan_ms = records.empty() ? 0 : ms / static_cast<double>(records.size());
-    m.percent_completed = end == dataset::kTimeLimit || end == dataset::kGoal ? 100.0 : 100.0 * m.steps / max_steps;
-    if (goal) {
-      const double d0 = distance_to(*goal, m.start.x, m.start.y);
-      m.final_distance = distance_to(*goal, px, py);
-      const double route = std::max(1e-9, d0 - goal->radius);
-      m.route_percent = end == dataset::kGoal ? 100.0 : 100.0 * std::clamp((d0 - m.final_distance) / route, 0.0, 1.0);
-      m.rate_to_goal = m.seconds > 0 ? (d0 - m.final_distance) / m.seconds : 0.0;
-    }
+    locks.push_back(locked);
     result.episodes.push_back(m);
     paths.push_back(path);
 
@@ -320,8 +398,9 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
       for (std::size_t i = 0; i < records.size(); ++i) {
         const auto& a = records[i].action;
         const auto& r = records[i].result;
-        steps_csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, seed, i, r.pose.x, r.pose.y, r.pose.yaw, r.speed, a.steer,
-                                 a.throttle, a.lock ? 1 : 0, r.terrain, r.turbulence_class, r.collision ? 1 : 0, info[i].plan_ms,
+        steps_csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, seed, i, r.pose.x, r.pose.y, r.pose.yaw, r.speed,
+                                 a.steer, a.throttle, a.lock ? 1 : 0, r.terrain, r.turbulence_class, r.collision ? 1 : 0, r.slip ? 1 : 0,
+                                 info[i].plan_ms,
                                  info[i].predicted);
       }
       if (!frames.empty()) write_png((out / fmt::format("frames_{:03d}.png", k)).string(), tile_sheet(frames, 4));
@@ -329,7 +408,8 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
     if (o.on_episode) o.on_episode(static_cast<int>(k + 1), static_cast<int>(seeds.size()));
   }
   bar.finish();
-  result.summary = summarize(result.episodes, policy_name);
+  result.summary = summarize(result.episodes, policy_name, world.classes());
+  result.summary["lock"] = dc.lock;
   result.summary["world"] = world.id();
   result.summary["checkpoint"] = o.checkpoint;
   result.summary["seconds_per_episode"] = dc.seconds;
@@ -337,7 +417,7 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
     files::write_atomic((out / "episodes.csv").string(), episodes_csv(result.episodes));
     files::write_atomic((out / "steps.csv").string(), steps_csv);
     files::write_atomic((out / "summary.json").string(), result.summary.dump(2) + "\n");
-    if (o.pictures) write_png((out / "paths.png").string(), paths_picture(world, paths, result.episodes));
+    if (o.pictures) write_png((out / "paths.png").string(), paths_picture(world, paths, locks, result.episodes));
   }
   return result;
 }

@@ -298,7 +298,7 @@ nlohmann::json sweep_section(ReportDocument& doc, const TcvaConfig& c, const Run
         }
   if (acc.empty()) return nullptr;
   nlohmann::json out;
-  doc.heading(2, "Data efficiency (fig. 6)");
+  doc.heading(2, ex.paper == "table_III" ? "Data efficiency (fig. 9)" : "Data efficiency (fig. 6)");
   doc.paragraph(fmt::format(
       "Every model retrained on a share of the training split (the same split per seed; the smaller sets are subsets "
       "drawn with the seed), then scored on the validation split and the test world: accuracy averaged over the "

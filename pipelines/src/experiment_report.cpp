@@ -13,6 +13,8 @@
 
 #include "build_info.h"
 #include "drive_report.h"
+#include "hill_report.h"
+#include <yaml-cpp/yaml.h>
 #include "paper_figures.h"
 #include "run_folder.h"
 #include "tcva/files/files.h"
@@ -25,6 +27,15 @@ namespace fs = std::filesystem;
 namespace tcva::pipelines {
 
 namespace {
+
+// whether the run drives towards a goal: its first drive world has one (world.yaml's `goal`)
+bool goal_worlds(const TcvaConfig& c, const RunFolder& rf) {
+  if (c.experiment.drive_worlds.empty()) return false;
+  const fs::path f = rf.worlds() / c.experiment.drive_worlds.front() / "world.yaml";
+  if (!fs::exists(f)) return false;
+  const YAML::Node goal = YAML::LoadFile(f.string())["goal"];
+  return goal.IsDefined() && !goal.IsNull();
+}
 
 const char* const kSets[] = {"train", "validation", "test"};
 
@@ -239,11 +250,16 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
   // worlds: which served which purpose
   doc.heading(2, "Worlds");
   std::vector<std::vector<std::string>> world_rows;
+  const auto& ex = c.experiment;
+  const bool trains = !ex.models.empty();
   for (const auto& w : c.worlds) {
-    std::string role = "collected, not used for training";
-    if (w.name == c.train.world) role = fmt::format("trains: {:.0f}/{:.0f} train/validation split, reshuffled per seed",
-                                                    100 * (1 - c.train.validation_fraction), 100 * c.train.validation_fraction);
-    else if (w.name == c.train.test_world) role = "tests generalisation only (never used to choose a model or an epoch)";
+    const bool collected = trains && (c.collect.worlds.empty() || std::find(c.collect.worlds.begin(), c.collect.worlds.end(), w.name) != c.collect.worlds.end());
+    const bool driven = std::find(ex.drive_worlds.begin(), ex.drive_worlds.end(), w.name) != ex.drive_worlds.end();
+    std::string role = collected ? "collected, not used for training" : driven ? "" : "not used";
+    if (trains && w.name == c.train.world) role = fmt::format("trains: {:.0f}/{:.0f} train/validation split, reshuffled per seed",
+                                                              100 * (1 - c.train.validation_fraction), 100 * c.train.validation_fraction);
+    else if (trains && w.name == c.train.test_world) role = "tests generalisation only (never used to choose a model or an epoch)";
+    if (driven) role += std::string(role.empty() ? "driven" : "; driven") + (trains && w.name != c.train.world ? " (a test world)" : "");
     std::string how = w.from.empty() ? fmt::format("generated ({})", w.generate ? w.generate->generator : "?")
                                      : (w.swap_classes.empty() ? "reseeded from " : "classes swapped from ") + w.from;
     if (w.palette) how += ", its own colours and tree species";
@@ -255,7 +271,7 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
       doc.image("worlds/" + w.name + "/preview.png", "world " + w.name + ": classes, trees, rocks, scenery, spawn region");
 
   // datasets
-  doc.heading(2, "Datasets");
+  if (trains) doc.heading(2, "Datasets");
   for (const auto& w : c.worlds) {
     const fs::path j = rf.data(w.name) / "inspect.json";
     if (!fs::exists(j)) continue;
@@ -326,7 +342,9 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
   }
 
   // table II, the tuning, fig. 6
-  if (nlohmann::json d = drive_section(doc, c, rf); !d.is_null()) results["drive"] = d;
+  // a world with a goal is driven to the goal (table III), any other for the off-road return (table II)
+  const bool hill = goal_worlds(c, rf);
+  if (nlohmann::json d = hill ? hill_section(doc, c, rf) : drive_section(doc, c, rf); !d.is_null()) results["drive"] = d;
   if (nlohmann::json t = tune_section(doc, c, rf); !t.is_null()) results["tune"] = t;
   if (nlohmann::json s = sweep_section(doc, c, rf); !s.is_null()) results["sweep"] = s;
   if (!results.empty()) files::write_atomic((rf.dir / "results.json").string(), results.dump(2) + "\n");
@@ -357,7 +375,8 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
   // headline.md: the closed-loop table and the wall time alone, for the README (scripts/readme_table.py pastes it)
   if (results.contains("drive")) {
     ReportDocument headline;
-    drive_tables(headline, c, rf);
+    if (hill) hill_tables(headline, c, rf);
+    else drive_tables(headline, c, rf);
     headline.paragraph(time_note);
     headline.table({"stage", "seconds", "minutes"}, time_rows);
     files::write_atomic((rf.dir / "headline.md").string(), headline.markdown());

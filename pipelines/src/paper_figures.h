@@ -43,6 +43,20 @@ inline const PaperDriveTable* paper_drive_table(const std::string& name) {
          {"percent_completed",
           {{"train", {{"no_attention", "96.9 ± 12.4"}, {"self_attention", "99.5 ± 5.9"}, {"trajectory_attention", "98.4 ± 11.8"}}},
            {"test", {{"no_attention", "87.3 ± 21.0"}, {"self_attention", "87.9 ± 24.6"}, {"trajectory_attention", "90.8 ± 19.2"}}}}}}}},
+      // rows: "<world group>, <percent of the training data>"
+      {"table_III",
+       {"table_III",
+        "Table III (icy hill, 90 train and 270 test episodes from random starts along the hill base, ± σ over episodes)",
+        {{"route_percent",
+          {{"train, 100", {{"no_attention", "72.1 ± 35.4"}, {"self_attention", "74.9 ± 33.6"}, {"trajectory_attention", "80.1 ± 31.0"}}},
+           {"test, 100", {{"no_attention", "34.6 ± 27.8"}, {"self_attention", "64.2 ± 34.1"}, {"trajectory_attention", "65.4 ± 34.5"}}},
+           {"train, 50", {{"no_attention", "50.5 ± 33.0"}, {"self_attention", "62.9 ± 30.9"}, {"trajectory_attention", "70.3 ± 32.7"}}},
+           {"test, 50", {{"no_attention", "28.3 ± 26.1"}, {"self_attention", "38.0 ± 29.7"}, {"trajectory_attention", "58.3 ± 33.8"}}}}},
+         {"rate_to_goal",
+          {{"train, 100", {{"no_attention", "1.80 ± 0.26"}, {"self_attention", "1.82 ± 0.21"}, {"trajectory_attention", "1.82 ± 0.20"}}},
+           {"test, 100", {{"no_attention", "1.43 ± 0.32"}, {"self_attention", "1.63 ± 0.25"}, {"trajectory_attention", "1.64 ± 0.28"}}},
+           {"train, 50", {{"no_attention", "1.64 ± 0.29"}, {"self_attention", "1.69 ± 0.18"}, {"trajectory_attention", "1.72 ± 0.23"}}},
+           {"test, 50", {{"no_attention", "1.36 ± 0.32"}, {"self_attention", "1.39 ± 0.29"}, {"trajectory_attention", "1.52 ± 0.31"}}}}}}}},
   };
   auto it = tables.find(name);
   return it == tables.end() ? nullptr : &it->second;

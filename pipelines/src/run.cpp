@@ -22,6 +22,7 @@
 #include "tcva/pipelines/overlays.h"
 #include "tcva/pipelines/progress.h"
 #include "tcva/pipelines/stages.h"
+#include "tcva/pipelines/worlds.h"
 #include "tcva/schema/yaml_archive.h"
 #include "tcva/worldgen/world_io.h"
 
@@ -59,8 +60,8 @@ void write_provenance(const LoadedConfig& lc, const fs::path& run) {
 
 // one model of one seed: what trains it. Settings a type does not use are
 // left at their defaults, so that changing them retrains only the models that do
-learn::ModelConfig model_config(const TcvaConfig& c, const std::string& type) {
-  learn::ModelConfig mc = c.model;
+learn::ModelConfig model_config(const TcvaConfig& c, const std::string& type, bool lock) {
+  learn::ModelConfig mc = lock ? c.lock_model : c.model;
   mc.type = type;
   const learn::ModelConfig defaults;
   if (type == "trajectory_attention") {
@@ -87,14 +88,31 @@ void write_fig5(const TcvaConfig& c, const RunFolder& rf, const std::vector<Labe
                                 (rf.overlays() / "test.png").string());
 }
 
+// the friction sweep's copies of the drive worlds, written beside the others
+// (worlds/<world>_<terrain><mu>/, rewritten every run: they follow from the
+// generated worlds) and added to the run's worlds
+void add_friction_worlds(const TcvaConfig& c, const RunFolder& rf, std::vector<NamedWorld>& worlds) {
+  const FrictionSweep& sweep = c.experiment.friction_sweep;
+  for (const auto& name : c.experiment.drive_worlds)
+    for (double mu : sweep.values) {
+      const worldgen::World* base = nullptr;
+      for (const auto& w : worlds)
+        if (w.name == name) base = &w.world;
+      const std::string variant = friction_world(name, sweep.terrain, mu);
+      worldgen::World w = with_friction(*base, sweep.terrain, mu, c.name + "/" + variant);
+      worldgen::save_world(w, (rf.worlds() / variant).string());
+      worlds.push_back({variant, std::move(w)});
+    }
+}
+
 // trains one model of one seed on a share of the training split, then
 // evaluates it on each set, each step a stamped stage
-void train_and_evaluate_one(const TcvaConfig& c, const RunFolder& rf, const std::string& collect_key, Stages& stages,
-                            const std::string& type, std::uint64_t seed, double fraction, bool train_sets) {
-  const learn::ModelConfig mc = model_config(c, type);
+void train_and_evaluate_net(const TcvaConfig& c, const RunFolder& rf, const std::string& collect_key, Stages& stages,
+                            const std::string& type, std::uint64_t seed, double fraction, bool train_sets, bool lock) {
+  const learn::ModelConfig mc = model_config(c, type, lock);
   learn::TrainConfig tc = train_config(c, seed);
   tc.fraction = fraction;
-  const fs::path out = rf.model(type, seed, fraction);
+  const fs::path out = rf.model(type, seed, fraction, lock);
   const std::string key = files::digest(schema::to_yaml_string(mc) + schema::to_yaml_string(tc) + collect_key);
   const std::string item = out.filename().string();
   stages.run("train_" + item, key, [&] {
@@ -122,6 +140,13 @@ void train_and_evaluate_one(const TcvaConfig& c, const RunFolder& rf, const std:
     stages.run(fmt::format("evaluate_{}_{}", item, set.name), best_key,
                [&] { learn::evaluate(best, rf.data(set.world).string(), (out / set.name).string(), set.subset); });
   }
+}
+
+// the model of a type, seed and share, and with plan.lock two_stage its lock network (paper IV-F: two networks)
+void train_and_evaluate_one(const TcvaConfig& c, const RunFolder& rf, const std::string& collect_key, Stages& stages,
+                            const std::string& type, std::uint64_t seed, double fraction, bool train_sets) {
+  train_and_evaluate_net(c, rf, collect_key, stages, type, seed, fraction, train_sets, false);
+  if (c.plan.lock == "two_stage") train_and_evaluate_net(c, rf, collect_key, stages, type, seed, fraction, train_sets, true);
 }
 
 // every model of every seed on the whole training split, each evaluated on
@@ -209,12 +234,14 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
   stages.run("worldgen", world_key, [&] { write_worlds(c, rf.worlds().string()); });
   std::vector<NamedWorld> worlds;
   for (const auto& w : c.worlds) worlds.push_back({w.name, worldgen::load_world((rf.worlds() / w.name).string())});
+  add_friction_worlds(c, rf, worlds);
 
   // labelled trajectories in every world (collect resumes shard by shard by itself)
   std::string collect_key = world_key;
   for (const auto& w : c.worlds) collect_key += collect_config_hash(c, w.name);
   collect_key = files::digest(collect_key);
-  stages.run("collect", collect_key, [&] {
+  if (c.experiment.models.empty()) spdlog::info("no models to train: no data collected");
+  if (!c.experiment.models.empty()) stages.run("collect", collect_key, [&] {
     CollectOptions o;
     o.out_dir = rf.data().string();
     o.workers = c.threads;
@@ -222,14 +249,17 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
     spdlog::info("collect: {} samples in {} new shards ({} already complete), {:.1f} s", r.samples_written, r.shards_written,
                  r.shards_skipped, r.seconds);
   });
-  stages.run("inspect", collect_key, [&] {
+  if (!c.experiment.models.empty()) stages.run("inspect", collect_key, [&] {
     for (const auto& w : worlds)
       if (fs::exists(rf.data(w.name) / "manifest.json")) inspect_dataset(rf.data(w.name).string(), InspectOptions{});
   });
 
   train_and_evaluate(c, rf, collect_key, stages);
+  // the smaller training sets first when some of them drive (table III), else after the drives (table II sooner)
+  const bool sweep_drives = !c.experiment.drive_fractions.empty();
+  if (sweep_drives) sweep_training_sets(c, rf, collect_key, stages);
   run_drive_stages(lc, rf, worlds, world_key, stages);
-  sweep_training_sets(c, rf, collect_key, stages);
+  if (!sweep_drives) sweep_training_sets(c, rf, collect_key, stages);
   stages.run("report", files::digest(stages.history() + dump(c) + build::kVersion), [&] { write_experiment_report(lc, rf); });
 }
 

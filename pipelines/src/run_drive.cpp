@@ -19,8 +19,10 @@ namespace {
 // one stage of the drive phase: who drives where, and how much simulated time it is
 struct DriveJob {
   std::string stage, who, world;  // world: empty for a tune job
-  std::string policy;             // planner | random | straight
+  std::string policy;             // planner | random | straight | goal
+  std::string lock = "policy";    // drive.lock of the job
   std::string checkpoint;         // planner: best/ of the model
+  std::string lock_checkpoint;    // planner with plan.lock two_stage: best/ of its lock network
   bool tuned = false;             // with the CEM parameters tune found for `who`
   bool tune = false;              // a tune job (on tune.world)
   double sim_seconds = 0;         // episodes x episode length
@@ -34,11 +36,13 @@ std::string drive_key(const TcvaConfig& c, const DriveJob& j, const std::string&
   std::string k = schema::to_yaml_string(c.vehicle) + schema::to_yaml_string(c.sim) + schema::to_yaml_string(c.camera) +
                   schema::to_yaml_string(c.render) + schema::to_yaml_string(c.collect.exploration) + j.policy + j.world + world_key;
   if (j.policy == "planner") k += schema::to_yaml_string(c.plan) + files::read(j.checkpoint + "/state.json");
+  if (!j.lock_checkpoint.empty()) k += files::read(j.lock_checkpoint + "/state.json");
   if (j.tune) {
     k += schema::to_yaml_string(c.tune);
   } else {
     DriveConfig d = c.drive;
     d.policy.clear();
+    d.lock = j.lock;
     k += schema::to_yaml_string(d);
   }
   return files::digest(k);
@@ -90,8 +94,10 @@ void run_job(const LoadedConfig& lc, const RunFolder& rf, const std::vector<Name
              DriveClock& clock) {
   TcvaConfig c = job_config(lc, rf, j);
   c.drive.policy = j.policy;
+  c.drive.lock = j.lock;
   DriveOptions o;
   o.checkpoint = j.checkpoint;
+  o.lock_checkpoint = j.lock_checkpoint;
   o.progress = false;
   const int episodes = static_cast<int>(j.tune ? c.tune.seeds.size() * static_cast<std::size_t>(c.tune.evaluations)
                                                : episode_seeds(c.drive).size());
@@ -126,30 +132,63 @@ void run_drive_stages(const LoadedConfig& lc, const RunFolder& rf, const std::ve
   const double episode_s = static_cast<double>(episode_seeds(c.drive).size()) * c.drive.seconds;
   const double tune_s = static_cast<double>(c.tune.seeds.size()) * c.tune.evaluations * c.tune.seconds;
   // every job, in order: references and models per world, then tune, then the tuned models per world
+  const bool two_stage = c.plan.lock == "two_stage";
+  std::vector<double> shares{1.0};
+  shares.insert(shares.end(), ex.drive_fractions.begin(), ex.drive_fractions.end());
+  const std::vector<std::string> drive_worlds = drive_world_names(c);
   std::vector<DriveJob> jobs;
-  auto add_models = [&](bool tuned) {
-    for (const auto& world : ex.drive_worlds)
-      for (auto seed : ex.drive_seeds)
-        for (const auto& type : ex.models) {
-          const std::string who = driver_name(type, seed);
-          jobs.push_back({fmt::format("drive_{}_{}{}", who, world, tuned ? "_tuned" : ""), who, world, "planner",
-                          (rf.model(type, seed) / "best").string(), tuned, false, episode_s});
-        }
+  auto model_job = [&](const std::string& type, std::uint64_t seed, double share, const std::string& lock) {
+    DriveJob j;
+    j.who = driver_name(type, seed, share, lock);
+    j.policy = "planner";
+    j.lock = lock;
+    j.checkpoint = (rf.model(type, seed, share) / "best").string();
+    if (two_stage) j.lock_checkpoint = (rf.model(type, seed, share, true) / "best").string();
+    return j;
   };
-  for (const auto& world : ex.drive_worlds)
-    for (const auto& policy : ex.references) jobs.push_back({fmt::format("drive_{}_{}", policy, world), policy, world, policy, "", false, false, episode_s});
+  auto add_models = [&](bool tuned) {
+    for (const auto& world : drive_worlds)
+      for (auto seed : ex.drive_seeds)
+        for (double share : shares)
+          for (const auto& lock : ex.model_locks)
+            for (const auto& type : ex.models) {
+              if (tuned && (share < 1.0 || lock != ex.model_locks.front())) continue;  // tuning: the main models only
+              DriveJob j = model_job(type, seed, share, lock);
+              j.stage = fmt::format("drive_{}_{}{}", j.who, world, tuned ? "_tuned" : "");
+              j.world = world;
+              j.tuned = tuned;
+              j.sim_seconds = episode_s;
+              jobs.push_back(j);
+            }
+  };
+  for (const auto& world : drive_worlds)
+    for (const auto& name : ex.references) {
+      const ReferencePolicy ref = reference_policy(name);
+      DriveJob j;
+      j.stage = fmt::format("drive_{}_{}", name, world);
+      j.who = name;
+      j.world = world;
+      j.policy = ref.policy;
+      j.lock = ref.lock;
+      j.sim_seconds = episode_s;
+      jobs.push_back(j);
+    }
   add_models(false);
   if (ex.tune) {
     for (auto seed : ex.drive_seeds)
       for (const auto& type : ex.models) {
-        const std::string who = driver_name(type, seed);
-        jobs.push_back({"tune_" + who, who, "", "planner", (rf.model(type, seed) / "best").string(), false, true, tune_s});
+        DriveJob j = model_job(type, seed, 1.0, ex.model_locks.front());
+        j.stage = "tune_" + j.who;
+        j.tune = true;
+        j.sim_seconds = tune_s;
+        jobs.push_back(j);
       }
     add_models(true);
   }
   for (const auto& j : jobs)
-    if (j.policy == "planner" && !fs::exists(j.checkpoint + "/state.json"))
-      throw std::invalid_argument(fmt::format("stage {}: no trained model at {}", j.stage, j.checkpoint));
+    for (const auto& ckpt : {j.checkpoint, j.lock_checkpoint})
+      if (!ckpt.empty() && !fs::exists(ckpt + "/state.json"))
+        throw std::invalid_argument(fmt::format("stage {}: no trained model at {}", j.stage, ckpt));
 
   // the ETA counts the work of the jobs not yet stamped (a tuned job's key needs its tune first: counted as to do)
   double planner_left = 0, reference_left = 0;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "tcva/pipelines/config.h"
 
@@ -19,9 +20,13 @@ struct RunFolder {
   std::filesystem::path data(const std::string& world) const { return dir / "data" / world; }
   // models/<type>_seed<s>/: checkpoints/, best/, metrics.csv, {train,validation,test}/evaluation.json
   // (a smaller training set of fig. 6: models/<type>_seed<s>_frac<percent>/)
-  std::filesystem::path model(const std::string& type, std::uint64_t seed, double fraction = 1.0) const {
-    if (fraction >= 1.0) return dir / "models" / fmt::format("{}_seed{}", type, seed);
-    return dir / "models" / fmt::format("{}_seed{}_frac{}", type, seed, fraction_percent(fraction));
+  // (plan.lock two_stage: its lock network beside it, models/lock_<type>_seed<s>[_frac<percent>]/)
+  std::filesystem::path model(const std::string& type, std::uint64_t seed, double fraction = 1.0, bool lock = false) const {
+    return dir / "models" / ((lock ? "lock_" : "") + model_name(type, seed, fraction));
+  }
+  static std::string model_name(const std::string& type, std::uint64_t seed, double fraction) {
+    if (fraction >= 1.0) return fmt::format("{}_seed{}", type, seed);
+    return fmt::format("{}_seed{}_frac{}", type, seed, fraction_percent(fraction));
   }
   // drive/<world>/<who>[_tuned]/: tcva drive's output (who: a reference policy, or <type>_seed<s>)
   std::filesystem::path drive(const std::string& world, const std::string& who, bool tuned = false) const {
@@ -34,8 +39,17 @@ struct RunFolder {
   std::filesystem::path plots() const { return dir / "plots"; }
 };
 
-// who drives: a model of a seed, as drive/ and tune/ name it
-inline std::string driver_name(const std::string& type, std::uint64_t seed) { return fmt::format("{}_seed{}", type, seed); }
+// who drives: a model of a seed (of a smaller training set; with a lock rule
+// other than its planner's), as drive/ and tune/ name it
+inline std::string driver_name(const std::string& type, std::uint64_t seed, double fraction = 1.0,
+                               const std::string& lock = "policy") {
+  return RunFolder::model_name(type, seed, fraction) + (lock == "policy" ? "" : "_lock_" + lock);
+}
+
+// a friction-sweep copy of a drive world: <world>_<terrain><mu>
+inline std::string friction_world(const std::string& world, const std::string& terrain, double mu) {
+  return fmt::format("{}_{}{:g}", world, terrain, mu);
+}
 
 // a model type (or reference policy) as the paper's tables name it
 inline std::string model_label(const std::string& type) {
@@ -44,7 +58,22 @@ inline std::string model_label(const std::string& type) {
   if (type == "trajectory_attention") return "trajectory attention";
   if (type == "random") return "random exploration";
   if (type == "straight") return "straight ahead";
+  if (type == "never_lock") return "to the goal, never lock";
+  if (type == "always_lock") return "to the goal, always lock";
+  if (type == "expert_lock") return "to the goal, expert lock";
   return type;
+}
+
+// the worlds the drive stages drive in: experiment.drive_worlds, each followed
+// by its friction-sweep copies
+inline std::vector<std::string> drive_world_names(const TcvaConfig& c) {
+  std::vector<std::string> out;
+  const FrictionSweep& fs = c.experiment.friction_sweep;
+  for (const auto& w : c.experiment.drive_worlds) {
+    out.push_back(w);
+    for (double mu : fs.values) out.push_back(friction_world(w, fs.terrain, mu));
+  }
+  return out;
 }
 
 // `tcva run`'s last stage: results.json, plots/, report.md and report.html

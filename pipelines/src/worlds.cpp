@@ -44,4 +44,17 @@ std::vector<NamedWorld> build_worlds(const TcvaConfig& config) {
   return out;
 }
 
+worldgen::World with_friction(const worldgen::World& world, const std::string& terrain, double mu, const std::string& id) {
+  worldgen::WorldData d = world.data();
+  bool found = false;
+  for (auto& cls : d.classes)
+    if (cls.name == terrain) {
+      cls.friction = mu;
+      found = true;
+    }
+  if (!found) throw std::invalid_argument("world '" + world.id() + "' has no terrain class '" + terrain + "' to vary the friction of");
+  d.id = id;
+  return worldgen::World(std::move(d));
+}
+
 }  // namespace tcva::pipelines

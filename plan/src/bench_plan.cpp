@@ -60,6 +60,11 @@ nlohmann::json bench_plan(const learn::ModelConfig& model_config, const PlanConf
   in.rgb = image.data();
   in.height = o.image_height;
   in.width = o.image_width;
+  // a history network reads past frames: the same image, the vehicle a step ahead in each
+  for (int k = 0; k < planner.history(); ++k) {
+    in.history_rgb.push_back(image.data());
+    in.history_points.push_back({0.5 * (planner.history() - k), 0.0});
+  }
   for (int k = 0; k < 3; ++k) planner.plan(in, rng);  // warm-up: allocator, thread pool
   std::vector<double> ms;
   for (int k = 0; k < o.repeats; ++k) ms.push_back(planner.plan(in, rng).ms);

@@ -13,18 +13,20 @@ class LearnedModel : public EventModel {
       : engine_((model->eval(), std::move(model))), height_(image_height), width_(image_width) {}
   const std::vector<learn::EventInfo>& events() const override { return engine_.model()->events(); }
   int horizon() const override { return engine_.model()->config().horizon; }
-  void observe(const torch::Tensor& image) override {
+  int history() const override { return engine_.model()->config().history; }
+  void observe(const torch::Tensor& image, const learn::History& history) override {
     if (image.size(1) != height_ || image.size(2) != width_)
       throw std::invalid_argument("the camera gives " + std::to_string(image.size(2)) + "x" + std::to_string(image.size(1)) +
                                   " images but the model was made for " + std::to_string(width_) + "x" + std::to_string(height_));
-    engine_.encode(image);
+    engine_.encode(image, history);
     image_ = image.clone();
+    if (history.defined()) history_ = {history.images.clone(), history.points.clone()};
   }
   learn::Prediction rollout(const torch::Tensor& actions) override { return engine_.rollout(actions); }
   learn::Prediction explain(const torch::Tensor& actions) override {
     torch::NoGradGuard no_grad;
     learn::TcvaModel m = engine_.model();
-    return m->rollout(m->encode(image_), actions);
+    return m->rollout(m->encode(image_, history_), actions);
   }
   std::array<int, 2> attention_grid() const override {
     const auto& m = engine_.model();
@@ -35,6 +37,7 @@ class LearnedModel : public EventModel {
  private:
   learn::RolloutEngine engine_;
   torch::Tensor image_;
+  learn::History history_;
   int height_, width_;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <optional>
 #include <thread>
@@ -81,6 +82,9 @@ Planner& Planner::operator=(Planner&&) noexcept = default;
 
 int Planner::horizon() const { return impl_->model->horizon(); }
 bool Planner::needs_goal() const { return impl_->reward.needs_goal() || (impl_->lock_reward && impl_->lock_reward->needs_goal()); }
+int Planner::history() const {
+  return std::max(impl_->model->history(), impl_->lock_model ? impl_->lock_model->history() : 0);
+}
 const PlanConfig& Planner::config() const { return impl_->config; }
 const Cem& Planner::cem() const { return impl_->cem; }
 
@@ -103,8 +107,27 @@ PlanOutput Planner::plan(const PlanInput& in, Rng& rng) {
   }
   if (needs_goal() && !ctx.goal.defined()) throw std::invalid_argument("the reward needs a goal, and none was given");
 
+  // the past frames, for models with a history network
+  auto history_of = [&](const EventModel& m) {
+    learn::History h;
+    const int P = m.history();
+    if (P == 0) return h;
+    if (static_cast<int>(in.history_rgb.size()) < P || in.history_points.size() != in.history_rgb.size())
+      throw std::invalid_argument("the model reads " + std::to_string(P) + " past frames and their points, the planner was given " +
+                                  std::to_string(in.history_rgb.size()));
+    const std::size_t first = in.history_rgb.size() - static_cast<std::size_t>(P), frame = static_cast<std::size_t>(in.height) * in.width * 3;
+    h.images = torch::empty({1, P, in.height, in.width, 3}, torch::kUInt8);
+    h.points = torch::empty({1, P, 2});
+    for (int k = 0; k < P; ++k) {
+      std::memcpy(h.images[0][k].data_ptr<std::uint8_t>(), in.history_rgb[first + k], frame);
+      h.points[0][k][0] = static_cast<float>(in.history_points[first + k][0]);
+      h.points[0][k][1] = static_cast<float>(in.history_points[first + k][1]);
+    }
+    return h;
+  };
+
   // stage 1: steering (and the lock when joint) over the full horizon
-  p.model->observe(image);
+  p.model->observe(image, history_of(*p.model));
   const int H = p.model->horizon();
   p.cem.set_fixed(1, in.throttle);
   if (p.config.lock != "joint") p.cem.set_fixed(2, lock_dim(p.config.lock, in.lock_now).value);
@@ -121,7 +144,7 @@ PlanOutput Planner::plan(const PlanInput& in, Rng& rng) {
 
   // stage 2: the lock over the lock model's short horizon, given the planned steering
   if (p.lock_model) {
-    p.lock_model->observe(image);
+    p.lock_model->observe(image, history_of(*p.lock_model));
     const int Hl = p.lock_model->horizon();
     p.lock_cem.set_fixed(1, in.throttle);
     ModelObjective lock_objective{*p.lock_model, *p.lock_reward, ctx, Hl};

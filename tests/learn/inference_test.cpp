@@ -14,6 +14,7 @@ struct Variant {
   std::string image_init;  // trajectory attention: model.trajectory.image_init; baselines: "upper" or "none"
   std::string sigma = "footprint";
   int hidden = 32;
+  int history = 0;  // model.history: past frames of the history network
 };
 
 class EngineMatchesModel : public ::testing::TestWithParam<Variant> {};
@@ -28,6 +29,7 @@ TEST_P(EngineMatchesModel, OnEveryOutput) {
   c.trajectory.image_init = GetParam().image_init;
   c.trajectory.sigma = GetParam().sigma;
   c.hidden = GetParam().hidden;
+  c.history = GetParam().history;
   c.horizon = 7;
   const std::vector<EventInfo> events{{"turbulence_class", true, 3, 1}, {"collision", true, 2, 1}, {"delta_position", false, 0, 2}};
   TcvaModel model(c, events, default_geometry());
@@ -40,11 +42,16 @@ TEST_P(EngineMatchesModel, OnEveryOutput) {
   torch::Tensor image = torch::randint(0, 255, {1, 72, 96, 3}).to(torch::kUInt8);
   // 300 rollouts: the kernel's row blocks of 128, the last one partial
   torch::Tensor actions = torch::rand({300, c.horizon, 3}) * 2 - 1;
+  History history;
+  if (c.history > 0) {
+    history.images = torch::randint(0, 255, {1, c.history, 72, 96, 3}).to(torch::kUInt8);
+    history.points = torch::rand({1, c.history, 2}) * 3;
+  }
   RolloutEngine engine(model);
-  engine.encode(image);
+  engine.encode(image, history);
   Prediction fast = engine.rollout(actions);
   torch::NoGradGuard g;
-  Prediction ref = model->rollout(model->encode(image), actions);
+  Prediction ref = model->rollout(model->encode(image, history), actions);
   ASSERT_EQ(fast.events.size(), ref.events.size());
   for (std::size_t k = 0; k < ref.events.size(); ++k) {
     const double scale = ref.events[k].abs().max().item<double>();
@@ -70,10 +77,12 @@ INSTANTIATE_TEST_SUITE_P(Models, EngineMatchesModel,
                                            Variant{"trajectory_attention", "lower", "predicted"},
                                            Variant{"trajectory_attention", "upper", "footprint_cap", 20},
                                            Variant{"self_attention", "upper"}, Variant{"self_attention", "none"},
-                                           Variant{"no_attention", "upper"}),
+                                           Variant{"no_attention", "upper"},
+                                           Variant{"trajectory_attention", "none", "footprint_cap", 32, 3},
+                                           Variant{"self_attention", "upper", "footprint", 32, 3}, Variant{"no_attention", "none", "footprint", 32, 3}),
                          [](const auto& info) {
                            return info.param.type + "_init_" + info.param.image_init + "_" + info.param.sigma + "_hidden" +
-                                  std::to_string(info.param.hidden);
+                                  std::to_string(info.param.hidden) + "_history" + std::to_string(info.param.history);
                          });
 
 }  // namespace

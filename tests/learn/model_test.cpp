@@ -42,7 +42,7 @@ TEST_P(Overfit, EachModelOverfitsOneFixedBatch) {
   double first = 0, last = 0;
   // train until the loss is down 10x (or give up after 300 steps)
   for (int it = 0; it < 300 && (it == 0 || last >= first / 10); ++it) {
-    Loss l = compute_loss(model->forward(b.images, b.actions), b, c, model->events());
+    Loss l = compute_loss(model->forward(b.images, b.actions, b.history), b, c, model->events());
     opt.zero_grad();
     l.total.backward();
     opt.step();
@@ -65,12 +65,12 @@ TEST(Model, TheAttentionLossAloneMovesPredictedPositionsOntoTheTrajectory) {
   torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(3e-3));
   auto error = [&] {
     torch::NoGradGuard g;
-    return (model->forward(b.images, b.actions).attention_xy - b.positions).norm(2, -1).mean().item<double>();
+    return (model->forward(b.images, b.actions, b.history).attention_xy - b.positions).norm(2, -1).mean().item<double>();
   };
   const double before = error();
   double after = before;
   for (int it = 0; it < 500 && !(after < 0.25 && after < before / 10); ++it) {
-    Loss l = compute_loss(model->forward(b.images, b.actions), b, c, model->events());
+    Loss l = compute_loss(model->forward(b.images, b.actions, b.history), b, c, model->events());
     opt.zero_grad();
     l.total.backward();
     opt.step();
@@ -196,6 +196,108 @@ TEST(Model, FootprintSigmaShrinksWithDepthAndMasksStayNormalised) {
   // the predicted rule takes the head's sigma, capped at sigma_max
   c.trajectory.sigma = "predicted";
   EXPECT_NEAR(trajectory_masks(head, c, g).log_sigma2[0].item<double>(), 2 * std::log(c.sigma_max), 1e-6);
+}
+
+// the history network (model.history, paper IV-F)
+History random_history(int n, int P, int seed) {
+  torch::manual_seed(seed);
+  History h;
+  h.images = torch::randint(0, 255, {n, P, 72, 96, 3}).to(torch::kUInt8);
+  // the vehicle now lies ahead of where it was: 0.7, 1.4, 2.1 m ahead of the oldest ... newest frame
+  h.points = torch::stack({torch::arange(P, 0, -1).to(torch::kFloat32).expand({n, P}) * 0.7, torch::zeros({n, P})}, -1);
+  return h;
+}
+
+class HistoryNetwork : public ::testing::TestWithParam<std::string> {};
+
+// history is an addition: off, the model is today's (no new weights); on, with
+// its weights into the LSTMs' initial states at zero, it predicts what the
+// model without history predicts from the same other weights
+TEST_P(HistoryNetwork, OffIsTodaysModelAndOnOnlyAddsToTheInitialStates) {
+  ModelConfig c;
+  c.type = GetParam();
+  c.horizon = 5;
+  torch::manual_seed(3);
+  TcvaModel off(c, terrain_event(), default_geometry());
+  for (const auto& p : off->named_parameters()) EXPECT_EQ(p.key().rfind("history", 0), std::string::npos) << p.key();
+  c.history = 3;
+  TcvaModel on(c, terrain_event(), default_geometry());
+  torch::NoGradGuard no_grad;
+  auto on_params = on->named_parameters();
+  for (const auto& p : off->named_parameters()) {
+    ASSERT_TRUE(on_params.contains(p.key())) << p.key();
+    EXPECT_EQ(on_params[p.key()].sizes(), p.value().sizes()) << p.key();
+    on_params[p.key()].copy_(p.value());
+  }
+  for (const auto& p : on_params)
+    if (p.key().rfind("history_lower", 0) == 0 || p.key().rfind("history_upper", 0) == 0) p.value().zero_();
+  Batch b = synthetic(4, c.horizon, 5);
+  const History h = random_history(4, 3, 6);
+  const Prediction a = off->forward(b.images, b.actions), z = on->forward(b.images, b.actions, h);
+  EXPECT_TRUE(torch::allclose(a.events[0], z.events[0], 1e-5, 1e-6));
+  EXPECT_THROW(on->forward(b.images, b.actions), std::invalid_argument);  // history on: the past frames are needed
+  // with its weights in place the history changes the prediction
+  torch::manual_seed(8);
+  TcvaModel fresh(c, terrain_event(), default_geometry());
+  const Prediction p1 = fresh->forward(b.images, b.actions, h), p2 = fresh->forward(b.images, b.actions, random_history(4, 3, 9));
+  EXPECT_GT((p1.events[0] - p2.events[0]).abs().max().item<double>(), 1e-7);
+}
+
+// gradients of an event loss reach the history LSTM and, through the pooled
+// features, the shared encoder's response to the past images
+TEST_P(HistoryNetwork, GradientsReachTheHistoryEncoder) {
+  ModelConfig c;
+  c.type = GetParam();
+  c.horizon = 5;
+  c.history = 3;
+  torch::manual_seed(4);
+  TcvaModel model(c, terrain_event(), default_geometry());
+  Batch b = synthetic(4, c.horizon, 7);
+  b.history = random_history(4, 3, 8);
+  Loss l = compute_loss(model->forward(b.images, b.actions, b.history), b, c, model->events());
+  l.total.backward();
+  auto params = model->named_parameters();
+  for (const char* name : {"history_lstm.weight_ih_l0", "history_upper.weight"})
+    EXPECT_GT(params[name].grad().abs().sum().item<double>(), 0.0) << name;
+  if (c.type == "self_attention") EXPECT_GT(params["history_attention.weight"].grad().abs().sum().item<double>(), 0.0);
+  // the encoder sees the past images: its gradient changes with them
+  const torch::Tensor g1 = params["conv1.weight"].grad().clone();
+  model->zero_grad();
+  b.history = random_history(4, 3, 10);
+  compute_loss(model->forward(b.images, b.actions, b.history), b, c, model->events()).total.backward();
+  EXPECT_GT((params["conv1.weight"].grad() - g1).abs().max().item<double>(), 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, HistoryNetwork, ::testing::Values("no_attention", "self_attention", "trajectory_attention"));
+
+// trajectory attention's history mask is the vehicle's current location,
+// projected into each past image (no prediction); self-attention learns its own
+TEST(HistoryNetwork, TrajectoryMaskSitsWhereTheVehicleIsNowInEachPastImage) {
+  ModelConfig c;
+  c.type = "trajectory_attention";
+  c.history = 3;
+  c.trajectory.max_sky_fraction = 1;  // every cell attendable, so that the mask shows the bare projection
+  const CameraGeometry g = default_geometry();
+  TcvaModel model(c, terrain_event(), g);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor points = torch::tensor({{1.2f, 0.1f}, {2.5f, 0.8f}, {4.0f, -1.5f}});
+  const torch::Tensor masks = model->history_masks(torch::zeros({3, c.image_embedding}), points);
+  const torch::Tensor cells = pixels_to_grid(project_to_pixels(points.to(torch::kFloat64), g.to(torch::kFloat64)), g);
+  for (int k = 0; k < 3; ++k) {
+    const auto peak = masks[k].argmax().item<std::int64_t>();
+    const auto row = static_cast<std::int64_t>(std::lround(cells[k][1].item<double>()));
+    const auto col = static_cast<std::int64_t>(std::lround(cells[k][0].item<double>()));
+    EXPECT_EQ(peak, row * g.grid_w + col) << "point " << k;
+    EXPECT_GT(masks[k].sum().item<double>(), 0.3);  // a near point's footprint reaches past the image's bottom
+  }
+  // a point further to the left moves the mask to the left
+  const torch::Tensor left = model->history_masks(torch::zeros({1, c.image_embedding}), torch::tensor({{2.5f, 1.6f}}));
+  EXPECT_LT(left[0].argmax().item<std::int64_t>() % g.grid_w, masks[1].argmax().item<std::int64_t>() % g.grid_w);
+  // self-attention's mask comes from the image, not from the points
+  c.type = "self_attention";
+  TcvaModel self(c, terrain_event(), g);
+  const torch::Tensor e = torch::randn({3, c.image_embedding});
+  EXPECT_TRUE(torch::equal(self->history_masks(e, points), self->history_masks(e, torch::zeros_like(points))));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 #include "support/test_worlds.h"
@@ -74,6 +75,38 @@ TEST(VehicleSim, OpenDifferentialStallsOnSplitFrictionSlopeWhileLockedClimbs) {
   EXPECT_GT(open_slips, 20) << "open differential should spin the ice wheels";
   EXPECT_GT(lock_x, 10.0) << "locked differential should climb";
   EXPECT_LT(lock_slips, open_slips);
+}
+
+// the same slope with nobody steering (docs/physics.md, "Split friction"):
+// full throttle asks for more than the four tyres carry, so the open buggy
+// spins its ice wheels and slides back, and the locked one, pushed harder on
+// its dirt side, yaws towards the ice; a locked axle at modest throttle holds
+// without slipping (and turns a little towards the ice)
+TEST(VehicleSim, SplitFrictionSlopeWithoutADriver) {
+  worldgen::World world = split_slope(10).build();
+  struct Outcome {
+    double x, yaw;
+    int slips;
+  };
+  auto run = [&](double throttle, bool lock) {
+    VehicleSim sim(world, VehicleConfig{}, SimConfig{});
+    sim.reset({0, 0, 0});
+    int slips = 0;
+    for (int k = 0; k < 48; ++k) slips += sim.step({0, throttle, lock}).slip;  // 8 s at 6 Hz
+    return Outcome{sim.pose().x, sim.pose().yaw, slips};
+  };
+  const Outcome open = run(1, false), locked = run(1, true), gentle = run(0.3, true);
+  std::printf("open x %.2f yaw %.1f slips %d | locked x %.2f yaw %.1f slips %d | locked 0.3 x %.2f yaw %.1f slips %d\n",
+              open.x, open.yaw * 180 / kPi, open.slips, locked.x, locked.yaw * 180 / kPi, locked.slips, gentle.x,
+              gentle.yaw * 180 / kPi, gentle.slips);
+  EXPECT_LT(open.x, -3.0) << "the open buggy should slide back";
+  EXPECT_GT(open.slips, 36);
+  EXPECT_LT(std::abs(open.yaw), 20 * kPi / 180) << "an open axle pushes both sides alike: no yaw";
+  EXPECT_GT(locked.yaw, 45 * kPi / 180) << "the locked buggy should yaw to its left, onto the ice";
+  EXPECT_NEAR(gentle.x, 0.0, 1.0) << "locked at throttle 0.3 should hold its place";
+  EXPECT_EQ(gentle.slips, 0);
+  EXPECT_GT(gentle.yaw, 0.0) << "its dirt side still pushes harder";
+  EXPECT_LT(gentle.yaw, locked.yaw / 2);
 }
 
 TEST(VehicleSim, SlipOnIceButNotOnDirtAtConstantThrottle) {

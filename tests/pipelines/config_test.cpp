@@ -33,7 +33,7 @@ std::string error_of(const std::string& path, const std::vector<std::string>& ov
 
 TEST(Config, ShippedConfigsLoadAndResolve) {
   for (const char* f : {"configs/quickstart.yaml", "configs/toy_swap.yaml", "configs/offroad.yaml", "configs/offroad_tiny.yaml",
-                        "tests/pipelines/data/tiny.yaml"}) {
+                        "configs/icy_hill.yaml", "tests/pipelines/data/tiny.yaml"}) {
     LoadedConfig lc = load_config(kSource + "/" + f);
     EXPECT_FALSE(lc.config.worlds.empty()) << f;
     // the dump is itself a valid config that resolves to the same text
@@ -111,6 +111,77 @@ TEST(Config, OffroadTestWorldIsAVisuallyDistinctTwin) {
   // a palette on a generated world belongs in generate.palette
   EXPECT_NE(error_of(kSource + "/configs/offroad_tiny.yaml", {"worlds.0.palette={canopy_shape: 2}"}).find("generate.palette"),
             std::string::npos);
+}
+
+// config includes (schema/yaml_include.h): files in their own folder
+struct IncludeFiles {
+  fs::path dir;
+  explicit IncludeFiles(const std::string& name) : dir(fs::temp_directory_path() / ("tcva_inc_" + name)) {
+    fs::remove_all(dir);
+    fs::create_directories(dir / "sub");
+  }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  }
+};
+
+TEST(ConfigInclude, LaterFilesOverrideEarlierKeyByKeyAndListsWhole) {
+  IncludeFiles f("order");
+  f.write("base.yaml", "name: base\nvehicle: {mass: 12, drive: rwd}\ndrive: {episodes: 3, seeds: [1, 2, 3]}\n");
+  f.write("sub/mid.yaml", "include: ../base.yaml\nvehicle: {mass: 14}\ndrive: {seconds: 9}\n");
+  f.write("other.yaml", "vehicle: {mass: 16}\ndrive: {seeds: [7]}\n");
+  const std::string top = f.write("top.yaml", "include: [sub/mid.yaml, other.yaml]\nname: top\n");
+  const TcvaConfig c = load_config(top).config;
+  EXPECT_EQ(c.name, "top");                    // the including file over all its includes
+  EXPECT_EQ(c.vehicle.mass, 16);               // the later include over the earlier
+  EXPECT_EQ(c.vehicle.drive, "rwd");           // key by key: the base's sibling key stays
+  EXPECT_EQ(c.drive.seconds, 9);               // a nested include's key, relative to its own folder
+  EXPECT_EQ(c.drive.episodes, 3);
+  EXPECT_EQ(c.drive.seeds, (std::vector<std::uint64_t>{7}));  // a list is replaced whole
+  // --set and an extra include (tcva drive --include) come after the files
+  const std::string extra = f.write("extra.yaml", "vehicle: {mass: 18}\n");
+  EXPECT_EQ(load_config(top, {}, {extra}).config.vehicle.mass, 18);
+  EXPECT_EQ(load_config(top, {"vehicle.mass=20"}, {extra}).config.vehicle.mass, 20);
+  // the merged result is what tcva config prints, and it loads again by itself
+  const std::string dumped = f.write("dumped.yaml", dump(c));
+  EXPECT_EQ(dump(load_config(dumped).config), dump(c));
+}
+
+TEST(ConfigInclude, ATypoInAnIncludedFileNamesThatFileAndLine) {
+  IncludeFiles f("typo");
+  f.write("base.yaml", "name: base\nvehicle:\n  mass: 12\n  track: 0.4\n  wheelbse: 0.5\n");
+  const std::string top = f.write("top.yaml", "include: base.yaml\nvehicle: {mass: 14}\n");
+  const std::string e = error_of(top);
+  EXPECT_NE(e.find("base.yaml:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("vehicle.wheelbse"), std::string::npos) << e;
+  EXPECT_NE(e.find("wheelbase"), std::string::npos) << e;  // the suggestion
+  // a bad value checked after loading, too
+  f.write("bad.yaml", "name: bad\nsim:\n  physics_rate: 100\n  control_rate: 6\n");
+  const std::string e2 = error_of(f.write("top2.yaml", "include: [bad.yaml]\n"));
+  EXPECT_NE(e2.find("bad.yaml:3:"), std::string::npos) << e2;
+  EXPECT_NE(e2.find("sim.physics_rate"), std::string::npos) << e2;
+}
+
+TEST(ConfigInclude, CyclesAndMissingFilesAreErrorsNamingTheChain) {
+  IncludeFiles f("cycle");
+  f.write("a.yaml", "include: b.yaml\nname: a\n");
+  f.write("b.yaml", "include: [c.yaml]\n");
+  f.write("c.yaml", "include: [a.yaml]\n");
+  const std::string e = error_of((f.dir / "a.yaml").string());
+  EXPECT_NE(e.find("include cycle"), std::string::npos) << e;
+  EXPECT_NE(e.find("a.yaml -> "), std::string::npos) << e;
+  EXPECT_NE(e.find("b.yaml -> "), std::string::npos) << e;
+  EXPECT_NE(e.find("c.yaml -> "), std::string::npos) << e;
+  const std::string self = error_of(f.write("self.yaml", "include: self.yaml\n"));
+  EXPECT_NE(self.find("include cycle"), std::string::npos) << self;
+
+  f.write("mid.yaml", "name: m\ninclude:\n  - gone.yaml\n");
+  const std::string m = error_of(f.write("top.yaml", "include: mid.yaml\n"));
+  EXPECT_NE(m.find("mid.yaml:3:"), std::string::npos) << m;  // the line that names the missing file
+  EXPECT_NE(m.find("'gone.yaml'"), std::string::npos) << m;
+  EXPECT_NE(m.find("top.yaml -> "), std::string::npos) << m;  // and how we got there
+  EXPECT_NE(error_of(f.write("num.yaml", "include: {a: 1}\n")).find("file name"), std::string::npos);
 }
 
 }  // namespace

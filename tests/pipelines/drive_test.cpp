@@ -10,6 +10,7 @@
 
 #include "tcva/files/files.h"
 #include "tcva/pipelines/stages.h"
+#include "tcva/pipelines/worlds.h"
 #include "tcva/worldgen/world_io.h"
 
 namespace fs = std::filesystem;
@@ -150,6 +151,69 @@ TEST_F(DriveFixture, MissingInputsAreClearErrors) {
   o.checkpoint = (dir / "nowhere").string();
   c.drive.policy = "planner";
   EXPECT_ANY_THROW(drive(c, world, o));
+}
+
+// the hill experiment's premise (issue 12, docs/results/icy_hill): on the
+// shipped train hill a driver steering for the goal gets clearly further when
+// it locks (always, or by the expert rule) than when it never does, and with
+// the ice as grippy as dirt the lock is worth nothing
+TEST(IcyHill, TheLockMattersOnIceAndNotOnDirt) {
+  TcvaConfig c = load_config(std::string(TCVA_SOURCE_DIR) + "/configs/icy_hill.yaml").config;
+  c.worlds.resize(1);  // the train hill
+  const worldgen::World hill = build_worlds(c).front().world;
+  c.drive.policy = "goal";
+  c.drive.episodes = 16;
+  DriveOptions o;
+  o.progress = false;
+  auto route = [&](const worldgen::World& w, const std::string& lock) {
+    c.drive.lock = lock;
+    return drive(c, w, o).summary["route_percent"]["mean"].get<double>();
+  };
+  const double never = route(hill, "off"), always = route(hill, "on"), expert = route(hill, "expert");
+  EXPECT_GT(always, never + 8) << "never " << never << " always " << always;
+  EXPECT_GT(expert, never + 8) << "never " << never << " expert " << expert;
+  const worldgen::World dirt = with_friction(hill, "ice", 0.9, "icy_hill/train_ice0.9");
+  const double dirt_never = route(dirt, "off"), dirt_always = route(dirt, "on");
+  EXPECT_NEAR(dirt_never, dirt_always, 6.0);
+  EXPECT_GT(dirt_never, never + 8) << "ice should cost the never-locking driver";
+}
+
+// the friction sweep's world copies differ from the hill in the ice's friction alone (world files compared)
+TEST(IcyHill, AFrictionCopyDiffersOnlyInThatClassesFriction) {
+  const fs::path dir = fs::temp_directory_path() / ("tcva_friction_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  {
+    std::ofstream(dir.string() + ".yaml") << "include: " << TCVA_SOURCE_DIR << "/configs/icy_hill.yaml\n"
+                                          << "name: ice_ablation\nexperiment: {friction_sweep: {terrain: ice, values: [0.05]}}\n";
+  }
+  TcvaConfig c = load_config(dir.string() + ".yaml").config;
+  ASSERT_EQ(c.worlds.front().generate->classes.at(1).friction, 0.15);  // from the included hill config
+  c.worlds.resize(1);
+  const worldgen::World hill = build_worlds(c).front().world;
+  worldgen::save_world(hill, (dir / "train").string());
+  worldgen::save_world(with_friction(hill, c.experiment.friction_sweep.terrain, c.experiment.friction_sweep.values.at(0), "x/train_ice0.05"),
+                       (dir / "train_ice0.05").string());
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir / "train")) {
+    const std::string name = e.path().filename().string();
+    const std::string a = read(e.path()), b = read(dir / "train_ice0.05" / name);
+    ++files;
+    if (name != "world.yaml") {
+      EXPECT_EQ(a, b) << name;
+      continue;
+    }
+    // world.yaml: the id aside, one line differs, the ice's friction
+    std::istringstream sa(a), sb(b);
+    std::vector<std::pair<std::string, std::string>> diff;
+    for (std::string la, lb; std::getline(sa, la) && std::getline(sb, lb);)
+      if (la != lb && la.find("id:") == std::string::npos) diff.push_back({la, lb});
+    ASSERT_EQ(diff.size(), 1u);
+    EXPECT_NE(diff[0].first.find("friction: 0.15"), std::string::npos) << diff[0].first;
+    EXPECT_NE(diff[0].second.find("friction: 0.05"), std::string::npos) << diff[0].second;
+  }
+  EXPECT_GE(files, 2);
+  fs::remove_all(dir);
+  fs::remove(dir.string() + ".yaml");
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ class StandIn : public EventModel {
   StandIn(std::vector<learn::EventInfo> events, int horizon, Fn fn) : events_(std::move(events)), H_(horizon), fn_(std::move(fn)) {}
   const std::vector<learn::EventInfo>& events() const override { return events_; }
   int horizon() const override { return H_; }
-  void observe(const torch::Tensor& image) override { observed_ += image.size(0); }
+  void observe(const torch::Tensor& image, const learn::History& = {}) override { observed_ += image.size(0); }
   learn::Prediction rollout(const torch::Tensor& actions) override { return fn_(actions); }
   int observed_ = 0;
 
@@ -169,6 +169,41 @@ TEST(Planner, TwoStageLocksOnlyWhereSlipIsPredicted) {
   });
   Planner on_dirt(c, steering(), std::move(dry));
   EXPECT_FALSE(on_dirt.plan(input(), rng).lock);
+}
+
+// the lock stage plans on the steering the first stage chose: a lock model
+// that predicts slip only when turning left (the ice lies to the left) locks
+// when the steering plan goes left and not when it goes right
+TEST(Planner, TwoStageLockPlanDependsOnThePlannedSteering) {
+  const std::vector<learn::EventInfo> lock_events{{"slip", true, 2, 1}};
+  // rough (class 1) on one side: the steering plan goes to the other
+  auto steering = [&](double smooth_side) {
+    return std::make_unique<StandIn>(kTerrainCollision, 8, [smooth_side](const torch::Tensor& a) {
+      learn::Prediction p;
+      p.events.push_back(logits(-20 * smooth_side * lateral(a)));
+      p.events.push_back(logits(torch::full_like(lateral(a), -10)));
+      return p;
+    });
+  };
+  auto ice_on_the_left = [&]() {
+    return std::make_unique<StandIn>(lock_events, 2, [](const torch::Tensor& a) {
+      learn::Prediction p;
+      torch::Tensor left = (a.select(-1, 0) > 0.2).to(torch::kFloat32), lock = a.select(-1, 2);
+      p.events.push_back(logits(left * (1 - lock) * 20 - 10));
+      return p;
+    });
+  };
+  PlanConfig c = offroad_config();
+  c.lock = "two_stage";
+  Rng rng(5);
+  Planner left(c, steering(+1), ice_on_the_left());
+  PlanOutput go_left = left.plan(input(), rng);
+  ASSERT_GT(go_left.steer, 0.2) << "the stand-in steering model should send the plan left";
+  EXPECT_TRUE(go_left.lock);
+  Planner right(c, steering(-1), ice_on_the_left());
+  PlanOutput go_right = right.plan(input(), rng);
+  ASSERT_LT(go_right.steer, 0.0) << "the stand-in steering model should send the plan right";
+  EXPECT_FALSE(go_right.lock);
 }
 
 TEST(Planner, RefusesRewardsTheModelCannotScore) {

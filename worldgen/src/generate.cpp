@@ -71,6 +71,42 @@ std::vector<std::uint8_t> quantile_patches(const Grid& g, int K, std::vector<dou
   return cls;
 }
 
+// classes whose area shares change with height: at a vertex of relative
+// height t (0 at the base, 1 at the top) class k takes the share
+// (1 - t) base[k] + t top[k]; a vertex's class is read off the rank of its
+// noise value among all vertices, so that each share is met where it applies
+std::vector<std::uint8_t> graded_patches(const Grid& g, int K, std::vector<double> base, const std::vector<double>& top,
+                                         const std::vector<float>& relative_height, double wavelength, std::uint64_t seed) {
+  if (base.empty()) base.assign(K, 1.0 / K);
+  if (static_cast<int>(base.size()) != K || static_cast<int>(top.size()) != K) {
+    std::ostringstream s;
+    s << "fractions has " << base.size() << " and fractions_top " << top.size() << " values but " << K << " classes are defined";
+    throw std::invalid_argument(s.str());
+  }
+  std::vector<float> field(g.size());
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      double x = g.x0 + i * g.cell, y = g.y0 + j * g.cell;
+      field[g.index(i, j)] = static_cast<float>(fbm(seed, x / wavelength, y / wavelength, 4));
+    }
+  std::vector<std::uint32_t> order(g.size());
+  for (std::size_t n = 0; n < order.size(); ++n) order[n] = static_cast<std::uint32_t>(n);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return field[a] < field[b]; });
+  std::vector<std::uint8_t> cls(g.size());
+  std::vector<double> share(static_cast<std::size_t>(K));
+  for (std::size_t r = 0; r < order.size(); ++r) {
+    const std::uint32_t n = order[r];
+    const double t = std::clamp(static_cast<double>(relative_height[n]), 0.0, 1.0), u = (r + 0.5) / order.size();
+    double total = 0;
+    for (int k = 0; k < K; ++k) total += share[k] = (1 - t) * base[k] + t * top[k];
+    if (!(total > 0)) throw std::invalid_argument("fractions and fractions_top must not both be zero for a class mix");
+    int k = 0;
+    for (double acc = share[0] / total; k < K - 1 && u >= acc; acc += share[++k] / total) {}
+    cls[n] = static_cast<std::uint8_t>(k);
+  }
+  return cls;
+}
+
 // dart throwing: up to `count` points in the box, each at least `spacing` from the others
 std::vector<std::pair<double, double>> scatter(Rng& rng, int count, double x0, double x1, double y0, double y1,
                                                double spacing,
@@ -298,8 +334,19 @@ WorldData generate_hill(const WorldGenConfig& c) {
       double x = g.x0 + i * g.cell, y = g.y0 + j * g.cell;
       w.base_heights[g.index(i, j)] += static_cast<float>(p.height * std::exp(-(x * x + y * y) / (2 * p.radius * p.radius)));
     }
-  w.class_map = quantile_patches(g, static_cast<int>(c.classes.size()), p.fractions, p.patch_wavelength,
-                                 derive_seed(c.seed, kClasses));
+  const int K = static_cast<int>(c.classes.size());
+  if (p.fractions_top.empty()) {
+    w.class_map = quantile_patches(g, K, p.fractions, p.patch_wavelength, derive_seed(c.seed, kClasses));
+  } else {
+    // the mix follows the hill's own profile (not the noise hills): 0 at the base, 1 on top
+    std::vector<float> t(g.size());
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        double x = g.x0 + i * g.cell, y = g.y0 + j * g.cell;
+        t[g.index(i, j)] = static_cast<float>(std::exp(-(x * x + y * y) / (2 * p.radius * p.radius)));
+      }
+    w.class_map = graded_patches(g, K, p.fractions, p.fractions_top, t, p.patch_wavelength, derive_seed(c.seed, kClasses));
+  }
   Rng rng(derive_seed(c.seed, kObjects));
   double hectares = p.size * p.size / 1e4, lo = g.x0 + 3, hi = g.x_max() - 3;
   // keep the hill top clear so the goal is reachable

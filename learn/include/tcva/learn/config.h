@@ -65,6 +65,8 @@ struct ModelConfig {
   bool upper_init_from_image = true;  // no_attention, self_attention: start the upper LSTM from the image embedding
   double attention_weight = 1.0;      // weight of the trajectory loss (eq. 10)
   TrajectoryAttentionConfig trajectory;
+  int history = 0;            // past images fed to the history network (0: none; the hill's paper model: 3)
+  int history_hidden = 256;   // its LSTM width
   template <class V>
   void visit(V& v) {
     v("type", type, "model variant", schema::Spec().one_of({"no_attention", "self_attention", "trajectory_attention"}));
@@ -79,6 +81,10 @@ struct ModelConfig {
       "no_attention and self_attention: initialise the upper LSTM from the image embedding (BADGR)");
     v("attention_weight", attention_weight, "weight of the trajectory attention loss", schema::Spec().min(0));
     v("trajectory", trajectory, "trajectory_attention only: what keeps it on the ground along the path");
+    v("history", history, "history network (paper IV-F): the last N images through the same encoder, pooled by the "
+      "variant's attention (self: learned mask; trajectory: the vehicle's current location; none: mean), an LSTM "
+      "over them whose final state starts both LSTMs (0: off)", schema::Spec().range(0, 16));
+    v("history_hidden", history_hidden, "history network's LSTM width", schema::Spec().range(4, 4096));
   }
 };
 

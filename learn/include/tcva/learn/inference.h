@@ -20,8 +20,8 @@ namespace tcva::learn {
 class RolloutEngine {
  public:
   explicit RolloutEngine(TcvaModel model);
-  // one image uint8 [1, H, W, 3]
-  void encode(const torch::Tensor& image);
+  // one image uint8 [1, H, W, 3], with its history when the model has a history network
+  void encode(const torch::Tensor& image, const History& history = {});
   // actions [N, H, 3] -> events (and attention points) of the encoded image
   Prediction rollout(const torch::Tensor& actions);
   const TcvaModel& model() const { return model_; }

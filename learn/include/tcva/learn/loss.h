@@ -17,6 +17,7 @@ struct Batch {
   torch::Tensor crash_mask; // [B, T] also 1 for the padded steps after a crash (the collision loss's mask)
   torch::Tensor positions;  // [B, T, 2]
   std::vector<torch::Tensor> labels;  // per event: int64 [B, T] or float [B, T, dims]
+  History history;                    // model.history > 0: the past frames and points
 };
 
 struct Loss {

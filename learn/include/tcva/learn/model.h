@@ -12,6 +12,14 @@
 // action sequences (the planner's use). Since the lower LSTM does not depend
 // on the upper one, it runs over the whole horizon first, then all masks are
 // made and pooled at once, then the upper LSTM runs.
+// With model.history = P (the hill, paper IV-F) a history network reads the P
+// images before o_t: each through the same encoder, pooled by the variant's
+// attention (self-attention: a mask learned from the image's embedding;
+// trajectory attention: a Gaussian at the vehicle's current location projected
+// into that image; no-attention: the mean), an LSTM over the P pooled vectors;
+// its final state enters both LSTMs' initial states through a linear map (the
+// paper concatenates it to their initial hidden state: a linear map of the
+// concatenation [image embedding; history] is this sum).
 #include <torch/torch.h>
 
 #include <vector>
@@ -25,6 +33,14 @@ namespace tcva::learn {
 struct Encoding {
   torch::Tensor features;   // [B, G, C] feature map, cells row-major
   torch::Tensor embedding;  // [B, E]
+  torch::Tensor history;    // [B, history_hidden] the history network's final state (model.history > 0)
+};
+
+// the images before o_t for the history network, oldest first (model.history = P)
+struct History {
+  torch::Tensor images;  // uint8 [B, P, H, W, 3]
+  torch::Tensor points;  // [B, P, 2] the vehicle's position at t in the robot frame of each past image
+  bool defined() const { return images.defined(); }
 };
 
 struct Prediction {
@@ -38,13 +54,22 @@ class TcvaModelImpl : public torch::nn::Module {
  public:
   TcvaModelImpl(const ModelConfig& config, const std::vector<EventInfo>& events, const CameraGeometry& camera);
 
-  // images uint8 [B, H, W, 3]
-  Encoding encode(const torch::Tensor& images);
+  // images uint8 [B, H, W, 3] (with model.history > 0 also their history)
+  Encoding encode(const torch::Tensor& images, const History& history = {});
+  // the history network alone: [B, history_hidden]
+  torch::Tensor encode_history(const History& history);
+  // its masks over each past image's feature cells [B, P, G] (no-attention: uniform)
+  torch::Tensor history_masks(const torch::Tensor& embeddings, const torch::Tensor& points);
   // float pixels NCHW in [-0.5, 0.5] (what encode feeds the encoder; gradient tests take derivatives here)
   Encoding encode_pixels(const torch::Tensor& pixels);
   // actions [N, H, 3]; N a multiple of the encoding's batch (N rollouts per image when it is 1)
   Prediction rollout(const Encoding& encoding, const torch::Tensor& actions);
-  Prediction forward(const torch::Tensor& images, const torch::Tensor& actions) { return rollout(encode(images), actions); }
+  Prediction forward(const torch::Tensor& images, const torch::Tensor& actions, const History& history = {}) {
+    return rollout(encode(images, history), actions);
+  }
+  // (h_0, c_0) contributions of the history state to the lower and upper LSTMs, [N, 2 hidden] each (undefined without history)
+  torch::Tensor history_to_lower(const torch::Tensor& h) { return history_lower_ ? history_lower_(h) : torch::Tensor(); }
+  torch::Tensor history_to_upper(const torch::Tensor& h) { return history_upper_ ? history_upper_(h) : torch::Tensor(); }
 
   const ModelConfig& config() const { return config_; }
   const std::vector<EventInfo>& events() const { return events_; }
@@ -59,6 +84,9 @@ class TcvaModelImpl : public torch::nn::Module {
   torch::nn::Linear embed_{nullptr}, action1_{nullptr}, action2_{nullptr};
   torch::nn::Linear lower_init_{nullptr}, upper_init_{nullptr}, attention_head_{nullptr};
   torch::nn::LSTM lower_{nullptr}, upper_{nullptr};
+  // the history network: self-attention's mask head, its LSTM, and its final state into both LSTMs' initial states
+  torch::nn::Linear history_attention_{nullptr}, history_lower_{nullptr}, history_upper_{nullptr};
+  torch::nn::LSTM history_lstm_{nullptr};
   std::vector<torch::nn::Linear> heads_;
 };
 TORCH_MODULE(TcvaModel);

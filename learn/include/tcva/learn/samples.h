@@ -9,6 +9,8 @@
 // or leaving the world) the collision label stays 1 with `crash_mask` 1, so
 // the collision loss learns that a crashed vehicle stays crashed; every other
 // event stays masked past the end (BADGR's cost: gkahn13/badgr).
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -35,6 +37,9 @@ struct SampleSet {
   std::vector<float> mask;                 // [N, H] 1 for real steps
   std::vector<float> crash_mask;           // [N, H] 1 for real steps and for the padded steps after a crash
   std::vector<float> positions;            // [N, H, 2] future positions in the robot frame at t
+  int history = 0;                         // P past frames per sample (model.history)
+  std::vector<std::int64_t> history_frame; // [N, P] frames of steps t-P .. t-1, oldest first (clamped at the episode's start)
+  std::vector<float> history_points;       // [N, P, 2] the position at t in the robot frame of each of those steps
   std::vector<EventInfo> events;
   std::vector<std::vector<float>> labels;  // per event: [N, H] class ids or [N, H, dims] values
   std::vector<std::int32_t> terrain_now;   // [N] class under the vehicle at t (constant-class baseline)
@@ -44,6 +49,12 @@ struct SampleSet {
   std::vector<std::string> class_names;
   std::size_t size() const { return frame.size(); }
 };
+
+// a world point (x, y) in the robot frame of a pose (px, py, pyaw): x forward, y left
+inline std::array<double, 2> in_robot_frame(double px, double py, double pyaw, double x, double y) {
+  const double c = std::cos(pyaw), s = std::sin(pyaw), dx = x - px, dy = y - py;
+  return {c * dx + s * dy, -s * dx + c * dy};
+}
 
 // every sample of a dataset; throws dataset::DatasetError when the dataset
 // cannot provide an event the config asks for

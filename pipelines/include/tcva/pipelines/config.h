@@ -19,6 +19,7 @@
 #include "tcva/render/camera.h"
 #include "tcva/render/renderer.h"
 #include "tcva/schema/spec.h"
+#include "tcva/schema/yaml_include.h"
 #include "tcva/worldgen/generate.h"
 
 namespace tcva::pipelines {
@@ -62,6 +63,29 @@ struct CollectConfig {
   }
 };
 
+// rows of the drive tables that pool the episodes of several worlds (table III's "test": three test hills)
+struct WorldGroup {
+  std::string name;
+  std::vector<std::string> worlds;
+  template <class V>
+  void visit(V& v) {
+    v("name", name, "the row's name", schema::Spec().required());
+    v("worlds", worlds, "drive worlds whose episodes the row pools");
+  }
+};
+
+// an ablation over one terrain class's friction: every driver drives every
+// drive world once per value, in a copy of the world that differs only there
+struct FrictionSweep {
+  std::string terrain;         // class name
+  std::vector<double> values;  // its friction coefficient mu
+  template <class V>
+  void visit(V& v) {
+    v("terrain", terrain, "terrain class whose friction is varied");
+    v("values", values, "its friction coefficients mu (empty: no sweep)", schema::Spec().above(0).max(3));
+  }
+};
+
 // which models `tcva run` trains and compares, over which seeds
 struct ExperimentConfig {
   std::vector<std::string> models{"no_attention", "self_attention", "trajectory_attention"};
@@ -77,6 +101,10 @@ struct ExperimentConfig {
   std::vector<std::uint64_t> drive_seeds{1};
   std::vector<std::string> references;
   bool tune = false;  // NLopt on tune.world per driven model, then every drive again with the tuned CEM
+  std::vector<double> drive_fractions;       // table III: the smaller training sets whose models drive too
+  std::vector<std::string> model_locks{"policy"};  // each model drives once per drive.lock rule (the lock-policy ablation)
+  std::vector<WorldGroup> world_groups;      // drive tables' rows pooling worlds (empty: a row per drive world)
+  FrictionSweep friction_sweep;
   template <class V>
   void visit(V& v) {
     v("models", models, "model types to train and compare (empty: no training)",
@@ -85,18 +113,36 @@ struct ExperimentConfig {
     v("overlays", overlays, "attention overlay rows (validation and test images, every model side by side)",
       schema::Spec().range(0, 1000));
     v("paper", paper, "the paper's table set beside ours in the report (empty: none)",
-      schema::Spec().one_of({"", "table_I", "table_II"}));
+      schema::Spec().one_of({"", "table_I", "table_II", "table_III"}));
     v("about", about, "the report's opening: what the experiment shows, which world served which purpose");
     v("fractions", fractions, "fig. 6: shares of the training split every model is also trained on (the full set is the main run)",
       schema::Spec().above(0).max(1));
     v("fraction_seeds", fraction_seeds, "fig. 6: the seeds of the smaller training sets");
     v("drive_worlds", drive_worlds, "table II: worlds every model and reference policy drives in (empty: no drive stage)");
     v("drive_seeds", drive_seeds, "table II: the training seeds whose models drive");
-    v("references", references, "table II: reference policies driven on the same starts",
-      schema::Spec().one_of({"random", "straight"}));
+    v("references", references, "reference policies driven on the same starts: random exploration, straight ahead, "
+      "or towards the goal with the lock never, always or by the expert rule (the hill's lock-matters check)",
+      schema::Spec().one_of({"random", "straight", "never_lock", "always_lock", "expert_lock"}));
     v("tune", tune, "NLopt-tune each driven model's CEM on tune.world, then drive again with the tuned parameters");
+    v("drive_fractions", drive_fractions, "table III: shares of experiment.fractions whose models also drive",
+      schema::Spec().above(0).below(1));
+    v("model_locks", model_locks, "each model drives once per lock rule: policy (the planner's plan.lock, e.g. the learned "
+      "lock network), off, on, or the expert rule", schema::Spec().one_of({"policy", "off", "on", "expert"}));
+    v("world_groups", world_groups, "rows of the drive tables that pool several drive worlds' episodes (empty: one row per world)");
+    v("friction_sweep", friction_sweep, "ablation: drive every world again with one class's friction at each value");
   }
 };
+
+// a reference policy of experiment.references: which drive.policy and drive.lock it drives with
+struct ReferencePolicy {
+  std::string policy, lock;
+};
+inline ReferencePolicy reference_policy(const std::string& name) {
+  if (name == "never_lock") return {"goal", "off"};
+  if (name == "always_lock") return {"goal", "on"};
+  if (name == "expert_lock") return {"goal", "expert"};
+  return {name, "policy"};
+}
 
 // what `tcva drive` runs: episodes from shared start poses (a start depends
 // only on its seed and the world, so every model sees the same starts)
@@ -105,7 +151,9 @@ struct DriveConfig {
   int episodes = 4;                  // episodes when `seeds` is empty (seeds 1..episodes)
   std::vector<std::uint64_t> seeds;  // episode seeds
   double seconds = 30;               // episode length [s]
-  std::string policy = "planner";    // planner | random (the collection's exploration) | straight | scripted
+  std::string policy = "planner";    // planner | random (the collection's exploration) | straight | goal | scripted
+  std::string lock = "policy";       // policy (what the policy chose) | off | on | expert
+  double goal_gain = 1.5;            // goal policy: steer per radian of bearing to the goal
   int frame_strips = 2;              // episodes drawn as first-person frame strips
   int strip_frames = 8;              // frames per strip
   int strip_every = 6;               // control steps between strip frames
@@ -116,12 +164,25 @@ struct DriveConfig {
     v("seeds", seeds, "episode seeds (start poses and all randomness); empty: 1..episodes");
     v("seconds", seconds, "episode length [s]", schema::Spec().above(0).max(36000));
     v("policy", policy, "who drives: the planner, the collection's random exploration, straight ahead at the "
-      "exploration's throttle, or a scripted action list", schema::Spec().one_of({"planner", "random", "straight", "scripted"}));
+      "exploration's throttle, towards the world's goal at that throttle, or a scripted action list",
+      schema::Spec().one_of({"planner", "random", "straight", "goal", "scripted"}));
+    v("lock", lock, "differential lock: as the policy chose (the planner's plan.lock), never, always, or the expert "
+      "rule of collect.exploration.lock (lock while slipping, then expert_hold_steps)",
+      schema::Spec().one_of({"policy", "off", "on", "expert"}));
+    v("goal_gain", goal_gain, "goal policy: steering per radian of bearing to the goal", schema::Spec().range(0, 100));
     v("frame_strips", frame_strips, "episodes drawn as frame strips with the best rollouts", schema::Spec().range(0, 1000));
     v("strip_frames", strip_frames, "frames per strip", schema::Spec().range(1, 1000));
     v("strip_every", strip_every, "control steps between strip frames", schema::Spec().range(1, 100000));
   }
 };
+
+// the hill's lock network (paper IV-F): H = 2, predicting slip
+inline learn::ModelConfig default_lock_model() {
+  learn::ModelConfig m;
+  m.horizon = 2;
+  m.events = {learn::EventConfig{"slip", 1.0}};
+  return m;
+}
 
 struct TcvaConfig {
   std::string name = "run";
@@ -134,6 +195,7 @@ struct TcvaConfig {
   render::RenderConfig render;
   CollectConfig collect;
   learn::ModelConfig model;
+  learn::ModelConfig lock_model = default_lock_model();
   learn::TrainConfig train;
   ExperimentConfig experiment;
   plan::PlanConfig plan;
@@ -151,6 +213,8 @@ struct TcvaConfig {
     v("render", render, "the headless renderer");
     v("collect", collect, "data collection (`tcva collect`)");
     v("model", model, "the event-predictive model");
+    v("lock_model", lock_model, "plan.lock two_stage: the lock network, trained beside each model with its type "
+      "(short horizon, predicting slip given steering and lock)");
     v("train", train, "training (`tcva train`)");
     v("experiment", experiment, "what `tcva run` trains and compares");
     v("plan", plan, "the CEM planner over a trained model");
@@ -162,14 +226,17 @@ struct TcvaConfig {
 struct LoadedConfig {
   TcvaConfig config;
   std::string file;
-  YAML::Node root;  // the tree after overrides, for error locations
+  YAML::Node root;  // the merged tree after overrides
+  std::vector<schema::YamlLayer> layers;  // every file that went into it, in merge order (for error locations)
   std::vector<std::string> overrides;  // "key=value": included fragments' first, then --set's
   std::vector<std::string> sources;    // where each override came from (for error messages)
 };
 
-// loads, merges included YAML fragments (e.g. `tcva tune`'s best.yaml), applies
-// "key=value" overrides and checks everything a struct field cannot check
-// alone; throws schema::ConfigError naming file, line and key
+// loads the file with the files its `include:` names (schema/yaml_include.h),
+// merges the extra `includes` over it (e.g. `tcva tune`'s best.yaml, `tcva
+// drive --include`; they may include files too), applies "key=value"
+// overrides and checks everything a struct field cannot check alone; throws
+// schema::ConfigError naming the file, line and key that set a bad value
 LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides = {},
                          const std::vector<std::string>& includes = {});
 

@@ -29,6 +29,10 @@ struct EpisodeMetrics {
   double final_distance = 0;       // to the goal at the end [m]
   double distance_driven = 0;      // path length [m]
   double mean_plan_ms = 0;         // planner only
+  double lock_usage = 0;           // share of steps driven with the differential locked
+  double slips_per_100m = 0;       // slip steps per 100 m driven
+  // per terrain class (under the chassis): steps, of them locked, of them slipping
+  std::vector<int> steps_by_terrain, locked_by_terrain, slips_by_terrain;
 };
 
 struct DriveOptions {

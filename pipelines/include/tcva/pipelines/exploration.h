@@ -44,11 +44,14 @@ struct LockConfig {
   std::string mode = "off";    // off | on | random | expert
   double switch_prob = 0.1;    // random: chance per step to toggle
   int expert_hold_steps = 4;   // expert: keep locked this long after a slip
+  double random_share = 0;     // expert: chance per step of a random lock held expert_hold_steps (decorrelates lock and slip)
   template <class V>
   void visit(V& v) {
     v("mode", mode, "differential lock rule", schema::Spec().one_of({"off", "on", "random", "expert"}));
     v("switch_prob", switch_prob, "random: probability per step of toggling the lock", schema::Spec().range(0, 1));
     v("expert_hold_steps", expert_hold_steps, "expert: steps the lock stays on after a slip", schema::Spec().range(1, 1000));
+    v("random_share", random_share, "expert: probability per step of a random lock value held for expert_hold_steps, so "
+      "that a lock network sees both values on every terrain, not the lock only after slips", schema::Spec().range(0, 1));
   }
 };
 
@@ -68,6 +71,18 @@ struct ExplorationConfig {
 // planner feeds its model the throttle the data was recorded with)
 double throttle_command(const ThrottleConfig& config, double speed, double no_load_speed);
 
+// the expert lock (collection's lock.mode expert, drive.lock expert): lock
+// while a driven axle slips and for hold_steps steps after the last slip
+class ExpertLock {
+ public:
+  explicit ExpertLock(int hold_steps) : hold_steps_(hold_steps) {}
+  // the lock for this step, given the previous step's result (null at the first)
+  bool operator()(const physics::StepResult* last);
+
+ private:
+  int hold_steps_, left_ = 0;
+};
+
 class Explorer {
  public:
   Explorer(const ExplorationConfig& config, double control_rate, double no_load_speed, std::uint64_t seed);
@@ -80,7 +95,8 @@ class Explorer {
   double steer_ = 0;
   int held_ = 0;
   bool lock_ = false;
-  int lock_left_ = 0;
+  ExpertLock expert_;
+  int random_left_ = 0;  // expert with random_share: steps the random lock still holds
 };
 
 }  // namespace tcva::pipelines

@@ -21,8 +21,10 @@ class EventModel {
   virtual ~EventModel() = default;
   virtual const std::vector<learn::EventInfo>& events() const = 0;
   virtual int horizon() const = 0;
-  // image uint8 [1, H, W, 3]
-  virtual void observe(const torch::Tensor& image) = 0;
+  // image uint8 [1, H, W, 3], and the images before it when history() > 0 (learn::History, batch 1)
+  virtual void observe(const torch::Tensor& image, const learn::History& history = {}) = 0;
+  // how many past images observe() needs (model.history)
+  virtual int history() const { return 0; }
   // actions [N, H, 3] (steer, throttle, lock) -> events of the last observed image
   virtual learn::Prediction rollout(const torch::Tensor& actions) = 0;
   // the same with the attention masks [N, H, G] filled in (the slow path, for

@@ -31,6 +31,10 @@ struct PlanInput {
   bool lock_now = false;              // lock executed last step (two_stage: the steering model's lock input)
   std::optional<std::array<double, 2>> goal;  // goal position in the robot frame [m]
   bool want_paths = false;            // fill Rollout::path from the model's attention points
+  // the history network's input (Planner::history() frames, oldest first, each [height, width, 3]):
+  // the frames before this one and the vehicle's position now in the robot frame of each
+  std::vector<const std::uint8_t*> history_rgb;
+  std::vector<std::array<double, 2>> history_points;
 };
 
 struct Rollout {
@@ -64,6 +68,8 @@ class Planner {
 
   int horizon() const;
   bool needs_goal() const;
+  // past frames the models need (model.history of either network)
+  int history() const;
   const PlanConfig& config() const;
   // the steering CEM (parameters, start mean), for tests and tuning
   const Cem& cem() const;

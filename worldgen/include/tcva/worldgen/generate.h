@@ -90,7 +90,8 @@ struct HillParams {
   double height = 14;          // hill top above the base [m]
   double radius = 55;          // Gaussian sigma of the hill [m]
   double patch_wavelength = 18;
-  std::vector<double> fractions;  // area share of each class (empty: equal)
+  std::vector<double> fractions;  // area share of each class (empty: equal); at the base when fractions_top is set
+  std::vector<double> fractions_top;  // share of each class on the top (empty: fractions everywhere)
   double tree_density = 6;
   double rock_density = 5;
   double rock_radius_min = 0.6, rock_radius_max = 1.6;
@@ -101,7 +102,10 @@ struct HillParams {
     v("height", height, "hill top above its base [m]", schema::Spec().range(0, 200));
     v("radius", radius, "Gaussian sigma of the hill [m]", schema::Spec().range(1, 1000));
     v("patch_wavelength", patch_wavelength, "typical patch size [m]", schema::Spec().range(1, 1000));
-    v("fractions", fractions, "area share of each class, in class order (empty: equal)", schema::Spec().range(0, 1));
+    v("fractions", fractions, "area share of each class, in class order (empty: equal); with fractions_top: at the "
+      "hill's base", schema::Spec().range(0, 1));
+    v("fractions_top", fractions_top, "share of each class on the top, blended with fractions along the hill's profile "
+      "(e.g. ice growing with height; empty: fractions everywhere)", schema::Spec().range(0, 1));
     v("tree_density", tree_density, "trees per hectare", schema::Spec().range(0, 1000));
     v("rock_density", rock_density, "large rocks per hectare", schema::Spec().range(0, 1000));
     v("rock_radius_min", rock_radius_min, "smallest rock radius [m]", schema::Spec().range(0.1, 20));

@@ -1,0 +1,147 @@
+# the paper's icy hill (IV-F, table III, fig. 9): climb a hill whose ice
+# grows with height, steering and locking the differentials.
+#   build/tcva run configs/icy_hill.yaml        (resumes)
+# `build/tcva config --explain` documents every key and its range.
+# What made the lock matter on these hills (docs/results/icy_hill/lock_matters.md):
+# fine-grained ice (patch_wavelength 1.5 m, about three track widths) so that
+# the wheels of an axle often stand on different ground, mu_ice 0.15 (below
+# the ~0.25 a 12 m hill's steep flank needs, above the 0.1 on which nothing
+# climbs) and a dirt base growing to 60 % ice on top.
+name: icy_hill
+seed: 1
+
+worlds:
+  # 190 x 190 m: a 12 m hill (Gaussian sigma 45 m) with small noise hills,
+  # dirt at its base and more ice the higher it gets; trees and large rocks;
+  # starts on a ring around the base facing the top, the goal on the top
+  - name: train
+    generate:
+      generator: hill
+      seed: 21
+      cell: 0.25
+      hills: {amplitude: 0.6, wavelength: 30}
+      classes:
+        - name: dirt
+          friction: 0.9
+          roughness_amplitude: 0.01
+          appearance: {color: [0.42, 0.33, 0.24], pattern: noise, scale: 1.0, contrast: 0.25}
+        - name: ice
+          friction: 0.15
+          appearance: {color: [0.80, 0.86, 0.92], pattern: noise, scale: 2.0, contrast: 0.08}
+      hill:
+        size: 190
+        height: 12
+        radius: 45
+        patch_wavelength: 1.5
+        fractions: [1.0, 0.0]       # at the base: dirt
+        fractions_top: [0.4, 0.6]   # on top: 60 % ice
+        tree_density: 6
+        rock_density: 5
+        spawn_r_min: 72
+        spawn_r_max: 82
+  # three test hills: other arrangements of ice, trees, rocks and scenery, other colours
+  - name: test_a
+    from: train
+    reseed: 31
+    palette:
+      trunk: [0.30, 0.22, 0.16]
+      canopy: [0.05, 0.16, 0.09]
+      canopy_shape: 2.4
+      sky_zenith: [0.45, 0.50, 0.62]
+      sky_horizon: [0.86, 0.80, 0.70]
+  - name: test_b
+    from: train
+    reseed: 41
+    palette:
+      rock: [0.42, 0.30, 0.24]
+      foliage: [0.22, 0.30, 0.08]
+      outcrop: [0.45, 0.33, 0.26]
+      sky_zenith: [0.30, 0.42, 0.70]
+  - name: test_c
+    from: train
+    reseed: 51
+    palette:
+      trunk: [0.24, 0.20, 0.18]
+      canopy: [0.12, 0.22, 0.07]
+      canopy_shape: 1.8
+      scenery_canopy: [0.10, 0.20, 0.06]
+      sky_horizon: [0.75, 0.78, 0.84]
+
+vehicle:
+  no_load_speed: 2.7   # cruises at ~2.5 m/s on firm flat ground
+
+sim:
+  physics_rate: 120
+  control_rate: 4
+
+camera:
+  width: 96
+  height: 72
+  hfov_deg: 90
+  mount: {x: 0.2, z: 0.25, pitch_deg: 10}
+
+collect:
+  worlds: [train, test_a]   # the models are tested (fig. 9) on test_a's data; every test hill is driven
+  samples: 72000            # per world (the paper: 72,000 train and 36,000 per test hill)
+  shard_samples: 1000
+  episode_seconds: 60
+  exploration:
+    steering: {mode: hold, hold_steps: 3}
+    throttle: {mode: constant, value: 1.0}
+    # the expert lock in the background (paper IV-F), with a random lock 20 % of
+    # the time so that the lock network sees both values on ice and on dirt
+    lock: {mode: expert, expert_hold_steps: 4, random_share: 0.2}
+
+# the steering network: H = 16 at 4 Hz (4 s, ~10 m), eq. 12's events
+model:
+  horizon: 16
+  hidden: 64
+  history: 3             # the last 3 images through the history network (paper IV-F)
+  events:
+    - {name: collision}
+    - {name: stuck}
+    - {name: terrain, weight: 0.5}
+    - {name: delta_position, weight: 0.5}
+
+# the lock network: H = 2, slip given steering and lock
+lock_model:
+  horizon: 2
+  hidden: 64
+  history: 3             # what the wheels stand on now matters most to the lock
+  events: [{name: slip}]
+
+train:
+  world: train
+  test_world: test_a
+  epochs: 8
+  batch: 32
+
+plan:
+  cem: {samples: 1024, iterations: 2, elite_fraction: 0.05, init_std: 0.5}
+  # eq. 12: predicted progress towards the goal weighted by no-collision, minus collision (stuck counts as one)
+  rewards: [{term: hill, event: delta_position, hazards: [collision, stuck]}]
+  lock: two_stage    # steering first, then the lock network over H = 2 given the planned steering
+
+experiment:
+  models: [no_attention, self_attention, trajectory_attention]
+  seeds: [1]
+  overlays: 8
+  paper: table_III
+  fractions: [0.5]
+  fraction_seeds: [1]
+  drive_fractions: [0.5]   # table III: the planners of 50 % of the data drive too
+  drive_worlds: [train, test_a, test_b, test_c]
+  drive_seeds: [1]
+  world_groups:
+    - {name: train, worlds: [train]}
+    - {name: test, worlds: [test_a, test_b, test_c]}
+  references: [never_lock, always_lock, expert_lock]
+  about: >-
+    The paper's icy-hill experiment (IV-F): steer up a hill and lock the differentials where the ice needs it,
+    with a steering network (H = 16, eq. 12) and a lock network (H = 2, slip) planned in two stages. The
+    train hill trains the models and chooses every epoch; the three test hills are only ever measured.
+
+drive:
+  episodes: 90
+  seconds: 60
+  frame_strips: 2

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# the icy-hill experiment at toy size (configs/icy_hill_tiny.yaml, which
+# includes configs/icy_hill.yaml): the steering and lock networks with their
+# history network trained per model, two-stage drives at 100 % and 50 % of the
+# data beside the reference drivers, the lock-rule and friction ablations, the
+# report with table III; shared starts across drivers; a second run skips all.
+set -euo pipefail
+tcva=$1; src=$2; runs=$3
+config=$src/configs/icy_hill_tiny.yaml
+run=$runs/icy_hill_tiny
+fail() { echo "icy_hill_run_test: $*"; exit 1; }
+rm -rf "$run"
+"$tcva" run "$config" --runs "$runs" > "$run.log" 2>&1 || { tail -30 "$run.log"; fail "tcva run failed"; }
+
+# both networks of every model, the 50 % sets, and every kind of drive
+for stage in collect train_trajectory_attention_seed1 train_lock_trajectory_attention_seed1 \
+             train_lock_self_attention_seed1_frac50 evaluate_lock_no_attention_seed1_test \
+             drive_never_lock_train drive_expert_lock_test_a drive_always_lock_test_a_ice0.3 \
+             drive_trajectory_attention_seed1_test_a drive_no_attention_seed1_frac50_train \
+             drive_self_attention_seed1_lock_expert_test_a drive_trajectory_attention_seed1_train_ice0.3 report; do
+  grep -q "stage $stage: done in" "$run.log" || fail "stage $stage did not run"
+done
+test -s "$run/models/lock_trajectory_attention_seed1/best/state.json" || fail "no lock network checkpoint"
+for net in trajectory_attention_seed1 lock_no_attention_seed1; do
+  grep -q 'history: 3' "$run/models/$net/best/state.json" || fail "$net has no history network"
+done
+test -d "$run/worlds/train_ice0.3" || fail "no friction-sweep world"
+
+# the report: table III in the paper's layout beside the paper's figures, the lock tables, the sweep, the maps
+md=$run/report.md
+grep -q '^## Closed loop on the hill — table III' "$md" || fail "report.md has no table III section"
+grep -q '^| world | no-attention | self-attention | trajectory attention |$' "$md" || fail "table III's header is not the three models"
+for row in '| train (100 % data) |' '| test (100 % data) |' '| train (50 % data) |' '| test (50 % data), paper | 28.3 ± 26.1 | 38.0 ± 29.7 | 58.3 ± 33.8 |' \
+           '| test (100 % data), paper | 1.43 ± 0.32 |' '| train | to the goal, never lock |' '| test | trajectory attention, lock expert |' \
+           '| test | self-attention, 50 % data |'; do
+  grep -qF "$row" "$md" || fail "report.md has no row starting '$row'"
+done
+grep -q '^| train | to the goal, expert lock | dirt [0-9.]*, ice [0-9.]* |' "$md" || fail "no lock use per terrain class"
+grep -q '^| world | driver | μ 0.15 | μ 0.3 |$' "$md" || fail "the friction sweep's table lacks the configured and swept mu"
+for f in plots/friction_sweep.svg drive/train/never_lock/paths.png drive/test_a/trajectory_attention_seed1/paths.png; do
+  test -s "$run/$f" || fail "the run wrote no $f"
+  grep -qF "($f)" "$md" || fail "report.md does not show $f"
+done
+grep -q '^### Percent of the route to the goal completed' "$run/headline.md" || fail "headline.md lacks table III"
+"$src/scripts/check_report.sh" "$run/report.html" || fail "report.html does not render"
+
+# shared starts: every driver met the same start poses on a world
+starts() { cut -d, -f2-5 "$1"; }
+ref=$run/drive/test_a/never_lock/episodes.csv
+for who in expert_lock no_attention_seed1 trajectory_attention_seed1_frac50 self_attention_seed1_lock_expert; do
+  cmp -s <(starts "$ref") <(starts "$run/drive/test_a/$who/episodes.csv") || fail "$who started elsewhere on test_a"
+done
+
+# a second run skips every stage
+"$tcva" run "$config" --runs "$runs" > "$run.second.log" 2>&1
+if grep -q 'done in' "$run.second.log"; then grep 'done in' "$run.second.log"; fail "a second run redid a stage"; fi
+echo ok
