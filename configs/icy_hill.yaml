@@ -138,10 +138,15 @@ experiment:
   references: [never_lock, always_lock, expert_lock]
   about: >-
     The paper's icy-hill experiment (IV-F): steer up a hill and lock the differentials where the ice needs it,
-    with a steering network (H = 16, eq. 12) and a lock network (H = 2, slip) planned in two stages. The
-    train hill trains the models and chooses every epoch; the three test hills are only ever measured.
+    with a steering network (H = 16, eq. 12) and a lock network (H = 2, slip), both with a history network over
+    the last 3 images, planned in two stages. The train hill trains the models and chooses every epoch; the three
+    test hills are only ever measured. At paper scale: the 190 m hills, 72,000 training samples, H = 16 and 2,
+    the 3-image history. Reduced to fit the 2-core machine, and marked so wherever it matters: one training seed,
+    8 epochs, the test set of fig. 9 from one test hill (72,000 samples of test_a; the paper: 36,000 from each),
+    CEM with N = 1024, and 20 closed-loop episodes of 60 s per hill (the paper: 90 on the train hill and 90 on
+    each test hill), so 20 train and 60 test episodes per model and data size.
 
 drive:
-  episodes: 90
+  episodes: 20           # per hill (the paper: 90; the 2-core machine's budget)
   seconds: 60
   frame_strips: 2

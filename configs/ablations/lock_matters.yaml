@@ -16,4 +16,5 @@ experiment:
     steering towards the goal, with the lock never, always or by the expert rule. Every hill is measured;
     nothing here is trained or tuned.
 drive:
+  episodes: 90           # reference drivers are cheap: the paper's 90 per hill
   frame_strips: 0
