@@ -113,7 +113,7 @@ lock_model:
 train:
   world: train
   test_world: test_a
-  epochs: 8
+  epochs: 6              # ~4 min an epoch per network with the 3-image history on 2 cores
   batch: 32
 
 plan:
@@ -142,7 +142,7 @@ experiment:
     the last 3 images, planned in two stages. The train hill trains the models and chooses every epoch; the three
     test hills are only ever measured. At paper scale: the 190 m hills, 72,000 training samples, H = 16 and 2,
     the 3-image history. Reduced to fit the 2-core machine, and marked so wherever it matters: one training seed,
-    8 epochs, the test set of fig. 9 from one test hill (72,000 samples of test_a; the paper: 36,000 from each),
+    6 epochs, the test set of fig. 9 from one test hill (72,000 samples of test_a; the paper: 36,000 from each),
     CEM with N = 1024, and 20 closed-loop episodes of 60 s per hill (the paper: 90 on the train hill and 90 on
     each test hill), so 20 train and 60 test episodes per model and data size.
 

@@ -198,9 +198,19 @@ nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const Run
   doc.table({"world", "policy", "episodes ended by", "distance [m]", "planner ms per step"}, end_rows);
 
   // top-down maps and first-person frame strips (the paper's fig. 7)
+  std::vector<DrivePictures> pictures;
+  for (const auto& d : who) pictures.push_back({d.who, d.label, d.model});
+  drive_pictures(doc, c, rf, pictures,
+                 "Top-down, every episode of a policy on one world (default CEM): the start (dot), the path, and a red cross "
+                 "where an event ended it. The class colours are the world preview's.");
+  return all;
+}
+
+void drive_pictures(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, const std::vector<DrivePictures>& who,
+                    const std::string& maps_text) {
+  const auto& ex = c.experiment;
   doc.heading(3, "Maps of the episodes");
-  doc.paragraph("Top-down, every episode of a policy on one world (default CEM): the start (dot), the path, and a red cross "
-                "where an event ended it. The class colours are the world preview's.");
+  doc.paragraph(maps_text);
   for (const auto& world : ex.drive_worlds)
     for (const auto& d : who) {
       const fs::path p = rf.drive(world, d.who) / "paths.png";
@@ -216,7 +226,6 @@ nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const Run
       const fs::path p = rf.drive(world, d.who) / "frames_000.png";
       if (d.model && fs::exists(p)) doc.image(fs::relative(p, rf.dir).string(), fmt::format("{} on the {} world", d.label, world));
     }
-  return all;
 }
 
 nlohmann::json tune_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {

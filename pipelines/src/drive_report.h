@@ -16,6 +16,14 @@ nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& config, cons
 // table II alone: return and percent completed, per world, default and tuned, beside the paper's
 void drive_tables(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run);
 
+// the maps of every drive (paths.png) and the models' first-person frame strips (fig. 7), per drive world
+struct DrivePictures {
+  std::string who, label;
+  bool model = false;  // frame strips are drawn for models only
+};
+void drive_pictures(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run, const std::vector<DrivePictures>& who,
+                    const std::string& maps_text);
+
 // each tuned model's NLopt trace and the parameters it chose
 nlohmann::json tune_section(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run);
 

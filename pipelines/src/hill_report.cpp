@@ -11,6 +11,7 @@
 #include <map>
 #include <set>
 
+#include "drive_report.h"
 #include "paper_figures.h"
 #include "tcva/files/files.h"
 #include "tcva/pipelines/csv.h"
@@ -328,14 +329,11 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunF
     }
   doc.table({"world", "driver", "episodes ended by", "planner ms per step"}, end_rows);
 
-  doc.heading(3, "Maps of the episodes");
-  doc.paragraph("Top-down, every episode of a driver on one world: the start (dot), the path coloured by the lock (orange "
-                "where locked), and a red cross where an event ended it.");
-  for (const auto& world : ex.drive_worlds)
-    for (const auto& d : everyone) {
-      const fs::path p = rf.drive(world, d.who) / "paths.png";
-      if (fs::exists(p)) doc.image(fs::relative(p, rf.dir).string(), fmt::format("{} on the {} world", d.label, world));
-    }
+  std::vector<DrivePictures> pictures;
+  for (const auto& d : everyone) pictures.push_back({d.who, d.label, d.model});
+  drive_pictures(doc, c, rf, pictures,
+                 "Top-down, every episode of a driver on one world: the start (dot), the path coloured by the lock (orange "
+                 "where locked), and a red cross where an event ended it.");
   return out;
 }
 
