@@ -133,6 +133,8 @@ void validate(const LoadedConfig& lc) {
       if (std::find(ex.drive_worlds.begin(), ex.drive_worlds.end(), w) == ex.drive_worlds.end())
         fail(lc, fmt::format("experiment.world_groups.{}.worlds.{}", g, k), "'" + w + "' is not one of experiment.drive_worlds");
     }
+  if (!ex.models_from.empty() && (!safe_name(ex.models_from) || ex.models_from == c.name))
+    fail(lc, "experiment.models_from", "'" + ex.models_from + "' must name another run (letters, digits, '-' or '_')");
   if (!ex.friction_sweep.values.empty() && ex.friction_sweep.terrain.empty())
     fail(lc, "experiment.friction_sweep.terrain", "friction_sweep.values is given but no terrain class");
   if (c.plan.lock == "two_stage" && !ex.models.empty()) {

@@ -251,7 +251,7 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
   doc.heading(2, "Worlds");
   std::vector<std::vector<std::string>> world_rows;
   const auto& ex = c.experiment;
-  const bool trains = !ex.models.empty();
+  const bool trains = !ex.models.empty() && ex.models_from.empty();
   for (const auto& w : c.worlds) {
     const bool collected = trains && (c.collect.worlds.empty() || std::find(c.collect.worlds.begin(), c.collect.worlds.end(), w.name) != c.collect.worlds.end());
     const bool driven = std::find(ex.drive_worlds.begin(), ex.drive_worlds.end(), w.name) != ex.drive_worlds.end();

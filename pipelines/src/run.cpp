@@ -214,7 +214,7 @@ void sweep_training_sets(const TcvaConfig& c, const RunFolder& rf, const std::st
 
 void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
   const TcvaConfig& c = lc.config;
-  const RunFolder rf(fs::path(runs_dir) / c.name);
+  const RunFolder rf = RunFolder::of(c, runs_dir);
   fs::create_directories(rf.dir);
   auto file_log = std::make_shared<spdlog::sinks::basic_file_sink_mt>((rf.dir / "run.log").string());
   spdlog::default_logger()->sinks().push_back(file_log);
@@ -240,8 +240,11 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
   std::string collect_key = world_key;
   for (const auto& w : c.worlds) collect_key += collect_config_hash(c, w.name);
   collect_key = files::digest(collect_key);
-  if (c.experiment.models.empty()) spdlog::info("no models to train: no data collected");
-  if (!c.experiment.models.empty()) stages.run("collect", collect_key, [&] {
+  // data only for models this run trains
+  const bool trains = !c.experiment.models.empty() && c.experiment.models_from.empty();
+  if (!trains) spdlog::info("no models to train here: no data collected");
+  if (!c.experiment.models_from.empty()) spdlog::info("driving the models of run '{}' ({})", c.experiment.models_from, rf.models_dir.string());
+  if (trains) stages.run("collect", collect_key, [&] {
     CollectOptions o;
     o.out_dir = rf.data().string();
     o.workers = c.threads;
@@ -249,23 +252,23 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
     spdlog::info("collect: {} samples in {} new shards ({} already complete), {:.1f} s", r.samples_written, r.shards_written,
                  r.shards_skipped, r.seconds);
   });
-  if (!c.experiment.models.empty()) stages.run("inspect", collect_key, [&] {
+  if (trains) stages.run("inspect", collect_key, [&] {
     for (const auto& w : worlds)
       if (fs::exists(rf.data(w.name) / "manifest.json")) inspect_dataset(rf.data(w.name).string(), InspectOptions{});
   });
 
-  train_and_evaluate(c, rf, collect_key, stages);
+  if (trains) train_and_evaluate(c, rf, collect_key, stages);
   // the smaller training sets first when some of them drive (table III), else after the drives (table II sooner)
   const bool sweep_drives = !c.experiment.drive_fractions.empty();
-  if (sweep_drives) sweep_training_sets(c, rf, collect_key, stages);
+  if (trains && sweep_drives) sweep_training_sets(c, rf, collect_key, stages);
   run_drive_stages(lc, rf, worlds, world_key, stages);
-  if (!sweep_drives) sweep_training_sets(c, rf, collect_key, stages);
+  if (trains && !sweep_drives) sweep_training_sets(c, rf, collect_key, stages);
   stages.run("report", files::digest(stages.history() + dump(c) + build::kVersion), [&] { write_experiment_report(lc, rf); });
 }
 
 void report(const LoadedConfig& lc, const std::string& runs_dir) {
   const TcvaConfig& c = lc.config;
-  const RunFolder rf(fs::path(runs_dir) / c.name);
+  const RunFolder rf = RunFolder::of(c, runs_dir);
   if (!fs::exists(rf.worlds())) throw std::invalid_argument("no run folder with worlds at " + rf.dir.string() + " (tcva run first)");
   // fig. 5 as soon as the first seed's models exist (tcva run draws it after the last seed)
   const auto& ex = c.experiment;

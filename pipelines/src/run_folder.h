@@ -14,7 +14,14 @@ namespace tcva::pipelines {
 
 struct RunFolder {
   std::filesystem::path dir;
-  explicit RunFolder(std::filesystem::path d) : dir(std::move(d)) {}
+  std::filesystem::path models_dir;  // models/, or another run's (experiment.models_from: drive its models, train none)
+  explicit RunFolder(std::filesystem::path d) : dir(std::move(d)), models_dir(dir / "models") {}
+  // the run folder of a config under `runs`
+  static RunFolder of(const TcvaConfig& c, const std::filesystem::path& runs) {
+    RunFolder rf(runs / c.name);
+    if (!c.experiment.models_from.empty()) rf.models_dir = runs / c.experiment.models_from / "models";
+    return rf;
+  }
   std::filesystem::path worlds() const { return dir / "worlds"; }
   std::filesystem::path data() const { return dir / "data"; }
   std::filesystem::path data(const std::string& world) const { return dir / "data" / world; }
@@ -22,7 +29,7 @@ struct RunFolder {
   // (a smaller training set of fig. 6: models/<type>_seed<s>_frac<percent>/)
   // (plan.lock two_stage: its lock network beside it, models/lock_<type>_seed<s>[_frac<percent>]/)
   std::filesystem::path model(const std::string& type, std::uint64_t seed, double fraction = 1.0, bool lock = false) const {
-    return dir / "models" / ((lock ? "lock_" : "") + model_name(type, seed, fraction));
+    return models_dir / ((lock ? "lock_" : "") + model_name(type, seed, fraction));
   }
   static std::string model_name(const std::string& type, std::uint64_t seed, double fraction) {
     if (fraction >= 1.0) return fmt::format("{}_seed{}", type, seed);

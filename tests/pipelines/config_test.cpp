@@ -31,6 +31,19 @@ std::string error_of(const std::string& path, const std::vector<std::string>& ov
   return "no error";
 }
 
+// every ablation includes the hill config and loads alone
+TEST(Config, EveryAblationConfigLoads) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(kSource + "/configs/ablations")) {
+    if (e.path().extension() != ".yaml") continue;
+    const LoadedConfig lc = load_config(e.path().string());
+    EXPECT_GT(lc.layers.size(), 1u) << e.path() << " includes nothing";
+    EXPECT_EQ(lc.config.worlds.size(), 4u) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 8);
+}
+
 TEST(Config, ShippedConfigsLoadAndResolve) {
   for (const char* f : {"configs/quickstart.yaml", "configs/toy_swap.yaml", "configs/offroad.yaml", "configs/offroad_tiny.yaml",
                         "configs/icy_hill.yaml", "tests/pipelines/data/tiny.yaml"}) {

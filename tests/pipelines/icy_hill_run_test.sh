@@ -6,7 +6,7 @@
 # report with table III; shared starts across drivers; a second run skips all.
 set -euo pipefail
 tcva=$1; src=$2; runs=$3
-config=$src/configs/icy_hill_tiny.yaml
+config=$(cd "$src" && pwd)/configs/icy_hill_tiny.yaml
 run=$runs/icy_hill_tiny
 fail() { echo "icy_hill_run_test: $*"; exit 1; }
 rm -rf "$run"
@@ -50,6 +50,16 @@ ref=$run/drive/test_a/never_lock/episodes.csv
 for who in expert_lock no_attention_seed1 trajectory_attention_seed1_frac50 self_attention_seed1_lock_expert; do
   cmp -s <(starts "$ref") <(starts "$run/drive/test_a/$who/episodes.csv") || fail "$who started elsewhere on test_a"
 done
+
+# a re-drive ablation (experiment.models_from) drives the first run's models and trains nothing
+abl=$runs/icy_hill_tiny_redrive.yaml
+printf 'include: %s\nname: icy_hill_tiny_redrive\nexperiment:\n  models_from: icy_hill_tiny\n  drive_fractions: []\n  model_locks: [off]\n  references: []\n  friction_sweep: {values: []}\n' "$config" > "$abl"
+rm -rf "$runs/icy_hill_tiny_redrive"
+"$tcva" run "$abl" --runs "$runs" > "$run.redrive.log" 2>&1 || { tail -20 "$run.redrive.log"; fail "the re-drive run failed"; }
+if grep -q 'stage \(collect\|train_\)' "$run.redrive.log"; then fail "the re-drive run collected or trained"; fi
+grep -q "stage drive_trajectory_attention_seed1_lock_off_test_a: done in" "$run.redrive.log" || fail "the re-drive run did not drive"
+grep -q "\"checkpoint\": \"$run/models/trajectory_attention_seed1/best\"" "$runs/icy_hill_tiny_redrive/drive/test_a/trajectory_attention_seed1_lock_off/summary.json" \
+  || fail "the re-drive run drove other models than the first run's"
 
 # a second run skips every stage
 "$tcva" run "$config" --runs "$runs" > "$run.second.log" 2>&1

@@ -105,6 +105,7 @@ struct ExperimentConfig {
   std::vector<std::string> model_locks{"policy"};  // each model drives once per drive.lock rule (the lock-policy ablation)
   std::vector<WorldGroup> world_groups;      // drive tables' rows pooling worlds (empty: a row per drive world)
   FrictionSweep friction_sweep;
+  std::string models_from;  // another run's name: drive its trained models, collect and train nothing (re-drive ablations)
   template <class V>
   void visit(V& v) {
     v("models", models, "model types to train and compare (empty: no training)",
@@ -130,6 +131,8 @@ struct ExperimentConfig {
       "lock network), off, on, or the expert rule", schema::Spec().one_of({"policy", "off", "on", "expert"}));
     v("world_groups", world_groups, "rows of the drive tables that pool several drive worlds' episodes (empty: one row per world)");
     v("friction_sweep", friction_sweep, "ablation: drive every world again with one class's friction at each value");
+    v("models_from", models_from, "drive the trained models of this other run (runs/<models_from>/models/) and train "
+      "none: an ablation that only re-drives (empty: this run trains its own)");
   }
 };
 
