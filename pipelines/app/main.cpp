@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "tcva/pipelines/config.h"
+#include "tcva/plan/planner.h"
 #include "tcva/dataset/dataset.h"
 #include "tcva/pipelines/collect.h"
 #include "tcva/pipelines/drive.h"
@@ -123,7 +124,7 @@ int main(int argc, char** argv) {
   auto* eval_cmd = app.add_subcommand("evaluate", "the paper's metrics and baselines for a checkpoint on a dataset");
   eval_cmd->add_option("CONFIG", config_path, "YAML config")->required();
   eval_cmd->add_option("--checkpoint", checkpoint, "checkpoint folder (e.g. .../best)")->required();
-  eval_cmd->add_option("--data", eval_data, "dataset folder")->required();
+  eval_cmd->add_option("--data", eval_data, "dataset folder (default: runs/<name>/data/<train.test_world>, else <train.world>)");
   eval_cmd->add_option("--out", eval_out, "where evaluation.json and .csv go (default: the checkpoint's folder)");
   std::string eval_subset = "all";
   eval_cmd->add_option("--subset", eval_subset, "samples: all, or the checkpoint's own train or validation split")
@@ -166,6 +167,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--runs", runs_dir, "parent folder of run folders");
   drive_cmd->add_option("--runs", runs_dir, "parent folder of run folders (for the default world and output)");
   tune_cmd->add_option("--runs", runs_dir, "parent folder of run folders (for the default world and output)");
+  eval_cmd->add_option("--runs", runs_dir, "parent folder of run folders (for the default dataset)");
   train_cmd->add_option("--runs", runs_dir, "parent folder of run folders (for the default data and output)");
   run_cmd->add_flag("--force", force, "redo stages that are up to date");
   auto* report_cmd = app.add_subcommand("report", "write report.md and report.html from what a run folder holds now");
@@ -257,7 +259,11 @@ int main(int argc, char** argv) {
       spdlog::info("train: {} epochs, best validation loss {:.4f} at epoch {} -> {}/best", r.epochs_done, r.best_validation_loss,
                    r.best_epoch, o.out_dir);
     } else if (eval_cmd->parsed()) {
-      pipelines::load_config(config_path, overrides);
+      // the config (with --set) gives the default dataset and the threads
+      const auto cfg = pipelines::load_config(config_path, overrides).config;
+      if (eval_data.empty())
+        eval_data = (std::filesystem::path(runs_dir) / cfg.name / "data" / (cfg.train.test_world.empty() ? cfg.train.world : cfg.train.test_world)).string();
+      if (cfg.train.threads > 0) plan::set_torch_threads(cfg.train.threads);
       const std::string out = eval_out.empty() ? checkpoint : eval_out;
       const learn::Subset subset = eval_subset == "train"        ? learn::Subset::train
                                    : eval_subset == "validation" ? learn::Subset::validation

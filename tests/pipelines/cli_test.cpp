@@ -79,6 +79,15 @@ TEST_F(Cli, RunWritesARunFolderAndResumesBySkippingFinishedStages) {
                         "worlds/test/preview.png", "data/train/manifest.json", "data/test/shard_00000.h5",
                         "data/test/contact_sheet.png", "data/train/inspect.json"})
     EXPECT_TRUE(fs::exists(dir_ / "tiny" / f)) << f;
+  // tcva evaluate takes its default dataset from the config, and --set changes it
+  const std::string ckpt = (dir_ / "tiny" / "models" / "trajectory_attention_seed1" / "best").string();
+  r = tcva("evaluate " + kTiny + " --runs " + dir_.string() + " --checkpoint " + ckpt + " --overlays 0 --out " + (dir_ / "eval_test").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"data\": \"" + (dir_ / "tiny" / "data" / "test").string() + "\""), std::string::npos) << r.output;
+  r = tcva("evaluate " + kTiny + " --runs " + dir_.string() + " --checkpoint " + ckpt + " --overlays 0 --set train.test_world=train --out " +
+           (dir_ / "eval_train").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"data\": \"" + (dir_ / "tiny" / "data" / "train").string() + "\""), std::string::npos) << r.output;
   r = tcva("run " + kTiny + " --runs " + dir_.string());
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("stage worldgen: up to date, skipped"), std::string::npos) << r.output;
