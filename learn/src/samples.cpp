@@ -66,8 +66,7 @@ SampleSet build_samples(const dataset::Dataset& data, const ModelConfig& model, 
         s.frame.push_back(first_frame + t);
         s.terrain_now.push_back(e.terrain_now[t]);
         s.scenery_now.push_back(e.scenery_class[t]);
-        const double yaw = e.pose[t * 6 + 5], c = std::cos(yaw), sn = std::sin(yaw);
-        const double x0 = e.pose[t * 6], y0 = e.pose[t * 6 + 1];
+        const double yaw = e.pose[t * 6 + 5], x0 = e.pose[t * 6], y0 = e.pose[t * 6 + 1];
         // the history network's frames before t and where the vehicle is now in each
         for (int j = 0; j < P; ++j) {
           const int k = std::max(0, t - P + j);
@@ -91,9 +90,9 @@ SampleSet build_samples(const dataset::Dataset& data, const ModelConfig& model, 
             s.actions.push_back(rng.bernoulli(0.5) ? 1.f : 0.f);
           }
           // where the vehicle is after step k, in the robot frame at t
-          const double dx = e.pose_after[kk * 6] - x0, dy = e.pose_after[kk * 6 + 1] - y0;
-          s.positions.push_back(static_cast<float>(c * dx + sn * dy));
-          s.positions.push_back(static_cast<float>(-sn * dx + c * dy));
+          const auto xy = in_robot_frame(x0, y0, yaw, e.pose_after[kk * 6], e.pose_after[kk * 6 + 1]);
+          s.positions.push_back(static_cast<float>(xy[0]));
+          s.positions.push_back(static_cast<float>(xy[1]));
           for (std::size_t v = 0; v < s.events.size(); ++v) {
             float out[2] = {0, 0};
             label_at(e, s.events[v], kk, t, out);

@@ -334,10 +334,7 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
       in.width = obs.image->width;
       in.throttle = throttle_command(c.collect.exploration.throttle, obs.speed, c.vehicle.no_load_speed);
       in.lock_now = lock_now;
-      if (goal) {
-        const double dx = goal->x - obs.pose.x, dy = goal->y - obs.pose.y, cy = std::cos(obs.pose.yaw), sy = std::sin(obs.pose.yaw);
-        in.goal = std::array<double, 2>{cy * dx + sy * dy, -sy * dx + cy * dy};
-      }
+      if (goal) in.goal = learn::in_robot_frame(obs.pose.x, obs.pose.y, obs.pose.yaw, goal->x, goal->y);
       in.want_paths = strip && obs.step % dc.strip_every == 0;
       // the history network's input: the frames of steps t-P .. t-1 (clamped at the start, as in training)
       if (const int P = planner->history(); P > 0) {

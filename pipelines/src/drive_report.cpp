@@ -35,8 +35,7 @@ std::vector<Driver> drivers(const TcvaConfig& c, std::uint64_t seed) {
 }
 
 std::string mean_pm(const nlohmann::json& stat, int digits = 1) {
-  return stat.at("n").get<int>() > 1 ? fmt::format("{:.{}f} ± {:.{}f}", stat.at("mean").get<double>(), digits, stat.at("std").get<double>(), digits)
-                                     : fmt::format("{:.{}f}", stat.at("mean").get<double>(), digits);
+  return format_mean_sd({stat.at("mean").get<double>(), stat.at("std").get<double>(), stat.at("n").get<std::size_t>()}, digits);
 }
 
 std::string drive_key(const Driver& d, bool tuned) { return d.who + (tuned ? "_tuned" : ""); }
@@ -216,6 +215,7 @@ void drive_pictures(ReportDocument& doc, const TcvaConfig& c, const RunFolder& r
       const fs::path p = rf.drive(world, d.who) / "paths.png";
       if (fs::exists(p)) doc.image(fs::relative(p, rf.dir).string(), fmt::format("{} on the {} world", d.label, world));
     }
+  if (std::none_of(who.begin(), who.end(), [](const DrivePictures& d) { return d.model; })) return;  // strips are the models'
   doc.heading(3, "Frame strips (fig. 7)");
   doc.paragraph("The first episode of each model, a frame every " + std::to_string(c.drive.strip_every) +
                 " control steps: the camera image with the best planned rollouts projected into it (green: the chosen one; "

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "drive_report.h"
@@ -82,26 +83,38 @@ std::vector<Driver> all_drivers(const TcvaConfig& c) {
   return everyone;
 }
 
-// a drive's episodes.csv values of one column, pooled over worlds (empty when none has run)
-std::vector<double> pooled(const RunFolder& rf, const std::vector<std::string>& worlds, const std::string& who,
-                           const std::string& column) {
-  std::vector<double> v;
-  for (const auto& w : worlds) {
-    const fs::path csv = rf.drive(w, who) / "episodes.csv";
-    if (!fs::exists(csv)) continue;
-    const CsvTable t = read_csv_table(csv.string());
-    const int k = t.column(column);
-    if (k < 0) throw std::runtime_error(csv.string() + " has no " + column + " column");
-    for (const auto& cells : t.rows) v.push_back(cells.at(static_cast<std::size_t>(k)).empty() ? 0.0 : std::stod(cells.at(static_cast<std::size_t>(k))));
+// every drive's episodes.csv, each read once however many cells it fills
+class Episodes {
+ public:
+  explicit Episodes(const RunFolder& rf) : rf_(rf) {}
+  // one column's values pooled over worlds (empty when none of them has run)
+  std::vector<double> pooled(const std::vector<std::string>& worlds, const std::string& who, const std::string& column) {
+    std::vector<double> v;
+    for (const auto& w : worlds) {
+      const CsvTable* t = table(rf_.drive(w, who) / "episodes.csv");
+      if (!t) continue;
+      const int k = t->column(column);
+      if (k < 0) throw std::runtime_error((rf_.drive(w, who) / "episodes.csv").string() + " has no " + column + " column");
+      for (const auto& cells : t->rows) {
+        const std::string& x = cells.at(static_cast<std::size_t>(k));
+        v.push_back(x.empty() ? 0.0 : std::stod(x));
+      }
+    }
+    return v;
   }
-  return v;
-}
 
-std::string cell(const std::vector<double>& v, int digits) {
-  if (v.empty()) return "–";
-  const MeanSd m = mean_sd(v);
-  return v.size() > 1 ? fmt::format("{:.{}f} ± {:.{}f}", m.mean, digits, m.sd, digits) : fmt::format("{:.{}f}", m.mean, digits);
-}
+ private:
+  const CsvTable* table(const fs::path& csv) {
+    auto it = tables_.find(csv.string());
+    if (it == tables_.end())
+      it = tables_.emplace(csv.string(), fs::exists(csv) ? std::optional<CsvTable>(read_csv_table(csv.string())) : std::nullopt).first;
+    return it->second ? &*it->second : nullptr;
+  }
+  const RunFolder& rf_;
+  std::map<std::string, std::optional<CsvTable>> tables_;
+};
+
+std::string cell(const std::vector<double>& v, int digits) { return v.empty() ? "–" : format_mean_sd(mean_sd(v), digits); }
 
 // steps, locked steps and slip steps per terrain class, pooled over worlds from the drives' summaries
 struct TerrainUse {
@@ -126,7 +139,7 @@ std::map<std::string, TerrainUse> terrain_use(const RunFolder& rf, const std::ve
 }
 
 // the lock: does it matter (the reference drivers), and what it does for everyone
-void lock_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+void lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes) {
   const std::vector<Row> rows = rows_of(c);
   const std::vector<Driver> everyone = all_drivers(c);
   doc.heading(3, "The differential lock: route, use and slip");
@@ -137,17 +150,17 @@ void lock_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
   std::vector<std::vector<std::string>> lock_rows;
   for (const auto& row : rows)
     for (const auto& d : everyone) {
-      const std::vector<double> route = pooled(rf, row.worlds, d.who, "route_percent");
+      const std::vector<double> route = episodes.pooled(row.worlds, d.who, "route_percent");
       if (route.empty()) continue;
-      lock_rows.push_back({row.name, d.label, cell(route, 1), cell(pooled(rf, row.worlds, d.who, "rate_to_goal"), 2),
-                           cell(pooled(rf, row.worlds, d.who, "lock_usage"), 2), cell(pooled(rf, row.worlds, d.who, "slips_per_100m"), 0)});
+      lock_rows.push_back({row.name, d.label, cell(route, 1), cell(episodes.pooled(row.worlds, d.who, "rate_to_goal"), 2),
+                           cell(episodes.pooled(row.worlds, d.who, "lock_usage"), 2), cell(episodes.pooled(row.worlds, d.who, "slips_per_100m"), 0)});
     }
   doc.table({"world", "driver", "route [%]", "rate to goal [m/s]", "lock use", "slips per 100 m"}, lock_rows);
 
 }
 
 // the friction ablation: route versus mu, a curve per driver (into *out when given)
-void friction_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, nlohmann::json* out) {
+void friction_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, Episodes& episodes, nlohmann::json* out) {
   const auto& ex = c.experiment;
   const std::vector<Row> rows = rows_of(c);
   const std::vector<Driver> everyone = all_drivers(c);
@@ -166,11 +179,11 @@ void friction_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder& r
         std::map<double, std::vector<double>> by_mu;
         // the worlds as configured, at their own mu (one value for the row: the first world's)
         const double base_mu = configured_friction(c, row.worlds.front(), sweep.terrain);
-        if (std::vector<double> v = pooled(rf, row.worlds, d.who, "route_percent"); !v.empty()) by_mu[base_mu] = v;
+        if (std::vector<double> v = episodes.pooled(row.worlds, d.who, "route_percent"); !v.empty()) by_mu[base_mu] = v;
         for (double mu : sweep.values) {
           std::vector<std::string> worlds;
           for (const auto& w : row.worlds) worlds.push_back(friction_world(w, sweep.terrain, mu));
-          std::vector<double> v = pooled(rf, worlds, d.who, "route_percent");
+          std::vector<double> v = episodes.pooled(worlds, d.who, "route_percent");
           if (!v.empty()) by_mu[mu] = v;
         }
         if (by_mu.empty()) continue;
@@ -202,17 +215,9 @@ void friction_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder& r
 
 }
 
-}  // namespace
-
-void hill_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+// table III: route and rate to goal per row of worlds and share of the data, beside the paper's
+void table_iii(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes) {
   const auto& ex = c.experiment;
-  if (ex.drive_worlds.empty()) return;
-  if (ex.models.empty()) {
-    // no models: the reference drivers' tables are the result
-    lock_table(doc, c, rf);
-    friction_table(doc, c, rf, nullptr);
-    return;
-  }
   const std::vector<Row> rows = rows_of(c);
   std::vector<double> shares{1.0};
   shares.insert(shares.end(), ex.drive_fractions.begin(), ex.drive_fractions.end());
@@ -235,7 +240,7 @@ void hill_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) 
         std::vector<std::vector<double>> values;
         double best = -1e300;
         for (const auto& d : model_drivers(c, share, ex.model_locks.front())) {
-          values.push_back(pooled(rf, row.worlds, d.who, m.key));
+          values.push_back(episodes.pooled(row.worlds, d.who, m.key));
           if (!values.back().empty()) best = std::max(best, mean_sd(values.back()).mean);
         }
         bool any = false;
@@ -257,23 +262,42 @@ void hill_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) 
   }
 }
 
+// table III, or without models the reference drivers' tables, which are then the result
+void headline_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, Episodes& episodes) {
+  if (!c.experiment.models.empty()) {
+    table_iii(doc, c, episodes);
+    return;
+  }
+  lock_table(doc, c, episodes);
+  friction_table(doc, c, rf, episodes, nullptr);
+}
+
+}  // namespace
+
+void hill_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+  if (c.experiment.drive_worlds.empty()) return;
+  Episodes episodes(rf);
+  headline_tables(doc, c, rf, episodes);
+}
+
 nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
   const auto& ex = c.experiment;
   if (ex.drive_worlds.empty()) return nullptr;
+  Episodes episodes(rf);
   const std::vector<Row> rows = rows_of(c);
   const std::vector<Driver> everyone = all_drivers(c);
   nlohmann::json out;
   for (const auto& row : rows)
     for (const auto& d : everyone)
       for (const char* key : {"route_percent", "rate_to_goal", "lock_usage", "slips_per_100m"}) {
-        const std::vector<double> v = pooled(rf, row.worlds, d.who, key);
+        const std::vector<double> v = episodes.pooled(row.worlds, d.who, key);
         if (!v.empty()) out[row.name][d.who][key] = {{"mean", mean_sd(v).mean}, {"std", mean_sd(v).sd}, {"n", v.size()}};
       }
   if (out.is_null()) return nullptr;
 
-  const int episodes = static_cast<int>(episode_seeds(c.drive).size());
+  const int per_world = static_cast<int>(episode_seeds(c.drive).size());
   const PaperDriveTable* paper = ex.paper.empty() ? nullptr : paper_drive_table(ex.paper);
-  doc.heading(2, fmt::format("Closed loop on the hill{} ({} episodes of {:g} s per world)", paper ? " — table III" : "", episodes,
+  doc.heading(2, fmt::format("Closed loop on the hill{} ({} episodes of {:g} s per world)", paper ? " — table III" : "", per_world,
                              c.drive.seconds));
   std::string row_text;
   for (const auto& r : rows) {
@@ -286,16 +310,16 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunF
       "(start poses and all randomness come from the episode seed alone). A row pools its worlds' episodes ({}). "
       "*Route* is the share of the start's distance to the goal that was covered when the episode ended (100 % at the "
       "goal); *rate to goal* that distance gained per second.{} Mean ± σ over episodes.",
-      episodes, row_text,
+      per_world, row_text,
       ex.models.empty() ? std::string()
                         : fmt::format(" The planner: CEM with N = {} and {} iterations over the steering network's reward "
                                       "(eq. 12), lock {}; best model per row in bold.",
                                       c.plan.cem.samples, c.plan.cem.iterations,
                                       c.plan.lock == "two_stage" ? "planned by the lock network over H = 2 given the planned steering (two-stage)"
                                                                  : "'" + c.plan.lock + "'")));
-  hill_tables(doc, c, rf);
+  headline_tables(doc, c, rf, episodes);
 
-  if (!ex.models.empty()) lock_table(doc, c, rf);  // else hill_tables showed it
+  if (!ex.models.empty()) lock_table(doc, c, episodes);  // else headline_tables showed it
   doc.heading(3, "Lock use and slip per terrain class (pooled steps)");
   std::vector<std::vector<std::string>> terrain_rows;
   for (const auto& row : rows)
@@ -313,7 +337,7 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunF
     }
   doc.table({"world", "driver", "share of steps locked, per class under the chassis", "share of steps slipping"}, terrain_rows);
 
-  if (!ex.models.empty()) friction_table(doc, c, rf, &out);  // else hill_tables showed it
+  if (!ex.models.empty()) friction_table(doc, c, rf, episodes, &out);  // else headline_tables showed it
 
   // how the episodes ended
   doc.heading(3, "How the episodes ended");
@@ -325,7 +349,7 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunF
       const nlohmann::json s = nlohmann::json::parse(files::read(f.string()));
       std::string ends;
       for (auto& [name, n] : s.at("ends").items()) ends += fmt::format("{}{} {}", ends.empty() ? "" : ", ", name, n.get<int>());
-      end_rows.push_back({world, d.label, ends, s.contains("plan_ms") ? cell({s["plan_ms"]["mean"].get<double>()}, 1) : ""});
+      end_rows.push_back({world, d.label, ends, s.contains("plan_ms") ? fmt::format("{:.1f}", s["plan_ms"]["mean"].get<double>()) : ""});
     }
   doc.table({"world", "driver", "episodes ended by", "planner ms per step"}, end_rows);
 

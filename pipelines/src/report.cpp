@@ -144,6 +144,10 @@ std::string ReportDocument::html(const std::string& dir, const std::string& titl
   return h + "</body></html>\n";
 }
 
+std::string format_mean_sd(const MeanSd& m, int digits) {
+  return m.n > 1 ? fmt::format("{:.{}f} ± {:.{}f}", m.mean, digits, m.sd, digits) : fmt::format("{:.{}f}", m.mean, digits);
+}
+
 MeanSd mean_sd(const std::vector<double>& v) {
   MeanSd r;
   r.n = v.size();

@@ -88,10 +88,12 @@ void write_fig5(const TcvaConfig& c, const RunFolder& rf, const std::vector<Labe
                                 (rf.overlays() / "test.png").string());
 }
 
-// the friction sweep's copies of the drive worlds, written beside the others
-// (worlds/<world>_<terrain><mu>/, rewritten every run: they follow from the
-// generated worlds) and added to the run's worlds
-void add_friction_worlds(const TcvaConfig& c, const RunFolder& rf, std::vector<NamedWorld>& worlds) {
+// the friction sweep's copies of the drive worlds, added to the run's worlds
+// (built in memory, cheap) and written beside the others by a stamped stage
+// (worlds/<world>_<terrain><mu>/, for the record and for comparison)
+void add_friction_worlds(const TcvaConfig& c, const RunFolder& rf, const std::string& world_key, Stages& stages,
+                         std::vector<NamedWorld>& worlds) {
+  const std::size_t first = worlds.size();
   const FrictionSweep& sweep = c.experiment.friction_sweep;
   for (const auto& name : c.experiment.drive_worlds)
     for (double mu : sweep.values) {
@@ -99,10 +101,12 @@ void add_friction_worlds(const TcvaConfig& c, const RunFolder& rf, std::vector<N
       for (const auto& w : worlds)
         if (w.name == name) base = &w.world;
       const std::string variant = friction_world(name, sweep.terrain, mu);
-      worldgen::World w = with_friction(*base, sweep.terrain, mu, c.name + "/" + variant);
-      worldgen::save_world(w, (rf.worlds() / variant).string());
-      worlds.push_back({variant, std::move(w)});
+      worlds.push_back({variant, with_friction(*base, sweep.terrain, mu, c.name + "/" + variant)});
     }
+  if (worlds.size() == first) return;
+  stages.run("friction_worlds", files::digest(world_key + schema::to_yaml_string(sweep)), [&] {
+    for (std::size_t k = first; k < worlds.size(); ++k) worldgen::save_world(worlds[k].world, (rf.worlds() / worlds[k].name).string());
+  });
 }
 
 // trains one model of one seed on a share of the training split, then
@@ -234,7 +238,7 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
   stages.run("worldgen", world_key, [&] { write_worlds(c, rf.worlds().string()); });
   std::vector<NamedWorld> worlds;
   for (const auto& w : c.worlds) worlds.push_back({w.name, worldgen::load_world((rf.worlds() / w.name).string())});
-  add_friction_worlds(c, rf, worlds);
+  add_friction_worlds(c, rf, world_key, stages, worlds);
 
   // labelled trajectories in every world (collect resumes shard by shard by itself)
   std::string collect_key = world_key;

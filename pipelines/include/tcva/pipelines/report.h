@@ -51,5 +51,7 @@ struct MeanSd {
   std::size_t n = 0;
 };
 MeanSd mean_sd(const std::vector<double>& values);
+// "m ± s" with `digits` decimals, "m" alone for a single value
+std::string format_mean_sd(const MeanSd& m, int digits);
 
 }  // namespace tcva::pipelines
