@@ -113,11 +113,12 @@ lock_model:
 train:
   world: train
   test_world: test_a
-  epochs: 6              # ~4 min an epoch per network with the 3-image history on 2 cores
+  epochs: 3              # ~5 min an epoch per network with the 3-image history on 2 cores (validation loss
+                         # still falls slowly after 3: no-attention 3.39 at epoch 3, 3.28 at epoch 6)
   batch: 32
 
 plan:
-  cem: {samples: 1024, iterations: 2, elite_fraction: 0.05, init_std: 0.5}
+  cem: {samples: 256, iterations: 2, elite_fraction: 0.05, init_std: 0.5}   # N = 256: the drive budget of one session
   # eq. 12: predicted progress towards the goal weighted by no-collision, minus collision (stuck counts as one)
   rewards: [{term: hill, event: delta_position, hazards: [collision, stuck]}]
   lock: two_stage    # steering first, then the lock network over H = 2 given the planned steering
@@ -130,6 +131,7 @@ experiment:
   fractions: [0.5]
   fraction_seeds: [1]
   drive_fractions: [0.5]   # table III: the planners of 50 % of the data drive too
+  lock_networks: shared    # one lock network (no-attention, all the data) for every planner: a third of the training
   drive_worlds: [train, test_a, test_b, test_c]
   drive_seeds: [1]
   world_groups:
@@ -141,12 +143,13 @@ experiment:
     with a steering network (H = 16, eq. 12) and a lock network (H = 2, slip), both with a history network over
     the last 3 images, planned in two stages. The train hill trains the models and chooses every epoch; the three
     test hills are only ever measured. At paper scale: the 190 m hills, 72,000 training samples, H = 16 and 2,
-    the 3-image history. Reduced to fit the 2-core machine, and marked so wherever it matters: one training seed,
-    6 epochs, the test set of fig. 9 from one test hill (72,000 samples of test_a; the paper: 36,000 from each),
-    CEM with N = 1024, and 20 closed-loop episodes of 60 s per hill (the paper: 90 on the train hill and 90 on
-    each test hill), so 20 train and 60 test episodes per model and data size.
+    the 3-image history. Reduced to fit one session on the 2-core machine, and marked so wherever it matters:
+    one training seed, 3 epochs, one lock network (no-attention, trained on all the data) shared by all six
+    planners (the paper: one per model), the test set of fig. 9 from one test hill (72,000 samples of test_a; the
+    paper: 36,000 from each), CEM with N = 256, and 8 closed-loop episodes of 60 s per hill (the paper: 90 on the
+    train hill and 90 on each test hill), so 8 train and 24 test episodes per model and data size.
 
 drive:
-  episodes: 20           # per hill (the paper: 90; the 2-core machine's budget)
+  episodes: 8            # per hill (the paper: 90; the 2-core machine's budget)
   seconds: 60
   frame_strips: 2

@@ -23,6 +23,7 @@ experiment:
     - {name: train, worlds: [train]}
     - {name: test, worlds: [test_a]}
   model_locks: [policy, expert]
+  lock_networks: each      # the paper's lock network per model (icy_hill.yaml shares one; tested too)
   friction_sweep: {terrain: ice, values: [0.3]}
 drive:
   episodes: 2

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -151,6 +152,20 @@ TcvaModel make_model(const ModelConfig& mc, const SampleSet& s, std::uint64_t se
   return TcvaModel(mc, s.events, CameraGeometry::from(s.camera_K, s.camera_T_robot_camera, s.height, s.width, 8, mc.ground_z));
 }
 
+// a non-finite loss or gradient: stop before the step, naming where and which
+// term, so that the epoch's checkpoint is never written from a broken model
+[[noreturn]] void diverged(const std::string& what, const Loss& l, const std::vector<EventInfo>& events, int epoch, std::size_t step,
+                           const fs::path& out) {
+  std::string terms;
+  for (std::size_t k = 0; k < events.size() && k < l.events.size(); ++k)
+    terms += fmt::format("{}{} {}", terms.empty() ? "" : ", ", events[k].name, l.events[k].item<double>());
+  if (l.attention.defined()) terms += fmt::format(", attention {}", l.attention.item<double>());
+  const std::string kept = epoch > 1 ? fmt::format("the last good checkpoint is {}", (out / "checkpoints" / fmt::format("epoch_{:04d}", epoch - 1)).string())
+                                      : std::string("no checkpoint was written");
+  throw TrainingDiverged(fmt::format("train {}: {} at epoch {}, step {} (loss terms: {}); stopped before the step, {}", out.string(), what,
+                                     epoch, step, terms, kept));
+}
+
 std::string metrics_header(const std::vector<EventInfo>& ev, bool test) {
   std::string h = "epoch,train_loss,validation_loss,validation_attention_loss";
   for (const auto& e : ev) h += ",validation_" + e.name + "_loss";
@@ -198,6 +213,15 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     if (name.rfind("epoch_", 0) == 0 && fs::exists(e.path() / "state.json") && name.find(".tmp") == std::string::npos)
       last = std::max(last, std::stoi(name.substr(6)));
   }
+  // a run shortened below its checkpoints: its first epochs are the same, so
+  // the model is the checkpoint at train.epochs, with best/ and metrics as they were then
+  const bool shortened = last > tc.epochs;
+  if (shortened) {
+    last = tc.epochs;
+    if (!fs::exists(ckpts / fmt::format("epoch_{:04d}", last) / "state.json"))
+      throw std::invalid_argument(fmt::format("{}: train.epochs {} is below the checkpoints' epochs, and checkpoint epoch_{:04d} is missing",
+                                              ckpts.string(), tc.epochs, last));
+  }
   if (last > 0) {
     const fs::path dir = ckpts / fmt::format("epoch_{:04d}", last);
     nlohmann::json st = nlohmann::json::parse(files::read((dir / "state.json").string()));
@@ -215,6 +239,16 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     spdlog::info("train: resuming after epoch {}", last);
     // a kill between replacing best/ and renaming its successor leaves none: restore it
     const fs::path best_src = ckpts / fmt::format("epoch_{:04d}", r.best_epoch);
+    if (shortened) {
+      spdlog::info("train: train.epochs {} is below the checkpoints': the model is epoch {}'s, best is epoch {}", tc.epochs, last,
+                   r.best_epoch);
+      const fs::path best_tmp = out / "best.tmp";
+      fs::remove_all(best_tmp);
+      fs::copy(best_src, best_tmp, fs::copy_options::recursive);
+      fs::remove_all(out / "best");
+      fs::rename(best_tmp, out / "best");
+      files::write_atomic((out / "metrics.csv").string(), metrics);
+    }
     if (!fs::exists(out / "best") && r.best_epoch > 0 && fs::exists(best_src)) fs::copy(best_src, out / "best", fs::copy_options::recursive);
   }
   const nlohmann::json prior = priors(s, sp.train);
@@ -238,10 +272,16 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
       std::vector<std::int64_t> part(order.begin() + b0, order.begin() + std::min(order.size(), b0 + tc.batch));
       Batch b = make_batch(s, part);
       Loss l = compute_loss(model->forward(b.images, b.actions, b.history), b, mc, model->events());
+      const double total = l.total.item<double>();
+      const std::size_t step = b0 / static_cast<std::size_t>(tc.batch) + 1;
+      if (!std::isfinite(total)) diverged(fmt::format("the loss is {}", total), l, model->events(), epoch, step, out);
       opt.zero_grad();
       l.total.backward();
+      for (const auto& p : model->named_parameters())
+        if (p.value().grad().defined() && !torch::isfinite(p.value().grad()).all().item<bool>())
+          diverged("the gradient of " + p.key() + " is not finite", l, model->events(), epoch, step, out);
       opt.step();
-      loss_sum += l.total.item<double>() * b.mask.size(0);
+      loss_sum += total * b.mask.size(0);
       seen += static_cast<std::size_t>(b.mask.size(0));
       progress_done += b.mask.size(0);
       if (o.on_batch) o.on_batch(progress_done, progress_total);

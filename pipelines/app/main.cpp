@@ -212,16 +212,9 @@ int main(int argc, char** argv) {
     } else if (worldgen_cmd->parsed()) {
       pipelines::write_worlds(pipelines::load_config(config_path, overrides).config, out_dir, only_world);
     } else if (sim_cmd->parsed()) {
-      pipelines::TcvaConfig cfg;
-      if (!config_path.empty()) {
-        cfg = pipelines::load_config(config_path, overrides).config;
-      } else {
-        // built-in defaults, still checked key by key
-        YAML::Node root(YAML::NodeType::Map);
-        root["name"] = "sim";
-        for (const auto& o : overrides) schema::apply_override(root, o);
-        cfg = schema::load_node<pipelines::TcvaConfig>(root, "--set");
-      }
+      // built-in defaults without --config, checked as a file's would be
+      const pipelines::TcvaConfig cfg =
+          (config_path.empty() ? pipelines::load_defaults("sim", overrides) : pipelines::load_config(config_path, overrides)).config;
       sim_opts.start = parse_start(start);
       pipelines::simulate(cfg, sim_opts);
     } else if (collect_cmd->parsed()) {

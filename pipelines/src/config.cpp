@@ -170,15 +170,12 @@ void validate(const LoadedConfig& lc) {
 
 }  // namespace
 
-LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides, const std::vector<std::string>& includes) {
-  LoadedConfig lc;
-  lc.file = path;
-  // the file over its includes, then each extra include (with its own includes) over that
-  lc.layers = schema::load_layers(path);
-  for (const auto& inc : includes)
-    for (auto& layer : schema::load_layers(inc)) lc.layers.push_back(std::move(layer));
-  lc.root = YAML::Node(YAML::NodeType::Map);
-  for (const auto& layer : lc.layers) schema::merge_into(lc.root, layer.root);
+namespace {
+
+// the merged root with the overrides applied, loaded into the struct and checked
+// across fields: the one path every command's config takes
+void resolve(LoadedConfig& lc, const std::vector<std::string>& overrides) {
+  const std::string& path = lc.file;
   for (const auto& o : overrides) {
     lc.overrides.push_back(o);
     lc.sources.push_back("--set " + o);
@@ -201,6 +198,29 @@ LoadedConfig load_config(const std::string& path, const std::vector<std::string>
     throw;
   }
   validate(lc);
+}
+
+}  // namespace
+
+LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides, const std::vector<std::string>& includes) {
+  LoadedConfig lc;
+  lc.file = path;
+  // the file over its includes, then each extra include (with its own includes) over that
+  lc.layers = schema::load_layers(path);
+  for (const auto& inc : includes)
+    for (auto& layer : schema::load_layers(inc)) lc.layers.push_back(std::move(layer));
+  lc.root = YAML::Node(YAML::NodeType::Map);
+  for (const auto& layer : lc.layers) schema::merge_into(lc.root, layer.root);
+  resolve(lc, overrides);
+  return lc;
+}
+
+LoadedConfig load_defaults(const std::string& name, const std::vector<std::string>& overrides) {
+  LoadedConfig lc;
+  lc.file = "--set";
+  lc.root = YAML::Node(YAML::NodeType::Map);
+  lc.root["name"] = name;
+  resolve(lc, overrides);
   return lc;
 }
 

@@ -409,6 +409,7 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
   result.summary["lock"] = dc.lock;
   result.summary["world"] = world.id();
   result.summary["checkpoint"] = o.checkpoint;
+  if (!o.lock_checkpoint.empty()) result.summary["lock_checkpoint"] = o.lock_checkpoint;
   result.summary["seconds_per_episode"] = dc.seconds;
   if (write) {
     files::write_atomic((out / "episodes.csv").string(), episodes_csv(result.episodes));

@@ -150,7 +150,8 @@ void train_and_evaluate_net(const TcvaConfig& c, const RunFolder& rf, const std:
 void train_and_evaluate_one(const TcvaConfig& c, const RunFolder& rf, const std::string& collect_key, Stages& stages,
                             const std::string& type, std::uint64_t seed, double fraction, bool train_sets) {
   train_and_evaluate_net(c, rf, collect_key, stages, type, seed, fraction, train_sets, false);
-  if (c.plan.lock == "two_stage") train_and_evaluate_net(c, rf, collect_key, stages, type, seed, fraction, train_sets, true);
+  if (c.plan.lock == "two_stage" && rf.lock_model(c.experiment, type, seed, fraction) == rf.model(type, seed, fraction, true))
+    train_and_evaluate_net(c, rf, collect_key, stages, type, seed, fraction, train_sets, true);
 }
 
 // every model of every seed on the whole training split, each evaluated on

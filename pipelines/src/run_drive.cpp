@@ -143,7 +143,7 @@ void run_drive_stages(const LoadedConfig& lc, const RunFolder& rf, const std::ve
     j.policy = "planner";
     j.lock = lock;
     j.checkpoint = (rf.model(type, seed, share) / "best").string();
-    if (two_stage) j.lock_checkpoint = (rf.model(type, seed, share, true) / "best").string();
+    if (two_stage) j.lock_checkpoint = (rf.lock_model(ex, type, seed, share) / "best").string();
     return j;
   };
   auto add_models = [&](bool tuned) {

@@ -31,6 +31,12 @@ struct RunFolder {
   std::filesystem::path model(const std::string& type, std::uint64_t seed, double fraction = 1.0, bool lock = false) const {
     return models_dir / ((lock ? "lock_" : "") + model_name(type, seed, fraction));
   }
+  // the lock network a planner of a type, seed and share plans its lock with:
+  // its own, or (experiment.lock_networks shared) the first type's on the whole split
+  std::filesystem::path lock_model(const ExperimentConfig& ex, const std::string& type, std::uint64_t seed, double fraction) const {
+    if (ex.lock_networks == "shared" && !ex.models.empty()) return model(ex.models.front(), seed, 1.0, true);
+    return model(type, seed, fraction, true);
+  }
   static std::string model_name(const std::string& type, std::uint64_t seed, double fraction) {
     if (fraction >= 1.0) return fmt::format("{}_seed{}", type, seed);
     return fmt::format("{}_seed{}_frac{}", type, seed, fraction_percent(fraction));

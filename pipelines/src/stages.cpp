@@ -100,7 +100,9 @@ nlohmann::json bench_sim(const TcvaConfig& config, const std::string& world_name
   render::Renderer renderer(world, config.camera, config.render);
   Rng rng(config.seed);
   using clock = std::chrono::steady_clock;
-  const int episode_steps = static_cast<int>(30 * config.sim.control_rate);
+  // episodes as long as collection's, restarted when they end earlier
+  const int episode_steps = std::max(1, static_cast<int>(std::lround(config.collect.episode_seconds * config.sim.control_rate)));
+  long episodes = 0;
 
   // drives `steps` control steps, restarting episodes that end; `render` adds a frame per step
   std::vector<Eigen::Isometry3d> poses;
@@ -109,6 +111,7 @@ nlohmann::json bench_sim(const TcvaConfig& config, const std::string& world_name
     int done = 0;
     while (done < steps) {
       sim.reset(world.sample_spawn(rng));
+      ++episodes;
       Explorer explorer(config.collect.exploration, config.sim.control_rate, config.vehicle.no_load_speed, rng.next());
       auto rec = run_episode(sim, render ? &renderer : nullptr, std::ref(explorer),
                              std::min(episode_steps, steps - done), [&](const Observation&, const StepRecord& r) {
@@ -122,6 +125,7 @@ nlohmann::json bench_sim(const TcvaConfig& config, const std::string& world_name
   auto seconds = [](clock::time_point a) { return std::chrono::duration<double>(clock::now() - a).count(); };
   std::vector<double> loop, physics_only, frames;
   drive(steps_per_block / 4, true);  // warm-up: shader compilation, caches
+  episodes = 0;
   for (int b = 0; b < blocks; ++b) {
     poses.clear();
     auto t0 = clock::now();
@@ -149,6 +153,8 @@ nlohmann::json bench_sim(const TcvaConfig& config, const std::string& world_name
   j["control_rate_hz"] = config.sim.control_rate;
   j["blocks"] = blocks;
   j["steps_per_block"] = steps_per_block;
+  j["episode_steps"] = episode_steps;
+  j["episodes"] = episodes;  // started in the timed blocks (two drives per block)
   j["statistic"] = "median over blocks";
   return j;
 }

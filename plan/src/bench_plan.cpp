@@ -11,8 +11,12 @@ namespace tcva::plan {
 
 namespace {
 
+}  // namespace
+
 // multiply-adds x 2 of one rollout step (action embedding, lower LSTM,
-// attention, pooling, upper LSTM, heads), plus the per-rollout initial states
+// attention, pooling, upper LSTM, heads), plus the per-rollout initial states;
+// no-attention's pooled feature is the same every step and the engine folds it
+// into the upper LSTM's bias, so its feature columns cost nothing per step
 double rollout_flops(const learn::ModelConfig& m, const std::vector<learn::EventInfo>& events, int grid, int channels) {
   const double h = m.hidden, ea = m.action_embedding, e = m.image_embedding, H = m.horizon, G = grid, C = channels;
   double step = 2 * (3 * ea + ea * ea);
@@ -23,11 +27,13 @@ double rollout_flops(const learn::ModelConfig& m, const std::vector<learn::Event
     step += m.type == "trajectory_attention" ? 2 * h * 3 + 10 * G : 2 * h * G + 3 * G;
     step += 2 * G * C;
   }
-  step += 2 * 4 * h * (C + ea + h);
+  step += 2 * 4 * h * ((m.type == "no_attention" ? 0 : C) + ea + h);
   if (learn::upper_init_from_image(m)) per_rollout += 2 * e * 2 * h;
   for (const auto& ev : events) step += 2 * h * (ev.discrete ? ev.classes : ev.dims);
   return step * H + per_rollout;
 }
+
+namespace {
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());

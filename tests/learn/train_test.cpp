@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <signal.h>
 #include <sys/wait.h>
@@ -163,6 +165,65 @@ TEST_F(Train, KilledTrainingResumesToTheUninterruptedWeights) {
   auto pb = b->named_parameters();
   for (const auto& item : a->named_parameters()) EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
   EXPECT_TRUE(fs::exists(killed / "best" / "model.pt"));
+}
+
+// a run cut from 3 epochs to 2 is the 2-epoch run: its best/ and metrics as they were after epoch 2
+TEST_F(Train, FewerEpochsThanTheCheckpointsGiveTheShorterRunsModel) {
+  train(model_, config_, options("long", false));
+  TrainConfig two = config_;
+  two.epochs = 2;
+  train(model_, two, options("short", false));
+  // the long run's last epoch is its best on purpose here: make it so, whatever the losses were
+  const fs::path long_best = root_ / "long" / "best";
+  fs::remove_all(long_best);
+  fs::copy(root_ / "long" / "checkpoints" / "epoch_0003", long_best, fs::copy_options::recursive);
+  TrainResult r = train(model_, two, options("long", false));
+  EXPECT_EQ(r.epochs_done, 2);
+  auto best_epoch = [&](const char* run) {
+    return nlohmann::json::parse(read(root_ / run / "best" / "state.json"))["epoch"].get<int>();
+  };
+  EXPECT_EQ(best_epoch("long"), best_epoch("short"));
+  EXPECT_EQ(r.best_epoch, best_epoch("short"));
+  auto strip = [](std::string csv) {
+    std::string out;
+    std::stringstream ss(csv);
+    for (std::string line; std::getline(ss, line);) out += line.substr(0, line.rfind(',')) + "\n";
+    return out;
+  };
+  EXPECT_EQ(strip(read(root_ / "long" / "metrics.csv")), strip(read(root_ / "short" / "metrics.csv")));
+  EXPECT_EQ(std::count_if(fs::directory_iterator(root_ / "long" / "checkpoints"), fs::directory_iterator{}, [](const auto&) { return true; }), 3)
+      << "the later checkpoints stay, for a run lengthened again";
+  // a cut to an epoch whose checkpoint is gone is an error, not a silent retrain
+  fs::remove_all(root_ / "long" / "checkpoints" / "epoch_0002");
+  EXPECT_THROW(train(model_, two, options("long", false)), std::invalid_argument);
+}
+
+// a NaN in the weights (here planted in the checkpoint training resumes from)
+// stops the next step with the epoch, step and terms named; nothing more is written
+TEST_F(Train, ANonFiniteLossStopsTrainingNamingTheEpochStepAndTerms) {
+  config_.epochs = 1;
+  train(model_, config_, options("nan", false));
+  const fs::path ckpt = root_ / "nan" / "checkpoints" / "epoch_0001" / "model.pt";
+  TcvaModel m(model_, std::vector<EventInfo>{EventInfo{"terrain", true, 2, 1}},
+              CameraGeometry::from({48, 0, 48, 0, 48, 36, 0, 0, 1}, {0, 0, 1, 0.2, -1, 0, 0, 0, 0, -1, 0, 0.25, 0, 0, 0, 1}, 72, 96, 8, -0.19));
+  torch::load(m, ckpt.string());
+  {
+    torch::NoGradGuard no_grad;
+    for (auto& p : m->parameters()) p.fill_(std::numeric_limits<float>::quiet_NaN());
+  }
+  torch::save(m, ckpt.string());
+  const std::string metrics = read(root_ / "nan" / "metrics.csv");
+  config_.epochs = 2;
+  try {
+    train(model_, config_, options("nan", false));
+    FAIL() << "training went on with NaN weights";
+  } catch (const TrainingDiverged& e) {
+    const std::string msg = e.what();
+    for (const char* part : {"the loss is nan", "epoch 2, step 1", "loss terms: terrain", "epoch_0001"})
+      EXPECT_NE(msg.find(part), std::string::npos) << part << " missing from: " << msg;
+  }
+  EXPECT_FALSE(fs::exists(root_ / "nan" / "checkpoints" / "epoch_0002"));
+  EXPECT_EQ(read(root_ / "nan" / "metrics.csv"), metrics);
 }
 
 TEST_F(Train, AChangedConfigDoesNotResumeAnotherRunsCheckpoints) {

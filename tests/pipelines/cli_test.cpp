@@ -72,6 +72,23 @@ TEST_F(Cli, SimRejectsBadActionsWithTheirLineAndKeepsAnExistingOutput) {
   EXPECT_NE(r.output.find("not a world folder"), std::string::npos);
 }
 
+// without --config the built-in defaults take the same checks as a file: the
+// checks across fields too, and a good sequence still runs
+TEST_F(Cli, SimWithoutAConfigChecksWhatSpansFields) {
+  ASSERT_EQ(tcva("worldgen " + kTiny + " --out " + (dir_ / "w").string()).code, 0);
+  std::ofstream(dir_ / "a.csv") << "t,steer,throttle,lock\n0,0,1,0\n0.1666667,0,1,0\n";
+  const std::string args = "sim " + (dir_ / "w" / "train").string() + " --actions " + (dir_ / "a.csv").string() + " --out " +
+                           (dir_ / "traj.csv").string();
+  Result r = tcva(args + " --set 'sim.sensors.turbulence_bins=[0.5, 0.2]'");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("sim.sensors.turbulence_bins"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("class edges must increase"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "traj.csv"));
+  r = tcva(args);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "traj.csv"));
+}
+
 TEST_F(Cli, RunWritesARunFolderAndResumesBySkippingFinishedStages) {
   Result r = tcva("run " + kTiny + " --runs " + dir_.string());
   ASSERT_EQ(r.code, 0) << r.output;

@@ -94,3 +94,19 @@ TEST(Episode, SimWritesTheSameBytesEveryTime) {
 
 }  // namespace
 }  // namespace tcva::pipelines
+
+namespace tcva::pipelines {
+namespace {
+
+// bench sim's episodes are collection's: collect.episode_seconds long, not a fixed 30 s
+TEST(BenchSim, EpisodesLastCollectEpisodeSeconds) {
+  TcvaConfig c = load_config(std::string(TCVA_SOURCE_DIR) + "/tests/pipelines/data/tiny.yaml",
+                             {"collect.episode_seconds=1", "sim.control_rate=6"}).config;
+  const nlohmann::json j = bench_sim(c, "", 1, 60);
+  EXPECT_EQ(j["episode_steps"].get<int>(), 6);
+  // two drives of 60 steps in the timed block, each at least ten 6-step episodes
+  EXPECT_GE(j["episodes"].get<long>(), 20) << j.dump();
+}
+
+}  // namespace
+}  // namespace tcva::pipelines

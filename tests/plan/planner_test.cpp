@@ -249,3 +249,23 @@ TEST(Rewards, OffroadMatchesEquationEleven) {
 
 }  // namespace
 }  // namespace tcva::plan
+
+namespace tcva::plan {
+namespace {
+
+// bench plan's GFLOP/s: no-attention's pooled feature is folded into a bias
+// once per plan, so its rollouts cost the same whatever the channel count;
+// the attention models read the features every step
+TEST(BenchPlan, NoAttentionRolloutsCountNoFeatureColumns) {
+  const std::vector<learn::EventInfo> events{{"collision", true, 2, 1}};
+  learn::ModelConfig m;
+  m.type = "no_attention";
+  EXPECT_EQ(rollout_flops(m, events, 48, 64), rollout_flops(m, events, 48, 1));
+  for (const char* type : {"self_attention", "trajectory_attention"}) {
+    m.type = type;
+    EXPECT_GT(rollout_flops(m, events, 48, 64), rollout_flops(m, events, 48, 1)) << type;
+  }
+}
+
+}  // namespace
+}  // namespace tcva::plan

@@ -6,12 +6,18 @@
 #include <functional>
 #include <cstdint>
 #include <vector>
+#include <stdexcept>
 #include <string>
 
 #include "tcva/learn/config.h"
 #include "tcva/schema/spec.h"
 
 namespace tcva::learn {
+
+// a non-finite loss or gradient stopped training (the message names the epoch, step and loss terms)
+struct TrainingDiverged : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 struct TrainConfig {
   std::string world = "train";       // dataset of this world trains (80/20 train/validation)
@@ -59,7 +65,9 @@ struct TrainResult {
 };
 
 // trains; a checkpoint is written after every epoch, and a run whose out_dir
-// holds checkpoints resumes after the last one (same weights as if never stopped)
+// holds checkpoints resumes after the last one (same weights as if never stopped);
+// with fewer epochs than its checkpoints it returns the model of epoch
+// config.epochs, best/ and metrics.csv restored to what they were then
 TrainResult train(const ModelConfig& model, const TrainConfig& config, const TrainOptions& options);
 
 // the paper's metric and more for a checkpoint on a dataset: per-event accuracy

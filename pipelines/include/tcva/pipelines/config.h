@@ -103,6 +103,7 @@ struct ExperimentConfig {
   bool tune = false;  // NLopt on tune.world per driven model, then every drive again with the tuned CEM
   std::vector<double> drive_fractions;       // table III: the smaller training sets whose models drive too
   std::vector<std::string> model_locks{"policy"};  // each model drives once per drive.lock rule (the lock-policy ablation)
+  std::string lock_networks = "each";        // plan.lock two_stage: a lock network per model, or one shared by all
   std::vector<WorldGroup> world_groups;      // drive tables' rows pooling worlds (empty: a row per drive world)
   FrictionSweep friction_sweep;
   std::string models_from;  // another run's name: drive its trained models, collect and train nothing (re-drive ablations)
@@ -129,6 +130,9 @@ struct ExperimentConfig {
       schema::Spec().above(0).below(1));
     v("model_locks", model_locks, "each model drives once per lock rule: policy (the planner's plan.lock, e.g. the learned "
       "lock network), off, on, or the expert rule", schema::Spec().one_of({"policy", "off", "on", "expert"}));
+    v("lock_networks", lock_networks, "plan.lock two_stage: each model type, seed and share trains its own lock network "
+      "(the paper), or shared: the first model type's on the whole training split locks for every planner of its seed "
+      "(a third of the training time)", schema::Spec().one_of({"each", "shared"}));
     v("world_groups", world_groups, "rows of the drive tables that pool several drive worlds' episodes (empty: one row per world)");
     v("friction_sweep", friction_sweep, "ablation: drive every world again with one class's friction at each value");
     v("models_from", models_from, "drive the trained models of this other run (runs/<models_from>/models/) and train "
@@ -242,6 +246,10 @@ struct LoadedConfig {
 // schema::ConfigError naming the file, line and key that set a bad value
 LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides = {},
                          const std::vector<std::string>& includes = {});
+
+// the built-in defaults (named `name`) with "key=value" overrides, checked
+// exactly as a file's config is (for commands whose CONFIG is optional)
+LoadedConfig load_defaults(const std::string& name, const std::vector<std::string>& overrides = {});
 
 // the resolved config as YAML text (what `tcva config` prints and runs record)
 std::string dump(const TcvaConfig& config);

@@ -85,6 +85,10 @@ Planner load_planner(const PlanConfig& config, const std::string& checkpoint, co
 // LibTorch's intra-op threads (0: all cores)
 void set_torch_threads(int threads);
 
+// the floating-point operations of one rollout of a model over its horizon
+// (what bench_plan's GFLOP/s counts): grid cells and feature channels per image
+double rollout_flops(const learn::ModelConfig& model, const std::vector<learn::EventInfo>& events, int grid, int channels);
+
 // `tcva bench plan`: ms per plan, plans per second and GFLOP/s of the
 // rollouts, for a freshly initialised model of this config predicting
 // turbulence_class and collision under the off-road reward (eq. 11); medians
