@@ -146,10 +146,10 @@ experiment:
     the 3-image history. Reduced to fit one session on the 2-core machine, and marked so wherever it matters:
     one training seed, 3 epochs, one lock network (no-attention, trained on all the data) shared by all six
     planners (the paper: one per model), the test set of fig. 9 from one test hill (72,000 samples of test_a; the
-    paper: 36,000 from each), CEM with N = 256, and 8 closed-loop episodes of 60 s per hill (the paper: 90 on the
-    train hill and 90 on each test hill), so 8 train and 24 test episodes per model and data size.
+    paper: 36,000 from each), CEM with N = 256, and 24 closed-loop episodes of 60 s per hill (the paper: 90 on the
+    train hill and 90 on each test hill), so 24 train and 72 test episodes per model and data size.
 
 drive:
-  episodes: 8            # per hill (the paper: 90; the 2-core machine's budget)
+  episodes: 24           # per hill (the paper: 90; one session's budget on 2 cores)
   seconds: 60
   frame_strips: 2
