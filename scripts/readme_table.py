@@ -5,6 +5,7 @@ the measured ones, never typed by hand).
     scripts/readme_table.py toy_swap
     scripts/readme_table.py offroad    (pastes the run's own headline.md, which tcva report writes)
     scripts/readme_table.py ablations/lock_matters
+    scripts/readme_table.py ablations/lock_cost   (the lock-usage cost: ablations/lock_cost/{low,high} beside icy_hill)
 """
 import json
 import re
@@ -25,6 +26,43 @@ def paste(lines):
     print("\n".join(lines))
 
 
+def lock_cost_table():
+    """Route and lock use of the icy hill's planners (100 % data) under three lock-usage costs,
+    pooled over the episodes of the train hill and of the three test hills."""
+    import csv
+    runs = [("0.01 (×0.1)", root / "docs/results/ablations/lock_cost/low"), ("0.1 (icy_hill)", root / "docs/results/icy_hill"),
+            ("1.0 (×10)", root / "docs/results/ablations/lock_cost/high")]
+    groups = [("train", ["train"]), ("test", ["test_a", "test_b", "test_c"])]
+    def sd(v):
+        return statistics.stdev(v) if len(v) > 1 else 0.0
+    lines = ["The lock planner's usage cost (`plan.lock_stage.rewards` lock_usage weight) varied; the same trained networks "
+             "re-driven from the same starts (`experiment.models_from: icy_hill`); route and lock use per episode, mean ± σ "
+             "(sample), lock use per class pooled over steps.", "",
+             "| world | model | lock cost | route [%] | lock use | locked on dirt | locked on ice |", "|---|---|---:|---:|---:|---:|---:|"]
+    for group, worlds in groups:
+        for model, label in zip(models, labels):
+            for cost, run in runs:
+                route, use, steps = [], [], {}
+                for w in worlds:
+                    d = run / "drive" / w / f"{model}_seed1"
+                    with open(d / "episodes.csv") as f:
+                        for row in csv.DictReader(f):
+                            route.append(float(row["route_percent"]))
+                            use.append(float(row["lock_usage"]))
+                    for cls, t in json.loads((d / "summary.json").read_text())["by_terrain"].items():
+                        n, locked = steps.get(cls, (0, 0.0))
+                        steps[cls] = (n + t["steps"], locked + t["lock_usage"] * t["steps"])
+                on = {c: (locked / n if n else 0.0) for c, (n, locked) in steps.items()}
+                lines.append(f"| {group} | {label} | {cost} | {statistics.mean(route):.1f} ± {sd(route):.1f} | "
+                             f"{statistics.mean(use):.2f} ± {sd(use):.2f} | {on.get('dirt', 0):.2f} | {on.get('ice', 0):.2f} |")
+    return lines
+
+
+models = ["no_attention", "self_attention", "trajectory_attention"]
+labels = ["no-attention", "self-attention", "trajectory attention"]
+if name == "ablations/lock_cost":
+    paste(lock_cost_table())
+    sys.exit(0)
 headline = root / "docs" / "results" / name / "headline.md"
 if headline.exists():
     # the report's own tables: nothing here restates a figure; its images are linked from the README's folder
@@ -34,8 +72,6 @@ if headline.exists():
 results = json.loads((root / "docs" / "results" / name / "results.json").read_text())
 timing = json.loads((root / "docs" / "results" / name / "timing.json").read_text())
 paper = {"validation": ["93.40 ± 0.91", "94.23 ± 1.00", "95.00 ± 0.46"], "test": ["46.16 ± 4.44", "58.06 ± 7.13", "87.69 ± 1.55"]}
-models = ["no_attention", "self_attention", "trajectory_attention"]
-labels = ["no-attention", "self-attention", "trajectory attention"]
 
 
 def cell(values):
