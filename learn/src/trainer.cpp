@@ -152,6 +152,18 @@ TcvaModel make_model(const ModelConfig& mc, const SampleSet& s, std::uint64_t se
   return TcvaModel(mc, s.events, CameraGeometry::from(s.camera_K, s.camera_T_robot_camera, s.height, s.width, 8, mc.ground_z));
 }
 
+// checkpoints/epoch_NNNN/ of an epoch
+fs::path epoch_dir(const fs::path& ckpts, int epoch) { return ckpts / fmt::format("epoch_{:04d}", epoch); }
+
+// best/ replaced by a copy of a checkpoint: copied aside, then renamed into place
+void replace_best(const fs::path& out, const fs::path& checkpoint) {
+  const fs::path best_tmp = out / "best.tmp";
+  fs::remove_all(best_tmp);
+  fs::copy(checkpoint, best_tmp, fs::copy_options::recursive);
+  fs::remove_all(out / "best");
+  fs::rename(best_tmp, out / "best");
+}
+
 // a non-finite loss or gradient: stop before the step, naming where and which
 // term, so that the epoch's checkpoint is never written from a broken model
 [[noreturn]] void diverged(const std::string& what, const Loss& l, const std::vector<EventInfo>& events, int epoch, std::size_t step,
@@ -160,7 +172,7 @@ TcvaModel make_model(const ModelConfig& mc, const SampleSet& s, std::uint64_t se
   for (std::size_t k = 0; k < events.size() && k < l.events.size(); ++k)
     terms += fmt::format("{}{} {}", terms.empty() ? "" : ", ", events[k].name, l.events[k].item<double>());
   if (l.attention.defined()) terms += fmt::format(", attention {}", l.attention.item<double>());
-  const std::string kept = epoch > 1 ? fmt::format("the last good checkpoint is {}", (out / "checkpoints" / fmt::format("epoch_{:04d}", epoch - 1)).string())
+  const std::string kept = epoch > 1 ? fmt::format("the last good checkpoint is {}", epoch_dir(out / "checkpoints", epoch - 1).string())
                                       : std::string("no checkpoint was written");
   throw TrainingDiverged(fmt::format("train {}: {} at epoch {}, step {} (loss terms: {}); stopped before the step, {}", out.string(), what,
                                      epoch, step, terms, kept));
@@ -218,12 +230,12 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
   const bool shortened = last > tc.epochs;
   if (shortened) {
     last = tc.epochs;
-    if (!fs::exists(ckpts / fmt::format("epoch_{:04d}", last) / "state.json"))
+    if (!fs::exists(epoch_dir(ckpts, last) / "state.json"))
       throw std::invalid_argument(fmt::format("{}: train.epochs {} is below the checkpoints' epochs, and checkpoint epoch_{:04d} is missing",
                                               ckpts.string(), tc.epochs, last));
   }
   if (last > 0) {
-    const fs::path dir = ckpts / fmt::format("epoch_{:04d}", last);
+    const fs::path dir = epoch_dir(ckpts, last);
     nlohmann::json st = nlohmann::json::parse(files::read((dir / "state.json").string()));
     if (st.at("config_hash").get<std::string>() != hash)
       throw std::invalid_argument(dir.string() + " was trained with another config or data; train into a new folder");
@@ -238,15 +250,11 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     r.resumed = true;
     spdlog::info("train: resuming after epoch {}", last);
     // a kill between replacing best/ and renaming its successor leaves none: restore it
-    const fs::path best_src = ckpts / fmt::format("epoch_{:04d}", r.best_epoch);
+    const fs::path best_src = epoch_dir(ckpts, r.best_epoch);
     if (shortened) {
       spdlog::info("train: train.epochs {} is below the checkpoints': the model is epoch {}'s, best is epoch {}", tc.epochs, last,
                    r.best_epoch);
-      const fs::path best_tmp = out / "best.tmp";
-      fs::remove_all(best_tmp);
-      fs::copy(best_src, best_tmp, fs::copy_options::recursive);
-      fs::remove_all(out / "best");
-      fs::rename(best_tmp, out / "best");
+      replace_best(out, best_src);
       files::write_atomic((out / "metrics.csv").string(), metrics);
     }
     if (!fs::exists(out / "best") && r.best_epoch > 0 && fs::exists(best_src)) fs::copy(best_src, out / "best", fs::copy_options::recursive);
@@ -310,7 +318,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     }
     r.epochs_done = epoch;
     // the checkpoint: written aside, then renamed into place
-    const fs::path dir = ckpts / fmt::format("epoch_{:04d}", epoch), tmp = ckpts / fmt::format("epoch_{:04d}.tmp", epoch);
+    const fs::path dir = epoch_dir(ckpts, epoch), tmp = dir.string() + ".tmp";
     fs::remove_all(tmp);
     fs::create_directories(tmp);
     torch::save(model, (tmp / "model.pt").string());
@@ -335,13 +343,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     fs::remove_all(dir);
     fs::rename(tmp, dir);
     files::write_atomic((out / "metrics.csv").string(), metrics);
-    if (better) {
-      const fs::path best_tmp = out / "best.tmp";
-      fs::remove_all(best_tmp);
-      fs::copy(dir, best_tmp, fs::copy_options::recursive);
-      fs::remove_all(out / "best");
-      fs::rename(best_tmp, out / "best");
-    }
+    if (better) replace_best(out, dir);
     epoch_seconds += seconds;
     if (o.progress)
       spdlog::info("train {} epoch {}/{}: train loss {:.4f}, validation loss {:.4f}{}, {:.1f} s, ETA {:.0f} s", mc.type, epoch,

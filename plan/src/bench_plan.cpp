@@ -9,10 +9,6 @@
 
 namespace tcva::plan {
 
-namespace {
-
-}  // namespace
-
 // multiply-adds x 2 of one rollout step (action embedding, lower LSTM,
 // attention, pooling, upper LSTM, heads), plus the per-rollout initial states;
 // no-attention's pooled feature is the same every step and the engine folds it

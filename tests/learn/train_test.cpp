@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 #include <fstream>
 #include <signal.h>
 #include <sys/wait.h>
@@ -65,6 +66,20 @@ class Train : public ::testing::Test {
     std::ifstream f(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(f), {});
   }
+  // metrics.csv without its seconds column (the only one that differs between equal runs)
+  static std::string without_seconds(const std::string& csv) {
+    std::string out;
+    std::stringstream ss(csv);
+    for (std::string line; std::getline(ss, line);) out += line.substr(0, line.rfind(',')) + "\n";
+    return out;
+  }
+  // the fixture's model with the weights of a checkpoint's model.pt
+  TcvaModel load_net(const fs::path& model_pt) const {
+    TcvaModel m(model_, std::vector<EventInfo>{EventInfo{"terrain", true, 2, 1}},
+                CameraGeometry::from({48, 0, 48, 0, 48, 36, 0, 0, 1}, {0, 0, 1, 0.2, -1, 0, 0, 0, 0, -1, 0, 0.25, 0, 0, 0, 1}, 72, 96, 8, -0.19));
+    torch::load(m, model_pt.string());
+    return m;
+  }
   static inline fs::path root_;
   ModelConfig model_;
   TrainConfig config_;
@@ -80,13 +95,7 @@ TEST_F(Train, ResumingAfterAStopGivesTheSameWeightsAsAnUninterruptedRun) {
   EXPECT_EQ(r.epochs_done, 3);
   for (const char* f : {"model.pt"}) {
     // compare tensors, not file bytes (the archive records paths)
-    auto load = [&](const std::string& dir) {
-      TcvaModel m(model_, std::vector<EventInfo>{EventInfo{"terrain", true, 2, 1}},
-                  CameraGeometry::from({48, 0, 48, 0, 48, 36, 0, 0, 1}, {0, 0, 1, 0.2, -1, 0, 0, 0, 0, -1, 0, 0.25, 0, 0, 0, 1}, 72,
-                                       96, 8, -0.19));
-      torch::load(m, (root_ / dir / "checkpoints" / "epoch_0003" / f).string());
-      return m;
-    };
+    auto load = [&](const std::string& dir) { return load_net(root_ / dir / "checkpoints" / "epoch_0003" / f); };
     auto a = load("straight"), b = load("resumed");
     auto pa = a->named_parameters(), pb = b->named_parameters();
     ASSERT_EQ(pa.size(), pb.size());
@@ -94,13 +103,7 @@ TEST_F(Train, ResumingAfterAStopGivesTheSameWeightsAsAnUninterruptedRun) {
   }
   EXPECT_EQ(read(root_ / "straight" / "metrics.csv").substr(0, 200).find("epoch,train_loss"), 0u);
   // the metrics rows agree too (but for the seconds column)
-  auto strip = [](std::string csv) {
-    std::string out;
-    std::stringstream ss(csv);
-    for (std::string line; std::getline(ss, line);) out += line.substr(0, line.rfind(',')) + "\n";
-    return out;
-  };
-  EXPECT_EQ(strip(read(root_ / "straight" / "metrics.csv")), strip(read(root_ / "resumed" / "metrics.csv")));
+  EXPECT_EQ(without_seconds(read(root_ / "straight" / "metrics.csv")), without_seconds(read(root_ / "resumed" / "metrics.csv")));
 }
 
 TEST_F(Train, MetricsCarryTestAccuracyPerEpochAndEvaluationReportsBaselines) {
@@ -154,13 +157,7 @@ TEST_F(Train, KilledTrainingResumesToTheUninterruptedWeights) {
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_TRUE(ok(start(killed.string())));
-  auto load = [&](const fs::path& dir) {
-    ModelConfig mc = model_;
-    TcvaModel m(mc, std::vector<EventInfo>{EventInfo{"terrain", true, 2, 1}},
-                CameraGeometry::from({48, 0, 48, 0, 48, 36, 0, 0, 1}, {0, 0, 1, 0.2, -1, 0, 0, 0, 0, -1, 0, 0.25, 0, 0, 0, 1}, 72, 96, 8, -0.19));
-    torch::load(m, (dir / "checkpoints" / "epoch_0006" / "model.pt").string());
-    return m;
-  };
+  auto load = [&](const fs::path& dir) { return load_net(dir / "checkpoints" / "epoch_0006" / "model.pt"); };
   auto a = load(root_ / "clean"), b = load(killed);
   auto pb = b->named_parameters();
   for (const auto& item : a->named_parameters()) EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
@@ -184,13 +181,7 @@ TEST_F(Train, FewerEpochsThanTheCheckpointsGiveTheShorterRunsModel) {
   };
   EXPECT_EQ(best_epoch("long"), best_epoch("short"));
   EXPECT_EQ(r.best_epoch, best_epoch("short"));
-  auto strip = [](std::string csv) {
-    std::string out;
-    std::stringstream ss(csv);
-    for (std::string line; std::getline(ss, line);) out += line.substr(0, line.rfind(',')) + "\n";
-    return out;
-  };
-  EXPECT_EQ(strip(read(root_ / "long" / "metrics.csv")), strip(read(root_ / "short" / "metrics.csv")));
+  EXPECT_EQ(without_seconds(read(root_ / "long" / "metrics.csv")), without_seconds(read(root_ / "short" / "metrics.csv")));
   EXPECT_EQ(std::count_if(fs::directory_iterator(root_ / "long" / "checkpoints"), fs::directory_iterator{}, [](const auto&) { return true; }), 3)
       << "the later checkpoints stay, for a run lengthened again";
   // a cut to an epoch whose checkpoint is gone is an error, not a silent retrain
@@ -204,9 +195,7 @@ TEST_F(Train, ANonFiniteLossStopsTrainingNamingTheEpochStepAndTerms) {
   config_.epochs = 1;
   train(model_, config_, options("nan", false));
   const fs::path ckpt = root_ / "nan" / "checkpoints" / "epoch_0001" / "model.pt";
-  TcvaModel m(model_, std::vector<EventInfo>{EventInfo{"terrain", true, 2, 1}},
-              CameraGeometry::from({48, 0, 48, 0, 48, 36, 0, 0, 1}, {0, 0, 1, 0.2, -1, 0, 0, 0, 0, -1, 0, 0.25, 0, 0, 0, 1}, 72, 96, 8, -0.19));
-  torch::load(m, ckpt.string());
+  TcvaModel m = load_net(ckpt);
   {
     torch::NoGradGuard no_grad;
     for (auto& p : m->parameters()) p.fill_(std::numeric_limits<float>::quiet_NaN());

@@ -92,11 +92,6 @@ TEST(Episode, SimWritesTheSameBytesEveryTime) {
   fs::remove_all(dir);
 }
 
-}  // namespace
-}  // namespace tcva::pipelines
-
-namespace tcva::pipelines {
-namespace {
 
 // bench sim's episodes are collection's: collect.episode_seconds long, not a fixed 30 s
 TEST(BenchSim, EpisodesLastCollectEpisodeSeconds) {

@@ -247,11 +247,6 @@ TEST(Rewards, OffroadMatchesEquationEleven) {
   EXPECT_NEAR(r(p, ctx).item<double>(), -(0.75 * 1 + 0.25 * 3), 1e-5);
 }
 
-}  // namespace
-}  // namespace tcva::plan
-
-namespace tcva::plan {
-namespace {
 
 // bench plan's GFLOP/s: no-attention's pooled feature is folded into a bias
 // once per plan, so its rollouts cost the same whatever the channel count;
