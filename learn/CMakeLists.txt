@@ -2,7 +2,7 @@
 tcva_library(learn
   SOURCES src/samples.cpp src/attention.cpp src/model.cpp src/loss.cpp src/checkpoint.cpp src/inference.cpp src/lstm_kernel.cpp
           src/trainer.cpp
-  PUBLIC tcva_dataset tcva_schema tcva_worldgen ${TORCH_LIBRARIES}
+  PUBLIC tcva_dataset tcva_schema tcva_base ${TORCH_LIBRARIES}
   PRIVATE spdlog::spdlog fmt::fmt tcva::dnnl ${OpenMP_CXX_LIBRARIES})
 target_include_directories(tcva_learn PUBLIC ${TORCH_INCLUDE_DIRS})
 # <torch/torch.h> costs ~20 s and 1.1 GB per file: compile it once

@@ -1,3 +1,3 @@
 tcva_library(schema
   SOURCES src/yaml_archive.cpp src/yaml_include.cpp src/errors.cpp
-  PUBLIC yaml-cpp)
+  PUBLIC yaml-cpp tcva_base)

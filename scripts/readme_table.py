@@ -6,6 +6,8 @@ the measured ones, never typed by hand).
     scripts/readme_table.py offroad    (pastes the run's own headline.md, which tcva report writes)
     scripts/readme_table.py ablations/lock_matters
     scripts/readme_table.py ablations/lock_cost   (the lock-usage cost: ablations/lock_cost/{low,high} beside icy_hill)
+    scripts/readme_table.py ablations/recipe      (the retrained ablations: ablations/{no_history,open_differential,
+                                                   no_expert_lock} beside icy_hill's trajectory attention)
 """
 import json
 import re
@@ -58,10 +60,49 @@ def lock_cost_table():
     return lines
 
 
+def recipe_table():
+    """The trajectory-attention planner (100 % data) of the icy hill beside the same planner retrained without
+    one ingredient of the paper's recipe: route, rate and lock use per episode pooled over the train hill and over
+    the three test hills, and the terrain accuracy of fig. 9 on the test set."""
+    import csv
+    runs = [("icy_hill (the recipe)", root / "docs/results/icy_hill"),
+            ("no history network", root / "docs/results/ablations/no_history"),
+            ("open differentials only", root / "docs/results/ablations/open_differential"),
+            ("steering data without the expert lock", root / "docs/results/ablations/no_expert_lock")]
+    groups = [("train", ["train"]), ("test", ["test_a", "test_b", "test_c"])]
+    def sd(v):
+        return statistics.stdev(v) if len(v) > 1 else 0.0
+    lines = ["The trajectory-attention planner (100 % data) retrained without one ingredient of the recipe, driven from "
+             "the same starts as the main run; per episode mean ± σ (sample), train hill and the three test hills pooled; "
+             "terrain accuracy on the test set (fig. 9).", "",
+             "| ablation | train route [%] | test route [%] | test rate to goal [m/s] | test lock use | test terrain acc. [%] |",
+             "|---|---:|---:|---:|---:|---:|"]
+    for label, run in runs:
+        if not run.exists():
+            lines.append(f"| {label} | not run | | | | |")
+            continue
+        cells = {}
+        for group, worlds in groups:
+            rows = []
+            for w in worlds:
+                with open(run / "drive" / w / "trajectory_attention_seed1" / "episodes.csv") as f:
+                    rows += list(csv.DictReader(f))
+            cells[group] = {k: [float(r[k]) for r in rows] for k in ("route_percent", "rate_to_goal", "lock_usage")}
+        acc = json.loads((run / "results.json").read_text())["models"]["trajectory_attention"]["test"]["terrain"]["accuracy"]
+        def ms(v, digits=1):
+            return f"{statistics.mean(v):.{digits}f} ± {sd(v):.{digits}f}"
+        lines.append(f"| {label} | {ms(cells['train']['route_percent'])} | {ms(cells['test']['route_percent'])} | "
+                     f"{ms(cells['test']['rate_to_goal'], 2)} | {ms(cells['test']['lock_usage'], 2)} | {100 * acc[0]:.1f} |")
+    return lines
+
+
 models = ["no_attention", "self_attention", "trajectory_attention"]
 labels = ["no-attention", "self-attention", "trajectory attention"]
 if name == "ablations/lock_cost":
     paste(lock_cost_table())
+    sys.exit(0)
+if name == "ablations/recipe":
+    paste(recipe_table())
     sys.exit(0)
 headline = root / "docs" / "results" / name / "headline.md"
 if headline.exists():

@@ -8,9 +8,9 @@ function(tcva_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-tcva_test(files_tests
-  SOURCES files/files_test.cpp
-  LIBS tcva_files)
+tcva_test(base_tests
+  SOURCES base/files_test.cpp base/error_test.cpp
+  LIBS tcva_base)
 
 tcva_test(physics_tests
   SOURCES physics/drivetrain_test.cpp physics/vehicle_sim_test.cpp

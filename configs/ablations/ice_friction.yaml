@@ -1,17 +1,23 @@
-# ice friction x lock policy (issue 12, §3): the trained models of
-# configs/icy_hill.yaml drive again in copies of every hill with the ice's
-# friction changed, each with its lock network (policy), the expert rule,
-# always and never locked, beside the reference drivers. Re-drives only: the
-# models learned on the configured ice, so this asks how a fixed planner copes
-# with other ice, not what it would learn on it.
+# ice friction x lock policy (issue 12, §3): the trained trajectory-attention
+# planner of configs/icy_hill.yaml drives again in copies of every hill with
+# the ice's friction changed, once per lock rule: its lock network (policy),
+# the expert rule, always and never locked. Re-drives only: the models learned
+# on the configured ice (mu 0.1, the unchanged hills), so this asks how a fixed
+# planner copes with other ice, not what it would learn on it. The scripted
+# reference drivers over the same sweep are configs/ablations/lock_matters.yaml.
+# Reduced: one planner and 8 episodes per hill (8 train, 24 test per point).
 #   build/tcva run configs/icy_hill.yaml && build/tcva run configs/ablations/ice_friction.yaml
 include: ../icy_hill.yaml
 name: ablation_ice_friction
 experiment:
   models_from: icy_hill
+  models: [trajectory_attention]
+  lock_network_type: no_attention   # the main run's shared lock network
   paper: ""
   drive_fractions: []
+  references: []
   model_locks: [policy, expert, on, off]
-  friction_sweep: {terrain: ice, values: [0.05, 0.1, 0.2, 0.3]}
+  friction_sweep: {terrain: ice, values: [0.05, 0.2, 0.3]}
 drive:
+  episodes: 8
   frame_strips: 0

@@ -13,7 +13,7 @@
 
 #include "h5_util.h"
 #include "shard_layout.h"
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 
 namespace fs = std::filesystem;
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "tcva/dataset/dataset.h"
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 #include "tcva/schema/yaml_archive.h"
 
 namespace fs = std::filesystem;
@@ -19,8 +19,8 @@ nlohmann::json events_json(const std::vector<EventInfo>& events) {
 Checkpoint load_checkpoint(const std::string& dir) {
   const fs::path ck(dir);
   const fs::path state_file = ck / "state.json";
-  if (!fs::exists(state_file)) throw dataset::DatasetError(dir, "not a checkpoint (no state.json)");
-  if (!fs::exists(ck / "model.pt")) throw dataset::DatasetError(dir, "not a checkpoint (no model.pt)");
+  if (!fs::exists(state_file)) throw CheckpointError(dir, "not a checkpoint (no state.json)");
+  if (!fs::exists(ck / "model.pt")) throw CheckpointError(dir, "not a checkpoint (no model.pt)");
   Checkpoint c;
   try {
     c.state = nlohmann::json::parse(files::read(state_file.string()));
@@ -29,7 +29,7 @@ Checkpoint load_checkpoint(const std::string& dir) {
     // a trajectory model trained before model.trajectory existed computed other masks from other inputs:
     // loading it with today's defaults would run a function it was never trained as
     if (c.config.type == "trajectory_attention" && !model_yaml["trajectory"])
-      throw dataset::DatasetError(state_file.string(),
+      throw CheckpointError(state_file.string(),
                                   "a trajectory_attention checkpoint from before model.trajectory (its masks and initial "
                                   "states differ from today's model); retrain it");
     // keys added since a checkpoint was written take the value its model was trained with, not today's default
@@ -52,7 +52,7 @@ Checkpoint load_checkpoint(const std::string& dir) {
       }
     }
   } catch (const nlohmann::json::exception& e) {
-    throw dataset::DatasetError(state_file.string(), std::string("malformed: ") + e.what());
+    throw CheckpointError(state_file.string(), std::string("malformed: ") + e.what());
   }
   c.model = TcvaModel(c.config, c.events,
                       CameraGeometry::from(c.camera_K, c.camera_T_robot_camera, c.image_height, c.image_width, 8, c.config.ground_z));

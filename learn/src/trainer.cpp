@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "tcva/dataset/dataset.h"
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 #include "tcva/learn/checkpoint.h"
 #include "tcva/learn/loss.h"
 #include "tcva/learn/model.h"

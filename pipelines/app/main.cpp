@@ -12,6 +12,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "tcva/base/error.h"
 #include "tcva/pipelines/config.h"
 #include "tcva/plan/planner.h"
 #include "tcva/dataset/dataset.h"
@@ -324,21 +325,19 @@ int main(int argc, char** argv) {
         fmt::print("  physics steps/s:                    {:.0f}\n", result["physics_steps_per_s"].get<double>());
       }
     }
-  } catch (const schema::ConfigError& e) {
+  } catch (const Error& e) {
+    // config, dataset, checkpoint, divergence: each carries its exit code
     spdlog::error("{}", e.what());
-    return 2;
-  } catch (const dataset::DatasetError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
+    return e.exit_code();
   } catch (const std::invalid_argument& e) {
     spdlog::error("{}", e.what());
-    return 2;
+    return kExitBadInput;
   } catch (const YAML::Exception& e) {
     spdlog::error("YAML: {}", e.what());
-    return 2;
+    return kExitBadInput;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
-    return 1;
+    return kExitBug;
   }
   return 0;
 }

@@ -19,7 +19,7 @@
 #include <thread>
 
 #include "tcva/dataset/dataset.h"
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 #include "tcva/dataset/shard.h"
 #include "tcva/pipelines/episode.h"
 #include "tcva/pipelines/exploration.h"

@@ -142,6 +142,9 @@ void validate(const LoadedConfig& lc) {
     if (std::none_of(ev.begin(), ev.end(), [](const learn::EventConfig& e) { return e.name == "slip"; }))
       fail(lc, "lock_model.events", "plan.lock two_stage plans the lock on predicted slip: the lock model must predict slip");
   }
+  if (!ex.lock_network_type.empty() && ex.lock_networks != "shared")
+    fail(lc, "experiment.lock_network_type", "'" + ex.lock_network_type + "' names a shared lock network's type, but "
+         "experiment.lock_networks is '" + ex.lock_networks + "' (each model trains its own)");
   if (!ex.fractions.empty() && ex.fraction_seeds.empty())
     fail(lc, "experiment.fraction_seeds", "experiment.fractions asks for a sweep but no seed is given");
   // an episode seed twice would count one episode twice

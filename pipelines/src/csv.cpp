@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 #include "tcva/schema/errors.h"
 
 namespace tcva::pipelines {

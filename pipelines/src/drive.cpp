@@ -11,7 +11,7 @@
 #include <optional>
 
 #include "images.h"
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 #include "tcva/pipelines/csv.h"
 #include "tcva/pipelines/episode.h"
 #include "tcva/pipelines/exploration.h"

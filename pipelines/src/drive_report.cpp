@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "paper_figures.h"
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 #include "tcva/pipelines/csv.h"
 #include "tcva/pipelines/drive.h"
 

@@ -17,7 +17,7 @@
 #include <yaml-cpp/yaml.h>
 #include "paper_figures.h"
 #include "run_folder.h"
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 #include "tcva/pipelines/csv.h"
 #include "tcva/pipelines/inspect.h"
 #include "tcva/pipelines/report.h"

@@ -14,7 +14,7 @@
 
 #include "drive_report.h"
 #include "paper_figures.h"
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 #include "tcva/pipelines/csv.h"
 #include "tcva/pipelines/drive.h"
 #include "tcva/pipelines/worlds.h"
@@ -262,14 +262,12 @@ void table_iii(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes) {
   }
 }
 
-// table III, or without models the reference drivers' tables, which are then the result
-void headline_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, Episodes& episodes) {
-  if (!c.experiment.models.empty()) {
-    table_iii(doc, c, episodes);
-    return;
-  }
-  lock_table(doc, c, episodes);
-  friction_table(doc, c, rf, episodes, nullptr);
+// what the README shows: table III, or without models the reference drivers'
+// lock table; then the friction sweep, an ablation's question (into *out when given)
+void headline_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, Episodes& episodes, nlohmann::json* out) {
+  if (!c.experiment.models.empty()) table_iii(doc, c, episodes);
+  else lock_table(doc, c, episodes);
+  friction_table(doc, c, rf, episodes, out);
 }
 
 }  // namespace
@@ -277,7 +275,7 @@ void headline_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& 
 void hill_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
   if (c.experiment.drive_worlds.empty()) return;
   Episodes episodes(rf);
-  headline_tables(doc, c, rf, episodes);
+  headline_tables(doc, c, rf, episodes, nullptr);
 }
 
 nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
@@ -317,7 +315,7 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunF
                                       c.plan.cem.samples, c.plan.cem.iterations,
                                       c.plan.lock == "two_stage" ? "planned by the lock network over H = 2 given the planned steering (two-stage)"
                                                                  : "'" + c.plan.lock + "'")));
-  headline_tables(doc, c, rf, episodes);
+  headline_tables(doc, c, rf, episodes, &out);
 
   if (!ex.models.empty()) lock_table(doc, c, episodes);  // else headline_tables showed it
   doc.heading(3, "Lock use and slip per terrain class (pooled steps)");
@@ -336,8 +334,6 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunF
       terrain_rows.push_back({row.name, d.label, locked, slipped});
     }
   doc.table({"world", "driver", "share of steps locked, per class under the chassis", "share of steps slipping"}, terrain_rows);
-
-  if (!ex.models.empty()) friction_table(doc, c, rf, episodes, &out);  // else headline_tables showed it
 
   // how the episodes ended
   doc.heading(3, "How the episodes ended");

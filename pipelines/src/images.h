@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 #include "tcva/render/renderer.h"
 
 namespace tcva::pipelines {

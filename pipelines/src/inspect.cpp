@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tcva/dataset/dataset.h"
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 #include "images.h"
 #include "tcva/pipelines/csv.h"
 

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <sys/wait.h>
 
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 
 namespace fs = std::filesystem;
 

@@ -15,7 +15,7 @@
 #include "build_info.h"
 #include "run_folder.h"
 #include "run_stages.h"
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 #include "tcva/learn/train.h"
 #include "tcva/pipelines/collect.h"
 #include "tcva/pipelines/inspect.h"
@@ -167,7 +167,11 @@ void train_and_evaluate(const TcvaConfig& c, const RunFolder& rf, const std::str
   const auto t0 = std::chrono::steady_clock::now();
   // seed by seed, every model of a seed before the next seed, so that a run cut short
   // still compares all models (over fewer seeds)
-  for (auto seed : ex.seeds)
+  const bool lock_apart = c.plan.lock == "two_stage" && ex.lock_networks == "shared" &&
+                          std::find(ex.models.begin(), ex.models.end(), RunFolder::shared_lock_type(ex)) == ex.models.end();
+  for (auto seed : ex.seeds) {
+    // a shared lock network of a type no planner has (experiment.lock_network_type)
+    if (lock_apart) train_and_evaluate_net(c, rf, collect_key, stages, ex.lock_network_type, seed, 1.0, true, true);
     for (const auto& type : ex.models) {
       train_and_evaluate_one(c, rf, collect_key, stages, type, seed, 1.0, true);
       ++done;
@@ -175,6 +179,7 @@ void train_and_evaluate(const TcvaConfig& c, const RunFolder& rf, const std::str
       spdlog::info("train: {}/{} models, {:.0f} s elapsed, ETA {:.0f} s", done, total, elapsed,
                    elapsed / static_cast<double>(done) * static_cast<double>(total - done));
     }
+  }
   // fig. 5: every model on the same validation and test images, side by side (the first seed)
   if (ex.overlays > 0) {
     std::vector<LabelledCheckpoint> models;

@@ -32,10 +32,14 @@ struct RunFolder {
     return models_dir / ((lock ? "lock_" : "") + model_name(type, seed, fraction));
   }
   // the lock network a planner of a type, seed and share plans its lock with:
-  // its own, or (experiment.lock_networks shared) the first type's on the whole split
+  // its own, or (experiment.lock_networks shared) the shared type's on the whole split
   std::filesystem::path lock_model(const ExperimentConfig& ex, const std::string& type, std::uint64_t seed, double fraction) const {
-    if (ex.lock_networks == "shared" && !ex.models.empty()) return model(ex.models.front(), seed, 1.0, true);
+    if (ex.lock_networks == "shared" && !ex.models.empty()) return model(shared_lock_type(ex), seed, 1.0, true);
     return model(type, seed, fraction, true);
+  }
+  // experiment.lock_networks shared: experiment.lock_network_type, or the first model type
+  static std::string shared_lock_type(const ExperimentConfig& ex) {
+    return ex.lock_network_type.empty() ? ex.models.front() : ex.lock_network_type;
   }
   static std::string model_name(const std::string& type, std::uint64_t seed, double fraction) {
     if (fraction >= 1.0) return fmt::format("{}_seed{}", type, seed);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "run_folder.h"
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 #include "tcva/pipelines/config.h"
 #include "tcva/pipelines/worlds.h"
 

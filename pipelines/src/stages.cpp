@@ -19,7 +19,7 @@
 #include "tcva/pipelines/collect.h"
 #include "build_info.h"
 #include "images.h"
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 #include "tcva/pipelines/csv.h"
 #include "tcva/pipelines/exploration.h"
 #include "tcva/pipelines/inspect.h"
@@ -31,7 +31,7 @@
 #include "tcva/physics/vehicle_sim.h"
 #include "tcva/render/renderer.h"
 #include "tcva/schema/yaml_archive.h"
-#include "tcva/worldgen/rng.h"
+#include "tcva/base/rng.h"
 #include "tcva/worldgen/world_io.h"
 
 

@@ -47,7 +47,7 @@ std::string format_number(double v) {
 }  // namespace
 
 ConfigError::ConfigError(std::string file, int line, int column, std::string key, std::string what)
-    : std::runtime_error(format_location(file, line, column, key, what)),
+    : Error(format_location(file, line, column, key, what)),
       file_(std::move(file)),
       line_(line),
       key_(std::move(key)),

@@ -92,6 +92,7 @@ class DatasetTest : public ::testing::Test {
     try {
       Dataset::open(dir.string(), o);
     } catch (const DatasetError& e) {
+      EXPECT_EQ(e.exit_code(), kExitBadInput);
       return e.what();
     }
     return "no error";

@@ -210,6 +210,7 @@ TEST_F(Train, ANonFiniteLossStopsTrainingNamingTheEpochStepAndTerms) {
     const std::string msg = e.what();
     for (const char* part : {"the loss is nan", "epoch 2, step 1", "loss terms: terrain", "epoch_0001"})
       EXPECT_NE(msg.find(part), std::string::npos) << part << " missing from: " << msg;
+    EXPECT_EQ(e.exit_code(), kExitDiverged);
   }
   EXPECT_FALSE(fs::exists(root_ / "nan" / "checkpoints" / "epoch_0002"));
   EXPECT_EQ(read(root_ / "nan" / "metrics.csv"), metrics);
@@ -237,8 +238,9 @@ TEST_F(Train, ATrajectoryCheckpointFromBeforeModelTrajectoryIsRefused) {
   try {
     load_checkpoint((root_ / "legacy" / "best").string());
     FAIL() << "a legacy trajectory checkpoint was loaded";
-  } catch (const dataset::DatasetError& e) {
+  } catch (const CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("retrain"), std::string::npos) << e.what();
+    EXPECT_EQ(e.exit_code(), kExitBadInput);
   }
 }
 

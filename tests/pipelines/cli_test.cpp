@@ -72,6 +72,18 @@ TEST_F(Cli, SimRejectsBadActionsWithTheirLineAndKeepsAnExistingOutput) {
   EXPECT_NE(r.output.find("not a world folder"), std::string::npos);
 }
 
+// a folder that is not a checkpoint is bad input (a tcva::Error, exit 2) named
+// by its path, and the drive writes no output folder
+TEST_F(Cli, DriveWithAFolderThatIsNotACheckpointExitsTwoNamingIt) {
+  ASSERT_EQ(tcva("worldgen " + kTiny + " --out " + (dir_ / "w").string()).code, 0);
+  fs::create_directories(dir_ / "empty");
+  Result r = tcva("drive " + kTiny + " --checkpoint " + (dir_ / "empty").string() + " --world " + (dir_ / "w" / "train").string() +
+                  " --episodes 1 --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find((dir_ / "empty").string() + ": not a checkpoint (no state.json)"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
 // without --config the built-in defaults take the same checks as a file: the
 // checks across fields too, and a good sequence still runs
 TEST_F(Cli, SimWithoutAConfigChecksWhatSpansFields) {

@@ -104,6 +104,9 @@ TEST(Config, SemanticErrorsNameTheFileLineAndKey) {
   e = error_of(offroad, {"experiment.drive_seeds=[2]"});
   EXPECT_NE(e.find("experiment.drive_seeds: seed 2 is not one of experiment.seeds"), std::string::npos) << e;
   EXPECT_NE(error_of(offroad, {"tune.world=moon"}).find("tune.world: 'moon' is not a world of the run"), std::string::npos);
+  e = error_of(offroad, {"experiment.lock_network_type=no_attention"});
+  EXPECT_NE(e.find("experiment.lock_network_type: 'no_attention' names a shared lock network's type, but "
+                   "experiment.lock_networks is 'each'"), std::string::npos) << e;
 }
 
 // the off-road test world: the train world's settings, another seed and its own colours and trees

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 #include "tcva/pipelines/stages.h"
 #include "tcva/pipelines/worlds.h"
 #include "tcva/worldgen/world_io.h"

@@ -42,6 +42,7 @@ for f in plots/friction_sweep.svg drive/train/never_lock/paths.png drive/test_a/
   grep -qF "($f)" "$md" || fail "report.md does not show $f"
 done
 grep -q '^### Percent of the route to the goal completed' "$run/headline.md" || fail "headline.md lacks table III"
+grep -q "^### Friction of 'ice' varied" "$run/headline.md" || fail "headline.md lacks the friction sweep"
 "$src/scripts/check_report.sh" "$run/report.html" || fail "report.html does not render"
 
 # shared starts: every driver met the same start poses on a world
@@ -61,13 +62,15 @@ grep -q "stage drive_trajectory_attention_seed1_lock_off_test_a: done in" "$run.
 grep -q "\"checkpoint\": \"$run/models/trajectory_attention_seed1/best\"" "$runs/icy_hill_tiny_redrive/drive/test_a/trajectory_attention_seed1_lock_off/summary.json" \
   || fail "the re-drive run drove other models than the first run's"
 
-# experiment.lock_networks shared: the first type's lock network on the whole split locks for every planner
+# experiment.lock_networks shared: one lock network on the whole split locks for every planner, here of
+# a type (lock_network_type) that no planner has
 sh=$runs/icy_hill_tiny_shared.yaml
-printf 'include: %s\nname: icy_hill_tiny_shared\nexperiment:\n  lock_networks: shared\n  models: [no_attention, trajectory_attention]\n  overlays: 0\n  drive_worlds: [train]\n  world_groups: [{name: train, worlds: [train]}]\n  model_locks: [policy]\n  references: []\n  friction_sweep: {values: []}\ndrive: {episodes: 1}\n' "$config" > "$sh"
+printf 'include: %s\nname: icy_hill_tiny_shared\nexperiment:\n  lock_networks: shared\n  lock_network_type: no_attention\n  models: [trajectory_attention]\n  overlays: 0\n  drive_worlds: [train]\n  world_groups: [{name: train, worlds: [train]}]\n  model_locks: [policy]\n  references: []\n  friction_sweep: {values: []}\ndrive: {episodes: 1}\n' "$config" > "$sh"
 rm -rf "$runs/icy_hill_tiny_shared"
 "$tcva" run "$sh" --runs "$runs" > "$run.shared.log" 2>&1 || { tail -20 "$run.shared.log"; fail "the shared-lock run failed"; }
 grep -q "stage train_lock_no_attention_seed1: done in" "$run.shared.log" || fail "the shared lock network was not trained"
 if grep -q 'stage train_lock_\(trajectory_attention\|no_attention_seed1_frac\)' "$run.shared.log"; then fail "a lock network besides the shared one was trained"; fi
+if grep -q 'stage train_no_attention_seed1' "$run.shared.log"; then fail "the lock network's type was trained as a planner"; fi
 grep -q "\"lock_checkpoint\": \"$runs/icy_hill_tiny_shared/models/lock_no_attention_seed1/best\"" \
   "$runs/icy_hill_tiny_shared/drive/train/trajectory_attention_seed1_frac50/summary.json" || fail "a planner did not lock with the shared network"
 

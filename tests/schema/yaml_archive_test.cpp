@@ -47,6 +47,8 @@ std::string error_of(const std::string& text, const std::vector<std::string>& ov
   try {
     load(text, overrides);
   } catch (const ConfigError& e) {
+    // a config error is bad input: the command exits 2
+    EXPECT_EQ(e.exit_code(), kExitBadInput);
     return e.what();
   }
   return "no error";

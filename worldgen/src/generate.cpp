@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "tcva/worldgen/noise.h"
-#include "tcva/worldgen/rng.h"
+#include "tcva/base/rng.h"
 
 namespace tcva::worldgen {
 

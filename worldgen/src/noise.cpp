@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "tcva/worldgen/rng.h"
+#include "tcva/base/rng.h"
 
 namespace tcva::worldgen {
 

@@ -8,14 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "tcva/base/error.h"
 #include "tcva/dataset/episode.h"
 #include "tcva/dataset/shard.h"
 
 namespace tcva::dataset {
 
-class DatasetError : public std::runtime_error {
+// a dataset (or a file read beside one) that is missing, incomplete or malformed: exit code 2
+class DatasetError : public Error {
  public:
-  DatasetError(const std::string& where, const std::string& what) : std::runtime_error(where + ": " + what) {}
+  DatasetError(const std::string& where, const std::string& what) : Error(where + ": " + what) {}
 };
 
 struct Manifest {

@@ -7,9 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "tcva/base/error.h"
 #include "tcva/learn/model.h"
 
 namespace tcva::learn {
+
+// a folder that is not a checkpoint, or one this version must not load (exit code 2)
+class CheckpointError : public Error {
+ public:
+  CheckpointError(const std::string& where, const std::string& what) : Error(where + ": " + what) {}
+};
 
 struct Checkpoint {
   ModelConfig config;
@@ -21,7 +28,7 @@ struct Checkpoint {
   TcvaModel model{nullptr};
 };
 
-// throws dataset::DatasetError naming the folder when it is not a checkpoint
+// throws CheckpointError naming the folder or file when it is not a checkpoint
 Checkpoint load_checkpoint(const std::string& dir);
 
 // state.json's description of the events (name, discrete, classes, dims)

@@ -17,7 +17,7 @@
 
 #include "tcva/dataset/dataset.h"
 #include "tcva/learn/config.h"
-#include "tcva/worldgen/rng.h"
+#include "tcva/base/rng.h"
 
 namespace tcva::learn {
 

@@ -9,14 +9,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "tcva/base/error.h"
 #include "tcva/learn/config.h"
 #include "tcva/schema/spec.h"
 
 namespace tcva::learn {
 
 // a non-finite loss or gradient stopped training (the message names the epoch, step and loss terms)
-struct TrainingDiverged : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// (exit code 3: the input was fine, the optimisation was not)
+struct TrainingDiverged : Error {
+  explicit TrainingDiverged(const std::string& what) : Error(what, kExitDiverged) {}
 };
 
 struct TrainConfig {

@@ -104,6 +104,7 @@ struct ExperimentConfig {
   std::vector<double> drive_fractions;       // table III: the smaller training sets whose models drive too
   std::vector<std::string> model_locks{"policy"};  // each model drives once per drive.lock rule (the lock-policy ablation)
   std::string lock_networks = "each";        // plan.lock two_stage: a lock network per model, or one shared by all
+  std::string lock_network_type;             // lock_networks shared: its model type (empty: the first of models)
   std::vector<WorldGroup> world_groups;      // drive tables' rows pooling worlds (empty: a row per drive world)
   FrictionSweep friction_sweep;
   std::string models_from;  // another run's name: drive its trained models, collect and train nothing (re-drive ablations)
@@ -133,6 +134,10 @@ struct ExperimentConfig {
     v("lock_networks", lock_networks, "plan.lock two_stage: each model type, seed and share trains its own lock network "
       "(the paper), or shared: the first model type's on the whole training split locks for every planner of its seed "
       "(a third of the training time)", schema::Spec().one_of({"each", "shared"}));
+    v("lock_network_type", lock_network_type, "lock_networks shared: the shared lock network's model type, trained "
+      "even when no planner is of that type, so that an ablation driving fewer models keeps the main run's lock "
+      "(empty: the first of experiment.models)",
+      schema::Spec().one_of({"", "no_attention", "self_attention", "trajectory_attention"}));
     v("world_groups", world_groups, "rows of the drive tables that pool several drive worlds' episodes (empty: one row per world)");
     v("friction_sweep", friction_sweep, "ablation: drive every world again with one class's friction at each value");
     v("models_from", models_from, "drive the trained models of this other run (runs/<models_from>/models/) and train "

@@ -8,7 +8,7 @@
 
 #include "tcva/pipelines/episode.h"
 #include "tcva/schema/spec.h"
-#include "tcva/worldgen/rng.h"
+#include "tcva/base/rng.h"
 
 namespace tcva::pipelines {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "tcva/plan/config.h"
-#include "tcva/worldgen/rng.h"
+#include "tcva/base/rng.h"
 
 namespace tcva::plan {
 

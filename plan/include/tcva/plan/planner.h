@@ -18,7 +18,7 @@
 #include "tcva/learn/samples.h"
 #include "tcva/plan/cem.h"
 #include "tcva/plan/config.h"
-#include "tcva/worldgen/rng.h"
+#include "tcva/base/rng.h"
 
 namespace tcva::plan {
 

@@ -2,14 +2,15 @@
 // ConfigError: a bad config or data file. Its message names the file, the line
 // and column (1-based, when known) and the dotted key, e.g.
 //   configs/quickstart.yaml:12:5: vehicle.mas: unknown key (did you mean 'mass'?)
-// Commands turn it into exit code 2.
-#include <stdexcept>
+// Commands turn it into exit code 2 (a tcva::Error).
 #include <string>
 #include <vector>
 
+#include "tcva/base/error.h"
+
 namespace tcva::schema {
 
-class ConfigError : public std::runtime_error {
+class ConfigError : public Error {
  public:
   ConfigError(std::string file, int line, int column, std::string key, std::string what);
   const std::string& file() const { return file_; }

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "tcva/schema/spec.h"
-#include "tcva/worldgen/rng.h"
+#include "tcva/base/rng.h"
 #include "tcva/worldgen/terrain_class.h"
 
 namespace tcva::worldgen {

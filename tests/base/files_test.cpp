@@ -1,4 +1,4 @@
-#include "tcva/files/files.h"
+#include "tcva/base/files.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

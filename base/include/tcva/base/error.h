@@ -1,0 +1,27 @@
+#pragma once
+// Error: the base of the failures tcva expects and explains (a bad config, a
+// broken dataset or checkpoint, a training run that diverged). Its message
+// names the file, key or value at fault; the tcva command prints it and exits
+// with exit_code(). Anything else that escapes a command is a bug (exit 1).
+#include <stdexcept>
+#include <string>
+
+namespace tcva {
+
+// the exit codes of the tcva command
+enum ExitCode : int {
+  kExitBug = 1,         // an unexpected failure (a std::exception that is not an Error)
+  kExitBadInput = 2,    // bad config, data, checkpoint or command line
+  kExitDiverged = 3,    // training stopped on a NaN or Inf loss or gradient
+};
+
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& what, int exit_code = kExitBadInput) : std::runtime_error(what), exit_code_(exit_code) {}
+  int exit_code() const noexcept { return exit_code_; }
+
+ private:
+  int exit_code_;
+};
+
+}  // namespace tcva

@@ -1,1 +1,0 @@
-tcva_library(files SOURCES src/files.cpp)
