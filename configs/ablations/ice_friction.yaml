@@ -1,11 +1,13 @@
 # ice friction x lock policy (issue 12, §3): the trained trajectory-attention
 # planner of configs/icy_hill.yaml drives again in copies of every hill with
-# the ice's friction changed, once per lock rule: its lock network (policy),
-# the expert rule, always and never locked. Re-drives only: the models learned
+# the ice's friction changed, with its lock network (policy) and never locked,
+# beside the drivers that steer straight for the goal and lock never, always or
+# by the expert rule. Re-drives only: the models learned
 # on the configured ice (mu 0.1, the unchanged hills), so this asks how a fixed
 # planner copes with other ice, not what it would learn on it. The scripted
 # reference drivers over the same sweep are configs/ablations/lock_matters.yaml.
-# Reduced: one planner and 8 episodes per hill (8 train, 24 test per point).
+# Reduced: one planner, two lock rules for it and 8 episodes per hill (8 train,
+# 24 test per point); lock_matters.yaml drives the scripted drivers 90 per hill.
 #   build/tcva run configs/icy_hill.yaml && build/tcva run configs/ablations/ice_friction.yaml
 include: ../icy_hill.yaml
 name: ablation_ice_friction
@@ -15,8 +17,8 @@ experiment:
   lock_network_type: no_attention   # the main run's shared lock network
   paper: ""
   drive_fractions: []
-  references: []
-  model_locks: [policy, expert, on, off]
+  references: [never_lock, always_lock, expert_lock]
+  model_locks: [policy, off]
   friction_sweep: {terrain: ice, values: [0.05, 0.2, 0.3]}
 drive:
   episodes: 8

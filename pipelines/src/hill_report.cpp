@@ -262,20 +262,16 @@ void table_iii(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes) {
   }
 }
 
-// what the README shows: table III, or without models the reference drivers'
-// lock table; then the friction sweep, an ablation's question (into *out when given)
-void headline_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, Episodes& episodes, nlohmann::json* out) {
-  if (!c.experiment.models.empty()) table_iii(doc, c, episodes);
-  else lock_table(doc, c, episodes);
-  friction_table(doc, c, rf, episodes, out);
-}
-
 }  // namespace
 
+// what the README shows: an ablation's friction sweep (its configured column is
+// the worlds themselves), else table III, else the reference drivers' lock table
 void hill_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
   if (c.experiment.drive_worlds.empty()) return;
   Episodes episodes(rf);
-  headline_tables(doc, c, rf, episodes, nullptr);
+  if (!c.experiment.friction_sweep.values.empty()) friction_table(doc, c, rf, episodes, nullptr);
+  else if (!c.experiment.models.empty()) table_iii(doc, c, episodes);
+  else lock_table(doc, c, episodes);
 }
 
 nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
@@ -315,9 +311,8 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunF
                                       c.plan.cem.samples, c.plan.cem.iterations,
                                       c.plan.lock == "two_stage" ? "planned by the lock network over H = 2 given the planned steering (two-stage)"
                                                                  : "'" + c.plan.lock + "'")));
-  headline_tables(doc, c, rf, episodes, &out);
-
-  if (!ex.models.empty()) lock_table(doc, c, episodes);  // else headline_tables showed it
+  if (!ex.models.empty()) table_iii(doc, c, episodes);
+  lock_table(doc, c, episodes);
   doc.heading(3, "Lock use and slip per terrain class (pooled steps)");
   std::vector<std::vector<std::string>> terrain_rows;
   for (const auto& row : rows)
@@ -334,6 +329,7 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunF
       terrain_rows.push_back({row.name, d.label, locked, slipped});
     }
   doc.table({"world", "driver", "share of steps locked, per class under the chassis", "share of steps slipping"}, terrain_rows);
+  friction_table(doc, c, rf, episodes, &out);
 
   // how the episodes ended
   doc.heading(3, "How the episodes ended");

@@ -280,9 +280,11 @@ void report(const LoadedConfig& lc, const std::string& runs_dir) {
   const TcvaConfig& c = lc.config;
   const RunFolder rf = RunFolder::of(c, runs_dir);
   if (!fs::exists(rf.worlds())) throw std::invalid_argument("no run folder with worlds at " + rf.dir.string() + " (tcva run first)");
-  // fig. 5 as soon as the first seed's models exist (tcva run draws it after the last seed)
+  // fig. 5 as soon as the first seed's models exist (tcva run draws it after the last seed);
+  // a re-drive ablation (models_from) has no data of its own to draw them on
   const auto& ex = c.experiment;
-  if (ex.overlays > 0 && !ex.seeds.empty() && !ex.models.empty() && !fs::exists(rf.overlays() / "validation.png")) {
+  if (ex.overlays > 0 && !ex.seeds.empty() && !ex.models.empty() && ex.models_from.empty() &&
+      !fs::exists(rf.overlays() / "validation.png")) {
     std::vector<LabelledCheckpoint> models;
     for (const auto& type : ex.models) models.push_back({model_label(type), (rf.model(type, ex.seeds.front()) / "best").string()});
     const bool ready = std::all_of(models.begin(), models.end(),

@@ -41,7 +41,7 @@ for f in plots/friction_sweep.svg drive/train/never_lock/paths.png drive/test_a/
   test -s "$run/$f" || fail "the run wrote no $f"
   grep -qF "($f)" "$md" || fail "report.md does not show $f"
 done
-grep -q '^### Percent of the route to the goal completed' "$run/headline.md" || fail "headline.md lacks table III"
+# headline.md (the README's table): a run with a friction sweep shows the sweep; one without, table III
 grep -q "^### Friction of 'ice' varied" "$run/headline.md" || fail "headline.md lacks the friction sweep"
 "$src/scripts/check_report.sh" "$run/report.html" || fail "report.html does not render"
 
@@ -61,6 +61,7 @@ if grep -q 'stage \(collect\|train_\)' "$run.redrive.log"; then fail "the re-dri
 grep -q "stage drive_trajectory_attention_seed1_lock_off_test_a: done in" "$run.redrive.log" || fail "the re-drive run did not drive"
 grep -q "\"checkpoint\": \"$run/models/trajectory_attention_seed1/best\"" "$runs/icy_hill_tiny_redrive/drive/test_a/trajectory_attention_seed1_lock_off/summary.json" \
   || fail "the re-drive run drove other models than the first run's"
+"$tcva" report "$abl" --runs "$runs" > "$run.redrive_report.log" 2>&1 || { tail -5 "$run.redrive_report.log"; fail "tcva report of the re-drive run failed"; }
 
 # experiment.lock_networks shared: one lock network on the whole split locks for every planner, here of
 # a type (lock_network_type) that no planner has
@@ -73,6 +74,7 @@ if grep -q 'stage train_lock_\(trajectory_attention\|no_attention_seed1_frac\)' 
 if grep -q 'stage train_no_attention_seed1' "$run.shared.log"; then fail "the lock network's type was trained as a planner"; fi
 grep -q "\"lock_checkpoint\": \"$runs/icy_hill_tiny_shared/models/lock_no_attention_seed1/best\"" \
   "$runs/icy_hill_tiny_shared/drive/train/trajectory_attention_seed1_frac50/summary.json" || fail "a planner did not lock with the shared network"
+grep -q '^### Percent of the route to the goal completed' "$runs/icy_hill_tiny_shared/headline.md" || fail "headline.md lacks table III"
 
 # a second run skips every stage
 "$tcva" run "$config" --runs "$runs" > "$run.second.log" 2>&1
