@@ -9,6 +9,7 @@ the measured ones, never typed by hand).
     scripts/readme_table.py ablations/recipe      (the retrained ablations: ablations/{no_history,open_differential,
                                                    no_expert_lock} beside icy_hill's trajectory attention)
 """
+import csv
 import json
 import re
 import statistics
@@ -28,20 +29,25 @@ def paste(lines):
     print("\n".join(lines))
 
 
+# the icy hill's rows: the train hill, and the three test hills pooled
+hill_groups = [("train", ["train"]), ("test", ["test_a", "test_b", "test_c"])]
+
+
+def sd(v):
+    """the sample standard deviation (0 for one value)"""
+    return statistics.stdev(v) if len(v) > 1 else 0.0
+
+
 def lock_cost_table():
     """Route and lock use of the icy hill's planners (100 % data) under three lock-usage costs,
     pooled over the episodes of the train hill and of the three test hills."""
-    import csv
     runs = [("0.01 (×0.1)", root / "docs/results/ablations/lock_cost/low"), ("0.1 (icy_hill)", root / "docs/results/icy_hill"),
             ("1.0 (×10)", root / "docs/results/ablations/lock_cost/high")]
-    groups = [("train", ["train"]), ("test", ["test_a", "test_b", "test_c"])]
-    def sd(v):
-        return statistics.stdev(v) if len(v) > 1 else 0.0
     lines = ["The lock planner's usage cost (`plan.lock_stage.rewards` lock_usage weight) varied; the same trained networks "
              "re-driven from the same starts (`experiment.models_from: icy_hill`); route and lock use per episode, mean ± σ "
              "(sample), lock use per class pooled over steps.", "",
              "| world | model | lock cost | route [%] | lock use | locked on dirt | locked on ice |", "|---|---|---:|---:|---:|---:|---:|"]
-    for group, worlds in groups:
+    for group, worlds in hill_groups:
         for model, label in zip(models, labels):
             for cost, run in runs:
                 route, use, steps = [], [], {}
@@ -64,14 +70,10 @@ def recipe_table():
     """The trajectory-attention planner (100 % data) of the icy hill beside the same planner retrained without
     one ingredient of the paper's recipe: route, rate and lock use per episode pooled over the train hill and over
     the three test hills, and the terrain accuracy of fig. 9 on the test set."""
-    import csv
     runs = [("icy_hill (the recipe)", root / "docs/results/icy_hill"),
             ("no history network", root / "docs/results/ablations/no_history"),
             ("open differentials only", root / "docs/results/ablations/open_differential"),
             ("steering data without the expert lock", root / "docs/results/ablations/no_expert_lock")]
-    groups = [("train", ["train"]), ("test", ["test_a", "test_b", "test_c"])]
-    def sd(v):
-        return statistics.stdev(v) if len(v) > 1 else 0.0
     lines = ["The trajectory-attention planner (100 % data) retrained without one ingredient of the recipe, driven from "
              "the same starts as the main run; per episode mean ± σ (sample), train hill and the three test hills pooled; "
              "terrain accuracy on the test set (fig. 9).", "",
@@ -82,7 +84,7 @@ def recipe_table():
             lines.append(f"| {label} | not run | | | | |")
             continue
         cells = {}
-        for group, worlds in groups:
+        for group, worlds in hill_groups:
             rows = []
             for w in worlds:
                 with open(run / "drive" / w / "trajectory_attention_seed1" / "episodes.csv") as f:

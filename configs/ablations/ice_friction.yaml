@@ -3,7 +3,7 @@
 # the ice's friction changed, with its lock network (policy) and never locked,
 # beside the drivers that steer straight for the goal and lock never, always or
 # by the expert rule. Re-drives only: the models learned
-# on the configured ice (mu 0.1, the unchanged hills), so this asks how a fixed
+# on the configured ice (mu 0.15, the unchanged hills), so this asks how a fixed
 # planner copes with other ice, not what it would learn on it. The scripted
 # reference drivers over the same sweep are configs/ablations/lock_matters.yaml.
 # Reduced: one planner, two lock rules for it and 8 episodes per hill (8 train,
