@@ -38,6 +38,15 @@ def sd(v):
     return statistics.stdev(v) if len(v) > 1 else 0.0
 
 
+def episode_rows(run, worlds, who):
+    """the episodes.csv rows of one driver, over several drive worlds of a run"""
+    rows = []
+    for w in worlds:
+        with open(run / "drive" / w / who / "episodes.csv") as f:
+            rows += list(csv.DictReader(f))
+    return rows
+
+
 def lock_cost_table():
     """Route and lock use of the icy hill's planners (100 % data) under three lock-usage costs,
     pooled over the episodes of the train hill and of the three test hills."""
@@ -50,13 +59,12 @@ def lock_cost_table():
     for group, worlds in hill_groups:
         for model, label in zip(models, labels):
             for cost, run in runs:
-                route, use, steps = [], [], {}
+                rows = episode_rows(run, worlds, f"{model}_seed1")
+                route = [float(r["route_percent"]) for r in rows]
+                use = [float(r["lock_usage"]) for r in rows]
+                steps = {}
                 for w in worlds:
                     d = run / "drive" / w / f"{model}_seed1"
-                    with open(d / "episodes.csv") as f:
-                        for row in csv.DictReader(f):
-                            route.append(float(row["route_percent"]))
-                            use.append(float(row["lock_usage"]))
                     for cls, t in json.loads((d / "summary.json").read_text())["by_terrain"].items():
                         n, locked = steps.get(cls, (0, 0.0))
                         steps[cls] = (n + t["steps"], locked + t["lock_usage"] * t["steps"])
@@ -85,10 +93,7 @@ def recipe_table():
             continue
         cells = {}
         for group, worlds in hill_groups:
-            rows = []
-            for w in worlds:
-                with open(run / "drive" / w / "trajectory_attention_seed1" / "episodes.csv") as f:
-                    rows += list(csv.DictReader(f))
+            rows = episode_rows(run, worlds, "trajectory_attention_seed1")
             cells[group] = {k: [float(r[k]) for r in rows] for k in ("route_percent", "rate_to_goal", "lock_usage")}
         acc = json.loads((run / "results.json").read_text())["models"]["trajectory_attention"]["test"]["terrain"]["accuracy"]
         def ms(v, digits=1):

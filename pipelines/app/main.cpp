@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
   auto* train_cmd = app.add_subcommand("train", "train a model on a collected dataset");
   train_cmd->add_option("CONFIG", config_path, "YAML config")->required();
   train_cmd->add_option("--model", model_type, "model type (overrides model.type)")
-      ->check(CLI::IsMember({"no_attention", "self_attention", "trajectory_attention"}));
+      ->check(CLI::IsMember(learn::kModelTypes));
   train_cmd->add_option("--seed", train_seed, "seed (overrides train.seed)");
   train_cmd->add_option("--fraction", train_fraction, "share of the training samples (overrides train.fraction)");
   train_cmd->add_option("--data", train_data, "training dataset (default: runs/<name>/data/<train.world>)");

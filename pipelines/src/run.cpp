@@ -146,11 +146,12 @@ void train_and_evaluate_net(const TcvaConfig& c, const RunFolder& rf, const std:
   }
 }
 
-// the model of a type, seed and share, and with plan.lock two_stage its lock network (paper IV-F: two networks)
+// the model of a type, seed and share, and with plan.lock two_stage and
+// experiment.lock_networks each its own lock network (paper IV-F: two networks)
 void train_and_evaluate_one(const TcvaConfig& c, const RunFolder& rf, const std::string& collect_key, Stages& stages,
                             const std::string& type, std::uint64_t seed, double fraction, bool train_sets) {
   train_and_evaluate_net(c, rf, collect_key, stages, type, seed, fraction, train_sets, false);
-  if (c.plan.lock == "two_stage" && rf.lock_model(c.experiment, type, seed, fraction) == rf.model(type, seed, fraction, true))
+  if (c.plan.lock == "two_stage" && c.experiment.lock_networks == "each")
     train_and_evaluate_net(c, rf, collect_key, stages, type, seed, fraction, train_sets, true);
 }
 
@@ -167,11 +168,7 @@ void train_and_evaluate(const TcvaConfig& c, const RunFolder& rf, const std::str
   const auto t0 = std::chrono::steady_clock::now();
   // seed by seed, every model of a seed before the next seed, so that a run cut short
   // still compares all models (over fewer seeds)
-  const bool lock_apart = c.plan.lock == "two_stage" && ex.lock_networks == "shared" &&
-                          std::find(ex.models.begin(), ex.models.end(), RunFolder::shared_lock_type(ex)) == ex.models.end();
   for (auto seed : ex.seeds) {
-    // a shared lock network of a type no planner has (experiment.lock_network_type)
-    if (lock_apart) train_and_evaluate_net(c, rf, collect_key, stages, ex.lock_network_type, seed, 1.0, true, true);
     for (const auto& type : ex.models) {
       train_and_evaluate_one(c, rf, collect_key, stages, type, seed, 1.0, true);
       ++done;
@@ -179,6 +176,9 @@ void train_and_evaluate(const TcvaConfig& c, const RunFolder& rf, const std::str
       spdlog::info("train: {}/{} models, {:.0f} s elapsed, ETA {:.0f} s", done, total, elapsed,
                    elapsed / static_cast<double>(done) * static_cast<double>(total - done));
     }
+    // experiment.lock_networks shared: the seed's one lock network, on the whole split, for all its planners
+    if (c.plan.lock == "two_stage" && ex.lock_networks == "shared")
+      train_and_evaluate_net(c, rf, collect_key, stages, RunFolder::shared_lock_type(ex), seed, 1.0, true, true);
   }
   // fig. 5: every model on the same validation and test images, side by side (the first seed)
   if (ex.overlays > 0) {

@@ -8,6 +8,9 @@
 
 namespace tcva::learn {
 
+// the three model variants (paper III): model.type, experiment.models, --model
+inline const std::vector<std::string> kModelTypes{"no_attention", "self_attention", "trajectory_attention"};
+
 // one predicted event; discrete events are classified, continuous ones regressed
 struct EventConfig {
   std::string name = "terrain";  // terrain | turbulence_class | collision | stuck | slip | turbulence | delta_position
@@ -69,7 +72,7 @@ struct ModelConfig {
   int history_hidden = 256;   // its LSTM width
   template <class V>
   void visit(V& v) {
-    v("type", type, "model variant", schema::Spec().one_of({"no_attention", "self_attention", "trajectory_attention"}));
+    v("type", type, "model variant", schema::Spec().one_of(kModelTypes));
     v("horizon", horizon, "predicted steps H", schema::Spec().range(1, 100));
     v("hidden", hidden, "LSTM hidden size", schema::Spec().range(4, 4096));
     v("action_embedding", action_embedding, "action embedding size", schema::Spec().range(1, 1024));
