@@ -10,6 +10,19 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TCVA_BUILD_TESTS "build the GoogleTest suite" ON)
+# sanitizers for the whole build, e.g. "address,undefined" (the asan preset of
+# CMakePresets.json builds and runs the tests labelled `sanitize` with them)
+set(TCVA_SANITIZE "" CACHE STRING "-fsanitize= list for every target (empty: none)")
+if(TCVA_SANITIZE)
+  add_compile_options(-fsanitize=${TCVA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${TCVA_SANITIZE})
+endif()
+# libFuzzer targets (tests/fuzz/, clang only): everything compiled with its
+# coverage instrumentation, the targets linked with -fsanitize=fuzzer
+option(TCVA_FUZZ "build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(TCVA_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 # the instruction set of the planner's LSTM kernel (learn/src/lstm_kernel.cpp);
 # empty builds it for the compiler's default x86-64 (its cell loop measured
 # 3.7x slower here)
@@ -105,4 +118,7 @@ if(TCVA_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(TCVA_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

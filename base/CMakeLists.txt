@@ -1,2 +1,3 @@
-# what every library needs and nothing heavy: files, Rng, the error base type
-tcva_library(base SOURCES src/files.cpp)
+# what every library needs and nothing heavy: files, Rng, the error base type,
+# the stop request of Ctrl-C and SIGTERM
+tcva_library(base SOURCES src/files.cpp src/interrupt.cpp)

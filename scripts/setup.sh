@@ -14,6 +14,7 @@ packages=(
   libssl-dev python3-h5py
   gnuplot-nox fonts-dejavu-core chromium
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev
 )
 
 sudo=""

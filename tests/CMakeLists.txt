@@ -1,30 +1,38 @@
 include(GoogleTest)
 
+# SANITIZE: the test runs under AddressSanitizer + UBSan (label `sanitize`,
+# the asan preset); the others link LibTorch, whose uninstrumented allocator
+# and OpenMP runtime are outside what the sanitizers can judge
 function(tcva_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SANITIZE" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # one label a test (gtest_discover_tests passes a list on unquoted)
+  set(label unit)
+  if(ARG_SANITIZE)
+    set(label sanitize)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${label})
 endfunction()
 
-tcva_test(base_tests
-  SOURCES base/files_test.cpp base/error_test.cpp
+tcva_test(base_tests SANITIZE
+  SOURCES base/files_test.cpp base/error_test.cpp base/interrupt_test.cpp
   LIBS tcva_base)
 
-tcva_test(physics_tests
+tcva_test(physics_tests SANITIZE
   SOURCES physics/drivetrain_test.cpp physics/vehicle_sim_test.cpp
   LIBS tcva_physics)
 
-tcva_test(render_tests
+tcva_test(render_tests SANITIZE
   SOURCES render/renderer_test.cpp
   LIBS tcva_render)
 
-tcva_test(schema_tests
+tcva_test(schema_tests SANITIZE
   SOURCES schema/yaml_archive_test.cpp
   LIBS tcva_schema)
 
-tcva_test(worldgen_tests
+tcva_test(worldgen_tests SANITIZE
   SOURCES worldgen/generate_test.cpp worldgen/world_io_test.cpp
   LIBS tcva_worldgen ${OpenCV_LIBS})
 target_include_directories(worldgen_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
@@ -53,7 +61,7 @@ add_test(NAME quickstart_report
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/run_report_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs)
 set_tests_properties(quickstart_report PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED quickstart)
 
-tcva_test(dataset_tests
+tcva_test(dataset_tests SANITIZE
   SOURCES dataset/dataset_test.cpp
   LIBS tcva_dataset ${HDF5_C_LIBRARIES})
 target_include_directories(dataset_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
@@ -85,3 +93,17 @@ tcva_test(plan_tests
   SOURCES plan/cem_test.cpp plan/planner_test.cpp plan/tuner_test.cpp support/malloc_tuning.cpp
   LIBS tcva_plan)
 target_precompile_headers(plan_tests REUSE_FROM learn_tests)
+
+# the fault-injection suite: signals, kills and a full disk (an LD_PRELOAD shim)
+# at fixed and seeded random moments of run, collect and train, each resumed
+# and compared with an uninterrupted run (results.json -> scripts/reliability_table.py)
+add_library(tcva_fail_writes MODULE faults/fail_writes.c)
+target_link_libraries(tcva_fail_writes PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(tcva_fail_writes PROPERTIES PREFIX "")
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME faults
+  COMMAND ${CMAKE_COMMAND} -E env TCVA_FAIL_WRITES_SO=$<TARGET_FILE:tcva_fail_writes>
+          ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/faults/fault_suite.py $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/test-runs/faults --random 2 --seed 1)
+set_tests_properties(faults PROPERTIES LABELS faults TIMEOUT 1500)
+add_dependencies(pipelines_tests tcva_fail_writes)

@@ -1,12 +1,17 @@
 #include "tcva/base/files.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+
+#include "tcva/base/error.h"
 
 namespace fs = std::filesystem;
 
@@ -14,16 +19,39 @@ namespace tcva::files {
 
 void write_atomic(const std::string& path, const std::string& content) {
   fs::path p(path);
-  if (p.has_parent_path()) fs::create_directories(p.parent_path());
+  std::error_code ec;
+  if (p.has_parent_path()) {
+    fs::create_directories(p.parent_path(), ec);
+    if (ec) throw Error("cannot write " + path + ": cannot create its folder: " + ec.message());
+  }
   fs::path tmp = p;
   tmp += ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << content;
-    f.flush();
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  // the data aside, on disk, then renamed over the old file: a full disk or a
+  // crash leaves the old file whole and no file under the final name half written
+  auto fail = [&](const char* step, int err) {
+    ::unlink(tmp.c_str());
+    throw Error("cannot write " + path + ": " + step + ": " + std::strerror(err));
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error("cannot write " + path + ": " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      fail("write", err);
+    }
+    done += static_cast<std::size_t>(n);
   }
-  fs::rename(tmp, p);
+  if (::fsync(fd) != 0 && errno != EINVAL) {
+    const int err = errno;
+    ::close(fd);
+    fail("fsync", err);
+  }
+  if (::close(fd) != 0) fail("close", errno);
+  if (::rename(tmp.c_str(), p.c_str()) != 0) fail("rename", errno);
 }
 
 std::string read(const std::string& path) {

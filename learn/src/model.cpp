@@ -7,14 +7,7 @@ namespace tcva::learn {
 
 namespace {
 
-// (h_0, c_0) of a one-layer LSTM from the image embedding through `init`
-std::tuple<torch::Tensor, torch::Tensor> initial_state(torch::nn::Linear& init, const torch::Tensor& embedding) {
-  const std::int64_t N = embedding.size(0);
-  auto hc = init(embedding).view({N, 2, -1}).transpose(0, 1).contiguous();
-  return {hc[0].unsqueeze(0), hc[1].unsqueeze(0)};
-}
-
-// the same from a precomputed [N, 2 hidden] (h_0 | c_0) row per rollout
+// (h_0, c_0) of a one-layer LSTM from a precomputed [N, 2 hidden] (h_0 | c_0) row per rollout
 std::tuple<torch::Tensor, torch::Tensor> split_state(const torch::Tensor& hc_rows) {
   const std::int64_t N = hc_rows.size(0);
   auto hc = hc_rows.view({N, 2, -1}).transpose(0, 1).contiguous();

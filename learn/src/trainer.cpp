@@ -7,10 +7,12 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "tcva/dataset/dataset.h"
 #include "tcva/base/files.h"
+#include "tcva/base/interrupt.h"
 #include "tcva/learn/checkpoint.h"
 #include "tcva/learn/loss.h"
 #include "tcva/learn/model.h"
@@ -90,6 +92,7 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
   std::vector<double> count_step(H, 0.0);
   double count = 0, loss_sum = 0, att_sum = 0;
   for (std::size_t b0 = 0; b0 < idx.size(); b0 += batch) {
+    interrupt::check("an evaluation");
     std::vector<std::int64_t> part(idx.begin() + b0, idx.begin() + std::min(idx.size(), b0 + batch));
     Batch b = make_batch(s, part);
     Prediction p = model->forward(b.images, b.actions, b.history);
@@ -277,6 +280,10 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     double loss_sum = 0;
     std::size_t seen = 0;
     for (std::size_t b0 = 0; b0 < order.size(); b0 += tc.batch) {
+      // a safe point: the epoch's partial work is dropped, its last checkpoint stays and a rerun resumes after it
+      if (interrupt::requested())
+        interrupt::check(fmt::format("epoch {} of training ({})", epoch,
+                                     epoch == 1 ? "no checkpoint yet" : fmt::format("the checkpoint of epoch {} is kept", epoch - 1)).c_str());
       std::vector<std::int64_t> part(order.begin() + b0, order.begin() + std::min(order.size(), b0 + tc.batch));
       Batch b = make_batch(s, part);
       Loss l = compute_loss(model->forward(b.images, b.actions, b.history), b, mc, model->events());
@@ -321,8 +328,13 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     const fs::path dir = epoch_dir(ckpts, epoch), tmp = dir.string() + ".tmp";
     fs::remove_all(tmp);
     fs::create_directories(tmp);
-    torch::save(model, (tmp / "model.pt").string());
-    torch::save(opt, (tmp / "optimizer.pt").string());
+    // serialised in memory and written by write_atomic: torch's own file writer
+    // aborts the process (an exception from a destructor) when the disk is full
+    std::ostringstream model_bytes, opt_bytes;
+    torch::save(model, model_bytes);
+    torch::save(opt, opt_bytes);
+    files::write_atomic((tmp / "model.pt").string(), model_bytes.str());
+    files::write_atomic((tmp / "optimizer.pt").string(), opt_bytes.str());
     nlohmann::json st;
     st["epoch"] = epoch;
     st["best_epoch"] = r.best_epoch;

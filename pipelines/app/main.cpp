@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "tcva/base/error.h"
+#include "tcva/base/interrupt.h"
 #include "tcva/pipelines/config.h"
 #include "tcva/plan/planner.h"
 #include "tcva/dataset/dataset.h"
@@ -52,9 +53,24 @@ std::optional<worldgen::Pose2> parse_start(const std::string& s) {
   return p;
 }
 
+// the command line that picks up interrupted work: the same one, without
+// --force (which would throw away what was kept)
+std::string resume_command(int argc, char** argv) {
+  std::string cmd;
+  for (int k = 0; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--force") continue;
+    const bool plain = a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=,:") == std::string::npos;
+    cmd += (cmd.empty() ? "" : " ") + (plain && !a.empty() ? a : "'" + a + "'");
+  }
+  return cmd;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Ctrl-C and SIGTERM stop long work at its next safe point (base/interrupt.h)
+  interrupt::install_handlers();
   // large buffers (episodes of images, later tensors) are reused from the heap
   // instead of being mapped and faulted in afresh each time
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
@@ -325,6 +341,11 @@ int main(int argc, char** argv) {
         fmt::print("  physics steps/s:                    {:.0f}\n", result["physics_steps_per_s"].get<double>());
       }
     }
+  } catch (const Interrupted& e) {
+    // what is complete stays; the same command goes on from it (run, collect and
+    // train resume where they stopped, a drive or tune starts again)
+    spdlog::warn("{}; what was complete is kept. To go on: {}", e.what(), resume_command(argc, argv));
+    return e.exit_code();
   } catch (const Error& e) {
     // config, dataset, checkpoint, divergence: each carries its exit code
     spdlog::error("{}", e.what());

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -20,6 +21,7 @@
 
 #include "tcva/dataset/dataset.h"
 #include "tcva/base/files.h"
+#include "tcva/base/interrupt.h"
 #include "tcva/dataset/shard.h"
 #include "tcva/pipelines/episode.h"
 #include "tcva/pipelines/exploration.h"
@@ -260,6 +262,7 @@ CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds
     if (pid == 0) {
       // worker: dies with its parent, reports "p <samples>" and "e <message>" lines
       prctl(PR_SET_PDEATHSIG, SIGKILL);
+      interrupt::install_worker_handlers();
       close(fds[0]);
       FILE* out = fdopen(fds[1], "w");
       int code = 0;
@@ -275,8 +278,14 @@ CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds
           std::fprintf(out, "s %s\n", job.path.c_str());
           std::fflush(out);
         }
+      } catch (const Interrupted& e) {
+        // the shard in hand is dropped (its writer removes the temporary file), finished ones stay
+        code = e.exit_code();
+      } catch (const Error& e) {
+        std::fprintf(out, "e %d %s\n", e.exit_code(), e.what());
+        code = 1;
       } catch (const std::exception& e) {
-        std::fprintf(out, "e %s\n", e.what());
+        std::fprintf(out, "e %d %s\n", static_cast<int>(kExitBug), e.what());
         code = 1;
       }
       std::fclose(out);
@@ -286,11 +295,18 @@ CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds
     children.push_back({pid, fds[0], ""});
   }
   std::vector<std::string> errors;
+  int error_code = kExitBug;  // the first error's
   std::vector<pollfd> fds;
   for (auto& ch : children) fds.push_back({ch.fd, POLLIN, 0});
   std::size_t open = children.size();
+  bool passed_on = false;
   while (open > 0) {
     if (poll(fds.data(), fds.size(), 1000) < 0 && errno != EINTR) throw std::runtime_error("poll failed");
+    // a stop request reaches the workers too (a `kill` of this process alone)
+    if (const int sig = interrupt::requested(); sig && !passed_on) {
+      for (auto& ch : children) kill(ch.pid, sig);
+      passed_on = true;
+    }
     for (std::size_t k = 0; k < fds.size(); ++k) {
       if (fds[k].fd < 0 || !(fds[k].revents & (POLLIN | POLLHUP))) continue;
       char buf[4096];
@@ -313,7 +329,10 @@ CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds
         } else if (line.rfind("s ", 0) == 0) {
           ++result.shards_written;
         } else if (line.rfind("e ", 0) == 0) {
-          errors.push_back(line.substr(2));
+          // "e <exit code> <message>": a worker's Error keeps its exit code
+          const std::size_t sp = line.find(' ', 2);
+          errors.push_back(line.substr(sp + 1));
+          if (errors.size() == 1) error_code = std::atoi(line.substr(2, sp - 2).c_str());
         }
       }
     }
@@ -321,7 +340,7 @@ CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds
   for (auto& ch : children) {
     int status = 0;
     waitpid(ch.pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    if ((!WIFEXITED(status) || WEXITSTATUS(status) != 0) && !interrupt::requested())
       if (errors.empty()) errors.push_back(fmt::format("worker {} ended abnormally (status {})", ch.pid, status));
   }
   progress.finish();
@@ -334,7 +353,8 @@ CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds
     m.expected_shards = (c.collect.samples + c.collect.shard_samples - 1) / c.collect.shard_samples;
     dataset::write_manifest(dir, m);
   }
-  if (!errors.empty()) throw std::runtime_error("collect failed: " + errors.front());
+  if (!errors.empty()) throw Error("collect failed: " + errors.front(), error_code);
+  interrupt::check("collect (the finished shards are kept)");
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

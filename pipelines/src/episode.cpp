@@ -2,6 +2,8 @@
 
 #include <memory>
 
+#include "tcva/base/interrupt.h"
+
 namespace tcva::pipelines {
 
 std::vector<StepRecord> run_episode(physics::VehicleSim& sim, render::Renderer* renderer, const Policy& policy,
@@ -10,6 +12,8 @@ std::vector<StepRecord> run_episode(physics::VehicleSim& sim, render::Renderer* 
   out.reserve(static_cast<std::size_t>(max_steps));
   render::Image image;
   for (int k = 0; k < max_steps; ++k) {
+    // a safe point: the episode is dropped (collect, drive and tune redo it on resume)
+    interrupt::check("an episode");
     Observation obs;
     obs.step = k;
     obs.pose = sim.pose();

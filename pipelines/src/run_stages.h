@@ -11,6 +11,7 @@
 
 #include "run_folder.h"
 #include "tcva/base/files.h"
+#include "tcva/base/interrupt.h"
 #include "tcva/pipelines/config.h"
 #include "tcva/pipelines/worlds.h"
 
@@ -37,6 +38,8 @@ class Stages {
       spdlog::info("stage {}: up to date, skipped", stage);
       return false;
     }
+    // a safe point between stages; inside one, its own (episodes, batches, shards)
+    interrupt::check(("stage " + stage).c_str());
     const auto t0 = std::chrono::steady_clock::now();
     work();
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

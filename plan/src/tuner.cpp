@@ -4,6 +4,7 @@
 #include <nlopt.hpp>
 
 #include <algorithm>
+#include <exception>
 #include <stdexcept>
 
 #include "tcva/schema/parameters.h"
@@ -61,12 +62,18 @@ TuneResult tune_cem(const CemConfig& initial, const TuneConfig& c, const std::fu
     const std::function<Measurement(const CemConfig&)>& measure;
     TuneResult& r;
     std::vector<CemConfig> cems;
-  } ctx{apply, c, measure, r, {}};
+    std::exception_ptr failure;  // NLopt turns an exception in the objective into its own: kept here, rethrown below
+  } ctx{apply, c, measure, r, {}, nullptr};
   auto f = [](const std::vector<double>& u, std::vector<double>&, void* data) -> double {
     auto& x = *static_cast<Ctx*>(data);
     TuneEvaluation e;
     CemConfig cem = x.apply(u, e.parameters);
-    e.measured = x.measure(cem);
+    try {
+      e.measured = x.measure(cem);
+    } catch (...) {
+      x.failure = std::current_exception();
+      throw nlopt::forced_stop();
+    }
     const double over = x.c.budget_ms > 0 ? std::max(0.0, e.measured.ms_per_plan - x.c.budget_ms) : 0.0;
     e.objective = e.measured.value - x.c.penalty_per_ms * over;
     x.r.trace.push_back(e);
@@ -94,6 +101,8 @@ TuneResult tune_cem(const CemConfig& initial, const TuneConfig& c, const std::fu
   } catch (const nlopt::forced_stop&) {
     r.stop_reason = "forced stop";
   }
+  // an interrupted or failed measurement ends the tuning with its own error
+  if (ctx.failure) std::rethrow_exception(ctx.failure);
   if (r.trace.empty()) throw std::runtime_error("tune: NLopt evaluated nothing");
   for (std::size_t k = 1; k < r.trace.size(); ++k)
     if (r.trace[k].objective > r.trace[r.best].objective) r.best = static_cast<int>(k);

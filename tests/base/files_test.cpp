@@ -1,5 +1,7 @@
 #include "tcva/base/files.h"
 
+#include "tcva/base/error.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -43,6 +45,28 @@ TEST(Files, AnUnreadableFileIsAnError) {
   fs::permissions(p, fs::perms::none);
   EXPECT_THROW(read(p.string()), std::runtime_error);
   EXPECT_THROW(read_if_exists(p.string()), std::runtime_error);
+}
+
+// a full disk (/dev/full's folder stands in: nothing can be created there, and
+// writes to /dev/full fail with ENOSPC) is an error naming the path and why,
+// and an old file under the final name stays whole
+TEST(Files, AFailedWriteNamesThePathAndKeepsTheOldFile) {
+  const fs::path p = scratch("kept.txt");
+  write_atomic(p.string(), "old");
+  fs::permissions(p.parent_path(), fs::perms::owner_read | fs::perms::owner_exec);
+  bool threw = false;
+  try {
+    write_atomic(p.string(), "new");
+  } catch (const Error& e) {
+    threw = true;
+    EXPECT_NE(std::string(e.what()).find("cannot write " + p.string()), std::string::npos) << e.what();
+    EXPECT_EQ(e.exit_code(), kExitBadInput);
+  }
+  fs::permissions(p.parent_path(), fs::perms::owner_all);
+  if (::geteuid() != 0) EXPECT_TRUE(threw);
+  if (threw) EXPECT_EQ(read(p.string()), "old");
+  // a folder that cannot be made
+  EXPECT_THROW(write_atomic("/dev/full/x/y.txt", "z"), Error);
 }
 
 }  // namespace

@@ -16,8 +16,9 @@ struct Result {
   std::string output;
 };
 
-Result tcva(const std::string& args) {
-  std::string cmd = std::string(TCVA_BINARY) + " " + args + " 2>&1";
+// `env`: VAR=value settings for this command only
+Result tcva(const std::string& args, const std::string& env = "") {
+  std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(TCVA_BINARY) + " " + args + " 2>&1";
   Result r{0, ""};
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;
@@ -99,6 +100,21 @@ TEST_F(Cli, SimWithoutAConfigChecksWhatSpansFields) {
   r = tcva(args);
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "traj.csv"));
+}
+
+// a machine that cannot render (no EGL vendor library; no GL driver) exits 2
+// naming the packages to install, and writes nothing
+TEST_F(Cli, NoEglDriverExitsTwoNamingThePackagesToInstall) {
+  ASSERT_EQ(tcva("worldgen " + kTiny + " --out " + (dir_ / "w").string()).code, 0);
+  std::ofstream(dir_ / "a.csv") << "t,steer,throttle,lock\n0,0,1,0\n";
+  const std::string args = "sim " + (dir_ / "w" / "train").string() + " --actions " + (dir_ / "a.csv").string() + " --out " +
+                           (dir_ / "traj.csv").string() + " --frames " + (dir_ / "frames").string();
+  for (const char* env : {"__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json", "LIBGL_DRIVERS_PATH=/nonexistent"}) {
+    Result r = tcva(args, env);
+    EXPECT_EQ(r.code, 2) << env << ": " << r.output;
+    EXPECT_NE(r.output.find("install libegl-mesa0 and libgl1-mesa-dri"), std::string::npos) << env << ": " << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "traj.csv"));
+  }
 }
 
 TEST_F(Cli, RunWritesARunFolderAndResumesBySkippingFinishedStages) {

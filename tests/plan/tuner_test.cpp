@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <csignal>
+
+#include "tcva/base/interrupt.h"
+
 #include "tcva/plan/cem.h"
 
 namespace tcva::plan {
@@ -100,6 +104,28 @@ TEST(Tune, RejectsUnknownParametersAndBadBounds) {
   EXPECT_THROW(check_tune_config(tc, cem), std::invalid_argument);
   tc.parameters = {{"elite_fraction", 0.1, 2.0}};  // beyond the declared (0, 1]
   EXPECT_THROW(check_tune_config(tc, cem), std::invalid_argument);
+}
+
+// a measurement that fails (an episode interrupted by Ctrl-C, a broken model)
+// ends the tuning with its own error, not NLopt's "nlopt failure"
+TEST_P(Tune, AFailedMeasurementEndsTheTuningWithItsOwnError) {
+  TuneConfig tc;
+  tc.algorithm = GetParam();
+  tc.parameters = {{"init_std", 0.05, 1.5}};
+  tc.evaluations = 10;
+  int calls = 0;
+  auto failing = [&](const CemConfig& c) {
+    if (++calls == 3) throw Interrupted(SIGINT, "an episode");
+    return cem_quality(c);
+  };
+  try {
+    tune_cem(CemConfig{}, tc, failing);
+    FAIL() << "tune_cem returned";
+  } catch (const Interrupted& e) {
+    EXPECT_EQ(e.exit_code(), 130);
+    EXPECT_STREQ(e.what(), "interrupted by SIGINT during an episode");
+  }
+  EXPECT_EQ(calls, 3) << "NLopt went on measuring after the failure";
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "tcva/base/files.h"
 #include "tcva/schema/errors.h"
 #include "tcva/schema/yaml_archive.h"
 
@@ -70,15 +71,14 @@ cv::Mat to_image(const Grid& g, const std::vector<T>& v, int type) {
   return m;
 }
 
+// a failed write (a full disk) is an Error naming the path and the reason
 void write_png(const std::string& path, const cv::Mat& m) {
-  if (!cv::imwrite(path, m)) throw std::runtime_error("cannot write " + path);
+  std::vector<std::uint8_t> png;
+  if (!cv::imencode(".png", m, png)) throw std::runtime_error("cannot encode " + path);
+  files::write_atomic(path, std::string(png.begin(), png.end()));
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  if (!f) throw std::runtime_error("cannot write " + path);
-}
+void write_text(const std::string& path, const std::string& text) { files::write_atomic(path, text); }
 
 cv::Vec3b class_colour(int k) {
   static const cv::Vec3b palette[] = {{96, 176, 96},  {60, 120, 200}, {200, 200, 210}, {70, 70, 160},

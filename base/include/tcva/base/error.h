@@ -13,6 +13,7 @@ enum ExitCode : int {
   kExitBug = 1,         // an unexpected failure (a std::exception that is not an Error)
   kExitBadInput = 2,    // bad config, data, checkpoint or command line
   kExitDiverged = 3,    // training stopped on a NaN or Inf loss or gradient
+  // 128 + signal (130 SIGINT, 143 SIGTERM): stopped by a signal at a safe point (interrupt.h)
 };
 
 class Error : public std::runtime_error {

@@ -4,8 +4,10 @@
 
 namespace tcva::files {
 
-// writes by way of PATH.tmp-<pid> and a rename, so a crash never leaves half a
-// file under the final name; creates missing parent folders
+// writes by way of PATH.tmp-<pid>, fsync and a rename, so that a crash or a
+// full disk never leaves half a file under the final name (an old file there
+// stays whole); creates missing parent folders. Throws tcva::Error naming the
+// path and the system's reason (e.g. "No space left on device")
 void write_atomic(const std::string& path, const std::string& content);
 
 // the whole file; throws std::runtime_error naming the path when it is

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tcva/base/error.h"
 #include "tcva/dataset/episode.h"
 
 namespace tcva::dataset {
@@ -47,6 +48,7 @@ class ShardWriter {
   const std::string& temp_path() const { return temp_; }
 
  private:
+  Error write_error(const std::string& what) const;
   std::string final_, temp_;
   long long file_ = -1;  // hid_t
   int compression_;
