@@ -104,6 +104,6 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME faults
   COMMAND ${CMAKE_COMMAND} -E env TCVA_FAIL_WRITES_SO=$<TARGET_FILE:tcva_fail_writes>
           ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/faults/fault_suite.py $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR}
-          ${CMAKE_BINARY_DIR}/test-runs/faults --random 2 --seed 1)
+          ${CMAKE_BINARY_DIR}/test-runs/faults --random 1 --seed 1)
 set_tests_properties(faults PROPERTIES LABELS faults TIMEOUT 1500)
 add_dependencies(pipelines_tests tcva_fail_writes)

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The fault-injection suite (CTest label `faults`).
 
-Runs the long commands on tests/faults/faults.yaml, hurts them (Ctrl-C to the
+Runs the long commands (run, collect, train, drive, tune) on
+tests/faults/faults.yaml, hurts them (Ctrl-C to the
 process group, SIGTERM to the process, a second Ctrl-C, SIGKILL, a disk that
 fills up) at fixed and at seeded random moments, resumes each with the same
 command, and checks that the result equals an uninterrupted run's: the same
@@ -104,8 +105,16 @@ class Suite:
         if kind == "collect":
             return [self.tcva, "collect", self.config, "--out", str(out), "--set", "collect.samples=300"]
         if kind == "train":
-            return [self.tcva, "train", self.config, "--data", str(self.reference_data), "--out", str(out),
+            return [self.tcva, "train", self.config, "--data", str(self.reference_run / "data" / "train"), "--out", str(out),
                     "--model", "trajectory_attention", "--set", "train.epochs=8"]
+        # the reference run's model, in its train world
+        model = str(self.reference_run / "models" / "trajectory_attention_seed1" / "best")
+        world = str(self.reference_run / "worlds" / "train")
+        if kind == "drive":
+            return [self.tcva, "drive", self.config, "--policy", "planner", "--checkpoint", model, "--world", world,
+                    "--episodes", "3", "--out", str(out)]
+        if kind == "tune":
+            return [self.tcva, "tune", self.config, "--checkpoint", model, "--world", world, "--out", str(out)]
         raise ValueError(kind)
 
     def result_dir(self, kind, out):
@@ -134,7 +143,7 @@ class Suite:
         if rc != 0 or differences(a, b):
             sys.exit(f"fault_suite: two uninterrupted {kind}s differ ({differences(a, b)[:5]}): no case can be judged")
         if kind == "run":
-            self.reference_data = self.result_dir(kind, out) / "data" / "train"
+            self.reference_run = self.result_dir(kind, out)
         return a, seconds
 
     def case(self, kind, fault, at, ref):
@@ -213,16 +222,21 @@ def main():
     ap.add_argument("work_dir")
     ap.add_argument("--random", type=int, default=2, help="seeded random moments per command and signal")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--commands", default="run,collect,train,drive,tune",
+                    help="the commands to hurt, comma-separated (run always runs: the others use its results)")
     a = ap.parse_args()
     work = Path(a.work_dir)
     work.mkdir(parents=True, exist_ok=True)
     s = Suite(a.tcva, a.source_dir, work, a.seed)
     t0 = time.monotonic()
+    commands = ["run"] + [k for k in a.commands.split(",") if k != "run"]
     refs = {}
-    for kind in ("run", "collect", "train"):
+    for kind in commands:
         refs[kind] = s.reference(kind)
         print(f"reference {kind}: {refs[kind][1]:.1f} s", flush=True)
-    for kind in ("run", "collect", "train"):
+    for kind in commands:
+        if kind == "run" and "run" not in a.commands.split(","):
+            continue
         ref, seconds = refs[kind]
         signals = ("sigint", "sigterm", "sigint_twice", "sigkill") if kind == "run" else ("sigint", "sigkill")
         for fault in signals:
@@ -233,7 +247,7 @@ def main():
             for at in moments:
                 s.case(kind, fault, at, ref)
     # a disk that fills up after a seeded number of bytes, through the whole run
-    if s.shim:
+    if s.shim and "run" in a.commands.split(","):
         total = sum(p.stat().st_size for p in (work / "reference_run").rglob("*") if p.is_file())
         for frac in [0.002, 0.05, 0.3] + [s.rng.uniform(0.0, 1.0) for _ in range(a.random)]:
             s.case("run", "disk_full", frac * total, refs["run"][0])

@@ -171,31 +171,38 @@ void save_world(const World& world, const std::string& dir) {
   fs::remove_all(tmp);
   fs::create_directories(tmp);
 
-  WorldFile f;
-  f.id = d.id;
-  f.seed = d.seed;
-  f.generator = d.generator;
-  f.grid = g;
-  f.base_min = world.base_min();
-  f.base_step = world.base_step();
-  f.roughness_seed = d.roughness_seed;
-  f.classes = d.classes;
-  f.spawn = d.spawn;
-  f.bounds = d.bounds;
-  f.goal = d.goal;
-  f.obstacles = d.obstacles;
-  f.scenery = d.scenery;
-  f.palette = d.palette;
-  write_text((tmp / "world.yaml").string(), schema::to_yaml_string(f));
+  // the files aside; a failed write (a full disk) leaves no half folder behind
+  try {
+    WorldFile f;
+    f.id = d.id;
+    f.seed = d.seed;
+    f.generator = d.generator;
+    f.grid = g;
+    f.base_min = world.base_min();
+    f.base_step = world.base_step();
+    f.roughness_seed = d.roughness_seed;
+    f.classes = d.classes;
+    f.spawn = d.spawn;
+    f.bounds = d.bounds;
+    f.goal = d.goal;
+    f.obstacles = d.obstacles;
+    f.scenery = d.scenery;
+    f.palette = d.palette;
+    write_text((tmp / "world.yaml").string(), schema::to_yaml_string(f));
 
-  std::vector<std::uint16_t> q(g.size());
-  for (std::size_t k = 0; k < g.size(); ++k)
-    q[k] = world.base_step() > 0
-               ? static_cast<std::uint16_t>(std::lround((d.base_heights[k] - world.base_min()) / world.base_step()))
-               : 0;
-  write_png((tmp / "heightmap.png").string(), to_image(g, q, CV_16UC1));
-  write_png((tmp / "classes.png").string(), to_image(g, d.class_map, CV_8UC1));
-  write_preview(world, (tmp / "preview.png").string());
+    std::vector<std::uint16_t> q(g.size());
+    for (std::size_t k = 0; k < g.size(); ++k)
+      q[k] = world.base_step() > 0
+                 ? static_cast<std::uint16_t>(std::lround((d.base_heights[k] - world.base_min()) / world.base_step()))
+                 : 0;
+    write_png((tmp / "heightmap.png").string(), to_image(g, q, CV_16UC1));
+    write_png((tmp / "classes.png").string(), to_image(g, d.class_map, CV_8UC1));
+    write_preview(world, (tmp / "preview.png").string());
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw;
+  }
 
   // swap into place: the old folder survives until the new one is complete
   fs::path old = target;
