@@ -260,7 +260,7 @@ CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds
     pid_t pid = fork();
     if (pid < 0) throw std::runtime_error("fork failed");
     if (pid == 0) {
-      // worker: dies with its parent, reports "p <samples>" and "e <message>" lines
+      // worker: dies with its parent, reports "p <samples>", "s <shard>" and "e <exit code> <message>" lines
       prctl(PR_SET_PDEATHSIG, SIGKILL);
       interrupt::install_worker_handlers();
       close(fds[0]);
