@@ -1,8 +1,9 @@
 # libFuzzer targets for the inputs users hand tcva (cmake -DTCVA_FUZZ=ON with
 # clang; the asan preset builds them with ASan + UBSan). Each is a CTest test
-# (label `fuzz`) that fuzzes for TCVA_FUZZ_SECONDS from the committed corpus
-# (tests/fuzz/corpus/<target>/ and the regression inputs of
-# tests/fuzz/regressions/<target>/) with its dictionary; new inputs go to
+# (label `fuzz`) that fuzzes for TCVA_FUZZ_SECONDS from a starting corpus
+# with its dictionary, both made by the fuzz_seeds test (make_seeds.sh, with
+# the Release tcva of TCVA_SEED_TCVA) into build-asan/fuzz/start/, and from
+# the regression inputs of tests/fuzz/regressions/<target>/; new inputs go to
 # build-asan/fuzz/corpus/<target>/, crashes to build-asan/fuzz/artifacts/,
 # the run's numbers to build-asan/fuzz/<target>.json (run_fuzzer.sh).
 # The targets compile the few sources they test (the config loader and the
@@ -13,6 +14,9 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 set(TCVA_FUZZ_SECONDS 60 CACHE STRING "seconds each fuzz test runs")
 set(fuzz_src ${CMAKE_SOURCE_DIR}/tests/fuzz)
+set(TCVA_SEED_TCVA ${CMAKE_SOURCE_DIR}/build/tcva CACHE FILEPATH "the Release tcva that makes the fuzz seeds")
+add_test(NAME fuzz_seeds COMMAND ${fuzz_src}/make_seeds.sh ${TCVA_SEED_TCVA} ${CMAKE_BINARY_DIR}/fuzz/start)
+set_tests_properties(fuzz_seeds PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds)
 
 function(tcva_fuzzer name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;INCLUDES" ${ARGN})
@@ -22,8 +26,8 @@ function(tcva_fuzzer name)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   add_test(NAME fuzz_${name}
     COMMAND ${fuzz_src}/run_fuzzer.sh ${name} $<TARGET_FILE:fuzz_${name}> ${TCVA_FUZZ_SECONDS} ${CMAKE_BINARY_DIR}/fuzz ${fuzz_src})
-  set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 900
-                       ENVIRONMENT "TCVA_FUZZ_SEEDS=${fuzz_src}/seeds;ASAN_OPTIONS=detect_leaks=1;LSAN_OPTIONS=suppressions=${fuzz_src}/lsan.supp:print_suppressions=0")
+  set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 900 FIXTURES_REQUIRED fuzz_seeds
+                       ENVIRONMENT "TCVA_FUZZ_SEEDS=${CMAKE_BINARY_DIR}/fuzz/start/seeds;ASAN_OPTIONS=detect_leaks=1;LSAN_OPTIONS=suppressions=${fuzz_src}/lsan.supp:print_suppressions=0")
 endfunction()
 
 tcva_fuzzer(actions_csv

@@ -35,7 +35,7 @@ inline void write(const std::filesystem::path& p, const std::string& bytes) {
 inline std::string seed_file(const std::string& name) {
   const char* dir = std::getenv("TCVA_FUZZ_SEEDS");
   if (!dir) {
-    std::fprintf(stderr, "set TCVA_FUZZ_SEEDS to tests/fuzz/seeds\n");
+    std::fprintf(stderr, "set TCVA_FUZZ_SEEDS to the seeds/ of tests/fuzz/make_seeds.sh's output\n");
     std::abort();
   }
   std::ifstream f(std::filesystem::path(dir) / name, std::ios::binary);

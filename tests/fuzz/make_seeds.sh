@@ -1,10 +1,19 @@
 #!/usr/bin/env bash
-# Remakes tests/fuzz/seeds/{world,dataset}/ and the starting corpora of
-# tests/fuzz/corpus/ from tests/fuzz/seeds/config_base.yaml.
-#   tests/fuzz/make_seeds.sh build/tcva
+# Makes what the fuzz targets start from, in OUT (the fuzz_seeds test writes
+# build-asan/fuzz/start/): seeds/ (config_base.yaml, a world folder and a
+# dataset folder made from it by a Release tcva), corpus/<target>/ (every
+# seed file as a starting input) and <target>.dict (the key names). Nothing of
+# it is committed: the shard and maps are generated, the same bytes each time.
+#   tests/fuzz/make_seeds.sh TCVA OUT
 set -euo pipefail
-tcva=${1:?usage: make_seeds.sh TCVA}
-here=$(cd "$(dirname "$0")" && pwd)
+tcva=${1:?usage: make_seeds.sh TCVA OUT}
+out=${2:?usage: make_seeds.sh TCVA OUT}
+src=$(cd "$(dirname "$0")" && pwd)
+[ -x "$tcva" ] || { echo "make_seeds: no tcva at $tcva (scripts/setup.sh builds build/tcva)"; exit 2; }
+mkdir -p "$out"
+here=$(cd "$out" && pwd)
+mkdir -p "$here/seeds"
+cp "$src/seeds/config_base.yaml" "$here/seeds/"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$tcva" worldgen "$here/seeds/config_base.yaml" --out "$tmp/worlds" > /dev/null

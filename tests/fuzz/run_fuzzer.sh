@@ -7,11 +7,12 @@
 set -uo pipefail
 name=$1; fuzzer=$2; seconds=$3; work=$4; src=$5
 mkdir -p "$work/corpus/$name" "$work/artifacts" "$src/regressions/$name"
+start=$work/start
 dict=()
-[ -f "$src/$name.dict" ] && dict=(-dict="$src/$name.dict")
-# the corpus as committed, and the regression inputs, run first
+[ -f "$start/$name.dict" ] && dict=(-dict="$start/$name.dict")
+# the starting corpus (make_seeds.sh) and the regression inputs, run first
 "$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 "${dict[@]}" \
-  -artifact_prefix="$work/artifacts/$name-" "$work/corpus/$name" "$src/corpus/$name" "$src/regressions/$name" \
+  -artifact_prefix="$work/artifacts/$name-" "$work/corpus/$name" "$start/corpus/$name" "$src/regressions/$name" \
   2> "$work/$name.log"
 code=$?
 tail -25 "$work/$name.log"
@@ -19,7 +20,7 @@ field() { local v; v=$(sed -n "s/^stat::$1: *//p" "$work/$name.log" | tail -1); 
 cat > "$work/$name.json" <<JSON
 {"target": "$name", "seconds": $seconds, "exit": $code,
  "executions": $(field number_of_executed_units), "new_units": $(field new_units_added), "peak_rss_mb": $(field peak_rss_mb),
- "corpus_files": $(find "$work/corpus/$name" -type f | wc -l), "seed_files": $(find "$src/corpus/$name" -type f | wc -l),
+ "corpus_files": $(find "$work/corpus/$name" -type f | wc -l), "seed_files": $(find "$start/corpus/$name" -type f | wc -l),
  "regression_inputs": $(find "$src/regressions/$name" -type f | wc -l),
  "artifacts": $(find "$work/artifacts" -name "$name-*" -type f | wc -l)}
 JSON
