@@ -1,3 +1,4 @@
 # what every library needs and nothing heavy: files, Rng, the error base type,
-# the stop request of Ctrl-C and SIGTERM
-tcva_library(base SOURCES src/files.cpp src/interrupt.cpp)
+# the stop request of Ctrl-C and SIGTERM, claims on shared work
+find_package(Threads REQUIRED)
+tcva_library(base SOURCES src/files.cpp src/interrupt.cpp src/claim.cpp PRIVATE fmt::fmt PUBLIC Threads::Threads)

@@ -2,7 +2,7 @@ find_package(OpenSSL REQUIRED)
 tcva_library(pipelines
   SOURCES src/config.cpp src/worlds.cpp src/episode.cpp src/csv.cpp src/exploration.cpp src/collect.cpp src/inspect.cpp src/overlays.cpp
           src/stages.cpp src/drive.cpp
-          src/run.cpp src/run_drive.cpp src/experiment_report.cpp src/drive_report.cpp src/hill_report.cpp src/report.cpp
+          src/run.cpp src/run_jobs.cpp src/run_drive.cpp src/experiment_report.cpp src/drive_report.cpp src/hill_report.cpp src/report.cpp
   PUBLIC tcva_worldgen tcva_physics tcva_render tcva_dataset tcva_learn tcva_plan nlohmann_json::nlohmann_json yaml-cpp
   PRIVATE ${OpenCV_LIBS} spdlog::spdlog fmt::fmt OpenSSL::Crypto)
 target_include_directories(tcva_pipelines PRIVATE ${OpenCV_INCLUDE_DIRS})

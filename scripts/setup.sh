@@ -15,6 +15,7 @@ packages=(
   gnuplot-nox fonts-dejavu-core chromium
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev
+  parallel slurmctld slurmd slurm-client munge
 )
 
 sudo=""

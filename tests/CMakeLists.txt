@@ -17,7 +17,7 @@ function(tcva_test name)
 endfunction()
 
 tcva_test(base_tests SANITIZE
-  SOURCES base/files_test.cpp base/error_test.cpp base/interrupt_test.cpp
+  SOURCES base/files_test.cpp base/error_test.cpp base/interrupt_test.cpp base/claim_test.cpp
   LIBS tcva_base)
 
 tcva_test(physics_tests SANITIZE
@@ -73,6 +73,16 @@ set_tests_properties(offroad_run PROPERTIES TIMEOUT 1200)
 add_test(NAME icy_hill_run
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/icy_hill_run_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs)
 set_tests_properties(icy_hill_run PROPERTIES TIMEOUT 1200)
+
+# the run as independent jobs: the list, claims racing, a killed job taken over, blocks of a drive
+add_test(NAME run_jobs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/jobs_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs/jobs)
+set_tests_properties(run_jobs PROPERTIES TIMEOUT 1200)
+
+# the same run submitted to a real single-node Slurm (scripts/slurm_submit.sh), compared with a serial run
+add_test(NAME slurm
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs/slurm)
+set_tests_properties(slurm PROPERTIES TIMEOUT 1200 LABELS cluster)
 
 add_test(NAME dataset_opens_in_h5py
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dataset/h5py_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR})

@@ -24,8 +24,11 @@ void write_atomic(const std::string& path, const std::string& content) {
     fs::create_directories(p.parent_path(), ec);
     if (ec) throw Error("cannot write " + path + ": cannot create its folder: " + ec.message());
   }
+  // the host too: processes of several hosts may write one file of a shared run folder (NFS)
+  char host[64] = {};
+  ::gethostname(host, sizeof host - 1);
   fs::path tmp = p;
-  tmp += ".tmp-" + std::to_string(::getpid());
+  tmp += ".tmp-" + std::to_string(::getpid()) + "-" + host;
   // the data aside, on disk, then renamed over the old file: a full disk or a
   // crash leaves the old file whole and no file under the final name half written
   auto fail = [&](const char* step, int err) {

@@ -7,6 +7,7 @@
 
 #include <malloc.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <iostream>
@@ -55,11 +56,11 @@ std::optional<worldgen::Pose2> parse_start(const std::string& s) {
 
 // the command line that picks up interrupted work: the same one, without
 // --force (which would throw away what was kept)
-std::string resume_command(int argc, char** argv) {
+std::string resume_command(int argc, char** argv, const std::vector<std::string>& drop = {"--force"}) {
   std::string cmd;
   for (int k = 0; k < argc; ++k) {
     const std::string a = argv[k];
-    if (a == "--force") continue;
+    if (std::find(drop.begin(), drop.end(), a) != drop.end()) continue;
     const bool plain = a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=,:") == std::string::npos;
     cmd += (cmd.empty() ? "" : " ") + (plain && !a.empty() ? a : "'" + a + "'");
   }
@@ -178,7 +179,7 @@ int main(int argc, char** argv) {
   tune_cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable)");
 
   std::string runs_dir = "runs";
-  bool force = false;
+  bool force = false, json_jobs = false;
   auto* run_cmd = app.add_subcommand("run", "run every stage of a config into runs/<name>/");
   run_cmd->add_option("CONFIG", config_path, "YAML config")->required();
   run_cmd->add_option("--runs", runs_dir, "parent folder of run folders");
@@ -187,6 +188,15 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--runs", runs_dir, "parent folder of run folders (for the default dataset)");
   train_cmd->add_option("--runs", runs_dir, "parent folder of run folders (for the default data and output)");
   run_cmd->add_flag("--force", force, "redo stages that are up to date");
+  // the run as independent jobs (docs/cluster.md)
+  bool list_jobs = false, wait = false;
+  std::string job_id;
+  auto* list_opt = run_cmd->add_flag("--list-jobs", list_jobs, "print the run's jobs in dependency order: ID, phase, needs, state, command");
+  run_cmd->add_flag("--json", json_jobs, "with --list-jobs: as JSON, with each phase's resources")->needs(list_opt);
+  auto* job_opt = run_cmd->add_option("--job", job_id, "run one job of --list-jobs (claimed, so that any number of processes can share the run)");
+  run_cmd->add_flag("--wait", wait, "with --job: wait while the jobs it needs are in hand elsewhere")->needs(job_opt);
+  job_opt->excludes(list_opt);
+  run_cmd->get_option("--force")->excludes(job_opt)->excludes(list_opt);
   auto* report_cmd = app.add_subcommand("report", "write report.md and report.html from what a run folder holds now");
   report_cmd->add_option("CONFIG", config_path, "YAML config")->required();
   report_cmd->add_option("--runs", runs_dir, "parent folder of run folders");
@@ -307,7 +317,10 @@ int main(int argc, char** argv) {
         spdlog::info("drive: {} episodes -> {}", r.episodes.size(), o.out_dir);
       }
     } else if (run_cmd->parsed()) {
-      pipelines::run(pipelines::load_config(config_path, overrides), runs_dir, force);
+      const pipelines::LoadedConfig lc = pipelines::load_config(config_path, overrides);
+      if (list_jobs) std::cout << pipelines::list_jobs(lc, runs_dir, resume_command(argc, argv, {"--list-jobs", "--json"}), json_jobs);
+      else if (!job_id.empty()) pipelines::run_one_job(lc, runs_dir, job_id, wait);
+      else pipelines::run(lc, runs_dir, force);
     } else if (report_cmd->parsed()) {
       pipelines::report(pipelines::load_config(config_path, overrides), runs_dir);
     } else if (bench_cmd->parsed()) {

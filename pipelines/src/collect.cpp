@@ -192,10 +192,10 @@ std::string collect_config_hash(const TcvaConfig& c, const std::string& world) {
   return files::digest(text);
 }
 
-CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds, const CollectOptions& o) {
-  auto t0 = std::chrono::steady_clock::now();
-  // every shard of every selected world, in a fixed order
-  std::vector<Job> all;
+namespace {
+
+// the worlds collect.worlds selects (all when empty), as indices into `worlds`
+std::vector<std::size_t> selected_worlds(const TcvaConfig& c, const std::vector<NamedWorld>& worlds) {
   std::vector<std::size_t> selected;
   for (std::size_t w = 0; w < worlds.size(); ++w) {
     bool wanted = c.collect.worlds.empty();
@@ -207,12 +207,38 @@ CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds
     for (const auto& w : worlds) found = found || w.name == name;
     if (!found) throw std::invalid_argument("collect.worlds names '" + name + "', which is not a world of the run");
   }
+  return selected;
+}
+
+}  // namespace
+
+int shard_count(const CollectConfig& c) { return (c.samples + c.shard_samples - 1) / c.shard_samples; }
+
+void collect_manifests(const TcvaConfig& c, const std::vector<NamedWorld>& worlds, const std::string& out_dir, bool complete) {
+  for (std::size_t w : selected_worlds(c, worlds)) {
+    const std::string dir = (fs::path(out_dir) / worlds[w].name).string();
+    fs::create_directories(dir);
+    dataset::Manifest m = dataset::scan_manifest(dir);
+    if (m.config_hash.empty()) m.config_hash = collect_config_hash(c, worlds[w].name);
+    m.expected_shards = shard_count(c.collect);
+    if (complete && static_cast<int>(m.shards.size()) != m.expected_shards)
+      throw NotReady(fmt::format("{} has {} complete shards of {}: collect the rest first", dir, m.shards.size(),
+                                      m.expected_shards));
+    dataset::write_manifest(dir, m);
+  }
+}
+
+CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds, const CollectOptions& o) {
+  auto t0 = std::chrono::steady_clock::now();
+  // every shard of every selected world, in a fixed order
+  std::vector<Job> all;
+  const std::vector<std::size_t> selected = selected_worlds(c, worlds);
   std::map<std::size_t, std::string> hashes;
   for (std::size_t w : selected) {
     const std::string dir = (fs::path(o.out_dir) / worlds[w].name).string();
     hashes[w] = collect_config_hash(c, worlds[w].name);
-    const int n = (c.collect.samples + c.collect.shard_samples - 1) / c.collect.shard_samples;
-    for (int k = 0; k < n; ++k)
+    const int n = shard_count(c.collect);
+    for (int k = std::max(0, o.first_shard); k < n && (o.last_shard < 0 || k <= o.last_shard); ++k)
       all.push_back({w, k, n, std::min(c.collect.shard_samples, c.collect.samples - k * c.collect.shard_samples),
                      (fs::path(dir) / (shard_name(k) + ".h5")).string()});
   }
@@ -345,14 +371,7 @@ CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds
   }
   progress.finish();
   // the manifests list every complete shard in each folder, whoever made it
-  for (std::size_t w : selected) {
-    const std::string dir = (fs::path(o.out_dir) / worlds[w].name).string();
-    fs::create_directories(dir);
-    dataset::Manifest m = dataset::scan_manifest(dir);
-    if (m.config_hash.empty()) m.config_hash = hashes[w];
-    m.expected_shards = (c.collect.samples + c.collect.shard_samples - 1) / c.collect.shard_samples;
-    dataset::write_manifest(dir, m);
-  }
+  if (o.manifests) collect_manifests(c, worlds, o.out_dir);
   if (!errors.empty()) throw Error("collect failed: " + errors.front(), error_code);
   interrupt::check("collect (the finished shards are kept)");
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

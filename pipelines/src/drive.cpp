@@ -265,7 +265,8 @@ worldgen::Pose2 episode_start(const worldgen::World& world, std::uint64_t seed) 
   return world.sample_spawn(rng);
 }
 
-DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const DriveOptions& o) {
+std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::World& world, const DriveOptions& o, int first,
+                                          int count) {
   const DriveConfig& dc = c.drive;
   const std::string& policy_name = dc.policy;
   std::vector<physics::Action> script;
@@ -293,14 +294,14 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
   const int max_steps = std::max(1, static_cast<int>(std::lround(dc.seconds * c.sim.control_rate)));
   const std::optional<worldgen::Goal> goal = world.data().goal;
   const std::vector<std::uint64_t> seeds = episode_seeds(dc);
+  const std::size_t begin = static_cast<std::size_t>(std::clamp(first, 0, static_cast<int>(seeds.size())));
+  const std::size_t stop = count < 0 ? seeds.size() : std::min(seeds.size(), begin + static_cast<std::size_t>(count));
 
-  DriveResult result;
-  std::vector<std::vector<physics::Pose>> paths;
-  std::vector<std::vector<bool>> locks;  // per episode and step: driven locked
-  std::string steps_csv = "episode,seed,step,x,y,yaw,speed,steer,throttle,lock,terrain,turbulence_class,collision,slip,plan_ms,predicted_reward\n";
-  Progress bar(static_cast<long long>(seeds.size()) * max_steps, o.progress, "drive " + policy_name, "steps");
+  std::vector<DrivenEpisode> driven;
+  const long long todo = static_cast<long long>(stop - begin) * max_steps;
+  Progress bar(todo, o.progress, "drive " + policy_name, "steps");
   long long done_steps = 0;
-  for (std::size_t k = 0; k < seeds.size(); ++k) {
+  for (std::size_t k = begin; k < stop; ++k) {
     const std::uint64_t seed = seeds[k];
     EpisodeMetrics m;
     m.seed = seed;
@@ -365,7 +366,7 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
                                  if (strip && obs.image && obs.step % dc.strip_every == 0 && static_cast<int>(frames.size()) < dc.strip_frames)
                                    frames.push_back(strip_frame(*obs.image, planner ? last.top : std::vector<plan::Rollout>{}, camera, c,
                                                                 obs.speed, obs.step));
-                                 bar.update(++done_steps, static_cast<long long>(seeds.size()) * max_steps);
+                                 bar.update(++done_steps, todo);
                                  if (auto why = episode_end(rec.result)) {
                                    end = dataset::end_name(*why);
                                    return false;
@@ -376,35 +377,53 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
                                  }
                                  return true;
                                });
-    done_steps = static_cast<long long>(k + 1) * max_steps;
+    done_steps = static_cast<long long>(k + 1 - begin) * max_steps;
 
     score_episode(m, records, info, end, max_steps, K, static_cast<int>(world.classes().size()), goal, c.sim.control_rate);
-    std::vector<physics::Pose> path;
-    std::vector<bool> locked;
+    DrivenEpisode d;
+    d.index = static_cast<int>(k);
+    d.metrics = m;
     for (const auto& rec : records) {
-      path.push_back(rec.result.pose);
-      locked.push_back(rec.action.lock);
+      d.path.push_back(rec.result.pose);
+      d.locks.push_back(rec.action.lock);
     }
-    locks.push_back(locked);
-    result.episodes.push_back(m);
-    paths.push_back(path);
 
     if (write) {
-      files::write_atomic((out / "episodes" / fmt::format("{:03d}_seed{}.csv", k, seed)).string(),
+      files::write_atomic((out / "episodes" / episode_file(d.index, seed)).string(),
                           trajectory_csv(records, c.sim.control_rate, world.classes()));
       for (std::size_t i = 0; i < records.size(); ++i) {
         const auto& a = records[i].action;
         const auto& r = records[i].result;
-        steps_csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, seed, i, r.pose.x, r.pose.y, r.pose.yaw, r.speed,
+        d.steps_rows += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, seed, i, r.pose.x, r.pose.y, r.pose.yaw, r.speed,
                                  a.steer, a.throttle, a.lock ? 1 : 0, r.terrain, r.turbulence_class, r.collision ? 1 : 0, r.slip ? 1 : 0,
                                  info[i].plan_ms,
                                  info[i].predicted);
       }
       if (!frames.empty()) write_png((out / fmt::format("frames_{:03d}.png", k)).string(), tile_sheet(frames, 4));
     }
-    if (o.on_episode) o.on_episode(static_cast<int>(k + 1), static_cast<int>(seeds.size()));
+    driven.push_back(std::move(d));
+    if (o.on_episode) o.on_episode(static_cast<int>(k + 1 - begin), static_cast<int>(stop - begin));
   }
   bar.finish();
+  return driven;
+}
+
+DriveResult write_drive(const TcvaConfig& c, const worldgen::World& world, const DriveOptions& o,
+                        const std::vector<DrivenEpisode>& driven) {
+  const DriveConfig& dc = c.drive;
+  const std::string& policy_name = dc.policy;
+  DriveResult result;
+  std::vector<std::vector<physics::Pose>> paths;
+  std::vector<std::vector<bool>> locks;  // per episode and step: driven locked
+  std::string steps_csv = "episode,seed,step,x,y,yaw,speed,steer,throttle,lock,terrain,turbulence_class,collision,slip,plan_ms,predicted_reward\n";
+  for (const auto& d : driven) {
+    result.episodes.push_back(d.metrics);
+    paths.push_back(d.path);
+    locks.push_back(d.locks);
+    steps_csv += d.steps_rows;
+  }
+  const bool write = !o.out_dir.empty();
+  const fs::path out(o.out_dir);
   result.summary = summarize(result.episodes, policy_name, world.classes());
   result.summary["lock"] = dc.lock;
   result.summary["world"] = world.id();
@@ -418,6 +437,68 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
     if (o.pictures) write_png((out / "paths.png").string(), paths_picture(world, paths, locks, result.episodes));
   }
   return result;
+}
+
+DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const DriveOptions& o) {
+  return write_drive(c, world, o, drive_episodes(c, world, o));
+}
+
+std::string episode_file(int index, std::uint64_t seed) { return fmt::format("{:03d}_seed{}.csv", index, seed); }
+
+nlohmann::json to_json(const DrivenEpisode& d) {
+  const EpisodeMetrics& m = d.metrics;
+  nlohmann::json j;
+  j["index"] = d.index;
+  j["metrics"] = {{"seed", m.seed}, {"start", {m.start.x, m.start.y, m.start.yaw}}, {"steps", m.steps}, {"seconds", m.seconds},
+                  {"end", m.end}, {"offroad_return", m.offroad_return}, {"percent_completed", m.percent_completed},
+                  {"has_goal", m.has_goal}, {"route_percent", m.route_percent}, {"rate_to_goal", m.rate_to_goal},
+                  {"final_distance", m.final_distance}, {"distance_driven", m.distance_driven}, {"mean_plan_ms", m.mean_plan_ms},
+                  {"lock_usage", m.lock_usage}, {"slips_per_100m", m.slips_per_100m}, {"steps_by_terrain", m.steps_by_terrain},
+                  {"locked_by_terrain", m.locked_by_terrain}, {"slips_by_terrain", m.slips_by_terrain}};
+  nlohmann::json path = nlohmann::json::array();
+  for (const auto& p : d.path) path.push_back({p.x, p.y, p.z, p.roll, p.pitch, p.yaw});
+  j["path"] = path;
+  j["locks"] = d.locks;
+  j["steps_rows"] = d.steps_rows;
+  return j;
+}
+
+DrivenEpisode driven_episode_from_json(const nlohmann::json& j) {
+  DrivenEpisode d;
+  d.index = j.at("index").get<int>();
+  const nlohmann::json& m = j.at("metrics");
+  EpisodeMetrics& e = d.metrics;
+  e.seed = m.at("seed").get<std::uint64_t>();
+  e.start = {m.at("start").at(0).get<double>(), m.at("start").at(1).get<double>(), m.at("start").at(2).get<double>()};
+  e.steps = m.at("steps").get<int>();
+  e.seconds = m.at("seconds").get<double>();
+  e.end = m.at("end").get<std::string>();
+  e.offroad_return = m.at("offroad_return").get<double>();
+  e.percent_completed = m.at("percent_completed").get<double>();
+  e.has_goal = m.at("has_goal").get<bool>();
+  e.route_percent = m.at("route_percent").get<double>();
+  e.rate_to_goal = m.at("rate_to_goal").get<double>();
+  e.final_distance = m.at("final_distance").get<double>();
+  e.distance_driven = m.at("distance_driven").get<double>();
+  e.mean_plan_ms = m.at("mean_plan_ms").get<double>();
+  e.lock_usage = m.at("lock_usage").get<double>();
+  e.slips_per_100m = m.at("slips_per_100m").get<double>();
+  e.steps_by_terrain = m.at("steps_by_terrain").get<std::vector<int>>();
+  e.locked_by_terrain = m.at("locked_by_terrain").get<std::vector<int>>();
+  e.slips_by_terrain = m.at("slips_by_terrain").get<std::vector<int>>();
+  for (const auto& p : j.at("path")) {
+    physics::Pose q;
+    q.x = p.at(0).get<double>();
+    q.y = p.at(1).get<double>();
+    q.z = p.at(2).get<double>();
+    q.roll = p.at(3).get<double>();
+    q.pitch = p.at(4).get<double>();
+    q.yaw = p.at(5).get<double>();
+    d.path.push_back(q);
+  }
+  d.locks = j.at("locks").get<std::vector<bool>>();
+  d.steps_rows = j.at("steps_rows").get<std::string>();
+  return d;
 }
 
 nlohmann::json tune(const TcvaConfig& c, const worldgen::World& world, const DriveOptions& o) {

@@ -1,12 +1,20 @@
-// `tcva run`'s drive and tune stages (table II): see run_stages.h
+// `tcva run`'s drive and tune jobs (table II): every reference policy, and
+// every model of experiment.drive_seeds, drives drive.episodes on each of
+// experiment.drive_worlds from the shared starts; with experiment.tune, each
+// model's CEM is tuned on tune.world and every model drives again, tuned.
+// Writes drive/<world>/<who>[_tuned]/ and tune/<who>/ (RunFolder). A drive of
+// more than cluster.drive_episodes episodes is cut into blocks of episodes
+// (blocks/ep<a>-<b>.json), which a merge job puts together.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <set>
 
-#include "run_stages.h"
+#include "run_jobs.h"
+#include "tcva/base/files.h"
 #include "tcva/pipelines/drive.h"
 #include "tcva/schema/yaml_archive.h"
 
@@ -25,7 +33,7 @@ struct DriveJob {
   std::string lock_checkpoint;    // planner with plan.lock two_stage: best/ of its lock network
   bool tuned = false;             // with the CEM parameters tune found for `who`
   bool tune = false;              // a tune job (on tune.world)
-  double sim_seconds = 0;         // episodes x episode length
+  std::vector<std::string> deps;  // the jobs that make its models (and its tuning)
 };
 
 // what a drive or tune stage depends on: the vehicle, the loop, the camera,
@@ -35,8 +43,15 @@ struct DriveJob {
 std::string drive_key(const TcvaConfig& c, const DriveJob& j, const std::string& world_key) {
   std::string k = schema::to_yaml_string(c.vehicle) + schema::to_yaml_string(c.sim) + schema::to_yaml_string(c.camera) +
                   schema::to_yaml_string(c.render) + schema::to_yaml_string(c.collect.exploration) + j.policy + j.world + world_key;
-  if (j.policy == "planner") k += schema::to_yaml_string(c.plan) + files::read(j.checkpoint + "/state.json");
-  if (!j.lock_checkpoint.empty()) k += files::read(j.lock_checkpoint + "/state.json");
+  auto input = [&](const std::string& checkpoint) {
+    const fs::path p = fs::path(checkpoint) / "state.json";
+    if (!fs::exists(p))
+      throw NotReady(fmt::format("job {}: no trained model at {} yet{}", j.stage, checkpoint,
+                                 c.experiment.models_from.empty() ? "" : " (run '" + c.experiment.models_from + "' trains it)"));
+    return files::read(p.string());
+  };
+  if (j.policy == "planner") k += schema::to_yaml_string(c.plan) + input(j.checkpoint);
+  if (!j.lock_checkpoint.empty()) k += input(j.lock_checkpoint);
   if (j.tune) {
     k += schema::to_yaml_string(c.tune);
   } else {
@@ -48,36 +63,6 @@ std::string drive_key(const TcvaConfig& c, const DriveJob& j, const std::string&
   return files::digest(k);
 }
 
-// the run's ETA over the drive phase: wall seconds per simulated second,
-// measured apart for the planner and for the cheap reference policies
-class DriveClock {
- public:
-  explicit DriveClock(double planner_left, double reference_left) : left_{reference_left, planner_left} {}
-  void started(const DriveJob& j) {
-    job_ = j.policy == "planner";
-    job_t0_ = std::chrono::steady_clock::now();
-  }
-  // after each finished episode of the current job
-  void episode(double sim_seconds) {
-    left_[job_] -= sim_seconds;
-    sim_[job_] += sim_seconds;
-    wall_[job_] = wall_before_[job_] + elapsed();
-  }
-  void finished() { wall_before_[job_] = wall_[job_]; }
-  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - job_t0_).count(); }
-  double eta() const {
-    // until the planner has a rate, guess it at 20x the reference's (a plan costs ~45 ms per 167 ms step)
-    const double planner = sim_[1] > 0 ? wall_[1] / sim_[1] : sim_[0] > 0 ? 20 * wall_[0] / sim_[0] : 0.5;
-    const double reference = sim_[0] > 0 ? wall_[0] / sim_[0] : planner / 20;
-    return std::max(0.0, left_[1]) * planner + std::max(0.0, left_[0]) * reference;
-  }
-
- private:
-  double left_[2], sim_[2] = {0, 0}, wall_[2] = {0, 0}, wall_before_[2] = {0, 0};
-  int job_ = 0;
-  std::chrono::steady_clock::time_point job_t0_;
-};
-
 const worldgen::World& find_world(const std::vector<NamedWorld>& worlds, const std::string& name, const char* key) {
   for (const auto& w : worlds)
     if (w.name == name) return w.world;
@@ -86,57 +71,121 @@ const worldgen::World& find_world(const std::vector<NamedWorld>& worlds, const s
 
 // the config a job drives with: the run's, or the run's with tune's best.yaml merged in
 TcvaConfig job_config(const LoadedConfig& lc, const RunFolder& rf, const DriveJob& j) {
-  if (!j.tuned) return lc.config;
-  return load_config(lc.file, lc.overrides, {(rf.tune(j.who) / "best.yaml").string()}).config;
-}
-
-void run_job(const LoadedConfig& lc, const RunFolder& rf, const std::vector<NamedWorld>& worlds, const DriveJob& j,
-             DriveClock& clock) {
-  TcvaConfig c = job_config(lc, rf, j);
+  TcvaConfig c = lc.config;
+  if (j.tuned) {
+    const fs::path best = rf.tune(j.who) / "best.yaml";
+    if (!fs::exists(best)) throw NotReady(fmt::format("job {}: no {} yet (job tune_{} makes it)", j.stage, best.string(), j.who));
+    c = load_config(lc.file, lc.overrides, {best.string()}).config;
+  }
   c.drive.policy = j.policy;
   c.drive.lock = j.lock;
+  return c;
+}
+
+DriveOptions drive_options(const RunFolder& rf, const DriveJob& j) {
   DriveOptions o;
   o.checkpoint = j.checkpoint;
   o.lock_checkpoint = j.lock_checkpoint;
   o.progress = false;
-  const int episodes = static_cast<int>(j.tune ? c.tune.seeds.size() * static_cast<std::size_t>(c.tune.evaluations)
-                                               : episode_seeds(c.drive).size());
-  const double seconds = j.tune ? c.tune.seconds : c.drive.seconds;
-  const int block = std::max(1, episodes / 10);
-  int done = 0;
-  clock.started(j);
-  o.on_episode = [&](int, int) {
-    clock.episode(seconds);
-    if (++done % block == 0 || done == episodes)
-      spdlog::info("{} {}: {} episodes of {}{}, {:.0f} s elapsed, run ETA {:.1f} min", j.stage, j.who, done, episodes,
-                   j.tune ? " at most" : "", clock.elapsed(), clock.eta() / 60);
+  o.out_dir = j.tune ? rf.tune(j.who).string() : rf.drive(j.world, j.who, j.tuned).string();
+  return o;
+}
+
+// a line in the log every tenth of a job's episodes (a tuning's: at most, NLopt may stop sooner)
+std::function<void(int, int)> episode_log(const std::string& id, bool tune = false) {
+  const auto t0 = std::chrono::steady_clock::now();
+  return [id, t0, tune](int done, int total) {
+    if (total <= 0 || (done % std::max(1, total / 10) != 0 && done != total)) return;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    spdlog::info("job {}: {} episodes of {}{}, {:.0f} s elapsed, job ETA {:.0f} s", id, done, total, tune ? " at most" : "", s,
+                 s / done * (total - done));
   };
-  if (j.tune) {
-    o.out_dir = rf.tune(j.who).string();
-    tune(c, find_world(worlds, c.tune.world, "tune.world"), o);
-  } else {
-    o.out_dir = rf.drive(j.world, j.who, j.tuned).string();
-    fs::remove_all(o.out_dir);  // a redone drive leaves no episodes of the last one
-    drive(c, find_world(worlds, j.world, "experiment.drive_worlds"), o);
+}
+
+std::string block_file(int a, int b) { return fmt::format("ep{}-{}.json", a, b); }
+
+// a drive's files once all its blocks are there: the episodes in order, as one drive() writes them;
+// files of an earlier, longer drive are removed
+void merge_blocks(const TcvaConfig& c, const worldgen::World& world, const DriveOptions& o, const std::vector<std::pair<int, int>>& blocks) {
+  const fs::path out(o.out_dir);
+  std::vector<DrivenEpisode> episodes;
+  std::set<std::string> keep_blocks, keep_episodes;
+  for (const auto& [a, b] : blocks) {
+    keep_blocks.insert(block_file(a, b));
+    for (const auto& e : nlohmann::json::parse(files::read((out / "blocks" / block_file(a, b)).string())))
+      episodes.push_back(driven_episode_from_json(e));
   }
-  clock.finished();
+  for (const auto& e : episodes) keep_episodes.insert(episode_file(e.index, e.metrics.seed));
+  write_drive(c, world, o, episodes);
+  auto prune = [](const fs::path& dir, const std::set<std::string>& keep) {
+    if (fs::exists(dir))
+      for (const auto& f : fs::directory_iterator(dir))
+        if (!keep.count(f.path().filename().string())) fs::remove_all(f.path());
+  };
+  prune(out / "blocks", keep_blocks);
+  prune(out / "episodes", keep_episodes);
+  for (const auto& f : fs::directory_iterator(out)) {
+    const std::string name = f.path().filename().string();
+    const int strips = std::min(static_cast<int>(episodes.size()), c.drive.frame_strips);
+    if (name.rfind("frames_", 0) == 0 && std::stoi(name.substr(7)) >= strips) fs::remove(f.path());
+  }
+}
+
+// the jobs of one drive: one, or a block job per cluster.drive_episodes
+// episodes and the merge (which keeps the drive's own ID)
+void add_drive(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const DriveJob& j) {
+  const int n = static_cast<int>(episode_seeds(ctx->config.drive).size());
+  const int per = ctx->config.cluster.drive_episodes;
+  auto key = [ctx, j] { return drive_key(job_config(ctx->loaded, ctx->folder, j), j, ctx->world_key); };
+  auto world = [ctx, j]() -> const worldgen::World& { return find_world(ctx->worlds(), j.world, "experiment.drive_worlds"); };
+  const std::string phase = j.tuned ? "tuned_drive" : "drive";
+  if (per <= 0 || per >= n) {
+    g.add({j.stage, phase, j.deps, key, [ctx, j, world] {
+             DriveOptions o = drive_options(ctx->folder, j);
+             o.on_episode = episode_log(j.stage);
+             fs::remove_all(o.out_dir);  // a redone drive leaves no episodes of the last one
+             drive(job_config(ctx->loaded, ctx->folder, j), world(), o);
+           }});
+    return;
+  }
+  std::vector<std::string> block_ids;
+  std::vector<std::pair<int, int>> blocks;
+  for (int a = 0; a < n; a += per) {
+    const int b = std::min(n, a + per) - 1;
+    blocks.push_back({a, b});
+    block_ids.push_back(fmt::format("{}_ep{}-{}", j.stage, a, b));
+    g.add({block_ids.back(), phase, j.deps, [key, a, b] { return files::digest(key() + fmt::format(" {}-{}", a, b)); },
+           [ctx, j, world, a, b, id = block_ids.back()] {
+             DriveOptions o = drive_options(ctx->folder, j);
+             o.on_episode = episode_log(id);
+             nlohmann::json block = nlohmann::json::array();
+             for (const auto& e : drive_episodes(job_config(ctx->loaded, ctx->folder, j), world(), o, a, b - a + 1))
+               block.push_back(to_json(e));
+             files::write_atomic((fs::path(o.out_dir) / "blocks" / block_file(a, b)).string(), block.dump() + "\n");
+           }});
+  }
+  g.add({j.stage, phase + "_merge", block_ids, key, [ctx, j, world, blocks] {
+           merge_blocks(job_config(ctx->loaded, ctx->folder, j), world(), drive_options(ctx->folder, j), blocks);
+         }});
 }
 
 }  // namespace
 
-void run_drive_stages(const LoadedConfig& lc, const RunFolder& rf, const std::vector<NamedWorld>& worlds,
-                      const std::string& world_key, Stages& stages) {
-  const TcvaConfig& c = lc.config;
+void add_drive_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
+  const TcvaConfig& c = ctx->config;
+  const RunFolder& rf = ctx->folder;
   const auto& ex = c.experiment;
   if (ex.drive_worlds.empty()) return;
-  const double episode_s = static_cast<double>(episode_seeds(c.drive).size()) * c.drive.seconds;
-  const double tune_s = static_cast<double>(c.tune.seeds.size()) * c.tune.evaluations * c.tune.seconds;
   // every job, in order: references and models per world, then tune, then the tuned models per world
   const bool two_stage = c.plan.lock == "two_stage";
   std::vector<double> shares{1.0};
   shares.insert(shares.end(), ex.drive_fractions.begin(), ex.drive_fractions.end());
   const std::vector<std::string> drive_worlds = drive_world_names(c);
-  std::vector<DriveJob> jobs;
+  // the job that trains a checkpoint of this run (none for another run's models)
+  auto trainer = [&](const std::string& checkpoint) {
+    const std::string id = "train_" + fs::path(checkpoint).parent_path().filename().string();
+    return g.find(id) ? std::vector<std::string>{id} : std::vector<std::string>{};
+  };
   auto model_job = [&](const std::string& type, std::uint64_t seed, double share, const std::string& lock) {
     DriveJob j;
     j.who = driver_name(type, seed, share, lock);
@@ -144,6 +193,10 @@ void run_drive_stages(const LoadedConfig& lc, const RunFolder& rf, const std::ve
     j.lock = lock;
     j.checkpoint = (rf.model(type, seed, share) / "best").string();
     if (two_stage) j.lock_checkpoint = (rf.lock_model(ex, type, seed, share) / "best").string();
+    j.deps = {"worldgen"};
+    for (const auto& ckpt : {j.checkpoint, j.lock_checkpoint})
+      if (!ckpt.empty())
+        for (const auto& d : trainer(ckpt)) j.deps.push_back(d);
     return j;
   };
   auto add_models = [&](bool tuned) {
@@ -157,8 +210,8 @@ void run_drive_stages(const LoadedConfig& lc, const RunFolder& rf, const std::ve
               j.stage = fmt::format("drive_{}_{}{}", j.who, world, tuned ? "_tuned" : "");
               j.world = world;
               j.tuned = tuned;
-              j.sim_seconds = episode_s;
-              jobs.push_back(j);
+              if (tuned) j.deps.push_back("tune_" + j.who);
+              add_drive(ctx, g, j);
             }
   };
   for (const auto& world : drive_worlds)
@@ -170,8 +223,8 @@ void run_drive_stages(const LoadedConfig& lc, const RunFolder& rf, const std::ve
       j.world = world;
       j.policy = ref.policy;
       j.lock = ref.lock;
-      j.sim_seconds = episode_s;
-      jobs.push_back(j);
+      j.deps = {"worldgen"};
+      add_drive(ctx, g, j);
     }
   add_models(false);
   if (ex.tune) {
@@ -180,24 +233,16 @@ void run_drive_stages(const LoadedConfig& lc, const RunFolder& rf, const std::ve
         DriveJob j = model_job(type, seed, 1.0, ex.model_locks.front());
         j.stage = "tune_" + j.who;
         j.tune = true;
-        j.sim_seconds = tune_s;
-        jobs.push_back(j);
+        g.add({j.stage, "tune", j.deps, [ctx, j] { return drive_key(job_config(ctx->loaded, ctx->folder, j), j, ctx->world_key); },
+               [ctx, j] {
+                 const TcvaConfig c = job_config(ctx->loaded, ctx->folder, j);
+                 DriveOptions o = drive_options(ctx->folder, j);
+                 o.on_episode = episode_log(j.stage, true);
+                 tune(c, find_world(ctx->worlds(), c.tune.world, "tune.world"), o);
+               }});
       }
     add_models(true);
   }
-  for (const auto& j : jobs)
-    for (const auto& ckpt : {j.checkpoint, j.lock_checkpoint})
-      if (!ckpt.empty() && !fs::exists(ckpt + "/state.json"))
-        throw std::invalid_argument(fmt::format("stage {}: no trained model at {}", j.stage, ckpt));
-
-  // the ETA counts the work of the jobs not yet stamped (a tuned job's key needs its tune first: counted as to do)
-  double planner_left = 0, reference_left = 0;
-  for (const auto& j : jobs)
-    if (j.tuned || !stages.done(j.stage, drive_key(job_config(lc, rf, j), j, world_key)))
-      (j.policy == "planner" ? planner_left : reference_left) += j.sim_seconds;
-  DriveClock clock(planner_left, reference_left);
-  for (const auto& j : jobs)
-    stages.run(j.stage, drive_key(job_config(lc, rf, j), j, world_key), [&] { run_job(lc, rf, worlds, j, clock); });
 }
 
 }  // namespace tcva::pipelines

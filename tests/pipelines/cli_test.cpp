@@ -135,8 +135,8 @@ TEST_F(Cli, RunWritesARunFolderAndResumesBySkippingFinishedStages) {
   EXPECT_NE(r.output.find("\"data\": \"" + (dir_ / "tiny" / "data" / "train").string() + "\""), std::string::npos) << r.output;
   r = tcva("run " + kTiny + " --runs " + dir_.string());
   EXPECT_EQ(r.code, 0);
-  EXPECT_NE(r.output.find("stage worldgen: up to date, skipped"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("stage collect: up to date, skipped"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("job worldgen: up to date, skipped"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("job collect: up to date, skipped"), std::string::npos) << r.output;
   // a changed setting redoes the stages that depend on it, and only those
   r = tcva("run " + kTiny + " --runs " + dir_.string() + " --set collect.episode_seconds=3");
   EXPECT_EQ(r.code, 2) << "a changed collect config must not mix with the existing shards: " << r.output;
@@ -145,6 +145,39 @@ TEST_F(Cli, RunWritesARunFolderAndResumesBySkippingFinishedStages) {
   r = tcva("run " + kTiny + " --runs " + dir_.string() + " --set collect.episode_seconds=3 --force");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("replacing"), std::string::npos) << r.output;
+}
+
+// the run as jobs (docs/cluster.md): options that make no sense together are
+// refused, a bad cluster setting names its key, an unknown job is refused, and
+// a job whose inputs are missing exits 4 naming the jobs to run first
+TEST_F(Cli, JobOptionsAreCheckedAndAJobWithoutItsInputsNamesThem) {
+  const std::string run = "run " + kTiny + " --runs " + dir_.string();
+  EXPECT_EQ(tcva(run + " --job worldgen --force").code, 2);
+  EXPECT_EQ(tcva(run + " --wait").code, 2) << "--wait without --job";
+  EXPECT_EQ(tcva(run + " --json").code, 2) << "--json without --list-jobs";
+  EXPECT_EQ(tcva(run + " --list-jobs --job worldgen").code, 2);
+  Result r = tcva(run + " --list-jobs --set cluster.collect_shards=0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("cluster.collect_shards: value 0 is outside [1, 1e+06]"), std::string::npos) << r.output;
+  r = tcva(run + " --job nonesuch");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("no job 'nonesuch' in this run"), std::string::npos) << r.output;
+  r = tcva(run + " --job collect");
+  EXPECT_EQ(r.code, 4) << r.output;
+  EXPECT_NE(r.output.find("job collect needs collect_train_0-2, collect_test_0-2 first"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "tiny" / "data")) << "nothing was collected";
+  // the list: one line per job, the first needing nothing, the report needing every other job
+  r = tcva(run + " --list-jobs");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("provenance\tworlds\t-\ttodo\t", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("\nreport\treport\tprovenance,worldgen,collect_train_0-2,"), std::string::npos) << r.output;
+  // one job at a time: worldgen alone writes the worlds, and is skipped once done
+  r = tcva(run + " --job worldgen");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "tiny" / "worlds" / "test" / "world.yaml"));
+  EXPECT_FALSE(fs::exists(dir_ / "tiny" / "data"));
+  EXPECT_TRUE(fs::exists(dir_ / "tiny" / "logs" / "worldgen.log"));
+  EXPECT_NE(tcva(run + " --job worldgen").output.find("job worldgen: up to date, skipped"), std::string::npos);
 }
 
 TEST_F(Cli, ConfigPrintsTheResolvedConfigAndExplainsEveryKey) {

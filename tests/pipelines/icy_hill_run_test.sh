@@ -18,7 +18,7 @@ for stage in collect train_trajectory_attention_seed1 train_lock_trajectory_atte
              drive_never_lock_train drive_expert_lock_test_a drive_always_lock_test_a_ice0.3 \
              drive_trajectory_attention_seed1_test_a drive_no_attention_seed1_frac50_train \
              drive_self_attention_seed1_lock_expert_test_a drive_trajectory_attention_seed1_train_ice0.3 report; do
-  grep -q "stage $stage: done in" "$run.log" || fail "stage $stage did not run"
+  grep -q "job $stage: done in" "$run.log" || fail "stage $stage did not run"
 done
 test -s "$run/models/lock_trajectory_attention_seed1/best/state.json" || fail "no lock network checkpoint"
 for net in trajectory_attention_seed1 lock_no_attention_seed1; do
@@ -57,8 +57,8 @@ abl=$runs/icy_hill_tiny_redrive.yaml
 printf 'include: %s\nname: icy_hill_tiny_redrive\nexperiment:\n  models_from: icy_hill_tiny\n  drive_fractions: []\n  model_locks: [off]\n  references: []\n  friction_sweep: {values: []}\n' "$config" > "$abl"
 rm -rf "$runs/icy_hill_tiny_redrive"
 "$tcva" run "$abl" --runs "$runs" > "$run.redrive.log" 2>&1 || { tail -20 "$run.redrive.log"; fail "the re-drive run failed"; }
-if grep -q 'stage \(collect\|train_\)' "$run.redrive.log"; then fail "the re-drive run collected or trained"; fi
-grep -q "stage drive_trajectory_attention_seed1_lock_off_test_a: done in" "$run.redrive.log" || fail "the re-drive run did not drive"
+if grep -q 'job \(collect\|train_\)' "$run.redrive.log"; then fail "the re-drive run collected or trained"; fi
+grep -q "job drive_trajectory_attention_seed1_lock_off_test_a: done in" "$run.redrive.log" || fail "the re-drive run did not drive"
 grep -q "\"checkpoint\": \"$run/models/trajectory_attention_seed1/best\"" "$runs/icy_hill_tiny_redrive/drive/test_a/trajectory_attention_seed1_lock_off/summary.json" \
   || fail "the re-drive run drove other models than the first run's"
 "$tcva" report "$abl" --runs "$runs" > "$run.redrive_report.log" 2>&1 || { tail -5 "$run.redrive_report.log"; fail "tcva report of the re-drive run failed"; }
@@ -69,9 +69,9 @@ sh=$runs/icy_hill_tiny_shared.yaml
 printf 'include: %s\nname: icy_hill_tiny_shared\nexperiment:\n  lock_networks: shared\n  lock_network_type: no_attention\n  models: [trajectory_attention]\n  overlays: 0\n  drive_worlds: [train]\n  world_groups: [{name: train, worlds: [train]}]\n  model_locks: [policy]\n  references: []\n  friction_sweep: {values: []}\ndrive: {episodes: 1}\n' "$config" > "$sh"
 rm -rf "$runs/icy_hill_tiny_shared"
 "$tcva" run "$sh" --runs "$runs" > "$run.shared.log" 2>&1 || { tail -20 "$run.shared.log"; fail "the shared-lock run failed"; }
-grep -q "stage train_lock_no_attention_seed1: done in" "$run.shared.log" || fail "the shared lock network was not trained"
-if grep -q 'stage train_lock_\(trajectory_attention\|no_attention_seed1_frac\)' "$run.shared.log"; then fail "a lock network besides the shared one was trained"; fi
-if grep -q 'stage train_no_attention_seed1' "$run.shared.log"; then fail "the lock network's type was trained as a planner"; fi
+grep -q "job train_lock_no_attention_seed1: done in" "$run.shared.log" || fail "the shared lock network was not trained"
+if grep -q 'job train_lock_\(trajectory_attention\|no_attention_seed1_frac\)' "$run.shared.log"; then fail "a lock network besides the shared one was trained"; fi
+if grep -q 'job train_no_attention_seed1' "$run.shared.log"; then fail "the lock network's type was trained as a planner"; fi
 grep -q "\"lock_checkpoint\": \"$runs/icy_hill_tiny_shared/models/lock_no_attention_seed1/best\"" \
   "$runs/icy_hill_tiny_shared/drive/train/trajectory_attention_seed1_frac50/summary.json" || fail "a planner did not lock with the shared network"
 grep -q '^### Percent of the route to the goal completed' "$runs/icy_hill_tiny_shared/headline.md" || fail "headline.md lacks table III"

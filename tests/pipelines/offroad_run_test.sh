@@ -16,9 +16,9 @@ rm -rf "$run"
 for stage in worldgen collect train_trajectory_attention_seed1 evaluate_no_attention_seed1_test \
              drive_random_train drive_straight_test drive_trajectory_attention_seed1_test tune_self_attention_seed1 \
              drive_no_attention_seed1_train_tuned train_self_attention_seed1_frac50 evaluate_self_attention_seed1_frac50_test report; do
-  grep -q "stage $stage: done in" "$run.log" || fail "stage $stage did not run"
+  grep -q "job $stage: done in" "$run.log" || fail "stage $stage did not run"
 done
-grep -q 'drive_trajectory_attention_seed1_test trajectory_attention_seed1: 2 episodes of 2, .* s elapsed, run ETA' "$run.log" \
+grep -q 'job drive_trajectory_attention_seed1_test: 2 episodes of 2, .* s elapsed, job ETA' "$run.log" \
   || fail "no progress line for a drive stage"
 
 # the report: table II in the paper's layout, fig. 6, the tuning trace, the maps and frame strips
@@ -62,8 +62,8 @@ cmp -s "$md" "$run.report-before.md" || fail "the second run changed report.md"
 
 # a change to drive's pictures redoes the drives, and only them: tuning never reads drive's settings
 "$tcva" run "$config" --runs "$runs" --set drive.frame_strips=0 > "$run.third.log" 2>&1 || fail "the third run failed"
-grep -q "stage drive_random_train: done in" "$run.third.log" || fail "a changed drive.frame_strips did not redo the drives"
+grep -q "job drive_random_train: done in" "$run.third.log" || fail "a changed drive.frame_strips did not redo the drives"
 for stage in tune_no_attention_seed1 tune_trajectory_attention_seed1 train_self_attention_seed1 collect; do
-  grep -q "stage $stage: up to date, skipped" "$run.third.log" || fail "a changed drive.frame_strips redid $stage"
+  grep -q "job $stage: up to date, skipped" "$run.third.log" || fail "a changed drive.frame_strips redid $stage"
 done
 echo ok

@@ -31,7 +31,7 @@ cp "$run/report.md" "$run.report-before.md"
 if grep -q 'done in' "$run.second.log"; then grep 'done in' "$run.second.log"; fail "a second run redid a stage"; fi
 for stage in worldgen collect inspect train_no_attention_seed1 train_self_attention_seed1 train_trajectory_attention_seed1 \
              evaluate_trajectory_attention_seed1_test evaluate_no_attention_seed1_validation overlays report; do
-  grep -q "stage $stage: up to date, skipped" "$run.second.log" || fail "the second run did not skip $stage"
+  grep -q "job $stage: up to date, skipped" "$run.second.log" || fail "the second run did not skip $stage"
 done
 cmp -s "$run/report.md" "$run.report-before.md" || fail "the second run changed report.md"
 echo ok

@@ -13,6 +13,7 @@ enum ExitCode : int {
   kExitBug = 1,         // an unexpected failure (a std::exception that is not an Error)
   kExitBadInput = 2,    // bad config, data, checkpoint or command line
   kExitDiverged = 3,    // training stopped on a NaN or Inf loss or gradient
+  kExitNotReady = 4,    // tcva run --job: an input of the unit is not there yet (it names the unit to run first)
   // 128 + signal (130 SIGINT, 143 SIGTERM): stopped by a signal at a safe point (interrupt.h)
 };
 
@@ -23,6 +24,13 @@ class Error : public std::runtime_error {
 
  private:
   int exit_code_;
+};
+
+// an input of a unit of work is not there yet (exit 4): the message names it
+// and the unit that makes it (`tcva run --job`)
+class NotReady : public Error {
+ public:
+  explicit NotReady(const std::string& what) : Error(what, kExitNotReady) {}
 };
 
 }  // namespace tcva

@@ -20,6 +20,8 @@ struct CollectOptions {
   std::string out_dir;
   int workers = 0;                       // processes; 0 = one per core
   int shard_index = 0, shard_count = 1;  // this job's part of all shards: --shard I/N
+  int first_shard = 0, last_shard = -1;  // only shards first..last of each world (-1: to the last)
+  bool manifests = true;                 // write each world's manifest.json at the end (collect_manifests)
   bool progress = true;                  // a progress bar on a terminal, plain lines otherwise
 };
 
@@ -32,6 +34,14 @@ struct CollectResult {
 std::string collect_config_hash(const TcvaConfig& config, const std::string& world);
 
 CollectResult collect(const TcvaConfig& config, const std::vector<NamedWorld>& worlds, const CollectOptions& options);
+
+// the shards a world's dataset has: ceil(collect.samples / collect.shard_samples)
+int shard_count(const CollectConfig& config);
+
+// each selected world's manifest.json: every complete shard in its folder,
+// whoever made it. With `complete`, throws when a shard is missing
+void collect_manifests(const TcvaConfig& config, const std::vector<NamedWorld>& worlds, const std::string& out_dir,
+                       bool complete = false);
 
 // "I/N" -> (I, N); throws schema::ConfigError on anything else
 std::pair<int, int> parse_shard_spec(const std::string& spec);

@@ -194,6 +194,50 @@ struct DriveConfig {
   }
 };
 
+// what a scheduler gives one job of a phase (`scripts/slurm_submit.sh`)
+struct JobResources {
+  int cpus = 2;
+  int memory_mb = 8000;
+  int minutes = 240;  // wall-time limit
+  template <class V>
+  void visit(V& v) {
+    v("cpus", cpus, "cores per job (sbatch --cpus-per-task)", schema::Spec().range(1, 1024));
+    v("memory_mb", memory_mb, "memory per job [MB] (sbatch --mem)", schema::Spec().range(100, 4000000));
+    v("minutes", minutes, "wall-time limit per job [min] (sbatch --time)", schema::Spec().range(1, 100000));
+  }
+};
+
+// how `tcva run --list-jobs` cuts a run into independent jobs, and what each
+// kind of job asks of a cluster. Nothing here changes a result: the same run
+// cut differently gives the same bytes (only the report, which records the
+// config, is redone)
+struct ClusterConfig {
+  int collect_shards = 8;    // shards per collect job
+  int drive_episodes = 0;    // episodes per drive job (0: a drive's episodes in one job)
+  double stale_after = 120;  // seconds without a heartbeat after which a job's claim is taken over
+  std::string partition;     // sbatch --partition (empty: the cluster's default)
+  JobResources small{1, 4000, 60};  // worldgen, dataset manifests, merges, report
+  JobResources collect{2, 8000, 240};
+  JobResources train{2, 8000, 480};
+  JobResources evaluate{2, 8000, 60};
+  JobResources drive{2, 8000, 240};
+  JobResources tune{2, 8000, 480};
+  template <class V>
+  void visit(V& v) {
+    v("collect_shards", collect_shards, "shards per collect job", schema::Spec().range(1, 1000000));
+    v("drive_episodes", drive_episodes, "episodes per drive job (0: all of a drive in one job)", schema::Spec().range(0, 1000000));
+    v("stale_after", stale_after, "seconds without a heartbeat after which another process takes a job's claim over",
+      schema::Spec().above(0).max(86400));
+    v("partition", partition, "Slurm partition of every job (empty: the cluster's default)");
+    v("small", small, "resources of the small jobs: worldgen, dataset manifests and inspection, drive merges, report");
+    v("collect", collect, "resources of a collect job");
+    v("train", train, "resources of a training job");
+    v("evaluate", evaluate, "resources of an evaluation or overlay job");
+    v("drive", drive, "resources of a drive job");
+    v("tune", tune, "resources of a tuning job");
+  }
+};
+
 // the hill's lock network (paper IV-F): H = 2, predicting slip
 inline learn::ModelConfig default_lock_model() {
   learn::ModelConfig m;
@@ -219,6 +263,7 @@ struct TcvaConfig {
   plan::PlanConfig plan;
   DriveConfig drive;
   plan::TuneConfig tune;
+  ClusterConfig cluster;
   template <class V>
   void visit(V& v) {
     v("name", name, "run name; `tcva run` writes runs/<name>/", schema::Spec().required());
@@ -238,6 +283,7 @@ struct TcvaConfig {
     v("plan", plan, "the CEM planner over a trained model");
     v("drive", drive, "closed-loop driving (`tcva drive`)");
     v("tune", tune, "NLopt tuning of plan.cem (`tcva tune`)");
+    v("cluster", cluster, "how `tcva run --list-jobs` cuts the run into jobs, and their resources (docs/cluster.md)");
   }
 };
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tcva/physics/vehicle_sim.h"
 #include "tcva/pipelines/config.h"
 #include "tcva/worldgen/world.h"
 
@@ -60,6 +61,29 @@ worldgen::Pose2 episode_start(const worldgen::World& world, std::uint64_t seed);
 // episodes.csv, summary.json, steps.csv, episodes/<k>_seed<s>.csv (the same
 // trajectory CSV as `tcva sim`), paths.png and frames_<k>.png
 DriveResult drive(const TcvaConfig& config, const worldgen::World& world, const DriveOptions& options);
+
+// drive() in parts, for a drive cut into jobs: each episode depends only on
+// its seed, so episodes [first, first + count) driven anywhere and then put
+// together in order give drive()'s files byte for byte
+struct DrivenEpisode {
+  int index = 0;  // among the drive's episodes
+  EpisodeMetrics metrics;
+  std::vector<physics::Pose> path;  // after each step
+  std::vector<bool> locks;          // per step: driven locked
+  std::string steps_rows;           // its rows of steps.csv
+};
+// episodes [first, first + count) (count < 0: to the end); with out_dir writes
+// their episodes/<k>_seed<s>.csv and frames_<k>.png
+std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& config, const worldgen::World& world, const DriveOptions& options,
+                                          int first = 0, int count = -1);
+// episodes.csv, steps.csv, summary.json and paths.png of all of a drive's episodes, in order
+DriveResult write_drive(const TcvaConfig& config, const worldgen::World& world, const DriveOptions& options,
+                        const std::vector<DrivenEpisode>& episodes);
+// exact round trip (doubles as JSON keep every bit)
+nlohmann::json to_json(const DrivenEpisode& episode);
+DrivenEpisode driven_episode_from_json(const nlohmann::json& j);
+// episodes/<file> of an episode
+std::string episode_file(int index, std::uint64_t seed);
 
 // `tcva tune`: NLopt over config.tune.parameters of plan.cem, scoring each
 // candidate by the mean offroad return (or route percent on a world with a
