@@ -50,7 +50,7 @@ prefix="tcva-$name-"
 # array after it waits on a dependency that can never be met
 # (DependencyNeverSatisfied), and the arrays after that on it: the phases form
 # one chain, so all of the run's pending arrays are cancelled, to be submitted anew
-queued=$(squeue -h -o '%i %j %T %r' | awk -v p="$prefix" 'index($2, p) == 1')
+queued=$(squeue --me -h -o '%i %j %T %r' | awk -v p="$prefix" 'index($2, p) == 1')
 if echo "$queued" | grep -q DependencyNeverSatisfied; then
   pending=$(echo "$queued" | awk '$3 == "PENDING" {print $1}' | sort -u)
   echo "slurm_submit: cancelling $(echo $pending | wc -w) jobs left waiting on a failed phase"
@@ -102,7 +102,7 @@ done < "$slurm/phases"
 printf '%s\n' "${submitted[@]}" > "$slurm/submitted"
 
 if [ "$wait_end" = 1 ]; then
-  while squeue -h -j "$(IFS=,; echo "${submitted[*]}")" 2>/dev/null | grep -q .; do sleep 2; done
+  while [ -n "$(squeue -h -j "$(IFS=,; echo "${submitted[*]}")" 2> /dev/null)" ]; do sleep 2; done
   state=$("$tcva" run "$config" --runs "$runs" "${sets[@]}" --list-jobs | awk -F'\t' '$1 == "report" {print $4}')
   [ "$state" = done ] || { echo "slurm_submit: the run ended without its report (logs in $run/logs/slurm/)" >&2; exit 1; }
   echo "slurm_submit: run '$name' is done"

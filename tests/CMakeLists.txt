@@ -82,7 +82,7 @@ set_tests_properties(run_jobs PROPERTIES TIMEOUT 1200)
 # the same run submitted to a real single-node Slurm (scripts/slurm_submit.sh), compared with a serial run
 add_test(NAME slurm
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs/slurm)
-set_tests_properties(slurm PROPERTIES TIMEOUT 1200 LABELS cluster)
+set_tests_properties(slurm PROPERTIES TIMEOUT 1200 LABELS cluster SKIP_RETURN_CODE 77)
 
 add_test(NAME dataset_opens_in_h5py
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dataset/h5py_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR})

@@ -115,7 +115,18 @@ std::unique_ptr<Claim> Claim::try_take(const std::string& path, std::chrono::dur
       return std::unique_ptr<Claim>(new Claim(path, mine, stale_after));
     }
     const std::optional<ClaimInfo> seen = read(path);
-    if (!seen) continue;  // released, or being replaced: look again
+    if (!seen) {
+      // released, or being replaced: look again; a file that never parses
+      // (a crash of some other writer) is stale once it is older than stale_after
+      std::error_code ec;
+      const auto age = std::filesystem::file_time_type::clock::now() - std::filesystem::last_write_time(path, ec);
+      if (!ec && age > stale_after && ::rename(path.c_str(), aside.c_str()) == 0) {
+        ::unlink(aside.c_str());
+        removed_stale = true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      continue;
+    }
     if (!stale(*seen, stale_after) && !dead_here(*seen)) {
       ::unlink(tmp.c_str());
       if (holder) *holder = seen;
@@ -150,7 +161,12 @@ void Claim::beat() {
     std::this_thread::sleep_for(step);
     if (std::chrono::steady_clock::now() < next) continue;
     next = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(interval_);
-    const std::optional<ClaimInfo> now = read(path_);
+    std::optional<ClaimInfo> now = read(path_);
+    if (!now) {
+      // a read can fail for a moment (NFS): gone only if it is gone twice
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      now = read(path_);
+    }
     if (!now || now->token != info_.token) {
       // taken over while this holder stalled: stop the work, publish nothing
       interrupt::request(SIGTERM);

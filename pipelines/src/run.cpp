@@ -104,7 +104,7 @@ std::string read_input(const fs::path& p, const std::string& maker) {
 void add_world_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
   const TcvaConfig& c = ctx->config;
   g.add({"provenance", "worlds", {},
-         [ctx] { return files::digest(dump(ctx->config) + build::kVersion + build::kGitCommit); },
+         [ctx] { return files::digest(dump(ctx->config) + ctx->loaded.file + build::kVersion + build::kGitCommit); },
          [ctx] { write_provenance(ctx->loaded, ctx->folder.dir); }});
   const FrictionSweep& sweep = c.experiment.friction_sweep;
   const bool friction = !sweep.values.empty() && !c.experiment.drive_worlds.empty();
@@ -393,7 +393,7 @@ std::string list_jobs(const LoadedConfig& lc, const std::string& runs_dir, const
     const Job& j = *jp;
     // done, running (a live claim), failed (its last attempt), or todo
     std::string state = "todo";
-    if (folder.done(j)) state = "done";
+    if (folder.done(j, g)) state = "done";
     else if (auto h = Claim::read(folder.file(j.id, ".claim").string()); h && !Claim::stale(*h, stale)) state = "running";
     else if (fs::exists(folder.file(j.id, ".failed"))) state = "failed";
     const std::string cmd = command + " --job " + j.id;

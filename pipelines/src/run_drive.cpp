@@ -154,7 +154,7 @@ void add_drive(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const DriveJ
     const int b = std::min(n, a + per) - 1;
     blocks.push_back({a, b});
     block_ids.push_back(fmt::format("{}_ep{}-{}", j.stage, a, b));
-    g.add({block_ids.back(), phase, j.deps, [key, a, b] { return files::digest(key() + fmt::format(" {}-{}", a, b)); },
+    Job& added = g.add({block_ids.back(), phase, j.deps, [key, a, b] { return files::digest(key() + fmt::format(" {}-{}", a, b)); },
            [ctx, j, world, a, b, id = block_ids.back()] {
              DriveOptions o = drive_options(ctx->folder, j);
              o.on_episode = episode_log(id);
@@ -163,6 +163,7 @@ void add_drive(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const DriveJ
                block.push_back(to_json(e));
              files::write_atomic((fs::path(o.out_dir) / "blocks" / block_file(a, b)).string(), block.dump() + "\n");
            }});
+    added.covered_by = j.stage;  // a drive done in one piece before it was cut needs no blocks
   }
   g.add({j.stage, phase + "_merge", block_ids, key, [ctx, j, world, blocks] {
            merge_blocks(job_config(ctx->loaded, ctx->folder, j), world(), drive_options(ctx->folder, j), blocks);

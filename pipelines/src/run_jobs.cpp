@@ -77,6 +77,11 @@ const Job& JobGraph::at(const std::string& id) const {
 
 std::string JobFolder::stamp(const std::string& id) const { return files::read_if_exists(file(id, ".done").string()); }
 
+bool JobFolder::done(const Job& job, const JobGraph& graph) const {
+  if (!job.covered_by.empty() && done(graph.at(job.covered_by), graph)) return true;
+  return done(job);
+}
+
 bool JobFolder::done(const Job& job) const {
   const std::string s = stamp(job.id);
   if (s.empty()) return false;
@@ -88,7 +93,14 @@ bool JobFolder::done(const Job& job) const {
 }
 
 void JobFolder::write_timing() const {
+  // a run folder from before jobs kept its stages' seconds only here: they stay
   nlohmann::json timing = nlohmann::json::object();
+  try {
+    const std::string before = files::read_if_exists((dir_ / "timing.json").string());
+    if (!before.empty()) timing = nlohmann::json::parse(before);
+  } catch (const std::exception&) {
+    timing = nlohmann::json::object();
+  }
   const fs::path stages = dir_ / "stages";
   if (fs::exists(stages))
     for (const auto& e : fs::directory_iterator(stages))
@@ -99,16 +111,27 @@ void JobFolder::write_timing() const {
   files::write_atomic((dir_ / "timing.json").string(), timing.dump(2) + "\n");
 }
 
+namespace {
+// a file another process may remove at any moment: "" when it is gone
+std::string read_or_empty(const fs::path& p) {
+  try {
+    return files::read_if_exists(p.string());
+  } catch (const std::exception&) {
+    return "";
+  }
+}
+}  // namespace
+
 std::vector<std::string> missing_deps(const JobGraph& graph, const Job& job, const JobFolder& folder,
                                       std::chrono::duration<double> stale_after) {
   std::vector<std::string> out;
   for (const auto& d : job.deps) {
     const Job& dep = graph.at(d);
-    if (folder.done(dep)) continue;
+    if (folder.done(dep, graph)) continue;
     std::string line = d;
     if (auto holder = Claim::read(folder.file(d, ".claim").string()); holder && !Claim::stale(*holder, stale_after))
       line += fmt::format(" (running on {} pid {})", holder->host, holder->pid);
-    else if (const std::string failed = files::read_if_exists(folder.file(d, ".failed").string()); !failed.empty())
+    else if (const std::string failed = read_or_empty(folder.file(d, ".failed")); !failed.empty())
       line += " (failed: " + failed.substr(0, failed.find('\n')) + ")";
     out.push_back(line);
   }
@@ -127,25 +150,36 @@ std::string joined(const std::vector<std::string>& v) {
   return s;
 }
 
-// waits while the deps are in hand somewhere; a dep that failed, or that nobody
-// takes up within stale_after, ends the wait with NotReady
+// waits while the deps are in hand somewhere (a process waiting for a dep's
+// own deps holds its claim, so it counts). A dep that failed (and stays
+// failed for a few seconds: a rerun may be about to claim it), or that nobody
+// takes up within max(60 s, stale_after), ends the wait with NotReady
 void wait_for_deps(const JobGraph& graph, const Job& job, const JobFolder& folder, const JobRunOptions& o) {
-  auto idle_since = std::chrono::steady_clock::now();
+  using clock = std::chrono::steady_clock;
+  auto idle_since = clock::now();
+  bool failing = false;  // a dep has been seen failed since failed_since
+  clock::time_point failed_since = idle_since;
   bool said = false;
   for (;;) {
     const std::vector<std::string> missing = missing_deps(graph, job, folder, o.stale_after);
     if (missing.empty()) return;
     const std::string what = fmt::format("job {} needs {} first", job.id, joined(missing));
     if (!o.wait) throw NotReady(what);
-    if (any_contains(missing, "(failed: ")) {
+    if (!any_contains(missing, "(failed: ")) {
+      failing = false;
+    } else if (!failing) {
+      failing = true;
+      failed_since = clock::now();
+    }
+    if (failing && clock::now() - failed_since > std::chrono::seconds(5)) {
       // the jobs waiting on this one learn it at once
       files::write_atomic(folder.file(job.id, ".failed").string(), what + "\n");
       throw NotReady(what);
     }
-    if (any_contains(missing, "(running on ")) idle_since = std::chrono::steady_clock::now();
+    if (any_contains(missing, "(running on ")) idle_since = clock::now();
     // a job not yet taken up: its process may still be starting; one that nobody starts ends the wait
     const auto grace = std::max(o.stale_after, std::chrono::duration<double>(60.0));
-    if (std::chrono::steady_clock::now() - idle_since > grace)
+    if (clock::now() - idle_since > grace)
       throw NotReady(what + fmt::format(", and no process took them up in {:g} s", grace.count()));
     if (!said) spdlog::info("{}: waiting", what);
     said = true;
@@ -157,9 +191,8 @@ void wait_for_deps(const JobGraph& graph, const Job& job, const JobFolder& folde
 }  // namespace
 
 JobOutcome run_job(const JobGraph& graph, const Job& job, const JobFolder& folder, const JobRunOptions& o) {
-  wait_for_deps(graph, job, folder, o);
-  const std::string key = job.key();
-  if (!o.force && folder.stamp(job.id) == key + "\n") return JobOutcome::up_to_date;
+  if (!o.force && folder.done(job, graph)) return JobOutcome::up_to_date;
+  if (!o.wait) wait_for_deps(graph, job, folder, o);  // throws NotReady naming what is missing
   std::optional<ClaimInfo> holder;
   bool took_over = false;
   std::unique_ptr<Claim> claim = Claim::try_take(folder.file(job.id, ".claim").string(), o.stale_after, &holder, &took_over);
@@ -169,10 +202,13 @@ JobOutcome run_job(const JobGraph& graph, const Job& job, const JobFolder& folde
   }
   if (took_over)
     spdlog::warn("job {}: took over a stale claim (its process is gone, or sent no heartbeat for {:g} s)", job.id, o.stale_after.count());
+  // a new attempt; while it waits for its deps, its claim tells the jobs waiting on it that it is in hand
+  fs::remove(folder.file(job.id, ".failed"));
+  wait_for_deps(graph, job, folder, o);
+  const std::string key = job.key();
   // another process may have finished it between the look and the claim
   if (!o.force && folder.stamp(job.id) == key + "\n") return JobOutcome::up_to_date;
   interrupt::check(("job " + job.id).c_str());
-  fs::remove(folder.file(job.id, ".failed"));
   const auto t0 = std::chrono::steady_clock::now();
   try {
     job.work();

@@ -39,6 +39,7 @@ struct Job {
   // when an input is missing
   std::function<std::string()> key;
   std::function<void()> work;
+  std::string covered_by = {};  // a job whose being done makes this one done too (a drive's merge, for its blocks)
 };
 
 // what every job of a run shares: the config, the folder, the worlds (loaded
@@ -85,6 +86,8 @@ class JobFolder {
   std::string stamp(const std::string& id) const;  // "" when never done
   // the job's key when its inputs are there, and whether its stamp holds that key
   bool done(const Job& job) const;
+  // ... or the job that covers it is (a drive's blocks once the drive is merged: cutting a drive later redoes nothing)
+  bool done(const Job& job, const JobGraph& graph) const;
   // timing.json: every stages/<id>.seconds
   void write_timing() const;
   const std::filesystem::path& dir() const { return dir_; }

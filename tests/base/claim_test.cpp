@@ -108,10 +108,15 @@ TEST(Claim, RacingProcessesOneWins) {
       ASSERT_GE(pid, 0);
       if (pid == 0) {
         auto c = Claim::try_take(path, 60s);
-        if (c) {
-          std::ofstream((d / ("won" + std::to_string(round) + "_" + std::to_string(k))).string()) << "1";
-          std::this_thread::sleep_for(300ms);  // holds while the others try
-        }
+        if (c) std::ofstream((d / ("won" + std::to_string(round) + "_" + std::to_string(k))).string()) << "1";
+        std::ofstream((d / ("tried" + std::to_string(round) + "_" + std::to_string(k))).string()) << "1";
+        // the winner holds (and lives, so that nobody takes it for dead) until every process has tried
+        auto tried = [&] {
+          int n = 0;
+          for (const auto& e : fs::directory_iterator(d)) n += e.path().filename().string().rfind("tried" + std::to_string(round) + "_", 0) == 0;
+          return n;
+        };
+        for (int w = 0; c && w < 1000 && tried() < 4; ++w) std::this_thread::sleep_for(10ms);
         c.release();  // keep the claim file for the count below
         std::_Exit(0);
       }

@@ -11,11 +11,12 @@ claims' traces; optimizer.pt, whose bytes name LibTorch's tensor addresses
 the CSV columns and JSON keys of TIMING (plan and tuning milliseconds, wall
 seconds; a drive block's steps rows without their plan_ms), report.md without
 its wall-time lines and its tables' "ms" columns. report.html is report.md
-rendered, and stages/ holds bookkeeping (a stamp digests a checkpoint's
-state, which records its epochs' wall seconds): of both, only the names are
-compared. Either folder's own path is read as <RUN> in both, and a
-checkpoint's config_hash (a digest of its data folders' paths) is left out. Exits 1 listing
-every difference.
+rendered, git.diff records the source tree when the run began, and stages/
+holds bookkeeping (a stamp digests a checkpoint's state, which records its
+epochs' wall seconds): of these, only the names are compared. Either
+folder's own path is read as <RUN> in both, and a checkpoint's config_hash
+(a digest of its data folders' paths) is left out. Exits 1 listing every
+difference.
 """
 import argparse
 import csv
@@ -28,7 +29,7 @@ from pathlib import Path
 # wall-clock measurements, not results
 TIMING = {"mean_plan_ms", "plan_ms", "ms_per_plan", "seconds"}
 SKIP_NAMES = {"run.log", "timing.json", "optimizer.pt"}
-NAMES_ONLY = ("report.html",)
+NAMES_ONLY = ("report.html", "git.diff")  # git.diff: the source tree when the run began
 PATH_DIGESTS = {"config_hash"}  # a checkpoint's: digests the config with the data folders' paths
 STEPS_PLAN_MS = 14  # the column of plan_ms in steps.csv (a block's steps_rows have no header)
 SKIP_DIRS = {"logs", "slurm"}

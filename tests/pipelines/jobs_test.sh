@@ -77,16 +77,23 @@ threads=$(( $(nproc) / jobs )); [ "$threads" -ge 1 ] || threads=1
   > "$work/parallel.log" 2>&1 || { tail -20 "$work/parallel.log"; fail "the GNU parallel run failed"; }
 compare "$serial" "$work/parallel/jobs" || fail "the GNU parallel run did not give the serial run's results"
 
+# the jobs before the training in run folder $1, then the training started in
+# the background (pid in $victim, log $1.victim.log) and caught once it has its claim
+victim_train() {
+  local dir=$1 id
+  while read -r id; do
+    [ "$id" = train_trajectory_attention_seed1 ] && break
+    "$tcva" run "$cfg" --runs "$dir" --job "$id" > /dev/null 2>&1 || fail "job $id failed before the training"
+  done < "$work/ids"
+  claim=$dir/jobs/stages/train_trajectory_attention_seed1.claim
+  "$tcva" run "$cfg" --runs "$dir" --job train_trajectory_attention_seed1 > "$dir.victim.log" 2>&1 &
+  victim=$!
+  for _ in $(seq 3000); do [ -e "$claim" ] && break; sleep 0.01; done
+}
+
 # a job killed mid-unit: its claim is stale (its process is gone) and the next process takes it over
 k=$work/kill
-while read -r id; do
-  [ "$id" = train_trajectory_attention_seed1 ] && break
-  "$tcva" run "$cfg" --runs "$k" --job "$id" > /dev/null 2>&1 || fail "job $id failed before the kill"
-done < "$work/ids"
-claim=$k/jobs/stages/train_trajectory_attention_seed1.claim
-"$tcva" run "$cfg" --runs "$k" --job train_trajectory_attention_seed1 > "$k.killed.log" 2>&1 &
-victim=$!
-for _ in $(seq 3000); do [ -e "$claim" ] && break; sleep 0.01; done
+victim_train "$k"
 kill -9 "$victim"; wait "$victim" 2>/dev/null || true
 [ -e "$claim" ] || fail "the killed job left no claim"
 [ ! -e "$k/jobs/stages/train_trajectory_attention_seed1.done" ] || fail "the job finished before it was killed: the test proves nothing"
@@ -102,22 +109,15 @@ compare "$serial" "$k/jobs" || fail "the run whose job was killed and taken over
 # next process takes the claim over and does the job; the stalled one, let
 # go on, finds its claim gone and publishes nothing
 st=$work/stall
-while read -r id; do
-  [ "$id" = train_trajectory_attention_seed1 ] && break
-  "$tcva" run "$cfg" --runs "$st" --job "$id" > /dev/null 2>&1 || fail "job $id failed before the stall"
-done < "$work/ids"
-claim=$st/jobs/stages/train_trajectory_attention_seed1.claim
-"$tcva" run "$cfg" --runs "$st" --job train_trajectory_attention_seed1 > "$st.stalled.log" 2>&1 &
-victim=$!
-for _ in $(seq 3000); do [ -e "$claim" ] && break; sleep 0.01; done
+victim_train "$st"
 kill -STOP "$victim"
 [ ! -e "$st/jobs/stages/train_trajectory_attention_seed1.done" ] || { kill -9 "$victim"; fail "the job finished before it stalled"; }
 "$tcva" run "$cfg" --runs "$st" --job train_trajectory_attention_seed1 > "$st.takeover.log" 2>&1 || { kill -9 "$victim"; fail "the taker failed"; }
 grep -q "took over a stale claim" "$st.takeover.log" || { kill -9 "$victim"; fail "the stalled job's claim was not taken over"; }
 kill -CONT "$victim"
 set +e; wait "$victim"; rc=$?; set -e
-[ "$rc" -ne 0 ] || { cat "$st.stalled.log"; fail "the stalled process went on as if it still had its claim"; }
-grep -Eq "is no longer this process's|took its claim over" "$st.stalled.log" || { cat "$st.stalled.log"; fail "the stalled process did not say it lost its claim"; }
+[ "$rc" -ne 0 ] || { cat "$st.victim.log"; fail "the stalled process went on as if it still had its claim"; }
+grep -Eq "is no longer this process's|took its claim over" "$st.victim.log" || { cat "$st.victim.log"; fail "the stalled process did not say it lost its claim"; }
 "$tcva" run "$cfg" --runs "$st" > "$st.rest.log" 2>&1 || fail "the rest of the stalled run failed"
 compare "$serial" "$st/jobs" || fail "the run whose job stalled and was taken over differs from the serial run"
 
@@ -126,6 +126,9 @@ compare "$serial" "$st/jobs" || fail "the run whose job stalled and was taken ov
 compare --only drive --only tune --skip blocks "$serial" "$work/uncut/jobs" || fail "a drive cut into blocks differs from the drive in one piece"
 [ -n "$(find "$serial/drive" -path '*/blocks/*.json')" ] || fail "the serial run's drives were not cut into blocks"
 [ -z "$(find "$work/uncut/jobs/drive" -name blocks)" ] || fail "the uncut run cut its drives"
+# cutting drives that were done in one piece redoes none of them
+"$tcva" run "$cfg" --runs "$work/uncut" > "$work/uncut.cut.log" 2>&1 || fail "the uncut run, cut, failed"
+if grep -q "job drive_.*: done in" "$work/uncut.cut.log"; then fail "cutting drives that were done redid them"; fi
 # the comparison can fail: a changed weight is found
 cp -r "$serial" "$work/changed"
 f=$(find "$work/changed/models" -name model.pt | head -1)
