@@ -18,7 +18,6 @@
 #include "build_info.h"
 #include "run_folder.h"
 #include "run_jobs.h"
-#include "tcva/base/claim.h"
 #include "tcva/base/files.h"
 #include "tcva/base/interrupt.h"
 #include "tcva/learn/train.h"
@@ -391,11 +390,7 @@ std::string list_jobs(const LoadedConfig& lc, const std::string& runs_dir, const
   std::stable_sort(order.begin(), order.end(), [&](const Job* a, const Job* b) { return phase_index(a) < phase_index(b); });
   for (const Job* jp : order) {
     const Job& j = *jp;
-    // done, running (a live claim), failed (its last attempt), or todo
-    std::string state = "todo";
-    if (folder.done(j, g)) state = "done";
-    else if (auto h = Claim::read(folder.file(j.id, ".claim").string()); h && !Claim::stale(*h, stale)) state = "running";
-    else if (fs::exists(folder.file(j.id, ".failed"))) state = "failed";
+    const std::string state = folder.state(j, g, stale).name;
     const std::string cmd = command + " --job " + j.id;
     std::string deps;
     for (const auto& d : j.deps) deps += (deps.empty() ? "" : ",") + d;

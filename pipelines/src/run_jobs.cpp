@@ -122,18 +122,23 @@ std::string read_or_empty(const fs::path& p) {
 }
 }  // namespace
 
+JobFolder::State JobFolder::state(const Job& job, const JobGraph& graph, std::chrono::duration<double> stale_after) const {
+  if (done(job, graph)) return {"done", ""};
+  if (auto holder = Claim::read(file(job.id, ".claim").string()); holder && !Claim::stale(*holder, stale_after))
+    return {"running", fmt::format("on {} pid {}", holder->host, holder->pid)};
+  if (const std::string failed = read_or_empty(file(job.id, ".failed")); !failed.empty())
+    return {"failed", failed.substr(0, failed.find('\n'))};
+  return {"todo", ""};
+}
+
 std::vector<std::string> missing_deps(const JobGraph& graph, const Job& job, const JobFolder& folder,
                                       std::chrono::duration<double> stale_after) {
   std::vector<std::string> out;
   for (const auto& d : job.deps) {
-    const Job& dep = graph.at(d);
-    if (folder.done(dep, graph)) continue;
-    std::string line = d;
-    if (auto holder = Claim::read(folder.file(d, ".claim").string()); holder && !Claim::stale(*holder, stale_after))
-      line += fmt::format(" (running on {} pid {})", holder->host, holder->pid);
-    else if (const std::string failed = read_or_empty(folder.file(d, ".failed")); !failed.empty())
-      line += " (failed: " + failed.substr(0, failed.find('\n')) + ")";
-    out.push_back(line);
+    const JobFolder::State st = folder.state(graph.at(d), graph, stale_after);
+    if (st.name == "running") out.push_back(d + " (running " + st.detail + ")");
+    else if (st.name == "failed") out.push_back(d + " (failed: " + st.detail + ")");
+    else if (st.name == "todo") out.push_back(d);
   }
   return out;
 }

@@ -88,6 +88,12 @@ class JobFolder {
   bool done(const Job& job) const;
   // ... or the job that covers it is (a drive's blocks once the drive is merged: cutting a drive later redoes nothing)
   bool done(const Job& job, const JobGraph& graph) const;
+  // what a job is now: done, running (a live claim; `detail` names the host
+  // and pid), failed (its last attempt; `detail` the error's first line) or todo
+  struct State {
+    std::string name, detail;
+  };
+  State state(const Job& job, const JobGraph& graph, std::chrono::duration<double> stale_after) const;
   // timing.json: every stages/<id>.seconds
   void write_timing() const;
   const std::filesystem::path& dir() const { return dir_; }
