@@ -5,12 +5,12 @@ name: quickstart
 seed: 1
 
 worlds:
-  # the paper's toy (IV-C): a 150 m trail of long smooth and rough sections;
+  # the paper's toy (IV-C) on its own trail: a 150 m trail of long smooth and rough sections;
   # trees and foliage line the smooth ground, rocky outcrops and open sky the rough
   - name: train
     generate:
       generator: trail
-      seed: 7
+      seed: 13           # used by no reported experiment (toy_swap 7, toy_short 8) and no development pair (21, 31)
       cell: 0.25
       hills: {amplitude: 0.3, wavelength: 40}
       classes:
@@ -23,7 +23,8 @@ worlds:
           roughness_amplitude: 0.04
           roughness_wavelength: 0.6
           scenery: rocky
-          appearance: {color: [0.42, 0.36, 0.27], pattern: cobble, scale: 0.35, contrast: 0.45}
+          # cobbles of 0.8 m (0.35 m until issue 23) stay legible 10 m ahead from the mast (docs/attention.md)
+          appearance: {color: [0.42, 0.36, 0.27], pattern: cobble, scale: 0.8, contrast: 0.45}
       trail:
         length: 150
         width: 20
@@ -40,11 +41,15 @@ sim:
   physics_rate: 120
   control_rate: 6
 
+# the toy camera (docs/attention.md, chosen on development worlds): on a mast
+# 0.99 m above the ground, pitched 14 degrees, so that trajectory attention's
+# far steps weight feature cells that see only ground (10-11 of 12 steps; the
+# landed camera 0.44 m up, pitched 10 degrees, let 3 read ground)
 camera:
   width: 96
   height: 72
   hfov_deg: 90
-  mount: {x: 0.2, z: 0.25, pitch_deg: 10}
+  mount: {x: 0.2, z: 0.8, pitch_deg: 14}
 
 collect:
   samples: 1200          # per world: 200 s of driving at 6 Hz

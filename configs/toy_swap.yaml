@@ -26,7 +26,8 @@ worlds:
           roughness_amplitude: 0.04
           roughness_wavelength: 0.6
           scenery: rocky
-          appearance: {color: [0.42, 0.36, 0.27], pattern: cobble, scale: 0.35, contrast: 0.45}
+          # cobbles of 0.8 m (0.35 m until issue 23) stay legible 10 m ahead from the mast (docs/attention.md)
+          appearance: {color: [0.42, 0.36, 0.27], pattern: cobble, scale: 0.8, contrast: 0.45}
       trail:
         length: 150
         width: 20
@@ -43,11 +44,15 @@ sim:
   physics_rate: 120
   control_rate: 6
 
+# the toy camera (docs/attention.md, chosen on development worlds): on a mast
+# 0.99 m above the ground, pitched 14 degrees, so that trajectory attention's
+# far steps weight feature cells that see only ground (10-11 of 12 steps; the
+# landed camera 0.44 m up, pitched 10 degrees, let 3 read ground)
 camera:
   width: 96
   height: 72
   hfov_deg: 90
-  mount: {x: 0.2, z: 0.25, pitch_deg: 10}
+  mount: {x: 0.2, z: 0.8, pitch_deg: 14}
 
 collect:
   samples: 14000         # per world, as in the paper

@@ -131,7 +131,7 @@ seeds = results["seeds"]
 lines = [f"Terrain accuracy (%), mean ± σ (sample) over {len(seeds)} seeds"
          + (f" (**{len(seeds)} of the {len(results['seeds_configured'])} configured seeds**)" if len(seeds) < len(results["seeds_configured"]) else "")
          + ", this machine's run beside the paper's:", "",
-         "| set | " + " | ".join(labels) + " | majority class | constant class | scenery only |",
+         "| set | " + " | ".join(labels) + " | majority class | constant class (oracle) | scenery only |",
          "|---|---:|---:|---:|---:|---:|---:|"]
 for s in ["train", "validation", "test"]:
     ev = [results["models"][m][s]["terrain"] for m in models]

@@ -70,6 +70,10 @@ target_include_directories(dataset_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_I
 add_test(NAME offroad_run
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/offroad_run_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs)
 set_tests_properties(offroad_run PROPERTIES TIMEOUT 1200)
+# the short-section toy end to end at test size: the changed-step metric, the boundary-distance figure
+add_test(NAME toy_short_run
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/toy_short_run_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs)
+set_tests_properties(toy_short_run PROPERTIES TIMEOUT 900)
 add_test(NAME icy_hill_run
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/icy_hill_run_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs)
 set_tests_properties(icy_hill_run PROPERTIES TIMEOUT 1200)
@@ -88,7 +92,7 @@ add_test(NAME dataset_opens_in_h5py
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dataset/h5py_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR})
 
 tcva_test(learn_tests
-  SOURCES learn/attention_test.cpp learn/model_test.cpp learn/samples_test.cpp learn/inference_test.cpp learn/lstm_kernel_test.cpp support/malloc_tuning.cpp
+  SOURCES learn/attention_test.cpp learn/model_test.cpp learn/samples_test.cpp learn/inference_test.cpp learn/lstm_kernel_test.cpp learn/terrain_change_test.cpp support/malloc_tuning.cpp
   LIBS tcva_learn tcva_render)
 target_precompile_headers(learn_tests PRIVATE <torch/torch.h>)
 

@@ -1,14 +1,23 @@
 #include "tcva/learn/attention.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace tcva::learn {
 
 CameraGeometry CameraGeometry::from(const std::vector<double>& K, const std::vector<double>& T, int image_h, int image_w,
-                                    int stride, double ground_z) {
+                                    const ModelConfig& m) {
+  if (m.feature_stride != 4 && m.feature_stride != 8)
+    throw std::invalid_argument("model.feature_stride is " + std::to_string(m.feature_stride) + "; the encoder has feature maps at 4 and 8");
+  return from(K, T, image_h, image_w, m.feature_stride, m.ground_z, m.cells_at_receptive_fields);
+}
+
+CameraGeometry CameraGeometry::from(const std::vector<double>& K, const std::vector<double>& T, int image_h, int image_w,
+                                    int stride, double ground_z, bool centred) {
   if (K.size() != 9 || T.size() != 16) throw std::invalid_argument("camera_K must have 9 values and camera_T_robot_camera 16");
   CameraGeometry g;
+  g.centred = centred;
   auto opts = torch::TensorOptions().dtype(torch::kFloat64);
   g.K = torch::tensor(K, opts).reshape({3, 3});
   torch::Tensor T_rc = torch::tensor(T, opts).reshape({4, 4});
@@ -66,7 +75,25 @@ torch::Tensor project_to_pixels(const torch::Tensor& xy, const CameraGeometry& g
 }
 
 torch::Tensor pixels_to_grid(const torch::Tensor& uv, const CameraGeometry& g) {
+  // cell i's receptive field is centred on pixel s i, whose centre is at s i + 1/2
+  if (g.centred) return (uv - 0.5) / static_cast<double>(g.stride);
   return uv / static_cast<double>(g.stride) - 0.5;
+}
+
+torch::Tensor attendable_cells(const CameraGeometry& g, double max_sky_fraction) {
+  if (max_sky_fraction >= 1) return torch::ones_like(g.sky_fraction);
+  return (g.sky_fraction <= max_sky_fraction).to(g.sky_fraction.scalar_type());
+}
+
+torch::Tensor self_attention_masks(const torch::Tensor& logits, const ModelConfig& c, const CameraGeometry& g) {
+  if (c.max_sky_fraction >= 1) return torch::softmax(logits, -1);
+  const torch::Tensor blocked = attendable_cells(g, c.max_sky_fraction) <= 0;
+  return torch::softmax(logits.masked_fill(blocked, -std::numeric_limits<float>::infinity()), -1);
+}
+
+torch::Tensor mean_pool_weights(const ModelConfig& c, const CameraGeometry& g) {
+  const torch::Tensor w = attendable_cells(g, c.max_sky_fraction);
+  return w / w.sum();
 }
 
 torch::Tensor ground_depth(const torch::Tensor& xy, const CameraGeometry& g) {
@@ -111,7 +138,7 @@ TrajectoryMasks trajectory_masks(const torch::Tensor& head, const ModelConfig& c
   out.log_sigma2 = out.log_sigma2.clamp_min(2 * std::log(0.05));
   out.masks = gaussian_mask(grid, out.log_sigma2, g.grid_h, g.grid_w, c.trajectory.mask_cutoff);
   // cells that see too much above the horizon are never attended: their features would carry the scenery
-  if (c.trajectory.max_sky_fraction < 1) out.masks = out.masks * (g.sky_fraction <= c.trajectory.max_sky_fraction).to(out.masks.scalar_type());
+  if (c.trajectory.max_sky_fraction < 1) out.masks = out.masks * attendable_cells(g, c.trajectory.max_sky_fraction).to(out.masks.scalar_type());
   return out;
 }
 

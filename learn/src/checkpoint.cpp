@@ -34,6 +34,7 @@ Checkpoint load_checkpoint(const std::string& dir) {
                                   "states differ from today's model); retrain it");
     // keys added since a checkpoint was written take the value its model was trained with, not today's default
     if (model_yaml["trajectory"] && !model_yaml["trajectory"]["max_sky_fraction"]) c.config.trajectory.max_sky_fraction = 1.0;
+    if (!model_yaml["cells_at_receptive_fields"]) c.config.cells_at_receptive_fields = false;
     c.camera_K = c.state.at("camera_K").get<std::vector<double>>();
     c.camera_T_robot_camera = c.state.at("camera_T_robot_camera").get<std::vector<double>>();
     c.image_height = c.state.at("image").at(0).get<int>();
@@ -55,7 +56,7 @@ Checkpoint load_checkpoint(const std::string& dir) {
     throw CheckpointError(state_file.string(), std::string("malformed: ") + e.what());
   }
   c.model = TcvaModel(c.config, c.events,
-                      CameraGeometry::from(c.camera_K, c.camera_T_robot_camera, c.image_height, c.image_width, 8, c.config.ground_z));
+                      CameraGeometry::from(c.camera_K, c.camera_T_robot_camera, c.image_height, c.image_width, c.config));
   torch::load(c.model, (ck / "model.pt").string());
   c.model->eval();
   return c;

@@ -72,7 +72,9 @@ void RolloutEngine::encode(const torch::Tensor& image, const History& history) {
     // the mean feature's gates are the same every step: fold them into the bias row
     const std::int64_t C = features_.size(1), Ea = m.config_.action_embedding;
     no_attention_upper_w_ = upper_w_.narrow(0, C, upper_w_.size(0) - C).clone();
-    no_attention_upper_w_[Ea] += torch::matmul(features_.mean(0), upper_w_.narrow(0, 0, C));
+    const torch::Tensor mean = m.config_.max_sky_fraction >= 1 ? features_.mean(0)
+                                                               : torch::matmul(mean_pool_weights(m.config_, m.camera_), features_);
+    no_attention_upper_w_[Ea] += torch::matmul(mean, upper_w_.narrow(0, 0, C));
   }
 }
 
@@ -100,7 +102,7 @@ Prediction RolloutEngine::rollout(const torch::Tensor& actions) {
       out.log_sigma2 = t.log_sigma2.transpose(0, 1);
       masks = t.masks;
     } else {
-      masks = torch::softmax(o, -1);
+      masks = self_attention_masks(o, c, m.camera_);
     }
     // pooled features of every step, written into the upper LSTM's input columns
     masks = masks.contiguous();

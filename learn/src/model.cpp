@@ -21,7 +21,15 @@ TcvaModelImpl::TcvaModelImpl(const ModelConfig& c, const std::vector<EventInfo>&
   if (c.type != "no_attention" && c.type != "self_attention" && c.type != "trajectory_attention")
     throw std::invalid_argument("model.type '" + c.type + "' is not no_attention, self_attention or trajectory_attention");
   const int C = 64, G = camera.grid_h * camera.grid_w;
-  // encoder: output stride 8 (feature map F_t), then a fourth conv and a dense embedding
+  if (camera.stride != c.feature_stride)
+    throw std::invalid_argument("the camera geometry is for feature stride " + std::to_string(camera.stride) +
+                                " but model.feature_stride is " + std::to_string(c.feature_stride));
+  if (c.type != "trajectory_attention" && attendable_cells(camera, c.max_sky_fraction).sum().item<double>() <= 0)
+    throw std::invalid_argument("model.max_sky_fraction " + std::to_string(c.max_sky_fraction) +
+                                " leaves no feature cell to attend: the horizon lies below every receptive field");
+  // encoder: conv1, conv2 (stride 4), conv3 (stride 8); the feature map F_t is
+  // conv2's or conv3's output (model.feature_stride); conv3 always feeds a fourth
+  // conv and the dense embedding
   conv1_ = register_module("conv1", torch::nn::Conv2d(torch::nn::Conv2dOptions(3, 32, 5).stride(2).padding(2)));
   conv2_ = register_module("conv2", torch::nn::Conv2d(torch::nn::Conv2dOptions(32, 64, 3).stride(2).padding(1)));
   conv3_ = register_module("conv3", torch::nn::Conv2d(torch::nn::Conv2dOptions(64, C, 3).stride(2).padding(1)));
@@ -61,14 +69,14 @@ Encoding TcvaModelImpl::encode(const torch::Tensor& images, const History& histo
 
 torch::Tensor TcvaModelImpl::history_masks(const torch::Tensor& embeddings, const torch::Tensor& points) {
   const std::int64_t n = embeddings.size(0), G = camera_.grid_h * camera_.grid_w;
-  if (config_.type == "self_attention") return torch::softmax(history_attention_(embeddings), -1);
+  if (config_.type == "self_attention") return self_attention_masks(history_attention_(embeddings), config_, camera_);
   if (config_.type == "trajectory_attention") {
     // the current location is known: a Gaussian of the ground footprint there, no prediction
     ModelConfig fixed = config_;
     fixed.trajectory.sigma = "footprint";
     return trajectory_masks(torch::cat({points.reshape({n, 2}), torch::zeros({n, 1}, points.options())}, -1), fixed, camera_).masks;
   }
-  return torch::full({n, G}, 1.0 / static_cast<double>(G), embeddings.options());
+  return mean_pool_weights(config_, camera_).to(embeddings.scalar_type()).expand({n, G});
 }
 
 torch::Tensor TcvaModelImpl::encode_history(const History& h) {
@@ -84,13 +92,14 @@ torch::Tensor TcvaModelImpl::encode_history(const History& h) {
 
 Encoding TcvaModelImpl::encode_pixels(const torch::Tensor& pixels) {
   torch::Tensor x = torch::relu(conv1_(pixels));
-  x = torch::relu(conv2_(x));
-  torch::Tensor f = torch::relu(conv3_(x));  // [B, C, gh, gw]
+  x = torch::relu(conv2_(x));                 // stride 4
+  const torch::Tensor x3 = torch::relu(conv3_(x));  // stride 8
+  const torch::Tensor& f = config_.feature_stride == 4 ? x : x3;  // [B, C, gh, gw]
   if (f.size(2) != camera_.grid_h || f.size(3) != camera_.grid_w)
     throw std::invalid_argument("feature map is " + std::to_string(f.size(2)) + "x" + std::to_string(f.size(3)) +
                                 " but the camera geometry expects " + std::to_string(camera_.grid_h) + "x" +
                                 std::to_string(camera_.grid_w));
-  torch::Tensor e = torch::relu(conv4_(f)).mean({2, 3});
+  torch::Tensor e = torch::relu(conv4_(x3)).mean({2, 3});
   Encoding enc;
   enc.features = f.flatten(2).transpose(1, 2).contiguous();  // [B, G, C]
   enc.embedding = torch::relu(embed_(e));
@@ -118,7 +127,11 @@ Prediction TcvaModelImpl::rollout(const Encoding& enc, const torch::Tensor& acti
   Prediction out;
   torch::Tensor attended;
   if (config_.type == "no_attention") {
-    attended = repeat(enc.features.mean(1)).unsqueeze(1).expand({N, H, enc.features.size(2)});
+    // the mean over the admitted cells (all by default)
+    const torch::Tensor mean = config_.max_sky_fraction >= 1
+                                   ? enc.features.mean(1)
+                                   : torch::matmul(mean_pool_weights(config_, camera_).to(enc.features.scalar_type()), enc.features);
+    attended = repeat(mean).unsqueeze(1).expand({N, H, enc.features.size(2)});
   } else {
     auto lower = lower_->forward(a, start(lower_init_, history_lower_));
     torch::Tensor o = attention_head_(std::get<0>(lower));  // [N, H, 3 or G]
@@ -128,7 +141,7 @@ Prediction TcvaModelImpl::rollout(const Encoding& enc, const torch::Tensor& acti
       out.log_sigma2 = t.log_sigma2;
       out.masks = t.masks;
     } else {
-      out.masks = torch::softmax(o, -1);
+      out.masks = self_attention_masks(o, config_, camera_);
     }
     // features of image b serve its rollouts: pool per image group
     torch::Tensor m = out.masks.view({B, per * H, -1});

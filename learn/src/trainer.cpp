@@ -17,6 +17,7 @@
 #include "tcva/learn/loss.h"
 #include "tcva/learn/model.h"
 #include "tcva/learn/samples.h"
+#include "tcva/learn/terrain_change.h"
 #include "tcva/learn/train.h"
 #include "tcva/schema/yaml_archive.h"
 
@@ -75,9 +76,12 @@ struct Metrics {
   std::vector<double> metric;                    // per event: accuracy (discrete) or MSE (continuous)
   std::vector<std::vector<double>> per_step;     // per event, per horizon step: accuracy or MSE
   std::vector<std::vector<std::int64_t>> confusion;  // per discrete event, K x K (true row, predicted column)
+  std::vector<std::vector<std::int32_t>> predicted;  // per discrete event, [n, H] predicted classes in idx order (keep_predictions)
+  std::vector<double> ground_mass;                 // per horizon step: mean mask mass on ground-only cells over real steps (attention models)
 };
 
-Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int64_t>& idx, int batch) {
+Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int64_t>& idx, int batch,
+                bool keep_predictions = false) {
   torch::NoGradGuard no_grad;
   model->eval();
   const auto& ev = model->events();
@@ -91,6 +95,10 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
     if (ev[k].discrete) m.confusion[k].assign(static_cast<std::size_t>(ev[k].classes * ev[k].classes), 0);
   std::vector<double> count_step(H, 0.0);
   double count = 0, loss_sum = 0, att_sum = 0;
+  if (keep_predictions) m.predicted.assign(ev.size(), {});
+  std::vector<double> mass(H, 0.0);
+  // the cells whose receptive field lies wholly below the horizon
+  const torch::Tensor ground_cells = (model->camera().sky_fraction == 0).to(torch::kFloat32);
   for (std::size_t b0 = 0; b0 < idx.size(); b0 += batch) {
     interrupt::check("an evaluation");
     std::vector<std::int64_t> part(idx.begin() + b0, idx.begin() + std::min(idx.size(), b0 + batch));
@@ -104,6 +112,11 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
     count += mask.sum().item<double>();
     torch::Tensor per_step_count = mask.sum(0);
     for (int t = 0; t < H; ++t) count_step[t] += per_step_count[t].item<double>();
+    if (p.masks.defined()) {
+      // how much of each step's mask lies on cells that see only ground
+      const torch::Tensor sm = ((p.masks * ground_cells).sum(-1) * mask).sum(0);
+      for (int t = 0; t < H; ++t) mass[t] += sm[t].item<double>();
+    }
     for (std::size_t k = 0; k < ev.size(); ++k) {
       torch::Tensor score;
       if (ev[k].discrete) {
@@ -112,6 +125,10 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
         auto lt = b.labels[k].masked_select(mask > 0), pt = pred.masked_select(mask > 0);
         auto la = lt.accessor<std::int64_t, 1>(), pa = pt.accessor<std::int64_t, 1>();
         for (std::int64_t r = 0; r < lt.size(0); ++r) ++m.confusion[k][la[r] * ev[k].classes + pa[r]];
+        if (keep_predictions) {
+          const torch::Tensor flat = pred.to(torch::kInt32).contiguous().flatten();
+          m.predicted[k].insert(m.predicted[k].end(), flat.data_ptr<std::int32_t>(), flat.data_ptr<std::int32_t>() + flat.numel());
+        }
       } else {
         score = (p.events[k] - b.labels[k]).pow(2).sum(-1) * mask;
       }
@@ -124,6 +141,8 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
     m.metric[k] /= std::max(1.0, count);
     for (int t = 0; t < H; ++t) m.per_step[k][t] /= std::max(1.0, count_step[t]);
   }
+  if (model->config().type != "no_attention")
+    for (int t = 0; t < H; ++t) m.ground_mass.push_back(mass[t] / std::max(1.0, count_step[t]));
   m.loss = loss_sum / std::max<std::size_t>(1, idx.size());
   for (auto& v : m.event_loss) v /= std::max<std::size_t>(1, idx.size());
   m.attention = att_sum / std::max<std::size_t>(1, idx.size());
@@ -152,7 +171,7 @@ nlohmann::json priors(const SampleSet& s, const std::vector<std::int64_t>& idx) 
 
 TcvaModel make_model(const ModelConfig& mc, const SampleSet& s, std::uint64_t seed) {
   torch::manual_seed(seed);
-  return TcvaModel(mc, s.events, CameraGeometry::from(s.camera_K, s.camera_T_robot_camera, s.height, s.width, 8, mc.ground_z));
+  return TcvaModel(mc, s.events, CameraGeometry::from(s.camera_K, s.camera_T_robot_camera, s.height, s.width, mc));
 }
 
 // checkpoints/epoch_NNNN/ of an epoch
@@ -365,6 +384,49 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
   return r;
 }
 
+namespace {
+
+// the labels of event k over the horizon for the samples idx, padded steps -1
+HorizonLabels horizon_labels(const SampleSet& s, std::size_t k, const std::vector<std::int64_t>& idx) {
+  HorizonLabels h;
+  h.horizon = s.horizon;
+  for (const std::int64_t i : idx) {
+    h.now.push_back(s.terrain_now[i]);
+    for (int t = 0; t < s.horizon; ++t) {
+      const std::size_t at = static_cast<std::size_t>(i * s.horizon + t);
+      h.label.push_back(s.mask[at] > 0 ? static_cast<std::int32_t>(s.labels[k][at]) : -1);
+      h.positions.push_back(s.positions[2 * at]);
+      h.positions.push_back(s.positions[2 * at + 1]);
+    }
+  }
+  return h;
+}
+
+nlohmann::json optional_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+// each rule's accuracy on the changed steps and by boundary distance (null where nothing was scored)
+nlohmann::json terrain_change_json(const HorizonLabels& truth, const std::vector<std::pair<std::string, std::vector<std::int32_t>>>& rules) {
+  nlohmann::json j;
+  j["about"] = "changed steps: (sample, step) pairs whose label differs from the class under the vehicle at t; "
+               "boundary distance: driven path length to the first such step's position [m], bins [lo, hi) "
+               "(hi = -1: no upper bound; lo = hi = -1: samples without a change within the horizon); accuracy null "
+               "where nothing was scored";
+  bool first = true;
+  for (const auto& [name, predicted] : rules) {
+    const TerrainChangeScore sc = score_terrain_change(truth, predicted);
+    if (first) {
+      j["changed_steps"] = sc.changed.scored;
+      for (const auto& b : sc.bins) j["bins"].push_back({{"lo", b.lo}, {"hi", b.hi}, {"steps", b.score.scored}});
+      first = false;
+    }
+    j[name]["changed_accuracy"] = optional_json(sc.changed.accuracy());
+    for (const auto& b : sc.bins) j[name]["by_boundary_distance"].push_back(optional_json(b.score.accuracy()));
+  }
+  return j;
+}
+
+}  // namespace
+
 nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& data_dir, const std::string& out_dir,
                         Subset subset) {
   Checkpoint ck = load_checkpoint(checkpoint_dir);
@@ -375,7 +437,7 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
   check_compatible(s, ck.camera_K, ck.camera_T_robot_camera, ck.class_names);
   TcvaModel model = ck.model;
   const std::vector<std::int64_t> idx = subset_indices(s, st, checkpoint_dir + "/state.json", subset);
-  Metrics m = measure(model, s, idx, 64);
+  Metrics m = measure(model, s, idx, 64, true);
   nlohmann::json j;
   j["checkpoint"] = checkpoint_dir;
   j["data"] = data_dir;
@@ -410,6 +472,20 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
       if (e.name == "terrain") {
         ej["baseline_constant_class"] = hit_const / std::max(1.0, n);
         if (scenery) ej["baseline_scenery_only"] = hit_scenery / std::max(1.0, n);
+        // where the terrain ahead changes: the model and each rule on the same steps
+        const HorizonLabels truth = horizon_labels(s, k, idx);
+        std::vector<std::pair<std::string, std::vector<std::int32_t>>> rules{{"model", m.predicted[k]}};
+        std::vector<std::int32_t> major_rule, const_rule, scenery_rule;
+        for (const std::int64_t i : idx)
+          for (int t = 0; t < s.horizon; ++t) {
+            major_rule.push_back(static_cast<std::int32_t>(majority));
+            const_rule.push_back(s.terrain_now[i]);
+            scenery_rule.push_back(s.scenery_now[i] >= 0 ? s.scenery_now[i] : static_cast<std::int32_t>(majority));
+          }
+        rules.emplace_back("baseline_majority", major_rule);
+        rules.emplace_back("baseline_constant_class", const_rule);
+        if (scenery) rules.emplace_back("baseline_scenery_only", scenery_rule);
+        ej["terrain_change"] = terrain_change_json(truth, rules);
       }
     } else {
       ej["mse"] = m.metric[k];
@@ -418,6 +494,11 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
     j["events"][e.name] = ej;
   }
   if (mc.type == "trajectory_attention") j["attention_loss"] = m.attention;
+  if (!m.ground_mass.empty()) {
+    // per horizon step, the masks' mean mass on cells that see only ground, and how many steps keep at least half there
+    j["ground_mass_per_step"] = m.ground_mass;
+    j["steps_reading_ground"] = std::count_if(m.ground_mass.begin(), m.ground_mass.end(), [](double v) { return v >= 0.5; });
+  }
   fs::create_directories(out_dir);
   files::write_atomic((fs::path(out_dir) / "evaluation.json").string(), j.dump(2) + "\n");
   std::string csv = "event,metric,value\n";
@@ -450,6 +531,8 @@ std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, cons
     m.height = s.height;
     m.width = s.width;
     m.grid_h = g.grid_h;
+    m.cell_px = g.stride;
+    m.origin_px = cell_origin_px(g);
     m.grid_w = g.grid_w;
     m.image.assign(s.images.begin() + s.frame[i] * frame, s.images.begin() + (s.frame[i] + 1) * frame);
     torch::Tensor truth = project_to_pixels(b.positions[0], g);

@@ -107,6 +107,11 @@ void validate(const LoadedConfig& lc) {
     }
     seen.insert(w.name);
   }
+  // the encoder has feature maps at strides 4 and 8 only
+  if (c.model.feature_stride != 4 && c.model.feature_stride != 8)
+    fail(lc, "model.feature_stride", fmt::format("{} is not 4 or 8 (the encoder's feature maps)", c.model.feature_stride));
+  if (c.lock_model.feature_stride != 4 && c.lock_model.feature_stride != 8)
+    fail(lc, "lock_model.feature_stride", fmt::format("{} is not 4 or 8 (the encoder's feature maps)", c.lock_model.feature_stride));
   // what tcva run drives and tunes, checked now rather than after hours of training
   const auto& ex = c.experiment;
   auto world_named = [&](const std::string& n) {

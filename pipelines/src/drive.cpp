@@ -79,12 +79,19 @@ cv::Mat strip_frame(const render::Image& img, const std::vector<plan::Rollout>& 
   if (!top.empty() && !top[0].mask.empty()) {
     const auto& m = top[0].mask;
     const float peak = *std::max_element(m.begin(), m.end());
-    const double ch = static_cast<double>(big.rows) / top[0].mask_rows, cw = static_cast<double>(big.cols) / top[0].mask_cols;
+    // cell (r, q) is centred at pixel (origin + q cell, origin + r cell): its square, clipped to the frame
+    const double cell_px = top[0].mask_cell_px * kStripScale, origin = top[0].mask_origin_px * kStripScale;
+    const cv::Rect frame(0, 0, big.cols, big.rows);
     for (int r = 0; r < top[0].mask_rows && peak > 0; ++r)
       for (int q = 0; q < top[0].mask_cols; ++q) {
         const double a = 0.65 * m[static_cast<std::size_t>(r * top[0].mask_cols + q)] / peak;
         if (a < 0.02) continue;
-        cv::Mat cell = big(cv::Rect(static_cast<int>(q * cw), static_cast<int>(r * ch), static_cast<int>(cw), static_cast<int>(ch)));
+        const cv::Rect square(static_cast<int>(std::lround(origin + (q - 0.5) * cell_px)),
+                              static_cast<int>(std::lround(origin + (r - 0.5) * cell_px)), static_cast<int>(std::lround(cell_px)),
+                              static_cast<int>(std::lround(cell_px)));
+        const cv::Rect inside = square & frame;
+        if (inside.empty()) continue;
+        cv::Mat cell = big(inside);
         cv::addWeighted(cell, 1 - a, cv::Mat(cell.size(), cell.type(), cv::Scalar(40, 40, 255)), a, 0, cell);
       }
   }

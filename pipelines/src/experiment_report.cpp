@@ -5,6 +5,8 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -44,7 +46,23 @@ struct SetResult {
   std::vector<double> accuracy;
   std::vector<std::vector<double>> per_step;  // per seed, per horizon step
   std::vector<double> majority, constant, scenery;
+  // where the terrain ahead changes (terrain only; evaluations from before it lack it): per seed, NaN where undefined
+  std::map<std::string, std::vector<double>> changed;                    // rule ("model", "baseline_…") -> per seed
+  std::map<std::string, std::vector<std::vector<double>>> by_distance;  // rule -> per seed, per bin
+  std::vector<std::array<double, 2>> bins;                              // [lo, hi) per bin; {-1, -1}: no change
+  std::vector<double> mask_mass;                                        // per seed: steps whose masks hold >= half their mass on ground-only cells
 };
+
+// a value or NaN for JSON null (undefined: nothing was scored)
+double value_or_nan(const nlohmann::json& v) { return v.is_null() ? std::nan("") : v.get<double>(); }
+
+// mean ± sd of the defined values; NaNs (undefined) left out
+MeanSd mean_sd_defined(const std::vector<double>& v) {
+  std::vector<double> d;
+  for (double x : v)
+    if (!std::isnan(x)) d.push_back(x);
+  return mean_sd(d);
+}
 
 // per epoch, per seed: a metrics.csv column
 std::vector<std::vector<double>> csv_column(const fs::path& csv, const std::string& column) {
@@ -119,6 +137,19 @@ Results gather(const TcvaConfig& c, const RunFolder& rf) {
           s.majority.push_back(ej["baseline_majority"].get<double>());
           if (ej.contains("baseline_constant_class")) s.constant.push_back(ej["baseline_constant_class"].get<double>());
           if (ej.contains("baseline_scenery_only")) s.scenery.push_back(ej["baseline_scenery_only"].get<double>());
+          if (ej.contains("terrain_change")) {
+            const nlohmann::json& tc = ej["terrain_change"];
+            s.bins.clear();
+            for (const auto& b : tc.at("bins")) s.bins.push_back({b.at("lo").get<double>(), b.at("hi").get<double>()});
+            for (auto& [rule, rj] : tc.items()) {
+              if (!rj.is_object() || !rj.contains("changed_accuracy")) continue;
+              s.changed[rule].push_back(value_or_nan(rj["changed_accuracy"]));
+              std::vector<double> per_bin;
+              for (const auto& v : rj.at("by_boundary_distance")) per_bin.push_back(value_or_nan(v));
+              s.by_distance[rule].push_back(per_bin);
+            }
+          }
+          if (j.contains("steps_reading_ground")) s.mask_mass.push_back(j["steps_reading_ground"].get<double>());
         }
       }
     }
@@ -142,6 +173,24 @@ nlohmann::json results_json(const TcvaConfig& c, const Results& r) {
         e["baseline_majority"] = s.majority;
         if (!s.constant.empty()) e["baseline_constant_class"] = s.constant;
         if (!s.scenery.empty()) e["baseline_scenery_only"] = s.scenery;
+        if (!s.changed.empty()) {
+          // per seed; null where a seed's set had no changed step (undefined, not 0)
+          nlohmann::json& tc = e["terrain_change"];
+          auto nullable = [](const std::vector<double>& v) {
+            nlohmann::json a = nlohmann::json::array();
+            for (double x : v) a.push_back(std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x));
+            return a;
+          };
+          for (const auto& b : s.bins) tc["bins"].push_back({b[0], b[1]});
+          for (const auto& [rule, v] : s.changed) {
+            const std::string key = rule == "model" ? "accuracy" : rule;
+            tc["changed_" + key] = nullable(v);
+            nlohmann::json per_seed = nlohmann::json::array();
+            for (const auto& seed : s.by_distance.at(rule)) per_seed.push_back(nullable(seed));
+            tc["by_boundary_distance_" + key] = per_seed;
+          }
+        }
+        if (!s.mask_mass.empty()) e["steps_reading_ground"] = s.mask_mass;
       }
   }
   return j;
@@ -154,7 +203,7 @@ void accuracy_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, 
   if (paper && paper->event != event) paper = nullptr;
   std::vector<std::string> header{"set"};
   for (const auto& m : models) header.push_back(model_label(m));
-  for (const char* b : {"majority class", "constant class", "scenery only"}) header.push_back(b);
+  for (const char* b : {"majority class", "constant class (oracle)", "scenery only"}) header.push_back(b);
   std::vector<std::vector<std::string>> rows;
   for (const char* set : kSets) {
     std::vector<std::string> row{set};
@@ -183,6 +232,99 @@ void accuracy_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, 
     }
   }
   doc.table(header, rows);
+}
+
+// how many horizon steps' masks hold at least half their mass on cells that see only ground
+void reading_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, const std::string& event) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& m : c.experiment.models) {
+    if (!r.sets.count(m)) continue;
+    std::vector<std::string> row{model_label(m)};
+    bool any = false;
+    for (const char* set : {"validation", "test"}) {
+      const auto& sets = r.sets.at(m);
+      const SetResult* s = sets.count(set) && sets.at(set).count(event) ? &sets.at(set).at(event) : nullptr;
+      any = any || (s && !s->mask_mass.empty());
+      row.push_back(s && !s->mask_mass.empty() ? format_mean_sd(mean_sd(s->mask_mass), 1) : "–");
+    }
+    if (any) rows.push_back(row);
+  }
+  if (rows.empty()) return;
+  doc.paragraph(fmt::format("Horizon steps (of {}) that read ground: those whose masks, averaged over the samples, hold at "
+                            "least half their mass on feature cells whose receptive field lies wholly below the horizon; "
+                            "mean ± σ over seeds.",
+                            c.model.horizon));
+  doc.table({"model", "validation", "test"}, rows);
+}
+
+// the same layout on the changed steps only: where the constant-class oracle scores 0 by construction
+void changed_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, const std::string& event) {
+  const auto& models = c.experiment.models;
+  std::vector<std::string> header{"set"};
+  for (const auto& m : models) header.push_back(model_label(m));
+  for (const char* b : {"majority class", "constant class (oracle)", "scenery only"}) header.push_back(b);
+  std::vector<std::vector<std::string>> rows;
+  for (const char* set : kSets) {
+    const SetResult* first = nullptr;
+    if (r.sets.count(models.front()) && r.sets.at(models.front()).count(set) && r.sets.at(models.front()).at(set).count(event))
+      first = &r.sets.at(models.front()).at(set).at(event);
+    if (!first || first->changed.empty()) continue;
+    std::vector<std::string> row{set};
+    std::vector<MeanSd> stats;
+    double best = -1;
+    for (const auto& m : models) {
+      const auto& sets = r.sets.at(m);
+      const SetResult* s = sets.count(set) && sets.at(set).count(event) ? &sets.at(set).at(event) : nullptr;
+      stats.push_back(s && s->changed.count("model") ? mean_sd_defined(s->changed.at("model")) : MeanSd{});
+      if (stats.back().n) best = std::max(best, stats.back().mean);
+    }
+    for (const auto& st : stats) row.push_back(st.n && st.mean == best && models.size() > 1 ? "**" + percent(st) + "**" : percent(st));
+    for (const char* rule : {"baseline_majority", "baseline_constant_class", "baseline_scenery_only"})
+      row.push_back(first->changed.count(rule) ? percent(mean_sd_defined(first->changed.at(rule))) : "–");
+    rows.push_back(row);
+  }
+  if (rows.empty()) return;
+  doc.paragraph("Accuracy on the **changed steps** only: the (sample, step) pairs whose label differs from the class under "
+                "the vehicle at t, mean ± σ over seeds. The constant-class rule is an oracle (it reads the label under the "
+                "vehicle, which no model is given) and scores 0 here by construction; a model scores here only by reading "
+                "the terrain ahead. – where a set has no changed step (undefined, not 0).");
+  doc.table(header, rows);
+}
+
+// accuracy against the distance along the driven path to the next section boundary
+Panel boundary_panel(const TcvaConfig& c, const Results& r, const std::string& set, const std::string& event) {
+  Panel p{fmt::format("{} accuracy by distance to the next boundary ({})", event, set), "distance along the path to the boundary [m]",
+          "accuracy [%]", {}, 0, 100};
+  const SetResult* any = nullptr;
+  auto series = [&](const std::string& label, const std::vector<std::vector<double>>& per_seed, const std::vector<std::array<double, 2>>& bins,
+                    bool dashed) {
+    Series se{label, {}, {}, {}, dashed};
+    for (std::size_t b = 0; b < bins.size(); ++b) {
+      if (bins[b][0] < 0 || bins[b][1] < 0) continue;  // no change within the horizon, or the open-ended last bin
+      std::vector<double> v;
+      for (const auto& seed : per_seed)
+        if (b < seed.size() && !std::isnan(seed[b])) v.push_back(100 * seed[b]);
+      if (v.empty()) continue;
+      se.x.push_back(0.5 * (bins[b][0] + bins[b][1]));
+      se.mean.push_back(mean_sd(v).mean);
+      se.sd.push_back(dashed ? 0.0 : mean_sd(v).sd);
+    }
+    if (dashed) se.sd.clear();
+    if (!se.x.empty()) p.series.push_back(se);
+  };
+  for (const auto& type : c.experiment.models) {
+    if (!r.sets.count(type) || !r.sets.at(type).count(set) || !r.sets.at(type).at(set).count(event)) continue;
+    const SetResult& s = r.sets.at(type).at(set).at(event);
+    if (!s.by_distance.count("model")) continue;
+    any = &s;
+    series(model_label(type), s.by_distance.at("model"), s.bins, false);
+  }
+  if (any)
+    for (const auto& [rule, label] : std::vector<std::pair<std::string, std::string>>{
+             {"baseline_majority", "majority class"}, {"baseline_constant_class", "constant class (oracle)"},
+             {"baseline_scenery_only", "scenery only"}})
+      if (any->by_distance.count(rule)) series(label, any->by_distance.at(rule), any->bins, true);
+  return p;
 }
 
 Panel per_epoch_panel(const TcvaConfig& c, const Results& r, const RunFolder& rf, const std::string& set, const std::string& event) {
@@ -296,7 +438,7 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
         "best-validation epoch (chosen on validation only), as mean ± σ over seeds, σ the sample standard deviation. "
         "train and validation are the two parts of the training world's data; test is the test world. Baselines on the "
         "same samples: the training split's majority class; the constant class (the class under the vehicle now, "
-        "for the whole horizon); the scenery-only rule (the class the nearest scenery announces now). Best model per row in bold.");
+        "for the whole horizon: an oracle, since it reads the label under the vehicle, which no model is given); the scenery-only rule (the class the nearest scenery announces now). Best model per row in bold.");
     const PaperTable* paper = c.experiment.paper.empty() ? nullptr : paper_table(c.experiment.paper);
     for (const auto& event : r.events) {
       doc.heading(3, event + (paper && paper->event == event ? " — " + paper->caption : ""));
@@ -313,6 +455,18 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
       steps.erase(std::remove_if(steps.begin(), steps.end(), [](const Panel& p) { return p.series.empty(); }), steps.end());
       if (!steps.empty()) plot(steps, (rf.plots() / (event + "_accuracy_per_step")).string());
       if (!steps.empty()) doc.image("plots/" + event + "_accuracy_per_step.svg", "accuracy per horizon step at the best-validation epoch, mean ± σ over seeds");
+      changed_table(doc, c, r, event);
+      std::vector<Panel> dist{boundary_panel(c, r, "validation", event)};
+      if (has_test) dist.push_back(boundary_panel(c, r, "test", event));
+      dist.erase(std::remove_if(dist.begin(), dist.end(), [](const Panel& p) { return p.series.empty(); }), dist.end());
+      if (!dist.empty()) {
+        plot(dist, (rf.plots() / (event + "_accuracy_by_boundary_distance")).string());
+        doc.image("plots/" + event + "_accuracy_by_boundary_distance.svg",
+                  "accuracy over the horizon against the distance along the driven path from the vehicle to the first "
+                  "position on other terrain (2 m bins; samples without a change within the horizon are left out), "
+                  "mean ± σ over seeds; the rules dashed");
+      }
+      reading_table(doc, c, r, event);
     }
     // per seed, for the record
     std::vector<std::vector<std::string>> seed_rows;

@@ -24,12 +24,18 @@ cv::Mat draw_overlay(const learn::AttentionMap& m) {
   cv::cvtColor(rgb, img, cv::COLOR_RGB2BGR);
   cv::resize(img, img, cv::Size(), kScale, kScale, cv::INTER_NEAREST);
   if (!m.mask_sum.empty()) {
-    // mask: feature cell (i, j) is centred on pixel (8j + 4, 8i + 4); bilinear up to the image
+    // mask: feature cell (i, j) is centred on pixel (origin + j cell, origin + i cell); bilinear up to the image
     cv::Mat mask(m.grid_h, m.grid_w, CV_32F, const_cast<float*>(m.mask_sum.data()));
     double lo, hi;
     cv::minMaxLoc(mask, &lo, &hi);
+    cv::Mat map_x(img.size(), CV_32F), map_y(img.size(), CV_32F);
+    for (int r = 0; r < img.rows; ++r)
+      for (int c = 0; c < img.cols; ++c) {
+        map_x.at<float>(r, c) = static_cast<float>(((c + 0.5) / kScale - m.origin_px) / m.cell_px);
+        map_y.at<float>(r, c) = static_cast<float>(((r + 0.5) / kScale - m.origin_px) / m.cell_px);
+      }
     cv::Mat up;
-    cv::resize(mask / std::max(hi, 1e-9), up, img.size(), 0, 0, cv::INTER_LINEAR);
+    cv::remap(mask / std::max(hi, 1e-9), up, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
     for (int r = 0; r < img.rows; ++r)
       for (int c = 0; c < img.cols; ++c) {
         float a = 0.65f * std::clamp(up.at<float>(r, c), 0.f, 1.f);

@@ -70,6 +70,7 @@ learn::ModelConfig model_config(const TcvaConfig& c, const std::string& type, bo
   const learn::ModelConfig defaults;
   if (type == "trajectory_attention") {
     mc.upper_init_from_image = defaults.upper_init_from_image;
+    mc.max_sky_fraction = defaults.max_sky_fraction;
   } else {
     mc.trajectory = defaults.trajectory;
     mc.sigma_max = defaults.sigma_max;

@@ -45,7 +45,7 @@ nlohmann::json bench_plan(const learn::ModelConfig& model_config, const PlanConf
   mc.events = {{"turbulence_class", 1.0}, {"collision", 1.0}};
   const std::vector<learn::EventInfo> events{{"turbulence_class", true, 3, 1}, {"collision", true, 2, 1}};
   const learn::CameraGeometry camera =
-      learn::CameraGeometry::from(o.camera_K, o.camera_T_robot_camera, o.image_height, o.image_width, 8, mc.ground_z);
+      learn::CameraGeometry::from(o.camera_K, o.camera_T_robot_camera, o.image_height, o.image_width, mc);
   torch::manual_seed(1);
   learn::TcvaModel net(mc, events, camera);
   PlanConfig pc = plan_config;

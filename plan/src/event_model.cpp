@@ -33,6 +33,10 @@ class LearnedModel : public EventModel {
     if (m->config().type == "no_attention") return {0, 0};
     return {m->camera().grid_h, m->camera().grid_w};
   }
+  std::array<double, 2> attention_cells() const override {
+    const auto& g = engine_.model()->camera();
+    return {static_cast<double>(g.stride), learn::cell_origin_px(g)};
+  }
 
  private:
   learn::RolloutEngine engine_;

@@ -182,6 +182,8 @@ PlanOutput Planner::plan(const PlanInput& in, Rng& rng) {
         out.top[k].mask.assign(m[k].data_ptr<float>(), m[k].data_ptr<float>() + m.size(1));
         out.top[k].mask_rows = grid[0];
         out.top[k].mask_cols = grid[1];
+        out.top[k].mask_cell_px = p.model->attention_cells()[0];
+        out.top[k].mask_origin_px = p.model->attention_cells()[1];
       }
     }
   }

@@ -32,8 +32,14 @@ TEST(Attention, LearnsProjectionLandsOnTheRenderCamerasPixel) {
       EXPECT_NEAR(uv[0].item<double>(), want->x(), 1e-9) << x << "," << y;
       EXPECT_NEAR(uv[1].item<double>(), want->y(), 1e-9) << x << "," << y;
     }
-  // grid convention: the centre of feature cell (row i, column j) is pixel (8j + 4, 8i + 4)
-  torch::Tensor grid = pixels_to_grid(torch::tensor({8 * 5 + 4.0, 8 * 2 + 4.0}, torch::kFloat64), g);
+  // grid convention: feature cell (row i, column j) is centred on the centre of pixel (8j, 8i), the middle of
+  // its receptive field (Model.EachFeatureCellIsCentredOnItsReceptiveField checks it on the encoder)
+  torch::Tensor grid = pixels_to_grid(torch::tensor({8 * 5 + 0.5, 8 * 2 + 0.5}, torch::kFloat64), g);
+  EXPECT_DOUBLE_EQ(grid[0].item<double>(), 5.0);
+  EXPECT_DOUBLE_EQ(grid[1].item<double>(), 2.0);
+  // checkpoints from before model.cells_at_receptive_fields: the grid half a cell off, centres at (8j + 4, 8i + 4)
+  g.centred = false;
+  grid = pixels_to_grid(torch::tensor({8 * 5 + 4.0, 8 * 2 + 4.0}, torch::kFloat64), g);
   EXPECT_DOUBLE_EQ(grid[0].item<double>(), 5.0);
   EXPECT_DOUBLE_EQ(grid[1].item<double>(), 2.0);
 }

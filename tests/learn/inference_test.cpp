@@ -15,6 +15,8 @@ struct Variant {
   std::string sigma = "footprint";
   int hidden = 32;
   int history = 0;  // model.history: past frames of the history network
+  int stride = 8;   // model.feature_stride (4: the toy camera's stride-4 map)
+  double max_sky = 1;  // model.max_sky_fraction (the baselines' ground-cell rule)
 };
 
 class EngineMatchesModel : public ::testing::TestWithParam<Variant> {};
@@ -31,8 +33,10 @@ TEST_P(EngineMatchesModel, OnEveryOutput) {
   c.hidden = GetParam().hidden;
   c.history = GetParam().history;
   c.horizon = 7;
+  c.feature_stride = GetParam().stride;
+  c.max_sky_fraction = GetParam().max_sky;
   const std::vector<EventInfo> events{{"turbulence_class", true, 3, 1}, {"collision", true, 2, 1}, {"delta_position", false, 0, 2}};
-  TcvaModel model(c, events, default_geometry());
+  TcvaModel model(c, events, c.feature_stride == 4 ? tcva::testing::camera_geometry(0.25, 10, 90, 4) : default_geometry());
   model->eval();
   // a trained model's weights are not small: scale them so that the gates saturate somewhere
   {
@@ -79,10 +83,14 @@ INSTANTIATE_TEST_SUITE_P(Models, EngineMatchesModel,
                                            Variant{"self_attention", "upper"}, Variant{"self_attention", "none"},
                                            Variant{"no_attention", "upper"},
                                            Variant{"trajectory_attention", "none", "footprint_cap", 32, 3},
-                                           Variant{"self_attention", "upper", "footprint", 32, 3}, Variant{"no_attention", "none", "footprint", 32, 3}),
+                                           Variant{"self_attention", "upper", "footprint", 32, 3}, Variant{"no_attention", "none", "footprint", 32, 3},
+                                           Variant{"trajectory_attention", "none", "footprint_cap", 32, 0, 4},
+                                           Variant{"self_attention", "none", "footprint", 32, 0, 4, 0.0},
+                                           Variant{"no_attention", "none", "footprint", 32, 0, 4, 0.0}),
                          [](const auto& info) {
                            return info.param.type + "_init_" + info.param.image_init + "_" + info.param.sigma + "_hidden" +
-                                  std::to_string(info.param.hidden) + "_history" + std::to_string(info.param.history);
+                                  std::to_string(info.param.hidden) + "_history" + std::to_string(info.param.history) + "_stride" +
+                                  std::to_string(info.param.stride) + (info.param.max_sky < 1 ? "_ground" : "");
                          });
 
 }  // namespace

@@ -11,6 +11,7 @@ namespace tcva::learn {
 namespace {
 
 using tcva::testing::default_geometry;
+using tcva::testing::toy_geometry;
 
 // a synthetic batch: terrain class = sign of the first steer; positions follow the actions
 Batch synthetic(int n, int H, int seed) {
@@ -120,14 +121,15 @@ PixelDependence pixel_dependence(const ModelConfig& c, std::uint64_t seed) {
 }
 
 // pixels inside the receptive fields of the feature cells a trajectory mask
-// weights (conv 5x5/2, 3x3/2, 3x3/2: cell (i, j) sees pixels 8i-8..8i+8, 8j-8..8j+8)
-torch::Tensor receptive_support(const torch::Tensor& masks, int grid_h, int grid_w) {
+// weights (conv 5x5/2, 3x3/2, 3x3/2: at stride s cell (i, j) sees pixels
+// s i - s .. s i + s, s j - s .. s j + s; s = 4 after the first two convolutions)
+torch::Tensor receptive_support(const torch::Tensor& masks, int grid_h, int grid_w, int s = 8, int height = 72, int width = 96) {
   torch::Tensor used = (masks > 0).any(0).view({grid_h, grid_w});
-  torch::Tensor inside = torch::zeros({72, 96}, torch::kBool);
+  torch::Tensor inside = torch::zeros({height, width}, torch::kBool);
   for (int i = 0; i < grid_h; ++i)
     for (int j = 0; j < grid_w; ++j)
       if (used[i][j].item<bool>())
-        inside.index_put_({torch::indexing::Slice(std::max(0, 8 * i - 8), 8 * i + 9), torch::indexing::Slice(std::max(0, 8 * j - 8), 8 * j + 9)},
+        inside.index_put_({torch::indexing::Slice(std::max(0, s * i - s), s * i + s + 1), torch::indexing::Slice(std::max(0, s * j - s), s * j + s + 1)},
                           true);
   return inside;
 }
@@ -146,6 +148,77 @@ TEST(Model, TrajectoryAttentionReadsOnlyThePixelsUnderItsMasks) {
   ASSERT_LT(inside.sum().item<std::int64_t>(), 72 * 96 / 2) << cells << " cells: the masks cover most of the image";
   EXPECT_EQ(gradient.masked_select(inside.logical_not()).abs().max().item<double>(), 0.0);
   EXPECT_GT(gradient.masked_select(inside).abs().max().item<double>(), 0.0);
+}
+
+// with the toy camera (on a mast, pitch 14 degrees), the far steps read
+// ground too: a point 9.2 m ahead (step 8 at 6.9 m/s)
+// gets a mask on cells that see only ground, the predictions of steps 8-12
+// depend on the pixels under it, and still on no pixel outside the receptive
+// fields of those cells (sky and scenery among them); with the landed camera
+// the same point's mask is empty
+TEST(Model, FarStepsReadOnlyTheGroundUnderTheirMasksWithTheToyCamera) {
+  ModelConfig c;
+  c.horizon = 12;
+  const CameraGeometry g = toy_geometry();
+  const int H = 72, W = 96;
+  torch::manual_seed(12);
+  TcvaModel model(c, terrain_event(), g);
+  {
+    // every step's ground point 9.2 m straight ahead
+    torch::NoGradGuard no_grad;
+    auto p = model->named_parameters();
+    p["attention_head.weight"].zero_();
+    p["attention_head.bias"].copy_(torch::tensor({9.2, 0.0, 0.0}));
+  }
+  torch::Tensor pixels = (torch::rand({1, 3, H, W}) - 0.5).requires_grad_(true);
+  const torch::Tensor actions = torch::rand({1, c.horizon, 3}) * 2 - 1;
+  Prediction p = model->rollout(model->encode_pixels(pixels), actions);
+  // the far steps' predictions only (steps 8 to 12)
+  (p.events[0].narrow(1, 7, 5) * torch::randn_like(p.events[0].narrow(1, 7, 5))).sum().backward();
+  const torch::Tensor gradient = pixels.grad().abs().sum(1)[0], masks = p.masks[0].detach();
+  EXPECT_GT(masks[11].sum().item<double>(), 0.5) << "the far mask must keep most of its mass on ground-only cells";
+  const torch::Tensor used = (masks > 0).any(0);
+  ASSERT_GT(used.sum().item<std::int64_t>(), 0);
+  EXPECT_EQ(g.sky_fraction.masked_select(used).max().item<double>(), 0.0) << "a weighted cell sees above the horizon";
+  const torch::Tensor inside = receptive_support(masks, g.grid_h, g.grid_w, 8, H, W);
+  ASSERT_LT(inside.sum().item<std::int64_t>(), H * W / 10) << "the far mask should cover a few cells";
+  EXPECT_EQ(gradient.masked_select(inside.logical_not()).abs().max().item<double>(), 0.0);
+  EXPECT_GT(gradient.masked_select(inside).abs().max().item<double>(), 0.0);
+  // every pixel with a nonzero gradient lies below the horizon: at or above it nothing moves the far steps
+  const torch::Tensor rows = gradient.gt(0).any(1).nonzero();
+  EXPECT_GT(rows.min().item<std::int64_t>() + 0.5, H / 2.0 - W / 2.0 * std::tan(14 * M_PI / 180)) << "pixel row centres";
+  // the landed camera (0.44 m, pitch 10, stride 8) leaves the same point with no ground cell to read
+  ModelConfig landed;
+  const CameraGeometry d = default_geometry();
+  const TrajectoryMasks far = trajectory_masks(torch::tensor({{9.2, 0.0, 0.0}}), landed, d.to(torch::kFloat32));
+  EXPECT_EQ(far.masks.sum().item<double>(), 0.0);
+}
+
+// the matched ablations' help for the baselines (model.max_sky_fraction 0, no
+// upper start from the image): no-attention's mean then reads only ground-only
+// cells (zero gradient outside their receptive fields), self-attention's masks
+// put no weight on any other cell
+TEST(Model, TheBaselinesGroundCellRuleKeepsThemOnCellsThatSeeOnlyGround) {
+  ModelConfig c;
+  c.horizon = 6;
+  c.max_sky_fraction = 0;
+  c.upper_init_from_image = false;
+  c.type = "no_attention";
+  const auto g = default_geometry();
+  const torch::Tensor ground = (g.sky_fraction == 0).to(torch::kFloat32).unsqueeze(0);
+  const torch::Tensor inside = receptive_support(ground, g.grid_h, g.grid_w);
+  ASSERT_LT(inside.sum().item<std::int64_t>(), 72 * 96) << "some pixels must lie outside the ground cells' receptive fields";
+  const PixelDependence none = pixel_dependence(c, 13);
+  EXPECT_EQ(none.gradient.masked_select(inside.logical_not()).abs().max().item<double>(), 0.0);
+  EXPECT_GT(none.gradient.masked_select(inside).abs().max().item<double>(), 0.0);
+  c.type = "self_attention";
+  const PixelDependence self = pixel_dependence(c, 13);
+  EXPECT_EQ(self.masks.masked_select((g.sky_fraction > 0).to(torch::kFloat32).unsqueeze(0).expand_as(self.masks) > 0).abs().max().item<double>(), 0.0);
+  EXPECT_NEAR(self.masks.sum(-1).min().item<double>(), 1.0, 1e-5);
+  // without the rule the same baseline reads pixels above the horizon
+  c.type = "no_attention";
+  c.max_sky_fraction = 1;
+  EXPECT_GT(pixel_dependence(c, 13).gradient.masked_select(inside.logical_not()).abs().max().item<double>(), 0.0);
 }
 
 // the same pixels do move the baselines' predictions, and the trajectory model's
@@ -184,7 +257,7 @@ TEST(Model, FootprintSigmaShrinksWithDepthAndMasksStayNormalised) {
   EXPECT_NEAR(t.masks[1].sum().item<double>(), 1.0, 0.05);
   c.trajectory.mask_cutoff = 0;
   EXPECT_NEAR(trajectory_masks(head, c, g).masks[0].sum().item<double>(), 1.0, 0.005);
-  EXPECT_LE((t.masks[1] > 0).sum().item<std::int64_t>(), 4);
+  EXPECT_LE((t.masks[1] > 0).sum().item<std::int64_t>(), 6);
   // with the horizon rule, a mask keeps only cells whose receptive field lies wholly below the horizon:
   // the 12 m point sits just under the horizon, so its mask is empty and the upper LSTM reads nothing there
   c.trajectory.max_sky_fraction = 0;
@@ -196,6 +269,33 @@ TEST(Model, FootprintSigmaShrinksWithDepthAndMasksStayNormalised) {
   // the predicted rule takes the head's sigma, capped at sigma_max
   c.trajectory.sigma = "predicted";
   EXPECT_NEAR(trajectory_masks(head, c, g).log_sigma2[0].item<double>(), 2 * std::log(c.sigma_max), 1e-6);
+}
+
+// the attention grid's convention matches the encoder: the pixels that move
+// feature cell (i, j) span s i - s .. s i + s (and columns alike), and
+// pixels_to_grid maps the centre of that span to (j, i), at stride 8 and 4
+TEST(Model, EachFeatureCellIsCentredOnItsReceptiveField) {
+  for (const int stride : {8, 4}) {
+    ModelConfig c;
+    c.feature_stride = stride;
+    const CameraGeometry g = stride == 4 ? tcva::testing::camera_geometry(0.25, 10, 90, 4) : default_geometry();
+    torch::manual_seed(2);
+    TcvaModel model(c, terrain_event(), g);
+    for (const auto [i, j] : {std::pair{2, 3}, std::pair{5, 7}}) {
+      torch::Tensor pixels = (torch::rand({1, 3, 72, 96}) - 0.5).requires_grad_(true);
+      model->encode_pixels(pixels).features[0][i * g.grid_w + j].sum().backward();
+      const torch::Tensor moved = pixels.grad().abs().sum(1)[0] > 0;
+      const torch::Tensor rows = moved.any(1).nonzero(), cols = moved.any(0).nonzero();
+      EXPECT_EQ(rows.min().item<std::int64_t>(), stride * i - stride) << "stride " << stride;
+      EXPECT_EQ(rows.max().item<std::int64_t>(), stride * i + stride) << "stride " << stride;
+      EXPECT_EQ(cols.min().item<std::int64_t>(), stride * j - stride) << "stride " << stride;
+      const double u = 0.5 * (cols.min().item<double>() + cols.max().item<double>()) + 0.5;
+      const double v = 0.5 * (rows.min().item<double>() + rows.max().item<double>()) + 0.5;
+      const torch::Tensor grid = pixels_to_grid(torch::tensor({u, v}, torch::kFloat64), g.to(torch::kFloat64));
+      EXPECT_DOUBLE_EQ(grid[0].item<double>(), j) << "stride " << stride;
+      EXPECT_DOUBLE_EQ(grid[1].item<double>(), i) << "stride " << stride;
+    }
+  }
 }
 
 // the history network (model.history, paper IV-F)

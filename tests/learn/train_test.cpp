@@ -244,5 +244,23 @@ TEST_F(Train, ATrajectoryCheckpointFromBeforeModelTrajectoryIsRefused) {
   }
 }
 
+// a checkpoint from before model.cells_at_receptive_fields was trained with the
+// grid half a cell off: it loads with that grid, a new one with the centred grid
+TEST_F(Train, ACheckpointFromBeforeCentredCellsKeepsItsGrid) {
+  config_.epochs = 1;
+  train(model_, config_, options("grid", false));
+  const fs::path state = root_ / "grid" / "best" / "state.json";
+  EXPECT_TRUE(load_checkpoint((root_ / "grid" / "best").string()).model->camera().centred);
+  nlohmann::json st = nlohmann::json::parse(read(state));
+  YAML::Node mc = YAML::Load(st["model_config"].get<std::string>());
+  ASSERT_TRUE(mc["cells_at_receptive_fields"].as<bool>());
+  mc.remove("cells_at_receptive_fields");
+  st["model_config"] = YAML::Dump(mc);
+  std::ofstream(state) << st.dump(2);
+  const Checkpoint old = load_checkpoint((root_ / "grid" / "best").string());
+  EXPECT_FALSE(old.config.cells_at_receptive_fields);
+  EXPECT_FALSE(old.model->camera().centred);
+}
+
 }  // namespace
 }  // namespace tcva::learn

@@ -31,22 +31,26 @@ std::string error_of(const std::string& path, const std::vector<std::string>& ov
   return "no error";
 }
 
-// every ablation includes the hill config and loads alone
+// every ablation includes its experiment's config and loads alone: the hill's
+// with its four hills, the toys' (toy_*.yaml) with the trail and its swapped twin
 TEST(Config, EveryAblationConfigLoads) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(kSource + "/configs/ablations")) {
     if (e.path().extension() != ".yaml") continue;
     const LoadedConfig lc = load_config(e.path().string());
     EXPECT_GT(lc.layers.size(), 1u) << e.path() << " includes nothing";
-    EXPECT_EQ(lc.config.worlds.size(), 4u) << e.path();
+    const bool toy = e.path().filename().string().rfind("toy_", 0) == 0;
+    EXPECT_EQ(lc.config.worlds.size(), toy ? 2u : 4u) << e.path();
     ++n;
   }
-  EXPECT_GE(n, 8);
+  EXPECT_GE(n, 14);
 }
 
 TEST(Config, ShippedConfigsLoadAndResolve) {
   for (const char* f : {"configs/quickstart.yaml", "configs/toy_swap.yaml", "configs/offroad.yaml", "configs/offroad_tiny.yaml",
-                        "configs/icy_hill.yaml", "tests/pipelines/data/tiny.yaml"}) {
+                        "configs/icy_hill.yaml", "configs/toy_short.yaml", "configs/toy_short_tiny.yaml",
+                        "configs/ablations/toy_short_paper_trajectory.yaml", "configs/ablations/toy_swap_self_attention_ground.yaml",
+                        "configs/ablations/toy_swap_no_attention_ground.yaml", "tests/pipelines/data/tiny.yaml"}) {
     LoadedConfig lc = load_config(kSource + "/" + f);
     EXPECT_FALSE(lc.config.worlds.empty()) << f;
     // the dump is itself a valid config that resolves to the same text

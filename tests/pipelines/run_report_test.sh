@@ -12,7 +12,7 @@ for f in report.md report.html results.json timing.json overlays/validation.png 
   test -s "$run/$f" || fail "the run wrote no $f"
 done
 # table I's layout: one row per set, the paper's rows beside ours, the three models and the baselines as columns
-grep -q '^| set | no-attention | self-attention | trajectory attention | majority class | constant class | scenery only |$' "$run/report.md" \
+grep -q '^| set | no-attention | self-attention | trajectory attention | majority class | constant class (oracle) | scenery only |$' "$run/report.md" \
   || fail "report.md has no table I header"
 for row in '| train |' '| validation |' '| test |' '| validation, paper | 93.40 ± 0.91 |' '| test, paper | 46.16 ± 4.44 |'; do
   grep -qF "$row" "$run/report.md" || fail "report.md has no row starting '$row'"

@@ -72,6 +72,44 @@ TEST(Generate, TrailSectionsAreLongAndScenerySignalsTheirClass) {
   EXPECT_GT(overhanging, 10);
 }
 
+// trail.section_length: seeded lengths in [min, max], the classes cycling through
+// trail.sections, scenery still announcing each section's class
+TEST(Generate, ShortTrailSectionsHaveSeededLengthsInTheirRange) {
+  WorldGenConfig c = testing::small_trail();
+  c.trail.length = 150;
+  c.trail.sections = {"smooth", "rough"};
+  c.trail.section_length = {10, 15};
+  World w = generate(c, "short");
+  // walk the trail's centre line in 0.25 m steps: where the class changes, a section ends
+  std::vector<double> starts{0};
+  std::vector<int> classes{w.class_at(0.1, 0)};
+  for (double x = 0.25; x < 150; x += 0.25)
+    if (w.class_at(x, 0) != classes.back()) {
+      starts.push_back(x);
+      classes.push_back(w.class_at(x, 0));
+    }
+  ASSERT_GE(starts.size(), 10u) << "150 m of 10-15 m sections";
+  for (std::size_t k = 1; k + 1 < starts.size(); ++k) {
+    EXPECT_GE(starts[k + 1] - starts[k], 10 - 0.5) << "section " << k;
+    EXPECT_LE(starts[k + 1] - starts[k], 15 + 0.5) << "section " << k;
+  }
+  for (std::size_t k = 0; k < classes.size(); ++k) EXPECT_EQ(classes[k], static_cast<int>(k % 2)) << "the cycle smooth, rough";
+  for (const auto& o : w.obstacles())
+    EXPECT_EQ(w.class_at(o.x, 0), o.kind == "tree" ? 0 : 1) << o.kind << " at x=" << o.x;
+  // the same seed the same lengths, another seed others
+  EXPECT_EQ(generate(c, "again").data().class_map, w.data().class_map);
+  c.seed += 1;
+  EXPECT_NE(generate(c, "other").data().class_map, w.data().class_map);
+  // a range that is not one
+  c.trail.section_length = {15, 10};
+  try {
+    generate(c, "bad");
+    FAIL() << "section_length [15, 10] was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("trail.section_length"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Generate, RoughClassesCarryMicroRoughness) {
   World w = generate(testing::small_trail(), "trail");
   // height variation along a line inside each section, after removing the smooth hills

@@ -13,7 +13,7 @@ namespace tcva::worldgen {
 namespace {
 
 // independent random streams of one world seed
-enum Stream : std::uint64_t { kHills = 1, kClasses, kObjects, kScenery, kRoughness, kBig, kBorder };
+enum Stream : std::uint64_t { kHills = 1, kClasses, kObjects, kScenery, kRoughness, kBig, kBorder, kSections };
 
 Grid make_grid(double width, double depth, double cell, double x0, double y0) {
   Grid g;
@@ -188,11 +188,34 @@ WorldData generate_trail(const WorldGenConfig& c) {
   w.grid = make_grid(p.length + 2 * p.end_margin, 2 * half, c.cell, -p.end_margin, -half);
   const Grid& g = w.grid;
   w.base_heights = noise_hills(g, c.hills, derive_seed(c.seed, kHills));
+  // the sections: [start, end) along x and their classes
+  std::vector<int> cycle;
+  for (const auto& name : p.sections) cycle.push_back(class_index(c.classes, name));
   std::vector<int> section_class;
-  for (const auto& name : p.sections) section_class.push_back(class_index(c.classes, name));
+  std::vector<double> section_start{0.0};
+  const auto [lo, hi] = p.section_length;
+  if (lo > 0 || hi > 0) {
+    if (!(lo > 0 && lo <= hi))
+      throw std::invalid_argument("trail.section_length is [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                                  "]: it needs 0 < min <= max");
+    Rng lengths(derive_seed(c.seed, kSections));
+    for (std::size_t k = 0; section_start.back() < p.length; ++k) {
+      section_class.push_back(cycle[k % cycle.size()]);
+      // the last section takes the rest, however short (the end margins beyond the trail keep the end classes)
+      section_start.push_back(std::min(p.length, section_start.back() + lengths.uniform(lo, hi)));
+    }
+  } else {
+    section_class = cycle;
+    const double seg = p.length / static_cast<double>(cycle.size());
+    for (std::size_t k = 1; k <= cycle.size(); ++k) section_start.push_back(static_cast<double>(k) * seg);
+  }
   const int n = static_cast<int>(section_class.size());
-  const double seg = p.length / n;
-  auto section_at = [&](double x) { return std::clamp(static_cast<int>(std::floor(x / seg)), 0, n - 1); };
+  const bool equal = !(lo > 0 || hi > 0);
+  auto section_at = [&](double x) {
+    if (equal) return std::clamp(static_cast<int>(std::floor(x / (p.length / n))), 0, n - 1);
+    const auto it = std::upper_bound(section_start.begin() + 1, section_start.end() - 1, x);
+    return static_cast<int>(it - (section_start.begin() + 1));
+  };
   w.class_map.resize(g.size());
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i)
@@ -203,7 +226,8 @@ WorldData generate_trail(const WorldGenConfig& c) {
   const double edge = p.width / 2;
   for (int s = 0; s < n; ++s) {
     const std::string& kind = c.classes[section_class[s]].scenery;
-    double xa = s * seg, xb = (s + 1) * seg;
+    const double xa = section_start[s], xb = section_start[s + 1];
+    const double seg = equal ? p.length / n : xb - xa;  // equal sections: exactly the length every earlier world used
     for (int side : {-1, 1}) {
       if (kind == "forest") {
         int trees = static_cast<int>(seg * (p.margin - 2.5) / (p.tree_spacing * p.tree_spacing));

@@ -18,14 +18,21 @@ struct CameraGeometry {
   int stride = 8;              // encoder output stride
   int grid_h = 9, grid_w = 12; // feature map size
   double ground_z = -0.19;     // attention points lie on this plane of the robot frame
-  // [G] share of each feature cell's receptive field (pixels 8i-8..8i+8, 8j-8..8j+8
-  // for the encoder's three stride-2 convolutions) whose rays never meet the ground
-  // plane ahead: sky, canopies, the horizon's scenery
+  // cell (i, j) is centred on its receptive field, pixel (s j, s i) (true), or
+  // half a cell further right and down (false: checkpoints from before the key)
+  bool centred = true;
+  // [G] share of each feature cell's receptive field (pixels s i - s .. s i + s,
+  // s j - s .. s j + s for stride s = 8 after conv 5x5/2, 3x3/2, 3x3/2, and s = 4
+  // after the first two) whose rays never meet the ground plane ahead: sky,
+  // canopies, the horizon's scenery
   torch::Tensor sky_fraction;
 
   // from a dataset's camera_K (3x3) and camera_T_robot_camera (4x4), row-major; float64
   static CameraGeometry from(const std::vector<double>& K, const std::vector<double>& T_robot_camera, int image_h,
-                             int image_w, int stride, double ground_z);
+                             int image_w, int stride, double ground_z, bool centred = true);
+  // the same for the feature map a model attends (model.feature_stride, ground_z, cells_at_receptive_fields)
+  static CameraGeometry from(const std::vector<double>& K, const std::vector<double>& T_robot_camera, int image_h,
+                             int image_w, const ModelConfig& model);
   CameraGeometry to(torch::Dtype dtype) const;
 };
 
@@ -33,8 +40,17 @@ struct CameraGeometry {
 // (u, v; pixel column i covers u in [i, i+1)); depth is clamped at 5 cm
 torch::Tensor project_to_pixels(const torch::Tensor& xy, const CameraGeometry& g);
 
-// pixels -> continuous feature-grid coordinates: cell (row i, column j) is centred at (j, i)
+// pixels -> continuous feature-grid coordinates: cell (row i, column j) is centred at (j, i),
+// i.e. at the centre of pixel (s j, s i), the middle of its receptive field
 torch::Tensor pixels_to_grid(const torch::Tensor& uv, const CameraGeometry& g);
+
+// the pixel coordinate of feature cell 0's centre along either axis (cell k's is
+// this plus k * stride): the centre of pixel 0, or half a cell in for legacy grids
+inline double cell_origin_px(const CameraGeometry& g) { return g.centred ? 0.5 : g.stride / 2.0; }
+
+// [G] 1 for the feature cells whose receptive field lies at most `max_sky_fraction`
+// above the horizon, 0 for the rest (every cell when it is 1)
+torch::Tensor attendable_cells(const CameraGeometry& g, double max_sky_fraction);
 
 // camera-frame depth [m] of robot-frame ground points [..., 2] -> [...] (clamped at 5 cm like the projection)
 torch::Tensor ground_depth(const torch::Tensor& xy, const CameraGeometry& g);
@@ -58,6 +74,12 @@ struct TrajectoryMasks {
   torch::Tensor masks;       // [..., G]
 };
 TrajectoryMasks trajectory_masks(const torch::Tensor& head, const ModelConfig& config, const CameraGeometry& g);
+
+// self-attention's masks from its logits [..., G]: a softmax over the cells
+// model.max_sky_fraction admits (all by default)
+torch::Tensor self_attention_masks(const torch::Tensor& logits, const ModelConfig& config, const CameraGeometry& g);
+// no-attention's pooling weights [G]: the mean over the cells model.max_sky_fraction admits
+torch::Tensor mean_pool_weights(const ModelConfig& config, const CameraGeometry& g);
 
 // attended features: masks [N, H, G] times features [N or 1, G, C] -> [N, H, C]
 // (one matrix product; broadcasting a mask over the channels was ~60x slower)

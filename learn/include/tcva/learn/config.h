@@ -66,6 +66,9 @@ struct ModelConfig {
   double sigma_max = 3.0;     // cap on a predicted attention sigma [feature cells]
   double ground_z = -0.19;    // the ground plane in the robot frame [m] (attention points lie on it)
   bool upper_init_from_image = true;  // no_attention, self_attention: start the upper LSTM from the image embedding
+  double max_sky_fraction = 1.0;      // no_attention, self_attention: pool / attend only cells this much above the horizon (1: all)
+  int feature_stride = 8;             // the attended feature map: conv3 (stride 8, 9x12 at 96x72) or conv2 (stride 4, 18x24)
+  bool cells_at_receptive_fields = true;  // a point belongs to the cell whose receptive field is centred nearest to it
   double attention_weight = 1.0;      // weight of the trajectory loss (eq. 10)
   TrajectoryAttentionConfig trajectory;
   int history = 0;            // past images fed to the history network (0: none; the hill's paper model: 3)
@@ -82,6 +85,16 @@ struct ModelConfig {
     v("ground_z", ground_z, "height of the ground plane in the robot frame [m]", schema::Spec().range(-10, 10));
     v("upper_init_from_image", upper_init_from_image,
       "no_attention and self_attention: initialise the upper LSTM from the image embedding (BADGR)");
+    v("max_sky_fraction", max_sky_fraction,
+      "no_attention and self_attention: pool (no-attention) or attend (self-attention) only feature cells whose "
+      "receptive field lies at most this share above the horizon, as trajectory attention does (1 = every cell; the "
+      "matched ablation sets 0)", schema::Spec().range(0, 1));
+    v("feature_stride", feature_stride,
+      "output stride of the feature map every variant attends or pools, 4 or 8: 8 (conv3, receptive field 17 px) or 4 (conv2, "
+      "receptive field 9 px: cells wholly below the horizon reach further along the path)", schema::Spec().range(4, 8));
+    v("cells_at_receptive_fields", cells_at_receptive_fields,
+      "a projected point belongs to the feature cell whose receptive field is centred nearest to it (false: the "
+      "cell grid offset by half a cell, as checkpoints before this key were trained)");
     v("attention_weight", attention_weight, "weight of the trajectory attention loss", schema::Spec().min(0));
     v("trajectory", trajectory, "trajectory_attention only: what keeps it on the ground along the path");
     v("history", history, "history network (paper IV-F): the last N images through the same encoder, pooled by the "

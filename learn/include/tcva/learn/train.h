@@ -86,6 +86,7 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
 // trajectory in pixels, and the predicted masks summed over the horizon
 struct AttentionMap {
   int height = 0, width = 0, grid_h = 0, grid_w = 0;
+  double cell_px = 8, origin_px = 0.5;           // cell (i, j) is centred at pixel (origin + j cell, origin + i cell)
   std::vector<std::uint8_t> image;               // [H, W, 3]
   std::vector<std::array<double, 2>> truth_uv;   // real future positions, projected (may leave the image)
   std::vector<std::array<double, 2>> predicted_uv;  // trajectory attention's points, projected

@@ -32,6 +32,8 @@ class EventModel {
   virtual learn::Prediction explain(const torch::Tensor& actions) { return rollout(actions); }
   // the attention grid, rows x columns (0 x 0: no attention)
   virtual std::array<int, 2> attention_grid() const { return {0, 0}; }
+  // the grid's cell size and the pixel coordinate of cell 0's centre (learn::cell_origin_px)
+  virtual std::array<double, 2> attention_cells() const { return {8, 0.5}; }
 };
 
 // a network in memory, for images of this size

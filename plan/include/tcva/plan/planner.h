@@ -43,6 +43,7 @@ struct Rollout {
   std::vector<std::array<double, 2>> path;  // robot-frame points the model attends to (trajectory attention), else empty
   std::vector<float> mask;                   // attention summed over the horizon, [rows x columns] (attention models), else empty
   int mask_rows = 0, mask_cols = 0;
+  double mask_cell_px = 8, mask_origin_px = 0.5;  // cell (r, q) is centred at pixel (origin + q cell, origin + r cell)
 };
 
 struct PlanOutput {

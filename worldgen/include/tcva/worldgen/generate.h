@@ -9,6 +9,7 @@
 //             trees and rocks, scenery optionally correlated with the class.
 //   hill    - the icy hill (IV-F): a big hill with ice and dirt patches, trees
 //             and large rocks, the goal on top and starts around its base.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -37,6 +38,7 @@ struct TrailParams {
   double margin = 25;       // scenery band beyond each edge [m]
   double end_margin = 20;   // ground beyond each end [m]
   std::vector<std::string> sections{"smooth", "rough", "smooth"};  // classes along the trail
+  std::array<double, 2> section_length{0, 0};  // [min, max] [m]: drawn lengths, classes cycling through `sections` (0: equal)
   double tree_spacing = 4.0;     // mean spacing of roadside trees [m]
   double canopy_spacing = 5.0;   // mean spacing of overhanging canopies [m]
   double canopy_height = 5.5;    // canopy centre above ground [m]
@@ -48,7 +50,12 @@ struct TrailParams {
     v("width", width, "drivable corridor width [m]", schema::Spec().range(2, 200));
     v("margin", margin, "scenery band beyond each edge [m]", schema::Spec().range(2, 200));
     v("end_margin", end_margin, "ground beyond each end [m]", schema::Spec().range(0, 200));
-    v("sections", sections, "terrain class names of equal-length sections along the trail");
+    v("sections", sections,
+      "terrain class names of the sections along the trail: equal-length sections, or with section_length the "
+      "cycle of classes that seeded random lengths follow");
+    v("section_length", section_length,
+      "[min, max] length of a section [m], drawn uniformly per section from the world's seed until the trail is full "
+      "(the last one takes the rest, however short); [0, 0]: the listed sections, equal in length", schema::Spec().range(0, 2000));
     v("tree_spacing", tree_spacing, "mean spacing of roadside trees [m]", schema::Spec().range(0.5, 100));
     v("canopy_spacing", canopy_spacing, "mean spacing of overhanging canopies [m]", schema::Spec().range(0.5, 100));
     v("canopy_height", canopy_height, "canopy centre above ground [m]", schema::Spec().range(1, 30));

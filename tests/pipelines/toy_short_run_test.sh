@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# the short-section toy at test size (configs/toy_short_tiny.yaml): every stage
+# runs; the report and results.json carry the changed-step metric (with the
+# constant-class rule named an oracle), the boundary-distance figure and the
+# steps whose masks read ground; a second run skips every stage.
+set -euo pipefail
+tcva=$1; src=$2; runs=$3
+config=$src/configs/toy_short_tiny.yaml
+run=$runs/toy_short_tiny
+fail() { echo "toy_short_run_test: $*"; exit 1; }
+rm -rf "$run"
+"$tcva" run "$config" --runs "$runs" > "$run.log" 2>&1 || { tail -30 "$run.log"; fail "tcva run failed"; }
+stages=(worldgen collect inspect report overlays)
+for m in no_attention self_attention trajectory_attention; do
+  stages+=("train_${m}_seed1" "evaluate_${m}_seed1_train" "evaluate_${m}_seed1_validation" "evaluate_${m}_seed1_test")
+done
+for stage in "${stages[@]}"; do
+  grep -q "job $stage: done in" "$run.log" || fail "stage $stage did not run"
+done
+
+md=$run/report.md
+grep -q '^| set | no-attention | self-attention | trajectory attention | majority class | constant class (oracle) | scenery only |$' "$md" \
+  || fail "report.md has no table I header naming the constant class an oracle"
+grep -q 'Accuracy on the \*\*changed steps\*\* only' "$md" || fail "report.md has no changed-step table"
+grep -q 'Horizon steps (of 12) that read ground' "$md" || fail "report.md has no table of steps reading ground"
+for f in plots/terrain_accuracy_by_boundary_distance.svg plots/terrain_accuracy_by_boundary_distance.png; do
+  test -s "$run/$f" || fail "the run wrote no $f"
+done
+grep -qF '(plots/terrain_accuracy_by_boundary_distance.svg)' "$md" || fail "report.md does not show the boundary-distance figure"
+for m in no-attention 'trajectory attention' 'constant class (oracle)'; do
+  grep -q "$m" "$run/plots/terrain_accuracy_by_boundary_distance.svg" || fail "the boundary-distance figure has no curve for $m"
+done
+/usr/bin/python3 - "$run/results.json" "$run/models/trajectory_attention_seed1/test/evaluation.json" <<'PY' || fail "results.json or evaluation.json lacks the new metrics"
+import json, math, sys
+r = json.load(open(sys.argv[1]))
+e = json.load(open(sys.argv[2]))
+t = r["models"]["trajectory_attention"]["test"]["terrain"]["terrain_change"]
+assert len(t["changed_accuracy"]) == 1, t
+tc = e["events"]["terrain"]["terrain_change"]
+assert tc["changed_steps"] > 0, "a short-section world has changed steps"
+# the constant-class oracle scores 0 on the changed steps by construction
+assert tc["baseline_constant_class"]["changed_accuracy"] == 0.0, tc["baseline_constant_class"]
+assert len(tc["bins"]) == len(tc["model"]["by_boundary_distance"])
+g = e["ground_mass_per_step"]
+assert len(g) == 12 and e["steps_reading_ground"] == sum(v >= 0.5 for v in g), (g, e["steps_reading_ground"])
+assert r["models"]["trajectory_attention"]["test"]["terrain"]["steps_reading_ground"] == [e["steps_reading_ground"]]
+PY
+
+# a second run skips every stage
+"$tcva" run "$config" --runs "$runs" > "$run.second.log" 2>&1
+if grep -q 'done in' "$run.second.log"; then grep 'done in' "$run.second.log"; fail "a second run redid a stage"; fi
+for stage in "${stages[@]}"; do
+  grep -q "job $stage: up to date, skipped" "$run.second.log" || fail "the second run did not skip $stage"
+done
+echo ok
