@@ -24,12 +24,12 @@ declare -A world=([short]="--set worlds.0.generate.seed=31 --set worlds.0.genera
                   [long]="--set worlds.0.generate.seed=21")
 # data: tag | --set overrides of the camera or the ground (each tag collects its own data); every tag
 # sets the whole camera, so that the table does not change with the configs' own camera (since issue 23 the
-# toy configs carry the mast128 camera)
+# toy configs carry the mast camera and 0.8 m cobbles)
 declare -A camera=(
-  [low]="--set camera.width=96 --set camera.height=72 --set camera.mount.z=0.25 --set camera.mount.pitch_deg=10"
-  [mast]="--set camera.width=96 --set camera.height=72 --set camera.mount.z=0.8 --set camera.mount.pitch_deg=14"
-  [mast70]="--set camera.width=96 --set camera.height=72 --set camera.mount.z=0.8 --set camera.mount.pitch_deg=10 --set camera.hfov_deg=70"
-  [mast128]="--set camera.width=128 --set camera.height=96 --set camera.mount.z=0.8 --set camera.mount.pitch_deg=14"
+  [low]="--set camera.width=96 --set camera.height=72 --set camera.mount.z=0.25 --set camera.mount.pitch_deg=10 --set worlds.0.generate.classes.1.appearance.scale=0.35"
+  [mast]="--set camera.width=96 --set camera.height=72 --set camera.mount.z=0.8 --set camera.mount.pitch_deg=14 --set worlds.0.generate.classes.1.appearance.scale=0.35"
+  [mast70]="--set camera.width=96 --set camera.height=72 --set camera.mount.z=0.8 --set camera.mount.pitch_deg=10 --set camera.hfov_deg=70 --set worlds.0.generate.classes.1.appearance.scale=0.35"
+  [mast128]="--set camera.width=128 --set camera.height=96 --set camera.mount.z=0.8 --set camera.mount.pitch_deg=14 --set worlds.0.generate.classes.1.appearance.scale=0.35"
   [mastcobble]="--set camera.width=96 --set camera.height=72 --set camera.mount.z=0.8 --set camera.mount.pitch_deg=14 --set worlds.0.generate.classes.1.appearance.scale=0.8"
 )
 # name | data | model type | --set overrides
