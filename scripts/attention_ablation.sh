@@ -11,10 +11,13 @@ runs=${1:-runs}
 epochs=${2:-12}
 tcva=build/tcva
 config=configs/toy_swap.yaml
-dev=(--set name=toy_dev --set worlds.0.generate.seed=21)
+# the camera and ground this table was measured with (the toy configs changed both in issue 23:
+# scripts/path_reading_design.sh)
+dev=(--set name=toy_dev --set worlds.0.generate.seed=21 --set camera.mount.z=0.25 --set camera.mount.pitch_deg=10
+     --set worlds.0.generate.classes.1.appearance.scale=0.35 --set model.cells_at_receptive_fields=false)
 # the development worlds and their data
-"$tcva" run "$config" --runs "$runs" "${dev[@]}" --set 'experiment.models=[]' >&2
 data=$runs/toy_dev/data
+[ -f "$data/test/manifest.json" ] || "$tcva" collect "$config" "${dev[@]}" --out "$data" >&2
 
 # name | model type | --set overrides
 variants=(
