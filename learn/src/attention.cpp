@@ -96,6 +96,12 @@ torch::Tensor mean_pool_weights(const ModelConfig& c, const CameraGeometry& g) {
   return w / w.sum();
 }
 
+torch::Tensor mean_pool(const torch::Tensor& features, const ModelConfig& c, const CameraGeometry& g) {
+  // every cell: the plain mean (the bytes of models trained before the ground-cell rule)
+  if (c.max_sky_fraction >= 1) return features.mean(-2);
+  return torch::matmul(mean_pool_weights(c, g).to(features.scalar_type()), features);
+}
+
 torch::Tensor ground_depth(const torch::Tensor& xy, const CameraGeometry& g) {
   // depth = third row of R_camera_robot . [x, y, ground_z] + t_z
   torch::Tensor r = g.R_camera_robot[2];

@@ -72,9 +72,7 @@ void RolloutEngine::encode(const torch::Tensor& image, const History& history) {
     // the mean feature's gates are the same every step: fold them into the bias row
     const std::int64_t C = features_.size(1), Ea = m.config_.action_embedding;
     no_attention_upper_w_ = upper_w_.narrow(0, C, upper_w_.size(0) - C).clone();
-    const torch::Tensor mean = m.config_.max_sky_fraction >= 1 ? features_.mean(0)
-                                                               : torch::matmul(mean_pool_weights(m.config_, m.camera_), features_);
-    no_attention_upper_w_[Ea] += torch::matmul(mean, upper_w_.narrow(0, 0, C));
+    no_attention_upper_w_[Ea] += torch::matmul(mean_pool(features_, m.config_, m.camera_), upper_w_.narrow(0, 0, C));
   }
 }
 

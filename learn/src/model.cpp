@@ -127,11 +127,7 @@ Prediction TcvaModelImpl::rollout(const Encoding& enc, const torch::Tensor& acti
   Prediction out;
   torch::Tensor attended;
   if (config_.type == "no_attention") {
-    // the mean over the admitted cells (all by default)
-    const torch::Tensor mean = config_.max_sky_fraction >= 1
-                                   ? enc.features.mean(1)
-                                   : torch::matmul(mean_pool_weights(config_, camera_).to(enc.features.scalar_type()), enc.features);
-    attended = repeat(mean).unsqueeze(1).expand({N, H, enc.features.size(2)});
+    attended = repeat(mean_pool(enc.features, config_, camera_)).unsqueeze(1).expand({N, H, enc.features.size(2)});
   } else {
     auto lower = lower_->forward(a, start(lower_init_, history_lower_));
     torch::Tensor o = attention_head_(std::get<0>(lower));  // [N, H, 3 or G]

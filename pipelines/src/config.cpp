@@ -108,10 +108,9 @@ void validate(const LoadedConfig& lc) {
     seen.insert(w.name);
   }
   // the encoder has feature maps at strides 4 and 8 only
-  if (c.model.feature_stride != 4 && c.model.feature_stride != 8)
-    fail(lc, "model.feature_stride", fmt::format("{} is not 4 or 8 (the encoder's feature maps)", c.model.feature_stride));
-  if (c.lock_model.feature_stride != 4 && c.lock_model.feature_stride != 8)
-    fail(lc, "lock_model.feature_stride", fmt::format("{} is not 4 or 8 (the encoder's feature maps)", c.lock_model.feature_stride));
+  for (const auto& [section, mc] : {std::pair<const char*, const learn::ModelConfig&>{"model", c.model}, {"lock_model", c.lock_model}})
+    if (mc.feature_stride != 4 && mc.feature_stride != 8)
+      fail(lc, std::string(section) + ".feature_stride", fmt::format("{} is not 4 or 8 (the encoder's feature maps)", mc.feature_stride));
   // what tcva run drives and tunes, checked now rather than after hours of training
   const auto& ex = c.experiment;
   auto world_named = [&](const std::string& n) {

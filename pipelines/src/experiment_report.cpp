@@ -108,6 +108,26 @@ struct Results {
   std::map<std::string, std::vector<int>> best_epoch;
 };
 
+// a model's numbers for one set and event, or null when it has none
+const SetResult* find_result(const Results& r, const std::string& type, const std::string& set, const std::string& event) {
+  const auto t = r.sets.find(type);
+  if (t == r.sets.end()) return nullptr;
+  const auto s = t->second.find(set);
+  if (s == t->second.end()) return nullptr;
+  const auto e = s->second.find(event);
+  return e == s->second.end() ? nullptr : &e->second;
+}
+
+// one table cell per model, the best mean in bold when there is more than one model
+std::vector<std::string> model_cells(const std::vector<MeanSd>& stats) {
+  double best = -1;
+  for (const auto& st : stats)
+    if (st.n) best = std::max(best, st.mean);
+  std::vector<std::string> cells;
+  for (const auto& st : stats) cells.push_back(st.n && st.mean == best && stats.size() > 1 ? "**" + percent(st) + "**" : percent(st));
+  return cells;
+}
+
 Results gather(const TcvaConfig& c, const RunFolder& rf) {
   Results r;
   // the seeds every model has finished (a report of a run still going, `tcva report`)
@@ -207,17 +227,13 @@ void accuracy_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, 
   std::vector<std::vector<std::string>> rows;
   for (const char* set : kSets) {
     std::vector<std::string> row{set};
-    double best = -1;
     std::vector<MeanSd> stats;
     for (const auto& m : models) {
-      auto it = r.sets.find(m);
-      const SetResult* s = nullptr;
-      if (it != r.sets.end() && it->second.count(set) && it->second.at(set).count(event)) s = &it->second.at(set).at(event);
+      const SetResult* s = find_result(r, m, set, event);
       stats.push_back(s ? mean_sd(s->accuracy) : MeanSd{});
-      if (stats.back().n) best = std::max(best, stats.back().mean);
     }
-    if (best < 0) continue;
-    for (const auto& st : stats) row.push_back(st.n && st.mean == best && models.size() > 1 ? "**" + percent(st) + "**" : percent(st));
+    if (std::none_of(stats.begin(), stats.end(), [](const MeanSd& st) { return st.n > 0; })) continue;
+    for (auto& cell : model_cells(stats)) row.push_back(cell);
     // the baselines are the same rule on the same samples for every model: the first model's evaluations
     const SetResult& first = r.sets.at(models.front()).at(set).at(event);
     row.push_back(percent(mean_sd(first.majority)));
@@ -238,12 +254,10 @@ void accuracy_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, 
 void reading_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, const std::string& event) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& m : c.experiment.models) {
-    if (!r.sets.count(m)) continue;
     std::vector<std::string> row{model_label(m)};
     bool any = false;
     for (const char* set : {"validation", "test"}) {
-      const auto& sets = r.sets.at(m);
-      const SetResult* s = sets.count(set) && sets.at(set).count(event) ? &sets.at(set).at(event) : nullptr;
+      const SetResult* s = find_result(r, m, set, event);
       any = any || (s && !s->mask_mass.empty());
       row.push_back(s && !s->mask_mass.empty() ? format_mean_sd(mean_sd(s->mask_mass), 1) : "–");
     }
@@ -265,20 +279,15 @@ void changed_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, c
   for (const char* b : {"majority class", "constant class (oracle)", "scenery only"}) header.push_back(b);
   std::vector<std::vector<std::string>> rows;
   for (const char* set : kSets) {
-    const SetResult* first = nullptr;
-    if (r.sets.count(models.front()) && r.sets.at(models.front()).count(set) && r.sets.at(models.front()).at(set).count(event))
-      first = &r.sets.at(models.front()).at(set).at(event);
+    const SetResult* first = find_result(r, models.front(), set, event);
     if (!first || first->changed.empty()) continue;
     std::vector<std::string> row{set};
     std::vector<MeanSd> stats;
-    double best = -1;
     for (const auto& m : models) {
-      const auto& sets = r.sets.at(m);
-      const SetResult* s = sets.count(set) && sets.at(set).count(event) ? &sets.at(set).at(event) : nullptr;
+      const SetResult* s = find_result(r, m, set, event);
       stats.push_back(s && s->changed.count("model") ? mean_sd_defined(s->changed.at("model")) : MeanSd{});
-      if (stats.back().n) best = std::max(best, stats.back().mean);
     }
-    for (const auto& st : stats) row.push_back(st.n && st.mean == best && models.size() > 1 ? "**" + percent(st) + "**" : percent(st));
+    for (auto& cell : model_cells(stats)) row.push_back(cell);
     for (const char* rule : {"baseline_majority", "baseline_constant_class", "baseline_scenery_only"})
       row.push_back(first->changed.count(rule) ? percent(mean_sd_defined(first->changed.at(rule))) : "–");
     rows.push_back(row);
@@ -313,11 +322,10 @@ Panel boundary_panel(const TcvaConfig& c, const Results& r, const std::string& s
     if (!se.x.empty()) p.series.push_back(se);
   };
   for (const auto& type : c.experiment.models) {
-    if (!r.sets.count(type) || !r.sets.at(type).count(set) || !r.sets.at(type).at(set).count(event)) continue;
-    const SetResult& s = r.sets.at(type).at(set).at(event);
-    if (!s.by_distance.count("model")) continue;
-    any = &s;
-    series(model_label(type), s.by_distance.at("model"), s.bins, false);
+    const SetResult* s = find_result(r, type, set, event);
+    if (!s || !s->by_distance.count("model")) continue;
+    any = s;
+    series(model_label(type), s->by_distance.at("model"), s->bins, false);
   }
   if (any)
     for (const auto& [rule, label] : std::vector<std::pair<std::string, std::string>>{
@@ -354,8 +362,9 @@ Panel per_step_panel(const TcvaConfig& c, const Results& r, const std::string& s
   Panel p{fmt::format("{} accuracy per horizon step ({})", event, set), "horizon step", "accuracy [%]", {}, 0, 100};
   const SetResult* any = nullptr;
   for (const auto& type : c.experiment.models) {
-    if (!r.sets.count(type) || !r.sets.at(type).count(set) || !r.sets.at(type).at(set).count(event)) continue;
-    const SetResult& s = r.sets.at(type).at(set).at(event);
+    const SetResult* found = find_result(r, type, set, event);
+    if (!found) continue;
+    const SetResult& s = *found;
     any = &s;
     Series se{model_label(type), {}, {}, {}, false};
     for (std::size_t t = 0; t < s.per_step.front().size(); ++t) {

@@ -176,14 +176,15 @@ PlanOutput Planner::plan(const PlanInput& in, Rng& rng) {
         for (int t = 0; t < H; ++t) out.top[k].path.push_back({d[(k * H + t) * 2], d[(k * H + t) * 2 + 1]});
     }
     const auto grid = p.model->attention_grid();
+    const auto cells = p.model->attention_cells();
     if (pred.masks.defined() && grid[0] * grid[1] == pred.masks.size(-1)) {
       torch::Tensor m = pred.masks.sum(1).contiguous();  // [n, G]
       for (std::int64_t k = 0; k < n; ++k) {
         out.top[k].mask.assign(m[k].data_ptr<float>(), m[k].data_ptr<float>() + m.size(1));
         out.top[k].mask_rows = grid[0];
         out.top[k].mask_cols = grid[1];
-        out.top[k].mask_cell_px = p.model->attention_cells()[0];
-        out.top[k].mask_origin_px = p.model->attention_cells()[1];
+        out.top[k].mask_cell_px = cells[0];
+        out.top[k].mask_origin_px = cells[1];
       }
     }
   }

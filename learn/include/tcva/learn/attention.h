@@ -80,6 +80,8 @@ TrajectoryMasks trajectory_masks(const torch::Tensor& head, const ModelConfig& c
 torch::Tensor self_attention_masks(const torch::Tensor& logits, const ModelConfig& config, const CameraGeometry& g);
 // no-attention's pooling weights [G]: the mean over the cells model.max_sky_fraction admits
 torch::Tensor mean_pool_weights(const ModelConfig& config, const CameraGeometry& g);
+// no-attention's pooled feature: features [..., G, C] -> [..., C], the mean over the admitted cells
+torch::Tensor mean_pool(const torch::Tensor& features, const ModelConfig& config, const CameraGeometry& g);
 
 // attended features: masks [N, H, G] times features [N or 1, G, C] -> [N, H, C]
 // (one matrix product; broadcasting a mask over the channels was ~60x slower)
