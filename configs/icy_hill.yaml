@@ -116,6 +116,7 @@ train:
   epochs: 3              # ~5 min an epoch per network with the 3-image history on 2 cores (validation loss
                          # still falls slowly after 3: no-attention 3.39 at epoch 3, 3.28 at epoch 6)
   batch: 32
+  test_samples: 4000     # the per-epoch test curve on a fixed seeded subsample (issue 24); the evaluation reads every test sample
 
 plan:
   cem: {samples: 256, iterations: 2, elite_fraction: 0.05, init_std: 0.5}   # N = 256: the drive budget of one session

@@ -91,6 +91,7 @@ train:
   test_world: test
   epochs: 8
   batch: 32
+  test_samples: 4000     # the per-epoch test curve on a fixed seeded subsample (issue 24); the evaluation reads every test sample
 
 experiment:
   models: [no_attention, self_attention, trajectory_attention]

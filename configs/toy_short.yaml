@@ -75,6 +75,7 @@ train:
   test_world: test
   epochs: 15
   batch: 32
+  test_samples: 2000     # the per-epoch test curve on a fixed seeded subsample (issue 24); the evaluation reads every test sample
   validation_fraction: 0.2
 
 experiment:

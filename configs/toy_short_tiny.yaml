@@ -66,6 +66,8 @@ train:
   test_world: test
   epochs: 2
   batch: 16
+  test_every: 2          # as toy_short, thinned: epoch 1 leaves its test cells empty (the report skips them)
+  test_samples: 100
 
 experiment:
   models: [no_attention, self_attention, trajectory_attention]

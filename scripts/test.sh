@@ -2,5 +2,5 @@
 # The test command: set up (if needed), build, run every test.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
+scripts/setup.sh --tests
 ctest --test-dir build --output-on-failure --no-tests=error -j"$(nproc)"

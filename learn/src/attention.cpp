@@ -125,7 +125,7 @@ torch::Tensor gaussian_mask(const torch::Tensor& grid_xy, const torch::Tensor& l
   return m;
 }
 
-TrajectoryMasks trajectory_masks(const torch::Tensor& head, const ModelConfig& c, const CameraGeometry& g) {
+TrajectoryMasks trajectory_points(const torch::Tensor& head, const ModelConfig& c, const CameraGeometry& g) {
   TrajectoryMasks out;
   out.xy = head.narrow(-1, 0, 2);
   torch::Tensor predicted = head.select(-1, 2);
@@ -139,10 +139,15 @@ TrajectoryMasks trajectory_masks(const torch::Tensor& head, const ModelConfig& c
     torch::Tensor footprint = 2 * torch::log(c.trajectory.footprint * fx / (ground_depth(out.xy, g) * g.stride));
     out.log_sigma2 = rule == "footprint" ? footprint : torch::minimum(predicted, footprint);
   }
-  torch::Tensor grid = pixels_to_grid(project_to_pixels(out.xy, g), g);
+  out.grid = pixels_to_grid(project_to_pixels(out.xy, g), g);
   // below 0.05 cells a mask is one cell already; the floor keeps 1 / sigma finite
   out.log_sigma2 = out.log_sigma2.clamp_min(2 * std::log(0.05));
-  out.masks = gaussian_mask(grid, out.log_sigma2, g.grid_h, g.grid_w, c.trajectory.mask_cutoff);
+  return out;
+}
+
+TrajectoryMasks trajectory_masks(const torch::Tensor& head, const ModelConfig& c, const CameraGeometry& g) {
+  TrajectoryMasks out = trajectory_points(head, c, g);
+  out.masks = gaussian_mask(out.grid, out.log_sigma2, g.grid_h, g.grid_w, c.trajectory.mask_cutoff);
   // cells that see too much above the horizon are never attended: their features would carry the scenery
   if (c.trajectory.max_sky_fraction < 1) out.masks = out.masks * attendable_cells(g, c.trajectory.max_sky_fraction).to(out.masks.scalar_type());
   return out;

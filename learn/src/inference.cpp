@@ -49,6 +49,9 @@ RolloutEngine::RolloutEngine(TcvaModel model) : model_(std::move(model)) {
   TcvaModelImpl& m = *model_;
   if (m.lower_) lower_w_ = stacked_weights(m.lower_);
   upper_w_ = stacked_weights(m.upper_);  // rows: attended features, actions, bias, hidden
+  // trajectory attention's weight per cell: 1, or 0 where model.trajectory.max_sky_fraction closes it
+  const double max_sky = m.config_.trajectory.max_sky_fraction;
+  attendable_ = (max_sky < 1 ? attendable_cells(m.camera_, max_sky) : torch::ones_like(m.camera_.sky_fraction)).to(torch::kFloat32).contiguous();
 }
 
 void RolloutEngine::encode(const torch::Tensor& image, const History& history) {
@@ -89,23 +92,35 @@ Prediction RolloutEngine::rollout(const torch::Tensor& actions) {
   Prediction out;
 
   if (attention) {
-    // lower LSTM over the whole horizon, then every mask at once
+    // lower LSTM over the whole horizon, then every step's attention at once
     torch::Tensor lower_x = pass_input(a, 0, lower_h0_, h);
     const torch::Tensor hs = run_pass(lower_x, lower_w_, lower_c0_, h);
     const torch::Tensor o = m.attention_head_(hs);  // [H, N, 3 or G]
-    torch::Tensor masks;                            // [H, N, G]
     if (c.type == "trajectory_attention") {
-      TrajectoryMasks t = trajectory_masks(o, c, m.camera_);
+      // the pooled features of every step straight from the points: no [H N, G] masks
+      TrajectoryMasks t = trajectory_points(o, c, m.camera_);
       out.attention_xy = t.xy.transpose(0, 1);
       out.log_sigma2 = t.log_sigma2.transpose(0, 1);
-      masks = t.masks;
+      const torch::Tensor grid = t.grid.contiguous(), log_sigma2 = t.log_sigma2.contiguous();
+      kernel::TrajectoryPool pool;
+      pool.grid = grid.data_ptr<float>();
+      pool.log_sigma2 = log_sigma2.data_ptr<float>();
+      pool.attendable = attendable_.data_ptr<float>();
+      pool.features = features_.data_ptr<float>();
+      pool.rows = H * N;
+      pool.grid_h = m.camera_.grid_h;
+      pool.grid_w = m.camera_.grid_w;
+      pool.channels = C;
+      pool.cutoff = static_cast<float>(c.trajectory.mask_cutoff);
+      pool.out = upper_x.data_ptr<float>();
+      pool.ld_out = upper_x.size(2);
+      kernel::trajectory_pool(pool);
     } else {
-      masks = self_attention_masks(o, c, m.camera_);
+      // pooled features of every step, written into the upper LSTM's input columns
+      const torch::Tensor masks = self_attention_masks(o, c, m.camera_).contiguous();  // [H, N, G]
+      kernel::gemm(H * N, C, G, masks.data_ptr<float>(), G, features_.data_ptr<float>(), C, upper_x.data_ptr<float>(),
+                   upper_x.size(2));
     }
-    // pooled features of every step, written into the upper LSTM's input columns
-    masks = masks.contiguous();
-    kernel::gemm(H * N, C, G, masks.data_ptr<float>(), G, features_.data_ptr<float>(), C, upper_x.data_ptr<float>(),
-                 upper_x.size(2));
   }
 
   const torch::Tensor hs = run_pass(upper_x, attention ? upper_w_ : no_attention_upper_w_, upper_c0_, h);

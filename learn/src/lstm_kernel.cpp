@@ -22,6 +22,9 @@ void check(dnnl_status_t s, const char* what) {
 // under -ffast-math exp(-x) must stay finite: exp(90) overflows, and the
 // vectorised 1 / (1 + inf) came out NaN (measured); sigmoid(-80) is 2e-35
 inline float sigmoid(float x) { return 1.0f / (1.0f + std::exp(-std::clamp(x, -80.0f, 80.0f))); }
+// tanh through the same exp: libmvec's AVX2 tanhf cost 3.6x its expf here (perf, 9.6 % of a plan);
+// the cancellation near 0 costs an absolute 1e-7
+inline float fast_tanh(float x) { return 2.0f * sigmoid(2.0f * x) - 1.0f; }
 
 // c' = s(f) c + s(i) tanh(g); h' = s(o) tanh(c'), for one block of rows
 void cell(const float* __restrict gates, float* __restrict c, float* __restrict h_out, std::int64_t rows, std::int64_t h, std::int64_t ld_h) {
@@ -31,9 +34,9 @@ void cell(const float* __restrict gates, float* __restrict c, float* __restrict 
     float* hr = h_out + r * ld_h;
 #pragma omp simd
     for (std::int64_t j = 0; j < h; ++j) {
-      const float c_next = sigmoid(g[h + j]) * cr[j] + sigmoid(g[j]) * std::tanh(g[2 * h + j]);
+      const float c_next = sigmoid(g[h + j]) * cr[j] + sigmoid(g[j]) * fast_tanh(g[2 * h + j]);
       cr[j] = c_next;
-      hr[j] = sigmoid(g[3 * h + j]) * std::tanh(c_next);
+      hr[j] = sigmoid(g[3 * h + j]) * fast_tanh(c_next);
     }
   }
 }
@@ -65,6 +68,42 @@ void run_lstm(const LstmPass& p) {
     }
   }
   check(status, "sgemm in the LSTM pass");
+}
+
+void trajectory_pool(const TrajectoryPool& p) {
+  const std::int64_t gh = p.grid_h, gw = p.grid_w, C = p.channels;
+#pragma omp parallel
+  {
+    // the normal CDF at every cell edge, then each cell's share: (erf(hi) - erf(lo)) / 2
+    std::vector<float> col_edge(static_cast<std::size_t>(gw + 1)), row_edge(static_cast<std::size_t>(gh + 1));
+    std::vector<float> col(static_cast<std::size_t>(gw));
+#pragma omp for schedule(static)
+    for (std::int64_t r = 0; r < p.rows; ++r) {
+      const float u = p.grid[2 * r], v = p.grid[2 * r + 1];
+      const float inv = std::exp(-0.5f * p.log_sigma2[r]) * static_cast<float>(M_SQRT1_2);  // 1 / (sigma sqrt 2)
+#pragma omp simd
+      for (std::int64_t k = 0; k <= gw; ++k) col_edge[k] = std::erf((static_cast<float>(k) - 0.5f - u) * inv);
+#pragma omp simd
+      for (std::int64_t k = 0; k <= gh; ++k) row_edge[k] = std::erf((static_cast<float>(k) - 0.5f - v) * inv);
+      for (std::int64_t j = 0; j < gw; ++j) col[j] = 0.5f * (col_edge[j + 1] - col_edge[j]);
+      float* __restrict o = p.out + r * p.ld_out;
+      std::fill(o, o + C, 0.0f);
+      for (std::int64_t i = 0; i < gh; ++i) {
+        // both factors are at most 1: a row below the cutoff has no cell above it
+        const float ri = 0.5f * (row_edge[i + 1] - row_edge[i]);
+        if (ri <= 0 || ri < p.cutoff) continue;
+        for (std::int64_t j = 0; j < gw; ++j) {
+          float w = ri * col[j];
+          if (w <= 0 || w < p.cutoff) continue;
+          w *= p.attendable[i * gw + j];
+          if (w == 0) continue;
+          const float* __restrict f = p.features + (i * gw + j) * C;
+#pragma omp simd
+          for (std::int64_t c = 0; c < C; ++c) o[c] += w * f[c];
+        }
+      }
+    }
+  }
 }
 
 void gemm(std::int64_t m, std::int64_t n, std::int64_t k, const float* a, std::int64_t lda, const float* b, std::int64_t ldb, float* c,

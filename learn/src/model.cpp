@@ -14,6 +14,13 @@ std::tuple<torch::Tensor, torch::Tensor> split_state(const torch::Tensor& hc_row
   return {hc[0].unsqueeze(0), hc[1].unsqueeze(0)};
 }
 
+// uint8 NHWC -> float NCHW in [-0.5, 0.5], contiguous: the permuted view kept
+// channels-last strides into the convolutions, whose steps then ran 8-12 %
+// slower (tcva bench train, paired runs)
+torch::Tensor to_pixels(const torch::Tensor& images_nhwc) {
+  return images_nhwc.permute({0, 3, 1, 2}).contiguous().to(torch::kFloat32).div(255.0).sub(0.5);
+}
+
 }  // namespace
 
 TcvaModelImpl::TcvaModelImpl(const ModelConfig& c, const std::vector<EventInfo>& events, const CameraGeometry& camera)
@@ -58,8 +65,8 @@ TcvaModelImpl::TcvaModelImpl(const ModelConfig& c, const std::vector<EventInfo>&
 }
 
 Encoding TcvaModelImpl::encode(const torch::Tensor& images, const History& history) {
-  // uint8 NHWC -> float NCHW in [-0.5, 0.5]
-  Encoding enc = encode_pixels(images.permute({0, 3, 1, 2}).to(torch::kFloat32).div(255.0).sub(0.5));
+  // the embedding only starts LSTMs: trajectory attention without image routes never reads it
+  Encoding enc = encode_pixels(to_pixels(images), lower_init_ || upper_init_);
   if (config_.history > 0) {
     if (!history.defined()) throw std::invalid_argument("model.history is " + std::to_string(config_.history) + " but no history images were given");
     enc.history = encode_history(history);
@@ -68,7 +75,8 @@ Encoding TcvaModelImpl::encode(const torch::Tensor& images, const History& histo
 }
 
 torch::Tensor TcvaModelImpl::history_masks(const torch::Tensor& embeddings, const torch::Tensor& points) {
-  const std::int64_t n = embeddings.size(0), G = camera_.grid_h * camera_.grid_w;
+  // one past image per point; only self-attention reads the embeddings (undefined for the others)
+  const std::int64_t n = points.numel() / 2, G = camera_.grid_h * camera_.grid_w;
   if (config_.type == "self_attention") return self_attention_masks(history_attention_(embeddings), config_, camera_);
   if (config_.type == "trajectory_attention") {
     // the current location is known: a Gaussian of the ground footprint there, no prediction
@@ -76,21 +84,22 @@ torch::Tensor TcvaModelImpl::history_masks(const torch::Tensor& embeddings, cons
     fixed.trajectory.sigma = "footprint";
     return trajectory_masks(torch::cat({points.reshape({n, 2}), torch::zeros({n, 1}, points.options())}, -1), fixed, camera_).masks;
   }
-  return mean_pool_weights(config_, camera_).to(embeddings.scalar_type()).expand({n, G});
+  return mean_pool_weights(config_, camera_).to(points.scalar_type()).expand({n, G});
 }
 
 torch::Tensor TcvaModelImpl::encode_history(const History& h) {
   const std::int64_t B = h.images.size(0), P = h.images.size(1);
   if (P != config_.history) throw std::invalid_argument("history of " + std::to_string(P) + " images, model.history is " + std::to_string(config_.history));
   const torch::Tensor flat = h.images.reshape({B * P, h.images.size(2), h.images.size(3), 3});
-  const Encoding past = encode_pixels(flat.permute({0, 3, 1, 2}).to(torch::kFloat32).div(255.0).sub(0.5));
+  // only self-attention's history masks read the past images' embeddings
+  const Encoding past = encode_pixels(to_pixels(flat), config_.type == "self_attention");
   // each past image pooled by its mask: [B*P, 1, G] x [B*P, G, C]
   const torch::Tensor masks = history_masks(past.embedding, h.points.to(torch::kFloat32));
   const torch::Tensor pooled = torch::bmm(masks.unsqueeze(1), past.features).view({B, P, -1});
   return std::get<0>(std::get<1>(history_lstm_->forward(pooled))).squeeze(0);  // h_n [B, history_hidden]
 }
 
-Encoding TcvaModelImpl::encode_pixels(const torch::Tensor& pixels) {
+Encoding TcvaModelImpl::encode_pixels(const torch::Tensor& pixels, bool with_embedding) {
   torch::Tensor x = torch::relu(conv1_(pixels));
   x = torch::relu(conv2_(x));                 // stride 4
   const torch::Tensor x3 = torch::relu(conv3_(x));  // stride 8
@@ -99,20 +108,19 @@ Encoding TcvaModelImpl::encode_pixels(const torch::Tensor& pixels) {
     throw std::invalid_argument("feature map is " + std::to_string(f.size(2)) + "x" + std::to_string(f.size(3)) +
                                 " but the camera geometry expects " + std::to_string(camera_.grid_h) + "x" +
                                 std::to_string(camera_.grid_w));
-  torch::Tensor e = torch::relu(conv4_(x3)).mean({2, 3});
   Encoding enc;
   enc.features = f.flatten(2).transpose(1, 2).contiguous();  // [B, G, C]
-  enc.embedding = torch::relu(embed_(e));
+  if (with_embedding) enc.embedding = torch::relu(embed_(torch::relu(conv4_(x3)).mean({2, 3})));
   return enc;
 }
 
 Prediction TcvaModelImpl::rollout(const Encoding& enc, const torch::Tensor& actions) {
-  const std::int64_t N = actions.size(0), H = actions.size(1), B = enc.embedding.size(0);
+  const std::int64_t N = actions.size(0), H = actions.size(1), B = enc.features.size(0);
   if (N % B != 0) throw std::invalid_argument("rollouts must be a multiple of the encoded images");
   const std::int64_t per = N / B;
   // repeat each image's encoding for its rollouts (views when per == 1 or B == 1)
   auto repeat = [&](const torch::Tensor& t) { return per == 1 ? t : t.repeat_interleave(per, 0); };
-  torch::Tensor embedding = repeat(enc.embedding);
+  const torch::Tensor embedding = enc.embedding.defined() ? repeat(enc.embedding) : torch::Tensor();
   torch::Tensor a = action2_(torch::relu(action1_(actions)));  // [N, H, Ea]
   if (config_.history > 0 && !enc.history.defined()) throw std::invalid_argument("model.history > 0 but the encoding has no history state");
   const torch::Tensor history = config_.history > 0 ? repeat(enc.history) : torch::Tensor();

@@ -234,6 +234,8 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
   TrainConfig hashed = tc;
   hashed.epochs = 0;
   hashed.patience = 0;
+  hashed.test_every = 0;
+  hashed.test_samples = 0;
   const std::string config_text = schema::to_yaml_string(mc) + schema::to_yaml_string(hashed);
   const std::string hash = files::digest(config_text + o.train_dir + "|" + o.test_dir);
   TrainResult r;
@@ -282,9 +284,16 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     if (!fs::exists(out / "best") && r.best_epoch > 0 && fs::exists(best_src)) fs::copy(best_src, out / "best", fs::copy_options::recursive);
   }
   const nlohmann::json prior = priors(s, sp.train);
+  // the per-epoch test pass: every test sample, or a fixed seeded subsample (the same every epoch)
   std::vector<std::int64_t> test_idx;
-  if (test)
+  if (test) {
     for (std::size_t k = 0; k < test->size(); ++k) test_idx.push_back(static_cast<std::int64_t>(k));
+    if (tc.test_samples > 0 && static_cast<std::size_t>(tc.test_samples) < test_idx.size()) {
+      test_idx = shuffled(test_idx, derive_seed(tc.seed, 0x7e5b));
+      test_idx.resize(static_cast<std::size_t>(tc.test_samples));
+      std::sort(test_idx.begin(), test_idx.end());
+    }
+  }
 
   double epoch_seconds = 0;
   const long long progress_total = static_cast<long long>(sp.train.size()) * std::max(0, tc.epochs - r.epochs_done);
@@ -325,10 +334,15 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     for (double v : val.event_loss) row += fmt::format(",{}", v);
     for (double v : val.metric) row += fmt::format(",{}", v);
     if (test) {
-      // test accuracy per epoch: validation alone cannot reveal a model that learned the scenery
-      Metrics te = measure(model, *test, test_idx, tc.batch);
-      row += fmt::format(",{}", te.loss);
-      for (double v : te.metric) row += fmt::format(",{}", v);
+      // test accuracy per epoch: validation alone cannot reveal a model that learned the scenery;
+      // the epochs between test passes leave their cells empty
+      if (tc.test_every > 0 && (epoch % tc.test_every == 0 || epoch == tc.epochs)) {
+        Metrics te = measure(model, *test, test_idx, tc.batch);
+        row += fmt::format(",{}", te.loss);
+        for (double v : te.metric) row += fmt::format(",{}", v);
+      } else {
+        row += std::string(1 + model->events().size(), ',');
+      }
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     row += fmt::format(",{:.3f}\n", seconds);

@@ -71,7 +71,8 @@ std::vector<std::vector<double>> csv_column(const fs::path& csv, const std::stri
   if (col < 0) return {};
   std::vector<std::vector<double>> rows;  // [epoch] -> {epoch, value}
   for (const auto& cells : t.rows)
-    if (static_cast<int>(cells.size()) > col) rows.push_back({std::stod(cells[0]), std::stod(cells[col])});
+    // an epoch without a test pass (train.test_every) leaves its cell empty
+    if (static_cast<int>(cells.size()) > col && !cells[col].empty()) rows.push_back({std::stod(cells[0]), std::stod(cells[col])});
   return rows;
 }
 
@@ -336,7 +337,9 @@ Panel boundary_panel(const TcvaConfig& c, const Results& r, const std::string& s
 }
 
 Panel per_epoch_panel(const TcvaConfig& c, const Results& r, const RunFolder& rf, const std::string& set, const std::string& event) {
-  Panel p{fmt::format("{} accuracy per epoch ({})", event, set), "epoch", "accuracy [%]", {}, 0, 100};
+  // train.test_samples: the per-epoch test pass read a fixed subsample, say so
+  const std::string on = set == "test" && c.train.test_samples > 0 ? fmt::format("test, {} samples", c.train.test_samples) : set;
+  Panel p{fmt::format("{} accuracy per epoch ({})", event, on), "epoch", "accuracy [%]", {}, 0, 100};
   for (const auto& type : c.experiment.models) {
     std::vector<std::vector<double>> by_epoch;  // [epoch] -> values over seeds
     for (auto seed : r.seeds)

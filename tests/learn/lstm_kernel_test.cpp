@@ -78,5 +78,59 @@ TEST(LstmKernel, GemmIsRowMajorWithLeadingDimensions) {
   EXPECT_EQ(out, (std::vector<float>{1, 2, 8, 7, 7, 3, 4, 18, 7, 7}));
 }
 
+// the fused pooling against the masks written out in double: the cell-integrated
+// Gaussian, the cutoff, the closed cells, then the sum over the features; with a
+// cutoff (compact support) and without one (every cell), sub-cell to wide sigmas
+TEST(TrajectoryPool, MatchesTheMasksTimesTheFeaturesInDouble) {
+  const std::int64_t gh = 9, gw = 12, C = 64, rows = 500, ld = C + 7;
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<float> where(-2.0f, 14.0f), log_s2(-6.0f, 3.0f), unit(-1.0f, 1.0f);
+  std::vector<float> grid(rows * 2), ls2(rows), features(gh * gw * C), attendable(gh * gw);
+  for (auto& v : grid) v = where(gen);
+  for (auto& v : ls2) v = log_s2(gen);
+  for (auto& v : features) v = unit(gen);
+  for (std::int64_t k = 0; k < gh * gw; ++k) attendable[k] = k / gw >= 3 ? 1.0f : 0.0f;  // the top three rows see sky
+  for (float cutoff : {0.005f, 0.0f}) {
+    std::vector<float> out(rows * ld, 7.0f);
+    TrajectoryPool p;
+    p.grid = grid.data();
+    p.log_sigma2 = ls2.data();
+    p.attendable = attendable.data();
+    p.features = features.data();
+    p.rows = rows;
+    p.grid_h = gh;
+    p.grid_w = gw;
+    p.channels = C;
+    p.cutoff = cutoff;
+    p.out = out.data();
+    p.ld_out = ld;
+    trajectory_pool(p);
+    double worst = 0;
+    int near_cutoff = 0;
+    for (std::int64_t r = 0; r < rows; ++r) {
+      const double inv = std::exp(-0.5 * ls2[r]) / std::sqrt(2.0);
+      auto factor = [&](double centre, std::int64_t k) { return 0.5 * (std::erf((k + 0.5 - centre) * inv) - std::erf((k - 0.5 - centre) * inv)); };
+      std::vector<double> want(C, 0.0);
+      bool ambiguous = false;
+      for (std::int64_t i = 0; i < gh; ++i)
+        for (std::int64_t j = 0; j < gw; ++j) {
+          const double m = factor(grid[2 * r + 1], i) * factor(grid[2 * r], j);
+          // a mass within float rounding of the cutoff may fall either side: skip that row
+          if (cutoff > 0 && std::abs(m - cutoff) < 1e-6) ambiguous = true;
+          if (m < cutoff || attendable[i * gw + j] == 0) continue;
+          for (std::int64_t c = 0; c < C; ++c) want[c] += m * features[(i * gw + j) * C + c];
+        }
+      if (ambiguous) {
+        ++near_cutoff;
+        continue;
+      }
+      for (std::int64_t c = 0; c < C; ++c) worst = std::max(worst, std::abs(out[r * ld + c] - want[c]));
+      for (std::int64_t c = C; c < ld; ++c) ASSERT_EQ(out[r * ld + c], 7.0f) << "wrote past the channels";
+    }
+    EXPECT_LT(worst, 2e-5) << "cutoff " << cutoff;
+    EXPECT_LT(near_cutoff, 5);
+  }
+}
+
 }  // namespace
 }  // namespace tcva::learn::kernel

@@ -126,6 +126,51 @@ TEST_F(Train, MetricsCarryTestAccuracyPerEpochAndEvaluationReportsBaselines) {
   EXPECT_TRUE(fs::exists(root_ / "eval" / "evaluation.csv"));
 }
 
+// train.test_every and train.test_samples thin the per-epoch test pass: its
+// cells are empty between passes, a subsample scores differently from the
+// whole set, and neither touches the weights
+TEST_F(Train, ThePerEpochTestPassRunsEveryNEpochsOnAFixedSubsampleWithoutChangingTheWeights) {
+  config_.epochs = 3;
+  train(model_, config_, options("every_full"));
+  TrainConfig thin = config_;
+  thin.test_every = 2;
+  thin.test_samples = 5;
+  train(model_, thin, options("every_thin"));
+  auto rows = [&](const std::string& dir) {
+    std::vector<std::vector<std::string>> out;
+    std::stringstream ss(read(root_ / dir / "metrics.csv"));
+    std::string line;
+    std::getline(ss, line);  // header
+    while (std::getline(ss, line)) {
+      std::vector<std::string> cells;
+      std::stringstream ls(line);
+      for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+      out.push_back(cells);
+    }
+    return out;
+  };
+  const auto full = rows("every_full"), thinned = rows("every_thin");
+  ASSERT_EQ(full.size(), 3u);
+  ASSERT_EQ(thinned.size(), 3u);
+  // columns: epoch, train_loss, validation (2 + 2 per event), test_loss, test_terrain_accuracy, seconds
+  const std::size_t test_loss = 6;
+  for (std::size_t e = 0; e < 3; ++e) {
+    ASSERT_EQ(thinned[e].size(), full[e].size()) << e;
+    for (std::size_t k = 0; k < test_loss; ++k) EXPECT_EQ(thinned[e][k], full[e][k]) << "epoch " << e + 1 << " column " << k;
+  }
+  // epoch 1: no test pass; epoch 2 (every 2nd) and epoch 3 (the last): five samples' scores
+  EXPECT_TRUE(thinned[0][test_loss].empty());
+  EXPECT_TRUE(thinned[0][test_loss + 1].empty());
+  for (std::size_t e : {1u, 2u}) {
+    ASSERT_FALSE(thinned[e][test_loss].empty()) << e;
+    EXPECT_NE(thinned[e][test_loss], full[e][test_loss]) << "a subsample of 5 scored the same as the whole test set";
+  }
+  auto a = load_net(root_ / "every_full" / "checkpoints" / "epoch_0003" / "model.pt");
+  auto b = load_net(root_ / "every_thin" / "checkpoints" / "epoch_0003" / "model.pt");
+  auto pb = b->named_parameters();
+  for (const auto& item : a->named_parameters()) EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
+}
+
 // `tcva train` killed with SIGKILL mid-run, then run again, ends with the weights of an uninterrupted run
 TEST_F(Train, KilledTrainingResumesToTheUninterruptedWeights) {
   const std::string args = std::string(" train ") + TCVA_SOURCE_DIR + "/tests/pipelines/data/tiny.yaml --data " +

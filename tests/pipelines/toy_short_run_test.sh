@@ -18,6 +18,16 @@ for stage in "${stages[@]}"; do
   grep -q "job $stage: done in" "$run.log" || fail "stage $stage did not run"
 done
 
+# train.test_every 2: epoch 1 has no test pass (empty cells), epoch 2 (the last) has one; the report still draws the curve
+/usr/bin/python3 - "$run/models/trajectory_attention_seed1/metrics.csv" <<'PY' || fail "metrics.csv does not thin the per-epoch test pass"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert [r["epoch"] for r in rows] == ["1", "2"], rows
+assert rows[0]["test_terrain_accuracy"] == "" and rows[0]["test_loss"] == "", rows[0]
+assert 0 <= float(rows[1]["test_terrain_accuracy"]) <= 1, rows[1]
+assert rows[0]["validation_terrain_accuracy"] != "", rows[0]
+PY
+
 md=$run/report.md
 grep -q '^| set | no-attention | self-attention | trajectory attention | majority class | constant class (oracle) | scenery only |$' "$md" \
   || fail "report.md has no table I header naming the constant class an oracle"

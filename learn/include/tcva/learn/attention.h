@@ -71,9 +71,13 @@ torch::Tensor gaussian_mask(const torch::Tensor& grid_xy, const torch::Tensor& l
 struct TrajectoryMasks {
   torch::Tensor xy;          // [..., 2]
   torch::Tensor log_sigma2;  // [...] the sigma the mask used [feature cells^2]
+  torch::Tensor grid;        // [..., 2] the point on the feature grid (column, row)
   torch::Tensor masks;       // [..., G]
 };
 TrajectoryMasks trajectory_masks(const torch::Tensor& head, const ModelConfig& config, const CameraGeometry& g);
+// the same without the masks: what the planner's fused kernel
+// (kernel::trajectory_pool) turns into pooled features directly
+TrajectoryMasks trajectory_points(const torch::Tensor& head, const ModelConfig& config, const CameraGeometry& g);
 
 // self-attention's masks from its logits [..., G]: a softmax over the cells
 // model.max_sky_fraction admits (all by default)

@@ -1,5 +1,5 @@
 #pragma once
-// the planner's LSTM recurrence on raw float buffers (no torch): oneDNN's
+// the planner's hot loops on raw float buffers (no torch). The LSTM: oneDNN's
 // sgemm for the gate products and one fused loop for the cell, with rows
 // (rollouts) processed in independent blocks, one OpenMP thread per block,
 // through every step. A block's gates stay in cache between the product and
@@ -28,6 +28,26 @@ struct LstmPass {
 };
 
 void run_lstm(const LstmPass& pass);
+
+// trajectory attention's pooled features without its masks (learn/attention.h,
+// gaussian_mask and trajectory_masks): a row's mask on cell (i, j) is
+// row_i col_j, each factor a difference of normal CDFs over the cell's edges,
+// zero below the cutoff and on cells that are not attendable; the row's pooled
+// feature is the mask's sum over the cells' features. Only the cells whose
+// factors reach the cutoff are visited: at the footprint's sigma that is a
+// handful of the grid's cells, where the dense product read all of them.
+struct TrajectoryPool {
+  const float* grid = nullptr;        // [rows, 2]: the point's (column, row) on the feature grid
+  const float* log_sigma2 = nullptr;  // [rows]: log sigma^2 of the mask [cells^2]
+  const float* attendable = nullptr;  // [grid_h * grid_w]: a weight per cell (0 or 1), row-major
+  const float* features = nullptr;    // [grid_h * grid_w, channels]
+  std::int64_t rows = 0, grid_h = 0, grid_w = 0, channels = 0;
+  float cutoff = 0;                   // cells with less mask mass than this are zero (0: none)
+  float* out = nullptr;               // [rows, ld_out]: the first `channels` columns are written
+  std::int64_t ld_out = 0;
+};
+
+void trajectory_pool(const TrajectoryPool& pool);
 
 // C[m, n] (ldc) = A[m, k] (lda) B[k, n] (ldb), row-major, on all OpenMP threads
 void gemm(std::int64_t m, std::int64_t n, std::int64_t k, const float* a, std::int64_t lda, const float* b, std::int64_t ldb, float* c,

@@ -32,7 +32,7 @@ namespace tcva::learn {
 
 struct Encoding {
   torch::Tensor features;   // [B, G, C] feature map, cells row-major
-  torch::Tensor embedding;  // [B, E]
+  torch::Tensor embedding;  // [B, E]; undefined when nothing reads it (trajectory attention without image routes)
   torch::Tensor history;    // [B, history_hidden] the history network's final state (model.history > 0)
 };
 
@@ -61,7 +61,8 @@ class TcvaModelImpl : public torch::nn::Module {
   // its masks over each past image's feature cells [B, P, G] (no-attention: uniform)
   torch::Tensor history_masks(const torch::Tensor& embeddings, const torch::Tensor& points);
   // float pixels NCHW in [-0.5, 0.5] (what encode feeds the encoder; gradient tests take derivatives here)
-  Encoding encode_pixels(const torch::Tensor& pixels);
+  // with_embedding false skips conv4 and the dense embedding (12 % of the encoder's multiply-adds)
+  Encoding encode_pixels(const torch::Tensor& pixels, bool with_embedding = true);
   // actions [N, H, 3]; N a multiple of the encoding's batch (N rollouts per image when it is 1)
   Prediction rollout(const Encoding& encoding, const torch::Tensor& actions);
   Prediction forward(const torch::Tensor& images, const torch::Tensor& actions, const History& history = {}) {

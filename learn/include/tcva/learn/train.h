@@ -33,6 +33,9 @@ struct TrainConfig {
   double fraction = 1.0;             // share of the training samples used (data-efficiency curves)
   int patience = 0;                  // stop after this many epochs without a better validation loss (0: never)
   int threads = 0;                   // torch threads, 0 = all cores
+  // the per-epoch test pass (the test curves of metrics.csv; the evaluation stage always reads the whole test set)
+  int test_every = 1;                // every this many epochs and at train.epochs (0: never)
+  int test_samples = 0;              // a fixed seeded subsample of this many test samples (0: all)
   std::uint64_t seed = 1;
   template <class V>
   void visit(V& v) {
@@ -47,6 +50,12 @@ struct TrainConfig {
     v("fraction", fraction, "share of the training samples used", schema::Spec().above(0).max(1));
     v("patience", patience, "early stopping: epochs without improvement, 0 = off", schema::Spec().range(0, 100000));
     v("threads", threads, "torch threads, 0 = all cores", schema::Spec().range(0, 256));
+    v("test_every", test_every,
+      "the per-epoch test pass (metrics.csv's test columns) runs every this many epochs and at train.epochs; 0 = never. "
+      "The evaluation stage always reads the whole test set",
+      schema::Spec().range(0, 100000));
+    v("test_samples", test_samples, "the per-epoch test pass reads a fixed seeded subsample of this many test samples; 0 = all",
+      schema::Spec().range(0, 100000000));
     v("seed", seed, "seed of initialisation, split and shuffling");
   }
 };
