@@ -1,19 +1,26 @@
 #!/usr/bin/env bash
 # Copies what a run folder's report shows into a folder for the repository
 # (docs/results/<experiment>/): the report, its figures and overlays, the
-# per-epoch metrics, results.json, timing and provenance. Never datasets,
-# shards or checkpoints.
+# per-epoch metrics, results.json, timing and provenance, with every PNG
+# quantised to a palette (pngquant: a third of the bytes). Never datasets,
+# shards, checkpoints or report.html (its images are the PNGs, embedded again;
+# `tcva report` rebuilds it). Ends with the results budget check.
 #   scripts/publish_results.sh runs/toy_swap docs/results/toy_swap
 set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+command -v pngquant > /dev/null || { echo "publish_results: no pngquant (Debian package pngquant; scripts/setup.sh --tests installs it)"; exit 2; }
 run=${1:?usage: publish_results.sh RUN_DIR DEST}
 dest=${2:?usage: publish_results.sh RUN_DIR DEST}
 [ -s "$run/report.md" ] || { echo "publish_results: $run has no report.md (tcva run or tcva report first)"; exit 2; }
 mkdir -p "$dest"
 dest=$(cd "$dest" && pwd)
+copied=$(mktemp)
+trap 'rm -f "$copied"' EXIT
+rm -f "$dest/report.html"
 cd "$run"
 # the report and every file it links, then the numbers behind it
 {
-  echo report.md; echo report.html
+  echo report.md
   grep -o '](\([^)]*\))' report.md | sed 's/^](//; s/)$//'
   for f in results.json headline.md timing.json config.yaml provenance.yaml; do [ -e "$f" ] && echo "$f"; done
   ls plots/*.gp 2>/dev/null || true
@@ -24,5 +31,14 @@ cd "$run"
   [ -e "$f" ] || { echo "publish_results: the report links $f, which does not exist"; exit 1; }
   mkdir -p "$dest/$(dirname "$f")"
   cp "$f" "$dest/$f"
+  echo "$dest/$f" >> "$copied"
+done
+# a palette of up to 256 colours, kept only where it reaches quality 60-90 (else the PNG stays as it was)
+# (pngquant exits 98 or 99 when it keeps the original); only the PNGs copied now, never twice
+grep '\.png$' "$copied" | while read -r png; do
+  rc=0
+  pngquant --quality=60-90 --speed 3 --strip -f --ext .png "$png" || rc=$?
+  case "$rc" in 0|98|99) ;; *) echo "publish_results: pngquant failed on $png ($rc)"; exit 1 ;; esac
 done
 echo "publish_results: $(find "$dest" -type f | wc -l) files, $(du -sh "$dest" | cut -f1) in $dest"
+"$here/check_results_budget.sh"

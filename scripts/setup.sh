@@ -5,7 +5,8 @@
 #   scripts/setup.sh           the main job: the libraries, then build/tcva alone
 #   scripts/setup.sh --tests   also the tools only the tests use (Chromium,
 #                              clang-14 for the sanitizers and fuzzers, Slurm,
-#                              GNU parallel, PyTorch for the speed reference),
+#                              GNU parallel, PyTorch for the speed reference,
+#                              pngquant for scripts/publish_results.sh),
 #                              then every target (scripts/test.sh runs this)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,7 +33,7 @@ test_packages=(
   chromium
   clang-14 libclang-rt-14-dev
   parallel slurmctld slurmd slurm-client munge
-  python3-torch
+  python3-torch pngquant
 )
 if [ "$tests" -eq 1 ]; then packages+=("${test_packages[@]}"); fi
 
