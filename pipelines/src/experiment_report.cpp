@@ -301,6 +301,51 @@ void changed_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, c
   doc.table(header, rows);
 }
 
+// the method against each other model and the oracle, seed by seed: every seed's
+// models share its split and the test world's samples, so the differences pair
+void paired_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, const std::string& event) {
+  const auto& models = c.experiment.models;
+  const std::string method =
+      std::find(models.begin(), models.end(), "trajectory_attention") != models.end() ? "trajectory_attention" : models.back();
+  const SetResult* m = find_result(r, method, "test", event);
+  if (!m || m->accuracy.size() < 2) return;
+  struct Against {
+    std::string label;
+    const std::vector<double>* all;
+    const std::vector<double>* changed;
+  };
+  std::vector<Against> against;
+  for (const auto& o : models)
+    if (o != method)
+      if (const SetResult* s = find_result(r, o, "test", event))
+        against.push_back({model_label(o), &s->accuracy, s->changed.count("model") ? &s->changed.at("model") : nullptr});
+  const auto oracle_changed = m->changed.find("baseline_constant_class");
+  against.push_back({"constant class (oracle)", &m->constant, oracle_changed != m->changed.end() ? &oracle_changed->second : nullptr});
+  const std::vector<double>* method_changed = m->changed.count("model") ? &m->changed.at("model") : nullptr;
+  // a - b per seed in points, leaving out seeds where either is undefined
+  auto cell = [&](const std::vector<double>* a, const std::vector<double>* b, std::uint64_t seed) -> std::string {
+    if (!a || !b || a->size() != b->size()) return "–";
+    std::vector<double> d;
+    for (std::size_t k = 0; k < a->size(); ++k)
+      if (!std::isnan((*a)[k]) && !std::isnan((*b)[k])) d.push_back(100 * ((*a)[k] - (*b)[k]));
+    const PairedInterval p = paired_bootstrap(d, seed);
+    if (p.n < 2) return "–";
+    return fmt::format("{:+.1f} [{:+.1f}, {:+.1f}]{}", p.mean, p.lo, p.hi, p.excludes_zero() ? "" : " (within noise)");
+  };
+  std::vector<std::vector<std::string>> rows;
+  std::uint64_t seed = 1;
+  for (const auto& a : against) {
+    rows.push_back({model_label(method) + " − " + a.label, cell(&m->accuracy, a.all, seed), cell(method_changed, a.changed, seed + 1)});
+    seed += 2;
+  }
+  doc.paragraph(fmt::format(
+      "Paired differences on the test world, in points: {} minus each other model and the oracle, seed by seed (each seed's "
+      "models share its split and the test samples), the mean over {} seeds with its 95 % percentile bootstrap interval over "
+      "seeds (10,000 resamples); a difference is claimed only where the interval excludes 0.",
+      model_label(method), m->accuracy.size()));
+  doc.table({"difference", "all steps", "changed steps"}, rows);
+}
+
 // accuracy against the distance along the driven path to the next section boundary
 Panel boundary_panel(const TcvaConfig& c, const Results& r, const std::string& set, const std::string& event) {
   Panel p{fmt::format("{} accuracy by distance to the next boundary ({})", event, set), "distance along the path to the boundary [m]",
@@ -468,6 +513,7 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
       if (!steps.empty()) plot(steps, (rf.plots() / (event + "_accuracy_per_step")).string());
       if (!steps.empty()) doc.image("plots/" + event + "_accuracy_per_step.svg", "accuracy per horizon step at the best-validation epoch, mean ± σ over seeds");
       changed_table(doc, c, r, event);
+      paired_table(doc, c, r, event);
       std::vector<Panel> dist{boundary_panel(c, r, "validation", event)};
       if (has_test) dist.push_back(boundary_panel(c, r, "test", event));
       dist.erase(std::remove_if(dist.begin(), dist.end(), [](const Panel& p) { return p.series.empty(); }), dist.end());

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <openssl/evp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <sys/wait.h>
 
 #include "tcva/base/files.h"
+#include "tcva/base/rng.h"
 
 namespace fs = std::filesystem;
 
@@ -146,6 +148,31 @@ std::string ReportDocument::html(const std::string& dir, const std::string& titl
 
 std::string format_mean_sd(const MeanSd& m, int digits) {
   return m.n > 1 ? fmt::format("{:.{}f} ± {:.{}f}", m.mean, digits, m.sd, digits) : fmt::format("{:.{}f}", m.mean, digits);
+}
+
+PairedInterval paired_bootstrap(const std::vector<double>& d, std::uint64_t seed, double level, int resamples) {
+  PairedInterval out;
+  out.n = d.size();
+  if (d.empty()) return out;
+  for (double x : d) out.mean += x;
+  out.mean /= static_cast<double>(d.size());
+  if (d.size() < 2) {
+    out.lo = out.hi = std::nan("");
+    return out;
+  }
+  Rng rng(seed);
+  std::vector<double> means(static_cast<std::size_t>(resamples));
+  for (auto& m : means) {
+    double sum = 0;
+    for (std::size_t k = 0; k < d.size(); ++k) sum += d[rng.below(d.size())];
+    m = sum / static_cast<double>(d.size());
+  }
+  std::sort(means.begin(), means.end());
+  const double tail = (1 - level) / 2;
+  auto at = [&](double q) { return means[std::min(means.size() - 1, static_cast<std::size_t>(q * static_cast<double>(means.size())))]; };
+  out.lo = at(tail);
+  out.hi = at(1 - tail);
+  return out;
 }
 
 MeanSd mean_sd(const std::vector<double>& v) {

@@ -29,7 +29,7 @@ void main() {
 
 // lighting shared by every lit surface: sun and ambient light, distance fog of
 // one constant colour, gamma. Ground and objects must shade alike, so nothing on
-// the ground can depend on the scenery (see DESIGN.md).
+// the ground can depend on the scenery (see docs/design.md).
 inline constexpr const char* kShading = R"(
 uniform vec3 sun;
 uniform float ambient;

@@ -54,4 +54,14 @@ MeanSd mean_sd(const std::vector<double>& values);
 // "m ± s" with `digits` decimals, "m" alone for a single value
 std::string format_mean_sd(const MeanSd& m, int digits);
 
+// the mean of paired differences with its percentile bootstrap interval: the
+// pairs resampled with replacement `resamples` times from an Rng seeded with
+// `seed` (the same differences give the same interval); n < 2 has none (NaN)
+struct PairedInterval {
+  double mean = 0, lo = 0, hi = 0;
+  std::size_t n = 0;
+  bool excludes_zero() const { return n >= 2 && (lo > 0 || hi < 0); }
+};
+PairedInterval paired_bootstrap(const std::vector<double>& differences, std::uint64_t seed, double level = 0.95, int resamples = 10000);
+
 }  // namespace tcva::pipelines

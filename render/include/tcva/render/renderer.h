@@ -8,7 +8,7 @@
 // hiding the seams), and obstacles and scenery are instanced and culled.
 //
 // Nothing on the ground depends on the scenery: no shadows, no ambient
-// occlusion, and fog of one constant colour (see DESIGN.md: a scenery cue
+// occlusion, and fog of one constant colour (docs/design.md: a scenery cue
 // leaking onto the ground would defeat the generalisation tests).
 #include <Eigen/Geometry>
 #include <array>
