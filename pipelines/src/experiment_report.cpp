@@ -19,6 +19,7 @@
 #include <yaml-cpp/yaml.h>
 #include "paper_figures.h"
 #include "run_folder.h"
+#include "tcva/base/error.h"
 #include "tcva/base/files.h"
 #include "tcva/pipelines/csv.h"
 #include "tcva/pipelines/inspect.h"
@@ -475,7 +476,12 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
     const fs::path j = rf.data(w.name) / "inspect.json";
     if (!fs::exists(j)) continue;
     doc.heading(3, w.name);
-    doc.preformatted(inspect_summary(nlohmann::json::parse(files::read(j.string()))));
+    // an inspect.json of another tcva version (a committed run's) names itself instead of escaping as a bug
+    try {
+      doc.preformatted(inspect_summary(nlohmann::json::parse(files::read(j.string()))));
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(fmt::format("{}: not the inspect summary this tcva writes ({}); rerun its inspect job", j.string(), e.what()));
+    }
     if (fs::exists(rf.data(w.name) / "contact_sheet.png"))
       doc.image("data/" + w.name + "/contact_sheet.png", "frames of " + w.name + ", spread evenly over the dataset");
   }

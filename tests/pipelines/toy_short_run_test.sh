@@ -62,4 +62,17 @@ if grep -q 'done in' "$run.second.log"; then grep 'done in' "$run.second.log"; f
 for stage in "${stages[@]}"; do
   grep -q "job $stage: up to date, skipped" "$run.second.log" || fail "the second run did not skip $stage"
 done
+
+# tcva report on a run whose inspect.json another version wrote: exit 2 naming the file, not a bug's exit 1
+copy=$runs/toy_short_tiny_report_copy
+rm -rf "$copy" && mkdir -p "$copy" && cp -r "$run" "$copy/toy_short_tiny"
+echo '{"dataset": "train", "shards": 1, "episodes": 1, "samples": 1, "distance_m": 1, "samples_per_world": {}, "terrain_share": {}, "turbulence_class_share": [], "turbulence_by_terrain": {"smooth": 0.5}}' \
+  > "$copy/toy_short_tiny/data/train/inspect.json"
+set +e
+"$tcva" report "$config" --runs "$copy" > "$copy.log" 2>&1
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || { cat "$copy.log"; fail "a report over an old inspect.json exited $rc, not 2"; }
+grep -q "data/train/inspect.json: not the inspect summary" "$copy.log" || { cat "$copy.log"; fail "the error does not name inspect.json"; }
+rm -rf "$copy"
 echo ok
