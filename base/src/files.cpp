@@ -59,11 +59,12 @@ void write_atomic(const std::string& path, const std::string& content) {
 
 std::string read(const std::string& path) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw std::runtime_error("cannot read " + path + ": it is a folder");
+  // a missing or unreadable input is the user's to fix, not a bug
+  if (fs::is_directory(path, ec)) throw Error("cannot read " + path + ": it is a folder");
   std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("cannot read " + path + (fs::exists(path, ec) ? ": permission denied or unreadable" : ": no such file"));
+  if (!f) throw Error("cannot read " + path + (fs::exists(path, ec) ? ": permission denied or unreadable" : ": no such file"));
   std::string s(std::istreambuf_iterator<char>(f), {});
-  if (f.bad()) throw std::runtime_error("cannot read " + path + ": read error");
+  if (f.bad()) throw Error("cannot read " + path + ": read error");
   return s;
 }
 

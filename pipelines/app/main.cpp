@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
   drive_cmd->add_option("--world", drive_world, "world folder (default: runs/<name>/worlds/<drive.world>)");
   drive_cmd->add_option("--episodes", drive_episodes, "episodes (the first N seeds)")->check(CLI::Range(1, 1000000));
   drive_cmd->add_option("--seconds", drive_seconds, "episode length [s] (overrides drive.seconds)")->check(CLI::PositiveNumber);
-  drive_cmd->add_option("--policy", drive_policy, "planner, random, straight or scripted (overrides drive.policy)")
+  drive_cmd->add_option("--policy", drive_policy, "planner, random, straight, goal (steers at the world's goal) or scripted (overrides drive.policy)")
       ->check(CLI::IsMember({"planner", "random", "straight", "goal", "scripted"}));
   drive_cmd->add_option("--actions", drive_actions, "policy scripted: CSV with columns t,steer,throttle,lock");
   drive_cmd->add_option("--out", drive_out, "output folder (default: runs/<name>/drive/<policy>)");

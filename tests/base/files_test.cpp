@@ -30,12 +30,14 @@ TEST(Files, AMissingFileIsAnErrorNamingItsPath) {
   try {
     read(p.string());
     FAIL() << "read of a missing file returned";
-  } catch (const std::runtime_error& e) {
+  } catch (const Error& e) {
+    // a missing input is bad input (exit 2), not a bug (exit 1)
+    EXPECT_EQ(e.exit_code(), kExitBadInput);
     EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
   }
   EXPECT_EQ(read_if_exists(p.string()), "");
   // a folder is not a file either
-  EXPECT_THROW(read(p.parent_path().string()), std::runtime_error);
+  EXPECT_THROW(read(p.parent_path().string()), Error);
 }
 
 TEST(Files, AnUnreadableFileIsAnError) {
@@ -43,8 +45,8 @@ TEST(Files, AnUnreadableFileIsAnError) {
   const fs::path p = scratch("locked.txt");
   write_atomic(p.string(), "x");
   fs::permissions(p, fs::perms::none);
-  EXPECT_THROW(read(p.string()), std::runtime_error);
-  EXPECT_THROW(read_if_exists(p.string()), std::runtime_error);
+  EXPECT_THROW(read(p.string()), Error);
+  EXPECT_THROW(read_if_exists(p.string()), Error);
 }
 
 // a full disk (/dev/full's folder stands in: nothing can be created there, and

@@ -10,8 +10,8 @@ namespace tcva::files {
 // path and the system's reason (e.g. "No space left on device")
 void write_atomic(const std::string& path, const std::string& content);
 
-// the whole file; throws std::runtime_error naming the path when it is
-// missing or cannot be read
+// the whole file; throws tcva::Error (exit 2, bad input) naming the path when
+// it is missing, a folder or cannot be read
 std::string read(const std::string& path);
 
 // the whole file, or "" when there is no file at `path` (other failures throw)
