@@ -39,13 +39,13 @@ done
 import json, os, statistics, subprocess, sys
 out = sys.argv[1]
 runs = [json.loads(l) for l in open(os.path.join(out, "runs.jsonl"))]
-def values(what, key, pick=lambda r: r):
-    return [pick(x["result"])[key] for x in runs if x["what"] == what]
+def values(what, key):
+    return [x["result"][key] for x in runs if x["what"] == what]
 def plan_ms(hidden):
     return [next(p for p in x["result"] if p["hidden"] == hidden)["ms_per_plan"] for x in runs if x["what"] == "tcva_plan"]
 train, ref_train = values("tcva_train", "samples_per_s"), values("reference_train", "samples_per_s")
 plan64, plan128, ref64 = plan_ms(64), plan_ms(128), values("reference_plan_64", "ms_per_plan")
-sim = values("tcva_sim", "control_steps_per_s") if runs and "control_steps_per_s" in runs[-1]["result"] else []
+sim = values("tcva_sim", "control_steps_per_s")
 med = statistics.median
 def cell(v, fmt):
     return f"**{fmt.format(med(v))}** ({fmt.format(min(v))}–{fmt.format(max(v))})"

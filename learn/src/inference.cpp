@@ -50,8 +50,7 @@ RolloutEngine::RolloutEngine(TcvaModel model) : model_(std::move(model)) {
   if (m.lower_) lower_w_ = stacked_weights(m.lower_);
   upper_w_ = stacked_weights(m.upper_);  // rows: attended features, actions, bias, hidden
   // trajectory attention's weight per cell: 1, or 0 where model.trajectory.max_sky_fraction closes it
-  const double max_sky = m.config_.trajectory.max_sky_fraction;
-  attendable_ = (max_sky < 1 ? attendable_cells(m.camera_, max_sky) : torch::ones_like(m.camera_.sky_fraction)).to(torch::kFloat32).contiguous();
+  attendable_ = attendable_cells(m.camera_, m.config_.trajectory.max_sky_fraction).to(torch::kFloat32).contiguous();
 }
 
 void RolloutEngine::encode(const torch::Tensor& image, const History& history) {
