@@ -55,14 +55,6 @@ target_include_directories(tcva::dnnl INTERFACE ${DNNL_INCLUDE_DIR})
 target_link_libraries(tcva::dnnl INTERFACE ${DNNL_LIBRARY})
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
-# the git commit is recorded in run folders and dataset attributes
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE TCVA_GIT_COMMIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT TCVA_GIT_COMMIT)
-  set(TCVA_GIT_COMMIT unknown)
-endif()
-
 function(tcva_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(tcva_${name} STATIC ${ARG_SOURCES})

@@ -9,6 +9,7 @@ model: {upper_init_from_image: false, max_sky_fraction: 0}
 experiment:
   models: [no_attention]
   seeds: [1, 2, 3]
+  compare_with: toy_short  # the report pairs these seeds with toy_short's
   paper: ""
   about: >-
     Matched ablation: no-attention given trajectory attention's help (no upper LSTM start from the image embedding,

@@ -10,6 +10,7 @@ model:
 experiment:
   models: [trajectory_attention]
   seeds: [1, 2, 3]
+  compare_with: toy_short  # the report pairs these seeds with toy_short's
   paper: ""
   about: >-
     Matched ablation: trajectory attention as the paper describes it (the lower LSTM from the image embedding, a

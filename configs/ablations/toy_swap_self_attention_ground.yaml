@@ -9,6 +9,7 @@ model: {upper_init_from_image: false, max_sky_fraction: 0}
 experiment:
   models: [self_attention]
   seeds: [1, 2, 3]
+  compare_with: toy_swap  # the report pairs these seeds with toy_swap's
   paper: ""
   about: >-
     Matched ablation: self-attention given trajectory attention's help (no upper LSTM start from the image embedding,

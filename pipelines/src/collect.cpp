@@ -70,7 +70,7 @@ dataset::ShardAttributes attributes_for(const TcvaConfig& c, const worldgen::Wor
   a.turbulence_bins = c.sim.sensors.turbulence_bins;
   a.config_hash = hash;
   a.tcva_version = build::kVersion;
-  a.git_commit = build::kGitCommit;
+  a.git_commit = build::git_commit();
   return a;
 }
 

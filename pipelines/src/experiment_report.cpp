@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -347,6 +348,81 @@ void paired_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, co
   doc.table({"difference", "all steps", "changed steps"}, rows);
 }
 
+// a matched ablation beside its base run (experiment.compare_with), seed by seed
+// over the seeds both finished: the base's method minus each model of this run,
+// and each model of this run minus the same type in the base (what the variant
+// changes). Both read the results.json layout, so the base is read as written.
+void comparison_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, const nlohmann::json& here,
+                      const std::string& event) {
+  const std::string& base_name = c.experiment.compare_with;
+  if (base_name.empty() || !here.contains("models")) return;
+  const fs::path base_file = rf.dir.parent_path() / base_name / "results.json";
+  doc.heading(3, "Matched comparison with " + base_name);
+  if (!fs::exists(base_file)) {
+    doc.paragraph(fmt::format("`{}` is not there yet: run `{}` (and its report) first, then `tcva report` on this run.",
+                              base_file.string(), base_name));
+    return;
+  }
+  nlohmann::json base;
+  try {
+    base = nlohmann::json::parse(files::read(base_file.string()));
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(fmt::format("{}: not a results.json this tcva writes ({})", base_file.string(), e.what()));
+  }
+  // one model's per-seed test accuracy in % (all steps, changed steps) by seed; NaN where undefined
+  struct PerSeed {
+    std::map<std::uint64_t, double> all, changed;
+  };
+  auto per_seed = [&](const nlohmann::json& j, const std::string& type) -> std::optional<PerSeed> {
+    const nlohmann::json* e = nullptr;
+    if (j.contains("models") && j["models"].contains(type) && j["models"][type].contains("test") &&
+        j["models"][type]["test"].contains(event))
+      e = &j["models"][type]["test"][event];
+    if (!e || !j.contains("seeds")) return std::nullopt;
+    PerSeed p;
+    const auto seeds = j["seeds"].get<std::vector<std::uint64_t>>();
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+      p.all[seeds[k]] = 100 * (*e)["accuracy"].at(k).get<double>();
+      if (e->contains("terrain_change")) p.changed[seeds[k]] = 100 * value_or_nan((*e)["terrain_change"]["changed_accuracy"].at(k));
+    }
+    return p;
+  };
+  std::uint64_t resample_seed = 101;
+  auto cell = [&](const std::map<std::uint64_t, double>& a, const std::map<std::uint64_t, double>& b, std::size_t* n) {
+    const PairedInterval p = paired_by_seed(a, b, resample_seed++);
+    if (n) *n = std::max(*n, p.n);
+    if (p.n < 2) return std::string("–");
+    return fmt::format("{:+.1f} [{:+.1f}, {:+.1f}]{}", p.mean, p.lo, p.hi, p.excludes_zero() ? "" : " (within noise)");
+  };
+  const std::string method = "trajectory_attention";
+  const auto base_method = per_seed(base, method);
+  std::vector<std::vector<std::string>> rows;
+  std::size_t n = 0;
+  for (const auto& type : c.experiment.models) {
+    const auto mine = per_seed(here, type);
+    if (!mine) continue;
+    const std::string label = model_label(type) + " (this run)";
+    if (base_method)
+      rows.push_back({model_label(method) + " (" + base_name + ") − " + label, cell(base_method->all, mine->all, &n),
+                      cell(base_method->changed, mine->changed, nullptr)});
+    // the same type in the base (the paper-faithful method's row is the one above, negated)
+    if (const auto same = per_seed(base, type); same && (type != method || !base_method))
+      rows.push_back({label + " − " + model_label(type) + " (" + base_name + ")", cell(mine->all, same->all, &n),
+                      cell(mine->changed, same->changed, nullptr)});
+  }
+  if (rows.empty()) {
+    doc.paragraph(fmt::format("`{}` has no test-world {} results for these models.", base_file.string(), event));
+    return;
+  }
+  doc.paragraph(fmt::format(
+      "This run beside `{}` on the same worlds and data: paired differences on the test world in points, seed by seed over "
+      "the seeds both runs finished (up to {}; a seed's models share its split and the test samples), the mean with its 95 % "
+      "percentile bootstrap interval over seeds (10,000 resamples). Where the base's trajectory attention beats a row, the "
+      "row's change does not explain its gain; a difference is claimed only where the interval excludes 0.",
+      base_name, n));
+  doc.table({"difference", "all steps", "changed steps"}, rows);
+}
+
 // accuracy against the distance along the driven path to the next section boundary
 Panel boundary_panel(const TcvaConfig& c, const Results& r, const std::string& set, const std::string& event) {
   Panel p{fmt::format("{} accuracy by distance to the next boundary ({})", event, set), "distance along the path to the boundary [m]",
@@ -444,7 +520,7 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
   doc.heading(1, c.name);
   doc.paragraph(fmt::format("Config `{}`, tcva {} (commit `{}`); resolved config in `config.yaml`, provenance in "
                             "`provenance.yaml`.",
-                            lc.file, build::kVersion, build::kGitCommit));
+                            lc.file, build::kVersion, build::git_commit()));
   if (!c.experiment.about.empty()) doc.paragraph(c.experiment.about);
 
   // worlds: which served which purpose
@@ -520,6 +596,7 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
       if (!steps.empty()) doc.image("plots/" + event + "_accuracy_per_step.svg", "accuracy per horizon step at the best-validation epoch, mean ± σ over seeds");
       changed_table(doc, c, r, event);
       paired_table(doc, c, r, event);
+      comparison_table(doc, c, rf, results, event);
       std::vector<Panel> dist{boundary_panel(c, r, "validation", event)};
       if (has_test) dist.push_back(boundary_panel(c, r, "test", event));
       dist.erase(std::remove_if(dist.begin(), dist.end(), [](const Panel& p) { return p.series.empty(); }), dist.end());

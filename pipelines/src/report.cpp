@@ -175,6 +175,14 @@ PairedInterval paired_bootstrap(const std::vector<double>& d, std::uint64_t seed
   return out;
 }
 
+PairedInterval paired_by_seed(const std::map<std::uint64_t, double>& a, const std::map<std::uint64_t, double>& b,
+                              std::uint64_t seed) {
+  std::vector<double> d;
+  for (const auto& [s, x] : a)
+    if (const auto y = b.find(s); y != b.end() && !std::isnan(x) && !std::isnan(y->second)) d.push_back(x - y->second);
+  return paired_bootstrap(d, seed);
+}
+
 MeanSd mean_sd(const std::vector<double>& v) {
   MeanSd r;
   r.n = v.size();

@@ -52,11 +52,12 @@ void write_provenance(const LoadedConfig& lc, const fs::path& run) {
   // the resolved config, the code version and its uncommitted changes
   const std::string resolved = dump(lc.config);
   files::write_atomic((run / "config.yaml").string(), resolved);
-  // the commit the binary was configured at, and the source tree's now (they differ after an un-reconfigured pull)
+  // the commit the binary was built at, and the source tree's now (they differ when
+  // the binary predates the last commit or pull)
   const std::string source_commit = shell_output(std::string("git -C '") + build::kSourceDir + "' rev-parse --short=12 HEAD 2>/dev/null");
   files::write_atomic((run / "provenance.yaml").string(),
                       fmt::format("tcva_version: {}\nbuild_commit: {}\nsource_commit: {}\nconfig_file: {}\nconfig_digest: {}\n",
-                                  build::kVersion, build::kGitCommit, source_commit.empty() ? "unknown" : source_commit, lc.file,
+                                  build::kVersion, build::git_commit(), source_commit.empty() ? "unknown" : source_commit, lc.file,
                                   files::digest(resolved)));
   if (fs::exists(fs::path(build::kSourceDir) / ".git"))
     files::write_atomic((run / "git.diff").string(), shell_output(std::string("git -C '") + build::kSourceDir + "' diff HEAD 2>/dev/null") + "\n");
@@ -104,7 +105,7 @@ std::string read_input(const fs::path& p, const std::string& maker) {
 void add_world_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
   const TcvaConfig& c = ctx->config;
   g.add({"provenance", "worlds", {},
-         [ctx] { return files::digest(dump(ctx->config) + ctx->loaded.file + build::kVersion + build::kGitCommit); },
+         [ctx] { return files::digest(dump(ctx->config) + ctx->loaded.file + build::kVersion + build::git_commit()); },
          [ctx] { write_provenance(ctx->loaded, ctx->folder.dir); }});
   const FrictionSweep& sweep = c.experiment.friction_sweep;
   const bool friction = !sweep.values.empty() && !c.experiment.drive_worlds.empty();
@@ -283,6 +284,10 @@ void add_report_job(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
            const JobFolder folder(ctx->folder.dir);
            std::string stamps;
            for (const auto& d : deps) stamps += d + "=" + folder.stamp(d);
+           // a matched ablation's report reads its base run's results too
+           const std::string& base = ctx->config.experiment.compare_with;
+           const fs::path base_results = ctx->folder.dir.parent_path() / base / "results.json";
+           if (!base.empty() && fs::exists(base_results)) stamps += "compare_with=" + files::digest(files::read(base_results.string()));
            return files::digest(stamps + dump(ctx->config) + build::kVersion);
          },
          [ctx] {

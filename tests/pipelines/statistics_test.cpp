@@ -44,5 +44,16 @@ TEST(PairedBootstrap, IntervalsHoldTheMeanExcludeZeroOnlyForAConsistentDifferenc
   EXPECT_FALSE(one.excludes_zero());
 }
 
+// two runs' numbers pair on the seeds both have; an undefined value (NaN) drops its seed
+TEST(PairedBySeed, PairsTheSharedSeedsAndLeavesOutUndefinedOnes) {
+  const std::map<std::uint64_t, double> a{{1, 90.0}, {2, 92.0}, {3, 91.0}, {5, 95.0}};
+  const std::map<std::uint64_t, double> b{{2, 80.0}, {3, std::nan("")}, {4, 70.0}, {5, 85.0}, {1, 84.0}};
+  const PairedInterval p = paired_by_seed(a, b, 3);
+  EXPECT_EQ(p.n, 3u);  // seeds 1, 2 and 5; 3 is undefined in b, 4 is not in a
+  EXPECT_NEAR(p.mean, (6.0 + 12.0 + 10.0) / 3, 1e-12);
+  EXPECT_TRUE(p.excludes_zero());
+  EXPECT_EQ(paired_by_seed(a, {{7, 1.0}}, 3).n, 0u);
+}
+
 }  // namespace
 }  // namespace tcva::pipelines

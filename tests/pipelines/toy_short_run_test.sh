@@ -18,6 +18,14 @@ for stage in "${stages[@]}"; do
   grep -q "job $stage: done in" "$run.log" || fail "stage $stage did not run"
 done
 
+# provenance names the commit built, refreshed at build time (a run from a clean
+# checkout publishes with build_commit == source_commit)
+if git -C "$src" rev-parse HEAD > /dev/null 2>&1; then
+  head=$(git -C "$src" rev-parse --short=12 HEAD)
+  grep -qx "build_commit: $head" "$run/provenance.yaml" || fail "provenance.yaml's build_commit is not HEAD ($head): $(cat "$run/provenance.yaml")"
+  grep -qx "source_commit: $head" "$run/provenance.yaml" || fail "provenance.yaml's source_commit is not HEAD ($head)"
+fi
+
 # train.test_every 2: epoch 1 has no test pass (empty cells), epoch 2 (the last) has one; the report still draws the curve
 /usr/bin/python3 - "$run/models/trajectory_attention_seed1/metrics.csv" <<'PY' || fail "metrics.csv does not thin the per-epoch test pass"
 import csv, sys
@@ -75,4 +83,19 @@ set -e
 [ "$rc" -eq 2 ] || { cat "$copy.log"; fail "a report over an old inspect.json exited $rc, not 2"; }
 grep -q "data/train/inspect.json: not the inspect summary" "$copy.log" || { cat "$copy.log"; fail "the error does not name inspect.json"; }
 rm -rf "$copy"
+
+# a matched ablation's report (experiment.compare_with) sets its run beside the
+# base's results.json: the run's own models stand in for an ablation here
+cmp=$runs/toy_short_tiny_compare
+rm -rf "$cmp" && mkdir -p "$runs/compare_configs"
+cp -r "$run" "$cmp"
+printf 'include: %s\nname: toy_short_tiny_compare\nexperiment:\n  compare_with: toy_short_tiny\n' "$config" \
+  > "$runs/compare_configs/compare.yaml"
+"$tcva" report "$runs/compare_configs/compare.yaml" --runs "$runs" > "$cmp.log" 2>&1 || { cat "$cmp.log"; fail "the comparison report failed"; }
+grep -q '^### Matched comparison with toy_short_tiny$' "$cmp/report.md" || fail "report.md has no matched-comparison section"
+grep -qF '| trajectory attention (toy_short_tiny) − no-attention (this run) |' "$cmp/report.md" \
+  || fail "the matched comparison has no row of the base's method against a model of this run"
+grep -qF '| no-attention (this run) − no-attention (toy_short_tiny) |' "$cmp/report.md" \
+  || fail "the matched comparison has no row of a model against its own type in the base"
+rm -rf "$cmp" "$runs/compare_configs"
 echo ok

@@ -114,6 +114,7 @@ struct ExperimentConfig {
   std::vector<WorldGroup> world_groups;      // drive tables' rows pooling worlds (empty: a row per drive world)
   FrictionSweep friction_sweep;
   std::string models_from;  // another run's name: drive its trained models, collect and train nothing (re-drive ablations)
+  std::string compare_with;  // another run's name: the report sets this run's test accuracy beside its results.json, seed by seed
   template <class V>
   void visit(V& v) {
     v("models", models, "model types to train and compare (empty: no training)",
@@ -148,6 +149,8 @@ struct ExperimentConfig {
     v("friction_sweep", friction_sweep, "ablation: drive every world again with one class's friction at each value");
     v("models_from", models_from, "drive the trained models of this other run (runs/<models_from>/models/) and train "
       "none: an ablation that only re-drives (empty: this run trains its own)");
+    v("compare_with", compare_with, "a matched ablation's base run (runs/<compare_with>/results.json, on the same worlds): "
+      "the report gives the paired differences over the seeds both finished (empty: none)");
   }
 };
 

@@ -3,6 +3,7 @@
 // beside it) and a self-contained report.html (images embedded), so that the
 // two never say different things. Text may use `code` and **bold**.
 #include <string>
+#include <map>
 #include <vector>
 
 namespace tcva::pipelines {
@@ -63,5 +64,9 @@ struct PairedInterval {
   bool excludes_zero() const { return n >= 2 && (lo > 0 || hi < 0); }
 };
 PairedInterval paired_bootstrap(const std::vector<double>& differences, std::uint64_t seed, double level = 0.95, int resamples = 10000);
+// a - b over the seeds both have, NaN (undefined) on either side left out: two
+// runs' numbers by training seed, e.g. a matched ablation beside its base run
+PairedInterval paired_by_seed(const std::map<std::uint64_t, double>& a, const std::map<std::uint64_t, double>& b,
+                              std::uint64_t seed);
 
 }  // namespace tcva::pipelines

@@ -1,0 +1,10 @@
+# writes OUTPUT with the commit of SOURCE_DIR's HEAD (run at every build by the
+# tcva_git_commit target; configure_file leaves OUTPUT untouched when the
+# commit is unchanged, so a build without a new commit recompiles nothing)
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${SOURCE_DIR} OUTPUT_VARIABLE TCVA_GIT_COMMIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT TCVA_GIT_COMMIT)
+  set(TCVA_GIT_COMMIT unknown)
+endif()
+configure_file(${SOURCE_DIR}/pipelines/src/git_commit.cpp.in ${OUTPUT} @ONLY)
