@@ -562,6 +562,8 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
       doc.image("data/" + w.name + "/contact_sheet.png", "frames of " + w.name + ", spread evenly over the dataset");
   }
 
+  // headline.md: the headline tables and the wall time alone, for the README (scripts/readme_table.py pastes it)
+  ReportDocument headline;
   const Results r = c.experiment.models.empty() ? Results{} : gather(c, rf);
   nlohmann::json results = r.seeds.empty() ? nlohmann::json::object() : results_json(c, r);
   if (!r.seeds.empty()) {
@@ -582,6 +584,14 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
     for (const auto& event : r.events) {
       doc.heading(3, event + (paper && paper->event == event ? " — " + paper->caption : ""));
       accuracy_table(doc, c, r, event);
+      // a prediction experiment's headline is table I (a closed-loop one's is its drive table)
+      if (c.experiment.drive_worlds.empty()) {
+        headline.heading(3, event + (paper && paper->event == event ? " — " + paper->caption : ""));
+        accuracy_table(headline, c, r, event);
+        changed_table(headline, c, r, event);
+        paired_table(headline, c, r, event);
+        comparison_table(headline, c, rf, results, event);
+      }
       const bool has_test = !c.train.test_world.empty();
       std::vector<Panel> epochs{per_epoch_panel(c, r, rf, "validation", event)};
       if (has_test) epochs.push_back(per_epoch_panel(c, r, rf, "test", event));
@@ -667,11 +677,11 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
   doc.paragraph(time_note);
   doc.table({"stage", "seconds", "minutes"}, time_rows);
 
-  // headline.md: the closed-loop table and the wall time alone, for the README (scripts/readme_table.py pastes it)
-  if (results.contains("drive")) {
-    ReportDocument headline;
-    if (hill) hill_tables(headline, c, rf);
-    else drive_tables(headline, c, rf);
+  if (results.contains("drive") || (!r.seeds.empty() && c.experiment.drive_worlds.empty())) {
+    if (results.contains("drive")) {
+      if (hill) hill_tables(headline, c, rf);
+      else drive_tables(headline, c, rf);
+    }
     headline.paragraph(time_note);
     headline.table({"stage", "seconds", "minutes"}, time_rows);
     files::write_atomic((rf.dir / "headline.md").string(), headline.markdown());
