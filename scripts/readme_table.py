@@ -1,32 +1,83 @@
 #!/usr/bin/env python3
-"""Writes a committed experiment's headline table into README.md between its
-markers, from the experiment's results.json (so that the README's figures are
-the measured ones, never typed by hand).
-    scripts/readme_table.py toy_swap
-    scripts/readme_table.py offroad    (pastes the run's own headline.md, which tcva report writes)
-    scripts/readme_table.py ablations/lock_matters
+"""Writes a committed experiment's tables between their markers, from the experiment's committed results
+(results.json, headline.md, episodes.csv; so that no figure on a page is typed by hand): the full table into
+the experiment's page docs/results/<experiment>/README.md (the ablations' into docs/results/ablations/README.md),
+and a small headline table into the front page, README.md.
+    scripts/readme_table.py toy_swap      (a toy: the report's own headline.md when the run has one, else table I
+                                           from results.json; the front page's test row from results.json)
+    scripts/readme_table.py toy_short     (the same, once docs/results/toy_short/ is published)
+    scripts/readme_table.py offroad       (pastes the run's own headline.md, which tcva report writes)
+    scripts/readme_table.py icy_hill      (the same)
+    scripts/readme_table.py ablations/lock_matters   (also ablations/dirt_friction, ablations/ice_friction: headline.md)
     scripts/readme_table.py ablations/lock_cost   (the lock-usage cost: ablations/lock_cost/{low,high} beside icy_hill)
     scripts/readme_table.py ablations/recipe      (the retrained ablations: ablations/{no_history,open_differential,
                                                    no_expert_lock} beside icy_hill's trajectory attention)
+    scripts/readme_table.py headlines     (the front page's headline tables alone, of every published experiment)
+    scripts/readme_table.py all           (every published experiment's tables, then the front page's)
 """
 import csv
 import json
+import math
+import os
 import re
 import statistics
 import sys
 from pathlib import Path
 
 root = Path(__file__).resolve().parent.parent
-name = sys.argv[1] if len(sys.argv) > 1 else "toy_swap"
-def paste(lines):
-    readme = (root / "README.md").read_text()
+results_dir = root / "docs" / "results"
+front = root / "README.md"
+
+models = ["no_attention", "self_attention", "trajectory_attention"]
+labels = ["no-attention", "self-attention", "trajectory attention"]
+# table I's published cells (the paper's Table I)
+paper = {"validation": ["93.40 ± 0.91", "94.23 ± 1.00", "95.00 ± 0.46"], "test": ["46.16 ± 4.44", "58.06 ± 7.13", "87.69 ± 1.55"]}
+toys = ["toy_swap", "toy_short"]
+drives = ["offroad", "icy_hill"]
+ablations = ["ablations/lock_matters", "ablations/lock_cost", "ablations/dirt_friction", "ablations/ice_friction",
+             "ablations/recipe"]
+# the front page's headline tables, in its order
+headlines = toys + drives + ["ablations"]
+
+
+def page_of(name):
+    """the page that holds an experiment's full tables"""
+    if name.startswith("ablations/"):
+        return results_dir / "ablations" / "README.md"
+    return results_dir / name / "README.md"
+
+
+def paste(path, start, end, lines, create=None):
+    """replaces what stands between the markers start and end in path with lines"""
+    if not path.exists() and create is not None:
+        path.write_text(create)
+    text = path.read_text()
+    pattern = re.compile(re.escape(start) + ".*?" + re.escape(end), re.S)
+    if not pattern.search(text):
+        sys.exit(f"readme_table: {path.relative_to(root)} has no markers {start}")
+    path.write_text(pattern.sub(lambda _: start + "\n" + "\n".join(lines) + "\n" + end, text))
+    print(f"== {path.relative_to(root)}")
+    print("\n".join(lines))
+
+
+def paste_table(name, lines):
+    """an experiment's full table into its page"""
     start = f"<!-- {name} table: written by scripts/readme_table.py from docs/results/{name}/ -->"
     end = f"<!-- /{name} table -->"
-    pattern = re.compile(re.escape(start) + ".*?" + re.escape(end), re.S)
-    if not pattern.search(readme):
-        sys.exit(f"readme_table: README.md has no markers for {name}")
-    (root / "README.md").write_text(pattern.sub(lambda _: start + "\n" + "\n".join(lines) + "\n" + end, readme))
-    print("\n".join(lines))
+    stub = f"# {name}\n\nThe full report: [report.md](report.md).\n\n{start}\n{end}\n"
+    paste(page_of(name), start, end, lines, create=stub if name in toys else None)
+
+
+def paste_headline(name, lines):
+    """an experiment's headline table into the front page"""
+    paste(front, f"<!-- {name} headline: written by scripts/readme_table.py from docs/results/{name}/ -->",
+          f"<!-- /{name} headline -->", lines)
+
+
+def published(name):
+    if name.startswith("ablations"):
+        return (results_dir / "ablations").exists()
+    return (results_dir / name / "results.json").exists()
 
 
 # the icy hill's rows: the train hill, and the three test hills pooled
@@ -38,6 +89,10 @@ def sd(v):
     return statistics.stdev(v) if len(v) > 1 else 0.0
 
 
+def ms(v, digits=1):
+    return f"{statistics.mean(v):.{digits}f} ± {sd(v):.{digits}f}"
+
+
 def episode_rows(run, worlds, who):
     """the episodes.csv rows of one driver, over several drive worlds of a run"""
     rows = []
@@ -47,18 +102,20 @@ def episode_rows(run, worlds, who):
     return rows
 
 
+lock_cost_runs = [("0.01 (×0.1)", results_dir / "ablations/lock_cost/low"), ("0.1 (icy_hill)", results_dir / "icy_hill"),
+                  ("1.0 (×10)", results_dir / "ablations/lock_cost/high")]
+
+
 def lock_cost_table():
     """Route and lock use of the icy hill's planners (100 % data) under three lock-usage costs,
     pooled over the episodes of the train hill and of the three test hills."""
-    runs = [("0.01 (×0.1)", root / "docs/results/ablations/lock_cost/low"), ("0.1 (icy_hill)", root / "docs/results/icy_hill"),
-            ("1.0 (×10)", root / "docs/results/ablations/lock_cost/high")]
     lines = ["The lock planner's usage cost (`plan.lock_stage.rewards` lock_usage weight) varied; the same trained networks "
              "re-driven from the same starts (`experiment.models_from: icy_hill`); route and lock use per episode, mean ± σ "
              "(sample), lock use per class pooled over steps.", "",
              "| world | model | lock cost | route [%] | lock use | locked on dirt | locked on ice |", "|---|---|---:|---:|---:|---:|---:|"]
     for group, worlds in hill_groups:
         for model, label in zip(models, labels):
-            for cost, run in runs:
+            for cost, run in lock_cost_runs:
                 rows = episode_rows(run, worlds, f"{model}_seed1")
                 route = [float(r["route_percent"]) for r in rows]
                 use = [float(r["lock_usage"]) for r in rows]
@@ -74,20 +131,22 @@ def lock_cost_table():
     return lines
 
 
+recipe_runs = [("icy_hill (the recipe)", results_dir / "icy_hill"),
+               ("no history network", results_dir / "ablations/no_history"),
+               ("open differentials only", results_dir / "ablations/open_differential"),
+               ("steering data without the expert lock", results_dir / "ablations/no_expert_lock")]
+
+
 def recipe_table():
     """The trajectory-attention planner (100 % data) of the icy hill beside the same planner retrained without
     one ingredient of the paper's recipe: route, rate and lock use per episode pooled over the train hill and over
     the three test hills, and the terrain accuracy of fig. 9 on the test set."""
-    runs = [("icy_hill (the recipe)", root / "docs/results/icy_hill"),
-            ("no history network", root / "docs/results/ablations/no_history"),
-            ("open differentials only", root / "docs/results/ablations/open_differential"),
-            ("steering data without the expert lock", root / "docs/results/ablations/no_expert_lock")]
     lines = ["The trajectory-attention planner (100 % data) retrained without one ingredient of the recipe, driven from "
              "the same starts as the main run; per episode mean ± σ (sample), train hill and the three test hills pooled; "
              "terrain accuracy on the test set (fig. 9).", "",
              "| ablation | train route [%] | test route [%] | test rate to goal [m/s] | test lock use | test terrain acc. [%] |",
              "|---|---:|---:|---:|---:|---:|"]
-    for label, run in runs:
+    for label, run in recipe_runs:
         if not run.exists():
             lines.append(f"| {label} | not run | | | | |")
             continue
@@ -96,54 +155,144 @@ def recipe_table():
             rows = episode_rows(run, worlds, "trajectory_attention_seed1")
             cells[group] = {k: [float(r[k]) for r in rows] for k in ("route_percent", "rate_to_goal", "lock_usage")}
         acc = json.loads((run / "results.json").read_text())["models"]["trajectory_attention"]["test"]["terrain"]["accuracy"]
-        def ms(v, digits=1):
-            return f"{statistics.mean(v):.{digits}f} ± {sd(v):.{digits}f}"
         lines.append(f"| {label} | {ms(cells['train']['route_percent'])} | {ms(cells['test']['route_percent'])} | "
                      f"{ms(cells['test']['rate_to_goal'], 2)} | {ms(cells['test']['lock_usage'], 2)} | {100 * acc[0]:.1f} |")
     return lines
 
 
-models = ["no_attention", "self_attention", "trajectory_attention"]
-labels = ["no-attention", "self-attention", "trajectory attention"]
-if name == "ablations/lock_cost":
-    paste(lock_cost_table())
-    sys.exit(0)
-if name == "ablations/recipe":
-    paste(recipe_table())
-    sys.exit(0)
-headline = root / "docs" / "results" / name / "headline.md"
-if headline.exists():
-    # the report's own tables: nothing here restates a figure; its images are linked from the README's folder
-    lines = [("#" + l if l.startswith("### ") else l) for l in headline.read_text().rstrip("\n").splitlines()]
-    paste([l.replace("](plots/", f"](docs/results/{name}/plots/") for l in lines])
-    sys.exit(0)
-results = json.loads((root / "docs" / "results" / name / "results.json").read_text())
-timing = json.loads((root / "docs" / "results" / name / "timing.json").read_text())
-paper = {"validation": ["93.40 ± 0.91", "94.23 ± 1.00", "95.00 ± 0.46"], "test": ["46.16 ± 4.44", "58.06 ± 7.13", "87.69 ± 1.55"]}
+def headline_lines(name):
+    """the report's own headline.md, its images linked from the page that shows it"""
+    lines = [("#" + l if l.startswith("### ") else l) for l in (results_dir / name / "headline.md").read_text().rstrip("\n").splitlines()]
+    rel = os.path.relpath(results_dir / name, page_of(name).parent).replace(os.sep, "/")
+    return lines if rel == "." else [l.replace("](plots/", f"]({rel}/plots/") for l in lines]
 
 
 def cell(values):
+    """a toy's accuracy cell in %: mean ± σ over seeds (undefined seeds, null in results.json, left out)"""
+    values = [v for v in values if v is not None and not (isinstance(v, float) and math.isnan(v))]
+    if not values:
+        return "–"
     m = 100 * statistics.mean(values)
     return f"{m:.1f} ± {100 * statistics.stdev(values):.1f}" if len(values) > 1 else f"{m:.1f}"
 
 
-seeds = results["seeds"]
-lines = [f"Terrain accuracy (%), mean ± σ (sample) over {len(seeds)} seeds"
-         + (f" (**{len(seeds)} of the {len(results['seeds_configured'])} configured seeds**)" if len(seeds) < len(results["seeds_configured"]) else "")
-         + ", this machine's run beside the paper's:", "",
-         "| set | " + " | ".join(labels) + " | majority class | constant class (oracle) | scenery only |",
-         "|---|---:|---:|---:|---:|---:|---:|"]
-for s in ["train", "validation", "test"]:
-    ev = [results["models"][m][s]["terrain"] for m in models]
+def seeds_note(results):
+    seeds = results["seeds"]
+    return (f"{len(seeds)} seeds" + (f" (**{len(seeds)} of the {len(results['seeds_configured'])} configured seeds**)"
+                                     if len(seeds) < len(results["seeds_configured"]) else ""))
+
+
+def toy_table(name):
+    """table I from results.json, for a toy whose report wrote no headline.md"""
+    results = json.loads((results_dir / name / "results.json").read_text())
+    timing = json.loads((results_dir / name / "timing.json").read_text())
+    lines = [f"Terrain accuracy (%), mean ± σ (sample) over {seeds_note(results)}, this machine's run beside the paper's:", "",
+             "| set | " + " | ".join(labels) + " | majority class | constant class (oracle) | scenery only |",
+             "|---|---:|---:|---:|---:|---:|---:|"]
+    for s in ["train", "validation", "test"]:
+        ev = [results["models"][m][s]["terrain"] for m in models]
+        means = [statistics.mean(e["accuracy"]) for e in ev]
+        row = [f"**{cell(e['accuracy'])}**" if mu == max(means) else cell(e["accuracy"]) for e, mu in zip(ev, means)]
+        base = ev[0]
+        row += [cell(base["baseline_majority"]), cell(base["baseline_constant_class"]), cell(base["baseline_scenery_only"])]
+        lines.append(f"| {s} | " + " | ".join(row) + " |")
+        if s in paper:
+            lines.append(f"| {s}, paper | " + " | ".join(paper[s]) + " | | | |")
+    total = sum(timing.values())
+    lines += ["", f"Wall time on this 2-core machine: {total / 60:.0f} min of work in all (collect {timing.get('collect', 0):.0f} s, "
+              f"training and evaluation {sum(v for k, v in timing.items() if k.startswith(('train', 'evaluate'))) / 60:.0f} min; "
+              "per stage in the report). Measured while other jobs shared the cores at times, so a quiet machine is faster."]
+    return lines
+
+
+def toy_headline(name):
+    """the front page's row of a toy: the test world per model beside the constant-class oracle, and the paper's"""
+    results = json.loads((results_dir / name / "results.json").read_text())
+    ev = [results["models"][m]["test"]["terrain"] for m in models]
     means = [statistics.mean(e["accuracy"]) for e in ev]
     row = [f"**{cell(e['accuracy'])}**" if mu == max(means) else cell(e["accuracy"]) for e, mu in zip(ev, means)]
-    base = ev[0]
-    row += [cell(base["baseline_majority"]), cell(base["baseline_constant_class"]), cell(base["baseline_scenery_only"])]
-    lines.append(f"| {s} | " + " | ".join(row) + " |")
-    if s in paper:
-        lines.append(f"| {s}, paper | " + " | ".join(paper[s]) + " | | | |")
-total = sum(timing.values())
-lines += ["", f"Wall time on this 2-core machine: {total / 60:.0f} min of work in all (collect {timing.get('collect', 0):.0f} s, "
-          f"training and evaluation {sum(v for k, v in timing.items() if k.startswith(('train', 'evaluate'))) / 60:.0f} min; "
-          "per stage in the report). Measured while other jobs shared the cores at times, so a quiet machine is faster."]
-paste(lines)
+    lines = [f"Terrain accuracy (%) on the test world, mean ± σ (sample) over {seeds_note(results)}:", "",
+             "| test world | " + " | ".join(labels) + " | constant class (oracle) |", "|---|---:|---:|---:|---:|",
+             "| all steps | " + " | ".join(row) + f" | {cell(ev[0]['baseline_constant_class'])} |"]
+    if all("terrain_change" in e for e in ev):
+        changed = [cell(e["terrain_change"].get("changed_accuracy", [])) for e in ev]
+        lines.append("| changed steps | " + " | ".join(changed) + " | "
+                     + cell(ev[0]["terrain_change"].get("changed_baseline_constant_class", [])) + " |")
+    lines.append("| all steps, paper | " + " | ".join(paper["test"]) + " | |")
+    return lines
+
+
+def drive_headline(name):
+    """the front page's rows of a closed-loop experiment: the test rows of the first table of the report's headline.md"""
+    text = (results_dir / name / "headline.md").read_text().splitlines()
+    title = next(l[4:] for l in text if l.startswith("### "))
+    first = text.index("### " + title)
+    table = []
+    for l in text[first + 1:]:
+        if l.startswith("|"):
+            table.append(l)
+        elif table:
+            break
+    rows = [l for l in table[2:] if l.split("|")[1].strip().startswith("test")]
+    return [f"{title}, test world{'s' if name == 'icy_hill' else ''}:", ""] + table[:2] + rows
+
+
+def ablations_headline():
+    """the front page's rows of the icy hill's ablations: the trajectory-attention planner's route without one
+    ingredient of the recipe, and under the lock costs (the same cells as the ablations page's tables)"""
+    lines = ["The icy hill's trajectory-attention planner (100 % data), percent of the route, per episode mean ± σ "
+             "(sample), the train hill and the three test hills pooled:", "",
+             "| ablation | train route [%] | test route [%] |", "|---|---:|---:|"]
+    for label, run in recipe_runs:
+        if run.exists():
+            lines.append(f"| {label} | " + " | ".join(ms([float(r["route_percent"]) for r in
+                                                          episode_rows(run, worlds, "trajectory_attention_seed1")])
+                                                      for _, worlds in hill_groups) + " |")
+    for cost, run in lock_cost_runs:
+        if run.parent.name == "lock_cost" and run.exists():
+            lines.append(f"| lock cost {cost}, the same networks re-driven | " +
+                         " | ".join(ms([float(r["route_percent"]) for r in episode_rows(run, worlds, "trajectory_attention_seed1")])
+                                    for _, worlds in hill_groups) + " |")
+    return lines
+
+
+def experiment(name):
+    """an experiment's full table on its page"""
+    if name == "ablations/lock_cost":
+        paste_table(name, lock_cost_table())
+    elif name == "ablations/recipe":
+        paste_table(name, recipe_table())
+    elif (results_dir / name / "headline.md").exists():
+        # the report's own tables: nothing here restates a figure
+        paste_table(name, headline_lines(name))
+    else:
+        paste_table(name, toy_table(name))
+
+
+def headline(name):
+    """an experiment's headline table on the front page"""
+    if name in toys:
+        paste_headline(name, toy_headline(name))
+    elif name in drives:
+        paste_headline(name, drive_headline(name))
+    else:
+        paste_headline(name, ablations_headline())
+
+
+name = sys.argv[1] if len(sys.argv) > 1 else "toy_swap"
+if name in ("all", "headlines"):
+    for n in (toys + drives + ablations if name == "all" else []):
+        if published(n):
+            experiment(n)
+        else:
+            print(f"== {n}: docs/results/{n}/ is not published yet; skipped")
+    for n in headlines:
+        if published(n):
+            headline(n)
+        else:
+            print(f"== {n}: docs/results/{n}/ is not published yet; its front-page headline left as it is")
+    sys.exit(0)
+if not published(name):
+    sys.exit(f"readme_table: docs/results/{name}/ is not published yet")
+experiment(name)
+headline(name.split("/")[0] if name.startswith("ablations/") else name)

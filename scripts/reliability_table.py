@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The README's reliability table, from the fault suite's last results.json.
+"""The reliability tables of docs/reliability.md, from the fault suite's last results.json.
 
   scripts/reliability_table.py [RESULTS_DIR] [--readme]
 
@@ -12,7 +12,7 @@ One row per command and fault: the cases tried, how the command ended, how
 long it took to stop (median), whether every resumed result equalled the
 uninterrupted run's, and the temporaries (`.tmp` files and folders, never
 read as results) the fault left and those still there after the resume.
---readme also writes it into README.md between its reliability markers.
+--readme also writes it into docs/reliability.md between its reliability markers.
 """
 import json
 import re
@@ -82,12 +82,12 @@ def main():
     fuzz = [json.loads(p.read_text()) for p in sorted((root / "fuzz").glob("*.json"))]
     lines = (fuzz_table(fuzz) + [""] if fuzz else []) + table(json.loads((root / "faults.json").read_text()))
     if "--readme" in sys.argv:
-        readme = Path(__file__).resolve().parent.parent / "README.md"
+        readme = Path(__file__).resolve().parent.parent / "docs" / "reliability.md"
         start, end = "<!-- reliability table: written by scripts/reliability_table.py --readme -->", "<!-- /reliability table -->"
         text = readme.read_text()
         pattern = re.compile(re.escape(start) + ".*?" + re.escape(end), re.S)
         if not pattern.search(text):
-            sys.exit("reliability_table: README.md has no reliability markers")
+            sys.exit("reliability_table: docs/reliability.md has no reliability markers")
         readme.write_text(pattern.sub(lambda _: start + "\n" + "\n".join(lines) + "\n" + end, text))
     print("\n".join(lines))
 
