@@ -73,7 +73,7 @@ add_subdirectory(learn)
 add_subdirectory(plan)
 add_subdirectory(pipelines)
 
-# the README's link arrows, checked when configuring: what learn/ and plan/
+# the link arrows of docs/design.md, checked when configuring: what learn/ and plan/
 # link, directly or through other targets, holds no Bullet, GL or OpenCV
 function(tcva_link_closure item chain)
   string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" item "${item}")

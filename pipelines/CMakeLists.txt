@@ -1,25 +1,36 @@
+# the pipelines in rooms, each a library that links only the rooms below it:
+#   config/  the YAML config, the run-folder layout and the build's identity
+#   loop/    the closed loop: worlds, episodes, exploration, collection, drives, inspection
+#   report/  the report document, figures, overlays and every table of a run's report
+#   run/     the job graph of `tcva run`, its drive and tune jobs, and the commands behind `tcva`
+#   app/     the `tcva` command line
+# (a CMake check below keeps loop free of report and run, and report free of run)
 find_package(OpenSSL REQUIRED)
-# the git commit recorded in run folders and dataset attributes, refreshed at
-# every build (a commit without a re-configure still names itself)
-set(TCVA_GIT_COMMIT_CPP ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp)
-add_custom_target(tcva_git_commit
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${TCVA_GIT_COMMIT_CPP}
-          -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake
-  BYPRODUCTS ${TCVA_GIT_COMMIT_CPP}
-  COMMENT "recording the git commit built")
-tcva_library(pipelines
-  SOURCES src/config.cpp src/worlds.cpp src/episode.cpp src/csv.cpp src/exploration.cpp src/collect.cpp src/inspect.cpp src/overlays.cpp
-          src/stages.cpp src/drive.cpp
-          src/run.cpp src/run_jobs.cpp src/run_drive.cpp src/experiment_report.cpp src/drive_report.cpp src/hill_report.cpp src/report.cpp
-          ${TCVA_GIT_COMMIT_CPP}
-  PUBLIC tcva_worldgen tcva_physics tcva_render tcva_dataset tcva_learn tcva_plan nlohmann_json::nlohmann_json yaml-cpp
-  PRIVATE ${OpenCV_LIBS} spdlog::spdlog fmt::fmt OpenSSL::Crypto)
-target_include_directories(tcva_pipelines PRIVATE ${OpenCV_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}/src)
-add_dependencies(tcva_pipelines tcva_git_commit)
-target_compile_definitions(tcva_pipelines PRIVATE
-  TCVA_VERSION="${PROJECT_VERSION}" TCVA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_subdirectory(config)
+add_subdirectory(loop)
+add_subdirectory(report)
+add_subdirectory(run)
+
+# every room, for the tests and benchmarks that drive the pipelines
+add_library(tcva_pipelines INTERFACE)
+target_link_libraries(tcva_pipelines INTERFACE tcva_pipelines_config tcva_loop tcva_report tcva_run)
 
 add_executable(tcva app/main.cpp)
-target_link_libraries(tcva PRIVATE tcva_pipelines CLI11::CLI11 spdlog::spdlog fmt::fmt)
+target_link_libraries(tcva PRIVATE tcva_run CLI11::CLI11 spdlog::spdlog fmt::fmt)
 # the command sits at build/tcva
 set_target_properties(tcva PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# the rooms' layering: a room links no room above it
+function(tcva_room_check target)
+  get_target_property(deps ${target} LINK_LIBRARIES)
+  foreach(d ${deps})
+    foreach(above ${ARGN})
+      if(d STREQUAL above)
+        message(FATAL_ERROR "room check: ${target} links ${above}, a room above it")
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
+tcva_room_check(tcva_pipelines_config tcva_loop tcva_report tcva_run)
+tcva_room_check(tcva_loop tcva_report tcva_run)
+tcva_room_check(tcva_report tcva_run)

@@ -2,7 +2,7 @@
 # Issue 24's speed table in one run: tcva's training and planning beside the
 # PyTorch reference (bench/reference/reference.py, the same network in
 # Python), run alternately ROUNDS times so that both see the same machine,
-# then simulation on one core; prints the medians (and ranges) as the README's
+# then simulation on one core; prints the medians (and ranges) as docs/speed.md's
 # Speed table and writes every measurement to OUT/speed.json.
 #   scripts/bench_speed.sh [OUT] [ROUNDS]     (default /tmp/tcva_speed, 3)
 # Needs build/tcva and python3-torch (scripts/setup.sh --tests installs it).

@@ -18,7 +18,7 @@ import heapq
 import json
 import re
 
-# the phase of a job, from its ID (pipelines/src/run_jobs.h, kPhases)
+# the phase of a job, from its ID (pipelines/run/include/tcva/pipelines/run/jobs.h, kPhases)
 PHASES = ["worlds", "collect", "dataset", "train", "evaluate", "drive", "drive_merge", "tune", "tuned_drive",
           "tuned_drive_merge", "report"]
 

@@ -17,7 +17,7 @@ function(tcva_test name)
 endfunction()
 
 tcva_test(base_tests SANITIZE
-  SOURCES base/files_test.cpp base/error_test.cpp base/interrupt_test.cpp base/claim_test.cpp
+  SOURCES base/files_test.cpp base/error_test.cpp base/interrupt_test.cpp base/claim_test.cpp base/statistics_test.cpp
   LIBS tcva_base)
 
 tcva_test(physics_tests SANITIZE
@@ -38,7 +38,7 @@ tcva_test(worldgen_tests SANITIZE
 target_include_directories(worldgen_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 tcva_test(pipelines_tests
-  SOURCES pipelines/config_test.cpp pipelines/csv_test.cpp pipelines/episode_test.cpp pipelines/cli_test.cpp pipelines/statistics_test.cpp
+  SOURCES pipelines/config_test.cpp pipelines/csv_test.cpp pipelines/episode_test.cpp pipelines/cli_test.cpp
           pipelines/collect_test.cpp pipelines/drive_test.cpp
   LIBS tcva_pipelines)
 target_compile_definitions(pipelines_tests PRIVATE

@@ -9,7 +9,7 @@ command, and checks that the result equals an uninterrupted run's: the same
 shard hashes in every manifest, the same checkpoint weights at every epoch,
 the same episode and step rows (timing columns aside), the same tuning trace.
 Writes every case to results.json, which scripts/reliability_table.py turns
-into the README's table.
+into docs/reliability.md's table.
 
   fault_suite.py TCVA SOURCE_DIR WORK_DIR [--random N] [--seed S]
 """

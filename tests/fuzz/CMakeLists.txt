@@ -31,12 +31,12 @@ function(tcva_fuzzer name)
 endfunction()
 
 tcva_fuzzer(actions_csv
-  SOURCES ${CMAKE_SOURCE_DIR}/pipelines/src/csv.cpp
-  INCLUDES ${CMAKE_SOURCE_DIR}/pipelines/include ${CMAKE_SOURCE_DIR}/tests/fuzz
+  SOURCES ${CMAKE_SOURCE_DIR}/pipelines/loop/src/csv.cpp
+  INCLUDES ${CMAKE_SOURCE_DIR}/pipelines/loop/include ${CMAKE_SOURCE_DIR}/pipelines/config/include ${CMAKE_SOURCE_DIR}/tests/fuzz
   LIBS tcva_physics tcva_render tcva_dataset fmt::fmt)
 tcva_fuzzer(config
-  SOURCES ${CMAKE_SOURCE_DIR}/pipelines/src/config.cpp ${CMAKE_SOURCE_DIR}/plan/src/tuner.cpp
-  INCLUDES ${CMAKE_SOURCE_DIR}/pipelines/include ${CMAKE_SOURCE_DIR}/plan/include ${CMAKE_SOURCE_DIR}/learn/include
+  SOURCES ${CMAKE_SOURCE_DIR}/pipelines/config/src/config.cpp ${CMAKE_SOURCE_DIR}/plan/src/tuner.cpp
+  INCLUDES ${CMAKE_SOURCE_DIR}/pipelines/config/include ${CMAKE_SOURCE_DIR}/plan/include ${CMAKE_SOURCE_DIR}/learn/include
   LIBS tcva_physics tcva_render tcva_dataset NLopt::nlopt_cxx fmt::fmt)
 tcva_fuzzer(world_folder
   LIBS tcva_worldgen)

@@ -2,7 +2,7 @@
 #include <cstdint>
 
 #include "fuzz_util.h"
-#include "tcva/pipelines/csv.h"
+#include "tcva/pipelines/loop/csv.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto path = tcva::fuzz::scratch() / "actions.csv";

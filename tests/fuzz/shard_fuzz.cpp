@@ -5,7 +5,7 @@
 // against the manifest's size and SHA-256 as every open does).
 // With TCVA_FUZZ_UNCHECKED=1 a replaced shard is opened without the checksum
 // (the manifest then records the input's size): the bytes reach the HDF5
-// library's parser, which is not tcva's code and crashes on some (README)
+// library's parser, which is not tcva's code and crashes on some (docs/reliability.md)
 #include <cstdint>
 
 #include "fuzz_util.h"

@@ -23,9 +23,9 @@
 
 #include "tcva/dataset/dataset.h"
 #include "tcva/learn/model.h"
-#include "tcva/pipelines/collect.h"
 #include "tcva/pipelines/config.h"
-#include "tcva/pipelines/worlds.h"
+#include "tcva/pipelines/loop/collect.h"
+#include "tcva/pipelines/loop/worlds.h"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-#include "tcva/pipelines/collect.h"
+#include "tcva/pipelines/loop/collect.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -13,7 +13,7 @@
 
 #include "tcva/dataset/dataset.h"
 #include "tcva/pipelines/config.h"
-#include "tcva/pipelines/worlds.h"
+#include "tcva/pipelines/loop/worlds.h"
 #include "tcva/schema/errors.h"
 
 namespace fs = std::filesystem;

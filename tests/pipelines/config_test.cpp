@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "tcva/pipelines/worlds.h"
+#include "tcva/pipelines/loop/worlds.h"
 #include "tcva/schema/errors.h"
 #include "tcva/schema/yaml_archive.h"
 

@@ -1,4 +1,4 @@
-#include "tcva/pipelines/csv.h"
+#include "tcva/pipelines/loop/csv.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "tcva/pipelines/drive.h"
+#include "tcva/pipelines/loop/drive.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <fstream>
 
 #include "tcva/base/files.h"
-#include "tcva/pipelines/stages.h"
-#include "tcva/pipelines/worlds.h"
+#include "tcva/pipelines/loop/worlds.h"
+#include "tcva/pipelines/run/commands.h"
 #include "tcva/worldgen/world_io.h"
 
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "tcva/pipelines/episode.h"
+#include "tcva/pipelines/loop/episode.h"
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 #include <fstream>
 
 #include "tcva/pipelines/config.h"
-#include "tcva/pipelines/csv.h"
-#include "tcva/pipelines/stages.h"
-#include "tcva/pipelines/worlds.h"
+#include "tcva/pipelines/loop/csv.h"
+#include "tcva/pipelines/loop/worlds.h"
+#include "tcva/pipelines/run/commands.h"
 #include "tcva/worldgen/world_io.h"
 
 namespace fs = std::filesystem;

@@ -41,7 +41,7 @@ for f in plots/friction_sweep.svg drive/train/never_lock/paths.png drive/test_a/
   test -s "$run/$f" || fail "the run wrote no $f"
   grep -qF "($f)" "$md" || fail "report.md does not show $f"
 done
-# headline.md (the README's table): a run with a friction sweep shows the sweep; one without, table III
+# headline.md (the experiment page's table): a run with a friction sweep shows the sweep; one without, table III
 grep -q "^### Friction of 'ice' varied" "$run/headline.md" || fail "headline.md lacks the friction sweep"
 "$src/scripts/check_report.sh" "$run/report.html" || fail "report.html does not render"
 

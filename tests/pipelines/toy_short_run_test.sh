@@ -40,7 +40,7 @@ md=$run/report.md
 grep -q '^| set | no-attention | self-attention | trajectory attention | majority class | constant class (oracle) | scenery only |$' "$md" \
   || fail "report.md has no table I header naming the constant class an oracle"
 grep -q 'Accuracy on the \*\*changed steps\*\* only' "$md" || fail "report.md has no changed-step table"
-# headline.md, which the README pastes, carries table I and the changed-step table
+# headline.md, which the experiment page and the README paste, carries table I and the changed-step table
 grep -q '^| set | no-attention | self-attention | trajectory attention | majority class | constant class (oracle) | scenery only |$' "$run/headline.md" \
   || fail "headline.md has no table I"
 grep -q 'Accuracy on the \*\*changed steps\*\* only' "$run/headline.md" || fail "headline.md has no changed-step table"

@@ -1,0 +1,35 @@
+#pragma once
+// the statistics every table uses: mean ± sample standard deviation, and the
+// percentile bootstrap interval of paired differences (seeded, so replayable)
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace tcva {
+
+// "m ± s" of values, the sample standard deviation (n - 1; 0 for one value), scaled
+struct MeanSd {
+  double mean = 0, sd = 0;
+  std::size_t n = 0;
+};
+MeanSd mean_sd(const std::vector<double>& values);
+// "m ± s" with `digits` decimals, "m" alone for a single value
+std::string format_mean_sd(const MeanSd& m, int digits);
+
+// the mean of paired differences with its percentile bootstrap interval: the
+// pairs resampled with replacement `resamples` times from an Rng seeded with
+// `seed` (the same differences give the same interval); n < 2 has none (NaN)
+struct PairedInterval {
+  double mean = 0, lo = 0, hi = 0;
+  std::size_t n = 0;
+  bool excludes_zero() const { return n >= 2 && (lo > 0 || hi < 0); }
+};
+PairedInterval paired_bootstrap(const std::vector<double>& differences, std::uint64_t seed, double level = 0.95, int resamples = 10000);
+// a - b over the seeds both have, NaN (undefined) on either side left out: two
+// runs' numbers by training seed, e.g. a matched ablation beside its base run
+PairedInterval paired_by_seed(const std::map<std::uint64_t, double>& a, const std::map<std::uint64_t, double>& b,
+                              std::uint64_t seed);
+
+}  // namespace tcva

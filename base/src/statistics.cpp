@@ -1,0 +1,63 @@
+#include "tcva/base/statistics.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tcva/base/rng.h"
+
+namespace tcva {
+
+std::string format_mean_sd(const MeanSd& m, int digits) {
+  return m.n > 1 ? fmt::format("{:.{}f} ± {:.{}f}", m.mean, digits, m.sd, digits) : fmt::format("{:.{}f}", m.mean, digits);
+}
+
+PairedInterval paired_bootstrap(const std::vector<double>& d, std::uint64_t seed, double level, int resamples) {
+  PairedInterval out;
+  out.n = d.size();
+  if (d.empty()) return out;
+  for (double x : d) out.mean += x;
+  out.mean /= static_cast<double>(d.size());
+  if (d.size() < 2) {
+    out.lo = out.hi = std::nan("");
+    return out;
+  }
+  Rng rng(seed);
+  std::vector<double> means(static_cast<std::size_t>(resamples));
+  for (auto& m : means) {
+    double sum = 0;
+    for (std::size_t k = 0; k < d.size(); ++k) sum += d[rng.below(d.size())];
+    m = sum / static_cast<double>(d.size());
+  }
+  std::sort(means.begin(), means.end());
+  const double tail = (1 - level) / 2;
+  auto at = [&](double q) { return means[std::min(means.size() - 1, static_cast<std::size_t>(q * static_cast<double>(means.size())))]; };
+  out.lo = at(tail);
+  out.hi = at(1 - tail);
+  return out;
+}
+
+PairedInterval paired_by_seed(const std::map<std::uint64_t, double>& a, const std::map<std::uint64_t, double>& b,
+                              std::uint64_t seed) {
+  std::vector<double> d;
+  for (const auto& [s, x] : a)
+    if (const auto y = b.find(s); y != b.end() && !std::isnan(x) && !std::isnan(y->second)) d.push_back(x - y->second);
+  return paired_bootstrap(d, seed);
+}
+
+MeanSd mean_sd(const std::vector<double>& v) {
+  MeanSd r;
+  r.n = v.size();
+  if (v.empty()) return r;
+  for (double x : v) r.mean += x;
+  r.mean /= static_cast<double>(v.size());
+  if (v.size() > 1) {
+    double q = 0;
+    for (double x : v) q += (x - r.mean) * (x - r.mean);
+    r.sd = std::sqrt(q / static_cast<double>(v.size() - 1));
+  }
+  return r;
+}
+
+}  // namespace tcva

@@ -1,0 +1,19 @@
+#pragma once
+// the report's closed-loop section on worlds with a goal (private to
+// pipelines): table III (route and rate to goal per row of worlds and share of
+// the training data), the lock-matters check of the reference drivers, lock use
+// and slip per terrain class, the friction ablation, maps
+#include <nlohmann/json.hpp>
+
+#include "tcva/pipelines/report/document.h"
+#include "tcva/pipelines/run_folder.h"
+
+namespace tcva::pipelines {
+
+// the whole section; returns what it showed, for results.json (null: nothing driven yet)
+nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run);
+
+// table III alone (also the run's headline.md)
+void hill_tables(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run);
+
+}  // namespace tcva::pipelines

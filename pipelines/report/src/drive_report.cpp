@@ -1,0 +1,350 @@
+#include "tcva/pipelines/report/drive_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "tcva/base/files.h"
+#include "tcva/base/statistics.h"
+#include "tcva/pipelines/loop/csv.h"
+#include "tcva/pipelines/loop/drive.h"
+#include "tcva/pipelines/report/document.h"
+#include "tcva/pipelines/report/paper_figures.h"
+#include "tcva/pipelines/report/plot.h"
+
+namespace fs = std::filesystem;
+
+namespace tcva::pipelines {
+
+namespace {
+
+nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(files::read(p.string())); }
+
+// who drove, in the table's column order: the models of a seed, then the references
+struct Driver {
+  std::string who, label, type;  // type: the model type, or the reference policy
+  bool model = false;
+};
+
+std::vector<Driver> drivers(const TcvaConfig& c, std::uint64_t seed) {
+  std::vector<Driver> d;
+  for (const auto& t : c.experiment.models) d.push_back({driver_name(t, seed), model_label(t), t, true});
+  for (const auto& r : c.experiment.references) d.push_back({r, model_label(r), r, false});
+  return d;
+}
+
+std::string mean_pm(const nlohmann::json& stat, int digits = 1) {
+  return format_mean_sd({stat.at("mean").get<double>(), stat.at("std").get<double>(), stat.at("n").get<std::size_t>()}, digits);
+}
+
+std::string drive_key(const Driver& d, bool tuned) { return d.who + (tuned ? "_tuned" : ""); }
+
+// every finished drive stage's summary.json, read once: [world][who, or who_tuned]
+nlohmann::json read_summaries(const TcvaConfig& c, const RunFolder& rf, const std::vector<Driver>& who) {
+  nlohmann::json all;
+  for (const auto& world : c.experiment.drive_worlds)
+    for (bool tuned : {false, true})
+      for (const auto& d : who) {
+        if (tuned && !d.model) continue;  // references have nothing to tune
+        const fs::path f = rf.drive(world, d.who, tuned) / "summary.json";
+        if (fs::exists(f)) all[world][drive_key(d, tuned)] = read_json(f);
+      }
+  return all;
+}
+
+// the summary of one drive (null when it has not run)
+nlohmann::json summary(const nlohmann::json& all, const std::string& world, const Driver& d, bool tuned) {
+  const std::string key = drive_key(d, tuned);
+  return all.contains(world) && all[world].contains(key) ? all[world][key] : nlohmann::json();
+}
+
+// return per episode seed from a drive's episodes.csv (empty when it has not run)
+std::map<std::uint64_t, double> returns_by_seed(const fs::path& csv) {
+  std::map<std::uint64_t, double> out;
+  if (!fs::exists(csv)) return out;
+  const CsvTable t = read_csv_table(csv.string());
+  const int seed = t.column("seed"), ret = t.column("offroad_return");
+  if (seed < 0 || ret < 0) throw std::runtime_error(csv.string() + " has no seed or offroad_return column");
+  for (const auto& cells : t.rows) out[std::stoull(cells.at(seed))] = std::stod(cells.at(ret));
+  return out;
+}
+
+// the starts are shared, so policies compare episode by episode: a minus b per
+// start, "mean ± standard error" (σ/√n of the differences)
+std::string paired(const std::map<std::uint64_t, double>& a, const std::map<std::uint64_t, double>& b) {
+  std::vector<double> d;
+  for (const auto& [seed, v] : a)
+    if (b.count(seed)) d.push_back(v - b.at(seed));
+  if (d.size() < 2) return "–";
+  const MeanSd m = mean_sd(d);
+  return fmt::format("{:+.1f} ± {:.1f}", m.mean, m.sd / std::sqrt(static_cast<double>(d.size())));
+}
+
+}  // namespace
+
+void drive_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+  const auto& ex = c.experiment;
+  if (ex.drive_worlds.empty() || ex.drive_seeds.empty()) return;
+  const std::vector<Driver> who = drivers(c, ex.drive_seeds.front());
+  const nlohmann::json all = read_summaries(c, rf, who);
+  const PaperDriveTable* paper = ex.paper.empty() ? nullptr : paper_drive_table(ex.paper);
+  struct Metric {
+    const char* key;
+    const char* title;
+  };
+  for (const Metric m : {Metric{"offroad_return", "Episodic return (+3 smooth … +1 roughest per step driven before an ending event)"},
+                         Metric{"percent_completed", "Percent of the episode completed before an ending event (a collision, leaving the world, "
+                                                     "flipping or getting stuck)"}}) {
+    doc.heading(3, m.title);
+    std::vector<std::string> header{"world"};
+    for (const auto& d : who) header.push_back(d.label);
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& world : ex.drive_worlds)
+      for (bool tuned : {false, true}) {
+        std::vector<std::string> row{world + (tuned ? ", tuned CEM" : "")};
+        double best = -1e300;
+        bool any = false;
+        for (const auto& d : who) {
+          const nlohmann::json s = summary(all, world, d, tuned);
+          if (!s.is_null()) best = std::max(best, s.at(m.key).at("mean").get<double>());
+        }
+        for (const auto& d : who) {
+          const nlohmann::json s = summary(all, world, d, tuned);
+          if (s.is_null()) {
+            row.push_back(tuned && !d.model ? "" : "–");
+            continue;
+          }
+          any = true;
+          const std::string cell = mean_pm(s.at(m.key));
+          row.push_back(s.at(m.key).at("mean").get<double>() == best ? "**" + cell + "**" : cell);
+        }
+        if (any) rows.push_back(row);
+        if (!tuned && paper && paper->cells.count(m.key) && paper->cells.at(m.key).count(world)) {
+          std::vector<std::string> prow{world + ", paper (90 episodes)"};
+          for (const auto& d : who) prow.push_back(paper->cells.at(m.key).at(world).count(d.type) ? paper->cells.at(m.key).at(world).at(d.type) : "");
+          rows.push_back(prow);
+        }
+      }
+    doc.table(header, rows);
+  }
+
+  // paired by start: the differences the table's means hide in the spread between starts
+  doc.heading(3, "Paired differences in return (same starts)");
+  doc.paragraph("Episode by episode on the same starts, a minus b: mean ± standard error of the differences (σ/√n), default CEM. "
+                "A difference within about two standard errors of zero is not a measured difference.");
+  std::vector<std::pair<Driver, Driver>> pairs;
+  std::vector<Driver> models, references;
+  for (const auto& d : who) (d.model ? models : references).push_back(d);
+  for (std::size_t i = models.size(); i-- > 0;)
+    for (std::size_t j = 0; j < i; ++j) pairs.push_back({models[i], models[j]});
+  if (!references.empty())
+    for (const auto& m : models) pairs.push_back({m, references.front()});
+  std::vector<std::string> pair_header{"a − b"};
+  for (const auto& world : ex.drive_worlds) pair_header.push_back(world);
+  std::vector<std::vector<std::string>> pair_rows;
+  for (const auto& [a, b] : pairs) {
+    std::vector<std::string> row{a.label + " − " + b.label};
+    for (const auto& world : ex.drive_worlds)
+      row.push_back(paired(returns_by_seed(rf.drive(world, a.who) / "episodes.csv"), returns_by_seed(rf.drive(world, b.who) / "episodes.csv")));
+    pair_rows.push_back(row);
+  }
+  doc.table(pair_header, pair_rows);
+}
+
+nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+  const auto& ex = c.experiment;
+  if (ex.drive_worlds.empty() || ex.drive_seeds.empty()) return nullptr;
+  const std::uint64_t seed = ex.drive_seeds.front();
+  const std::vector<Driver> who = drivers(c, seed);
+  // everything that has been driven so far
+  const nlohmann::json all = read_summaries(c, rf, who);
+  if (all.is_null()) return nullptr;
+
+  const int episodes = static_cast<int>(episode_seeds(c.drive).size());
+  const PaperDriveTable* paper = ex.paper.empty() ? nullptr : paper_drive_table(ex.paper);
+  doc.heading(2, fmt::format("Closed loop{} ({} episodes of {:g} s per world)", paper ? " — table II" : "", episodes, c.drive.seconds));
+  // what the planner optimises, and whether tuning saw any of these episodes
+  std::string reward;
+  for (const auto& r : c.plan.rewards) reward += fmt::format("{}{}", reward.empty() ? "" : " + ", r.term == "offroad" ? "eq. 11" : r.term);
+  const std::vector<std::uint64_t> drive_seeds = episode_seeds(c.drive);
+  bool shared = false;
+  for (auto k : c.tune.seeds) shared = shared || std::find(drive_seeds.begin(), drive_seeds.end(), k) != drive_seeds.end();
+  doc.paragraph(fmt::format(
+      "Every policy drives the same {} episodes per world: start poses and all randomness come from the episode seed "
+      "alone, so each model and reference policy meets the same starts. Models of training seed {}. The planner is CEM "
+      "with N = {} rollouts and {} iterations over {} (eq. 11: the predicted turbulence class weighted by no-collision, a "
+      "collision counted as the worst class); *tuned* rows use the CEM parameters NLopt found on the `{}` world's "
+      "episodes ({}). The reference policies: *random exploration* is the collection's policy, *straight ahead* holds "
+      "the wheel straight at the same throttle. Mean ± σ over episodes (σ the sample standard deviation); best per row in bold.",
+      episodes, seed, c.plan.cem.samples, c.plan.cem.iterations, reward, c.tune.world,
+      shared ? "**some of them also drive here**" : "other episode seeds than these"));
+  drive_tables(doc, c, rf);
+
+  // how the episodes ended, and what the planner cost
+  doc.heading(3, "How the episodes ended; distance; planner time");
+  std::vector<std::vector<std::string>> end_rows;
+  for (const auto& world : ex.drive_worlds)
+    for (bool tuned : {false, true})
+      for (const auto& d : who) {
+        const nlohmann::json s = summary(all, world, d, tuned);
+        if (s.is_null()) continue;
+        std::string ends;
+        for (auto& [name, n] : s.at("ends").items()) ends += fmt::format("{}{} {}", ends.empty() ? "" : ", ", name, n.get<int>());
+        end_rows.push_back({world + (tuned ? ", tuned" : ""), d.label, ends, mean_pm(s.at("distance_driven"), 0),
+                            s.contains("plan_ms") ? mean_pm(s.at("plan_ms")) : ""});
+      }
+  doc.table({"world", "policy", "episodes ended by", "distance [m]", "planner ms per step"}, end_rows);
+
+  // top-down maps and first-person frame strips (the paper's fig. 7)
+  std::vector<DrivePictures> pictures;
+  for (const auto& d : who) pictures.push_back({d.who, d.label, d.model});
+  drive_pictures(doc, c, rf, pictures,
+                 "Top-down, every episode of a policy on one world (default CEM): the start (dot), the path, and a red cross "
+                 "where an event ended it. The class colours are the world preview's.");
+  return all;
+}
+
+void drive_pictures(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, const std::vector<DrivePictures>& who,
+                    const std::string& maps_text) {
+  const auto& ex = c.experiment;
+  doc.heading(3, "Maps of the episodes");
+  doc.paragraph(maps_text);
+  for (const auto& world : ex.drive_worlds)
+    for (const auto& d : who) {
+      const fs::path p = rf.drive(world, d.who) / "paths.png";
+      if (fs::exists(p)) doc.image(fs::relative(p, rf.dir).string(), fmt::format("{} on the {} world", d.label, world));
+    }
+  if (std::none_of(who.begin(), who.end(), [](const DrivePictures& d) { return d.model; })) return;  // strips are the models'
+  doc.heading(3, "Frame strips (fig. 7)");
+  doc.paragraph("The first episode of each model, a frame every " + std::to_string(c.drive.strip_every) +
+                " control steps: the camera image with the best planned rollouts projected into it (green: the chosen one; "
+                "yellow: the next best; trajectory attention's own predicted ground points when it has them) and, in red, "
+                "the chosen rollout's attention mask summed over the horizon (the attention models).");
+  for (const auto& world : ex.drive_worlds)
+    for (const auto& d : who) {
+      const fs::path p = rf.drive(world, d.who) / "frames_000.png";
+      if (d.model && fs::exists(p)) doc.image(fs::relative(p, rf.dir).string(), fmt::format("{} on the {} world", d.label, world));
+    }
+}
+
+nlohmann::json tune_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+  const auto& ex = c.experiment;
+  if (!ex.tune || ex.drive_seeds.empty()) return nullptr;
+  nlohmann::json out;
+  std::vector<Series> series;
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& type : ex.models) {
+    const std::string who = driver_name(type, ex.drive_seeds.front());
+    const fs::path dir = rf.tune(who);
+    if (!fs::exists(dir / "tune.json")) continue;
+    const nlohmann::json t = read_json(dir / "tune.json");
+    out[who] = t;
+    // trace.csv: evaluation, the parameters..., value, ms_per_plan, objective
+    const CsvTable trace = read_csv_table((dir / "trace.csv").string());
+    const int evaluation = trace.column("evaluation"), objective = trace.column("objective");
+    if (evaluation < 0 || objective < 0) throw std::runtime_error((dir / "trace.csv").string() + " has no evaluation or objective column");
+    Series s{model_label(type), {}, {}, {}, false}, best{model_label(type) + ", best so far", {}, {}, {}, true};
+    for (const auto& cells : trace.rows) {
+      const double x = std::stod(cells.at(evaluation)), y = std::stod(cells.at(objective));
+      s.x.push_back(x);
+      s.mean.push_back(y);
+      best.x.push_back(x);
+      best.mean.push_back(best.mean.empty() ? y : std::max(best.mean.back(), y));
+    }
+    series.push_back(s);
+    series.push_back(best);
+    std::string initial, chosen;
+    for (std::size_t k = 0; k < c.tune.parameters.size(); ++k) {
+      initial += fmt::format("{}{} {:.3g}", k ? ", " : "", c.tune.parameters[k].name, t["initial"]["parameters"][k].get<double>());
+      chosen += fmt::format("{}{} {:.3g}", k ? ", " : "", c.tune.parameters[k].name, t["best"]["parameters"][k].get<double>());
+    }
+    rows.push_back({model_label(type), initial, fmt::format("{:.1f}", t["initial"]["objective"].get<double>()), chosen,
+                    fmt::format("{:.1f}", t["best"]["objective"].get<double>()), std::to_string(t["evaluations"].get<int>())});
+  }
+  if (out.is_null()) return nullptr;
+  doc.heading(2, "Tuning CEM (NLopt)");
+  doc.paragraph(fmt::format(
+      "{} over {} on the `{}` world only: each evaluation drives the same {} episodes of {:g} s (seeds {}, common random "
+      "numbers) and scores them by their mean return (route percent on a world with a goal) less any planning-time "
+      "penalty (`tune.budget_ms`). The first evaluation is NLopt's starting point: the configured CEM for BOBYQA and "
+      "SBPLX when it lies inside the bounds, the centre of the box for DIRECT.",
+      c.tune.algorithm, [&] {
+        std::string s;
+        for (const auto& p : c.tune.parameters) s += fmt::format("{}{} ∈ [{:g}, {:g}]", s.empty() ? "" : ", ", p.name, p.lo, p.hi);
+        return s;
+      }(),
+      c.tune.world, c.tune.seeds.size(), c.tune.seconds, [&] {
+        std::string s;
+        for (auto k : c.tune.seeds) s += (s.empty() ? "" : ", ") + std::to_string(k);
+        return s;
+      }()));
+  doc.table({"model", "first evaluation", "its objective", "tuned", "tuned objective", "evaluations"}, rows);
+  fs::create_directories(rf.plots());
+  plot({Panel{"NLopt trace on the " + c.tune.world + " world", "evaluation", "objective (mean return of the tuning episodes)", series, 0, 0}},
+       (rf.plots() / "tune_trace").string());
+  doc.image("plots/tune_trace.svg", "tuning objective per evaluation (solid) and the best so far (dashed), per model");
+  return out;
+}
+
+nlohmann::json sweep_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+  const auto& ex = c.experiment;
+  if (ex.fractions.empty() || ex.models.empty()) return nullptr;
+  std::vector<double> fractions = ex.fractions;
+  if (std::find(fractions.begin(), fractions.end(), 1.0) == fractions.end()) fractions.push_back(1.0);
+  std::sort(fractions.begin(), fractions.end());
+  // event -> set -> type -> fraction -> accuracies over seeds
+  std::map<std::string, std::map<std::string, std::map<std::string, std::map<double, std::vector<double>>>>> acc;
+  for (const auto& type : ex.models)
+    for (double f : fractions)
+      for (auto seed : ex.fraction_seeds)
+        for (const char* set : {"validation", "test"}) {
+          const fs::path e = rf.model(type, seed, f) / set / "evaluation.json";
+          if (!fs::exists(e)) continue;
+          const nlohmann::json evaluation = read_json(e);
+          for (auto& [event, ej] : evaluation.at("events").items())
+            if (ej.contains("accuracy")) acc[event][set][type][f].push_back(100 * ej["accuracy"].get<double>());
+        }
+  if (acc.empty()) return nullptr;
+  nlohmann::json out;
+  doc.heading(2, ex.paper == "table_III" ? "Data efficiency (fig. 9)" : "Data efficiency (fig. 6)");
+  doc.paragraph(fmt::format(
+      "Every model retrained on a share of the training split (the same split per seed; the smaller sets are subsets "
+      "drawn with the seed), then scored on the validation split and the test world: accuracy averaged over the "
+      "horizon, mean ± σ over training seeds {}. 100 % is the main run's model.",
+      [&] {
+        std::string s;
+        for (auto k : ex.fraction_seeds) s += (s.empty() ? "" : ", ") + std::to_string(k);
+        return s;
+      }()));
+  fs::create_directories(rf.plots());
+  for (const auto& [event, sets] : acc) {
+    std::vector<Panel> panels;
+    for (const auto& [set, types] : sets) {
+      Panel p{fmt::format("{} ({})", event, set), "training set [% of the train split]", "accuracy [%]", {}, 0, 100};
+      for (const auto& type : ex.models) {
+        if (!types.count(type)) continue;
+        Series s{model_label(type), {}, {}, {}, false};
+        for (const auto& [f, v] : types.at(type)) {
+          const MeanSd m = mean_sd(v);
+          s.x.push_back(100 * f);
+          s.mean.push_back(m.mean);
+          s.sd.push_back(m.sd);
+          out[event][set][type][RunFolder::fraction_percent(f)] = v;
+        }
+        p.series.push_back(s);
+      }
+      panels.push_back(p);
+    }
+    // validation first, then test
+    std::sort(panels.begin(), panels.end(), [](const Panel& a, const Panel& b) { return a.title.find("validation") != std::string::npos && b.title.find("validation") == std::string::npos; });
+    plot(panels, (rf.plots() / (event + "_data_efficiency")).string());
+    doc.image("plots/" + event + "_data_efficiency.svg", event + " accuracy versus training-set size, mean ± σ over seeds (band)");
+  }
+  return out;
+}
+
+}  // namespace tcva::pipelines

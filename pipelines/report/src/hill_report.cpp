@@ -1,0 +1,359 @@
+// the report's closed-loop section for worlds with a goal (the icy hill):
+// table III, the lock-matters check, lock usage per terrain, the lock-rule and
+// friction ablations, maps. Episodes are pooled over the worlds of a row.
+#include "tcva/pipelines/report/hill_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "tcva/base/files.h"
+#include "tcva/base/statistics.h"
+#include "tcva/pipelines/loop/csv.h"
+#include "tcva/pipelines/loop/drive.h"
+#include "tcva/pipelines/loop/worlds.h"
+#include "tcva/pipelines/report/document.h"
+#include "tcva/pipelines/report/drive_report.h"
+#include "tcva/pipelines/report/paper_figures.h"
+#include "tcva/pipelines/report/plot.h"
+
+namespace fs = std::filesystem;
+
+namespace tcva::pipelines {
+
+namespace {
+
+// a row of the tables: a world group, at one share of the training data
+struct Row {
+  std::string name;
+  std::vector<std::string> worlds;
+};
+
+std::vector<Row> rows_of(const TcvaConfig& c) {
+  std::vector<Row> rows;
+  for (const auto& g : c.experiment.world_groups) rows.push_back({g.name, g.worlds});
+  if (rows.empty())
+    for (const auto& w : c.experiment.drive_worlds) rows.push_back({w, {w}});
+  return rows;
+}
+
+// who drives in the tables: a model (type at a share, with a lock rule) or a reference policy
+struct Driver {
+  std::string who, label, type;
+  double share = 1.0;
+  bool model = false;
+};
+
+// the friction a world's config gives a terrain class
+double configured_friction(const TcvaConfig& c, const std::string& world, const std::string& terrain) {
+  for (const auto& cls : generator_settings(c, world).classes)
+    if (cls.name == terrain) return cls.friction;
+  throw std::invalid_argument("world '" + world + "' has no terrain class '" + terrain + "'");
+}
+
+std::string share_label(double share) { return fmt::format("{:g} %", 100 * share); }
+
+std::vector<Driver> model_drivers(const TcvaConfig& c, double share, const std::string& lock) {
+  std::vector<Driver> d;
+  for (const auto& t : c.experiment.models)
+    d.push_back({driver_name(t, c.experiment.drive_seeds.front(), share, lock), model_label(t), t, share, true});
+  return d;
+}
+
+std::vector<Driver> reference_drivers(const TcvaConfig& c) {
+  std::vector<Driver> d;
+  for (const auto& r : c.experiment.references) d.push_back({r, model_label(r), r, 1.0, false});
+  return d;
+}
+
+// everyone who drives: the references, then the models per share and lock rule
+std::vector<Driver> all_drivers(const TcvaConfig& c) {
+  const auto& ex = c.experiment;
+  std::vector<Driver> everyone = reference_drivers(c);
+  std::vector<double> shares{1.0};
+  shares.insert(shares.end(), ex.drive_fractions.begin(), ex.drive_fractions.end());
+  for (double share : shares)
+    for (const auto& lock : ex.model_locks)
+      for (auto d : model_drivers(c, share, lock)) {
+        d.label += (share < 1.0 ? ", " + share_label(share) + " data" : "") + (lock == "policy" ? "" : ", lock " + lock);
+        everyone.push_back(d);
+      }
+  return everyone;
+}
+
+// every drive's episodes.csv, each read once however many cells it fills
+class Episodes {
+ public:
+  explicit Episodes(const RunFolder& rf) : rf_(rf) {}
+  // one column's values pooled over worlds (empty when none of them has run)
+  std::vector<double> pooled(const std::vector<std::string>& worlds, const std::string& who, const std::string& column) {
+    std::vector<double> v;
+    for (const auto& w : worlds) {
+      const CsvTable* t = table(rf_.drive(w, who) / "episodes.csv");
+      if (!t) continue;
+      const int k = t->column(column);
+      if (k < 0) throw std::runtime_error((rf_.drive(w, who) / "episodes.csv").string() + " has no " + column + " column");
+      for (const auto& cells : t->rows) {
+        const std::string& x = cells.at(static_cast<std::size_t>(k));
+        v.push_back(x.empty() ? 0.0 : std::stod(x));
+      }
+    }
+    return v;
+  }
+
+ private:
+  const CsvTable* table(const fs::path& csv) {
+    auto it = tables_.find(csv.string());
+    if (it == tables_.end())
+      it = tables_.emplace(csv.string(), fs::exists(csv) ? std::optional<CsvTable>(read_csv_table(csv.string())) : std::nullopt).first;
+    return it->second ? &*it->second : nullptr;
+  }
+  const RunFolder& rf_;
+  std::map<std::string, std::optional<CsvTable>> tables_;
+};
+
+std::string cell(const std::vector<double>& v, int digits) { return v.empty() ? "–" : format_mean_sd(mean_sd(v), digits); }
+
+// steps, locked steps and slip steps per terrain class, pooled over worlds from the drives' summaries
+struct TerrainUse {
+  long long steps = 0;
+  double locked = 0, slips = 0;
+};
+std::map<std::string, TerrainUse> terrain_use(const RunFolder& rf, const std::vector<std::string>& worlds, const std::string& who) {
+  std::map<std::string, TerrainUse> out;
+  for (const auto& w : worlds) {
+    const fs::path f = rf.drive(w, who) / "summary.json";
+    if (!fs::exists(f)) continue;
+    const nlohmann::json s = nlohmann::json::parse(files::read(f.string()));
+    if (!s.contains("by_terrain")) continue;
+    for (auto& [name, t] : s.at("by_terrain").items()) {
+      const long long n = t.at("steps").get<long long>();
+      out[name].steps += n;
+      out[name].locked += n * t.at("lock_usage").get<double>();
+      out[name].slips += n * t.at("slip_rate").get<double>();
+    }
+  }
+  return out;
+}
+
+// the lock: does it matter (the reference drivers), and what it does for everyone
+void lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes) {
+  const std::vector<Row> rows = rows_of(c);
+  const std::vector<Driver> everyone = all_drivers(c);
+  doc.heading(3, "The differential lock: route, use and slip");
+  doc.paragraph("The reference drivers steer towards the goal (steer = gain × bearing, `drive.goal_gain`) at the exploration's "
+                "throttle and lock never, always, or by the expert rule (lock while a driven axle slips and for "
+                "`collect.exploration.lock.expert_hold_steps` steps after). *Lock use* is the share of steps driven locked; "
+                "*slips per 100 m* counts slip steps over the distance driven.");
+  std::vector<std::vector<std::string>> lock_rows;
+  for (const auto& row : rows)
+    for (const auto& d : everyone) {
+      const std::vector<double> route = episodes.pooled(row.worlds, d.who, "route_percent");
+      if (route.empty()) continue;
+      lock_rows.push_back({row.name, d.label, cell(route, 1), cell(episodes.pooled(row.worlds, d.who, "rate_to_goal"), 2),
+                           cell(episodes.pooled(row.worlds, d.who, "lock_usage"), 2), cell(episodes.pooled(row.worlds, d.who, "slips_per_100m"), 0)});
+    }
+  doc.table({"world", "driver", "route [%]", "rate to goal [m/s]", "lock use", "slips per 100 m"}, lock_rows);
+
+}
+
+// the friction ablation: route versus mu, a curve per driver (into *out when given)
+void friction_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, Episodes& episodes, nlohmann::json* out) {
+  const auto& ex = c.experiment;
+  const std::vector<Row> rows = rows_of(c);
+  const std::vector<Driver> everyone = all_drivers(c);
+  const FrictionSweep& sweep = ex.friction_sweep;
+  if (!sweep.values.empty()) {
+    doc.heading(3, fmt::format("Friction of '{}' varied", sweep.terrain));
+    doc.paragraph(fmt::format("Every driver again in copies of the worlds that differ only in the friction of '{}' "
+                              "(worlds/<world>_{}<μ>/; the configured μ {:g} is the worlds themselves), with the models "
+                              "trained on the configured worlds: only driving is redone.",
+                              sweep.terrain, sweep.terrain, configured_friction(c, rows.front().worlds.front(), sweep.terrain)));
+    std::vector<Panel> panels;
+    std::vector<std::vector<std::string>> sweep_rows;
+    for (const auto& row : rows) {
+      Panel p{"route on " + row.name, "μ of " + sweep.terrain, "route [%]", {}, 0, 100};
+      for (const auto& d : everyone) {
+        std::map<double, std::vector<double>> by_mu;
+        // the worlds as configured, at their own mu (one value for the row: the first world's)
+        const double base_mu = configured_friction(c, row.worlds.front(), sweep.terrain);
+        if (std::vector<double> v = episodes.pooled(row.worlds, d.who, "route_percent"); !v.empty()) by_mu[base_mu] = v;
+        for (double mu : sweep.values) {
+          std::vector<std::string> worlds;
+          for (const auto& w : row.worlds) worlds.push_back(friction_world(w, sweep.terrain, mu));
+          std::vector<double> v = episodes.pooled(worlds, d.who, "route_percent");
+          if (!v.empty()) by_mu[mu] = v;
+        }
+        if (by_mu.empty()) continue;
+        Series s{d.label, {}, {}, {}, !d.model};
+        std::vector<std::string> cells{row.name, d.label};
+        for (const auto& [mu, v] : by_mu) {
+          s.x.push_back(mu);
+          s.mean.push_back(mean_sd(v).mean);
+          s.sd.push_back(mean_sd(v).sd / std::sqrt(static_cast<double>(v.size())));
+          if (out) (*out)[row.name][d.who]["friction_sweep"][fmt::format("{:g}", mu)] = mean_sd(v).mean;
+        }
+        for (const auto& [mu, v] : by_mu) cells.push_back(cell(v, 1));
+        sweep_rows.push_back(cells);
+        p.series.push_back(s);
+      }
+      if (!p.series.empty()) panels.push_back(p);
+    }
+    std::vector<std::string> header{"world", "driver"};
+    std::set<double> mus(sweep.values.begin(), sweep.values.end());
+    mus.insert(configured_friction(c, rows.front().worlds.front(), sweep.terrain));
+    for (double mu : mus) header.push_back(fmt::format("μ {:g}", mu));
+    doc.table(header, sweep_rows);
+    if (!panels.empty()) {
+      fs::create_directories(rf.plots());
+      plot(panels, (rf.plots() / "friction_sweep").string());
+      doc.image("plots/friction_sweep.svg", "route versus friction, mean ± standard error (band) per driver; references dashed");
+    }
+  }
+
+}
+
+// table III: route and rate to goal per row of worlds and share of the data, beside the paper's
+void table_iii(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes) {
+  const auto& ex = c.experiment;
+  const std::vector<Row> rows = rows_of(c);
+  std::vector<double> shares{1.0};
+  shares.insert(shares.end(), ex.drive_fractions.begin(), ex.drive_fractions.end());
+  const PaperDriveTable* paper = ex.paper.empty() ? nullptr : paper_drive_table(ex.paper);
+  struct Metric {
+    const char* key;
+    const char* title;
+    int digits;
+  };
+  for (const Metric m : {Metric{"route_percent", "Percent of the route to the goal completed", 1},
+                         Metric{"rate_to_goal", "Rate to goal (m/s): distance to the goal gained per second", 2}}) {
+    doc.heading(3, m.title);
+    std::vector<std::string> header{"world"};
+    for (const auto& t : ex.models) header.push_back(model_label(t));
+    std::vector<std::vector<std::string>> table;
+    for (double share : shares)
+      for (const auto& row : rows) {
+        const std::string name = fmt::format("{} ({} data)", row.name, share_label(share));
+        std::vector<std::string> cells{name};
+        std::vector<std::vector<double>> values;
+        double best = -1e300;
+        for (const auto& d : model_drivers(c, share, ex.model_locks.front())) {
+          values.push_back(episodes.pooled(row.worlds, d.who, m.key));
+          if (!values.back().empty()) best = std::max(best, mean_sd(values.back()).mean);
+        }
+        bool any = false;
+        for (const auto& v : values) {
+          any = any || !v.empty();
+          const std::string s = cell(v, m.digits);
+          cells.push_back(!v.empty() && mean_sd(v).mean == best ? "**" + s + "**" : s);
+        }
+        if (any) table.push_back(cells);
+        const std::string paper_row = fmt::format("{}, {:g}", row.name, 100 * share);
+        if (paper && paper->cells.count(m.key) && paper->cells.at(m.key).count(paper_row)) {
+          std::vector<std::string> prow{name + ", paper"};
+          for (const auto& t : ex.models)
+            prow.push_back(paper->cells.at(m.key).at(paper_row).count(t) ? paper->cells.at(m.key).at(paper_row).at(t) : "");
+          table.push_back(prow);
+        }
+      }
+    doc.table(header, table);
+  }
+}
+
+}  // namespace
+
+// what docs/results/ablations/README.md shows: an ablation's friction sweep (its configured column is
+// the worlds themselves), else table III, else the reference drivers' lock table
+void hill_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+  if (c.experiment.drive_worlds.empty()) return;
+  Episodes episodes(rf);
+  if (!c.experiment.friction_sweep.values.empty()) friction_table(doc, c, rf, episodes, nullptr);
+  else if (!c.experiment.models.empty()) table_iii(doc, c, episodes);
+  else lock_table(doc, c, episodes);
+}
+
+nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+  const auto& ex = c.experiment;
+  if (ex.drive_worlds.empty()) return nullptr;
+  Episodes episodes(rf);
+  const std::vector<Row> rows = rows_of(c);
+  const std::vector<Driver> everyone = all_drivers(c);
+  nlohmann::json out;
+  for (const auto& row : rows)
+    for (const auto& d : everyone)
+      for (const char* key : {"route_percent", "rate_to_goal", "lock_usage", "slips_per_100m"}) {
+        const std::vector<double> v = episodes.pooled(row.worlds, d.who, key);
+        if (!v.empty()) out[row.name][d.who][key] = {{"mean", mean_sd(v).mean}, {"std", mean_sd(v).sd}, {"n", v.size()}};
+      }
+  if (out.is_null()) return nullptr;
+
+  const int per_world = static_cast<int>(episode_seeds(c.drive).size());
+  const PaperDriveTable* paper = ex.paper.empty() ? nullptr : paper_drive_table(ex.paper);
+  doc.heading(2, fmt::format("Closed loop on the hill{} ({} episodes of {:g} s per world)", paper ? " — table III" : "", per_world,
+                             c.drive.seconds));
+  std::string row_text;
+  for (const auto& r : rows) {
+    std::string ws;
+    for (const auto& w : r.worlds) ws += (ws.empty() ? "" : ", ") + w;
+    row_text += fmt::format("{}*{}*: {}", row_text.empty() ? "" : "; ", r.name, ws);
+  }
+  doc.paragraph(fmt::format(
+      "Every policy drives the same {} episodes per world from starts on a ring around the hill's base, facing the top "
+      "(start poses and all randomness come from the episode seed alone). A row pools its worlds' episodes ({}). "
+      "*Route* is the share of the start's distance to the goal that was covered when the episode ended (100 % at the "
+      "goal); *rate to goal* that distance gained per second.{} Mean ± σ over episodes.",
+      per_world, row_text,
+      ex.models.empty() ? std::string()
+                        : fmt::format(" The planner: CEM with N = {} and {} iterations over the steering network's reward "
+                                      "(eq. 12), lock {}; best model per row in bold.",
+                                      c.plan.cem.samples, c.plan.cem.iterations,
+                                      c.plan.lock == "two_stage" ? "planned by the lock network over H = 2 given the planned steering (two-stage)"
+                                                                 : "'" + c.plan.lock + "'")));
+  if (!ex.models.empty()) table_iii(doc, c, episodes);
+  lock_table(doc, c, episodes);
+  doc.heading(3, "Lock use and slip per terrain class (pooled steps)");
+  std::vector<std::vector<std::string>> terrain_rows;
+  for (const auto& row : rows)
+    for (const auto& d : everyone) {
+      const auto use = terrain_use(rf, row.worlds, d.who);
+      if (use.empty()) continue;
+      std::string locked, slipped;
+      for (const auto& [name, u] : use) {
+        if (u.steps == 0) continue;
+        locked += fmt::format("{}{} {:.2f}", locked.empty() ? "" : ", ", name, u.locked / u.steps);
+        slipped += fmt::format("{}{} {:.2f}", slipped.empty() ? "" : ", ", name, u.slips / u.steps);
+        out[row.name][d.who]["by_terrain"][name] = {{"steps", u.steps}, {"lock_usage", u.locked / u.steps}, {"slip_rate", u.slips / u.steps}};
+      }
+      terrain_rows.push_back({row.name, d.label, locked, slipped});
+    }
+  doc.table({"world", "driver", "share of steps locked, per class under the chassis", "share of steps slipping"}, terrain_rows);
+  friction_table(doc, c, rf, episodes, &out);
+
+  // how the episodes ended
+  doc.heading(3, "How the episodes ended");
+  std::vector<std::vector<std::string>> end_rows;
+  for (const auto& world : drive_world_names(c))
+    for (const auto& d : everyone) {
+      const fs::path f = rf.drive(world, d.who) / "summary.json";
+      if (!fs::exists(f)) continue;
+      const nlohmann::json s = nlohmann::json::parse(files::read(f.string()));
+      std::string ends;
+      for (auto& [name, n] : s.at("ends").items()) ends += fmt::format("{}{} {}", ends.empty() ? "" : ", ", name, n.get<int>());
+      end_rows.push_back({world, d.label, ends, s.contains("plan_ms") ? fmt::format("{:.1f}", s["plan_ms"]["mean"].get<double>()) : ""});
+    }
+  doc.table({"world", "driver", "episodes ended by", "planner ms per step"}, end_rows);
+
+  std::vector<DrivePictures> pictures;
+  for (const auto& d : everyone) pictures.push_back({d.who, d.label, d.model});
+  drive_pictures(doc, c, rf, pictures,
+                 "Top-down, every episode of a driver on one world: the start (dot), the path coloured by the lock (orange "
+                 "where locked), and a red cross where an event ended it.");
+  return out;
+}
+
+}  // namespace tcva::pipelines

@@ -1,0 +1,59 @@
+#include "tcva/base/statistics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace tcva {
+namespace {
+
+// the paired bootstrap: the mean of the differences, an interval that holds it
+// and narrows with more pairs, excludes 0 for a consistent gain and not for
+// noise around 0, and is the same for the same seed
+TEST(PairedBootstrap, IntervalsHoldTheMeanExcludeZeroOnlyForAConsistentDifferenceAndReplay) {
+  const std::vector<double> gain{4.1, 5.3, 3.8, 6.0, 4.7, 5.5};
+  const PairedInterval g = paired_bootstrap(gain, 7);
+  EXPECT_NEAR(g.mean, 29.4 / 6, 1e-12);
+  EXPECT_LT(g.lo, g.mean);
+  EXPECT_GT(g.hi, g.mean);
+  EXPECT_GE(g.lo, 3.8);  // a resampled mean never leaves the values' range
+  EXPECT_LE(g.hi, 6.0);
+  EXPECT_TRUE(g.excludes_zero());
+
+  const std::vector<double> noise{2.0, -1.5, 0.5, -2.5, 1.0, 0.2};
+  const PairedInterval n = paired_bootstrap(noise, 7);
+  EXPECT_LT(n.lo, 0);
+  EXPECT_GT(n.hi, 0);
+  EXPECT_FALSE(n.excludes_zero());
+
+  const PairedInterval again = paired_bootstrap(gain, 7);
+  EXPECT_EQ(again.lo, g.lo);
+  EXPECT_EQ(again.hi, g.hi);
+
+  // a 90 % interval sits inside the 95 % one
+  const PairedInterval narrow = paired_bootstrap(gain, 7, 0.90);
+  EXPECT_GE(narrow.lo, g.lo);
+  EXPECT_LE(narrow.hi, g.hi);
+
+  // one pair has a mean and no interval
+  const PairedInterval one = paired_bootstrap({3.0}, 7);
+  EXPECT_EQ(one.n, 1u);
+  EXPECT_EQ(one.mean, 3.0);
+  EXPECT_TRUE(std::isnan(one.lo));
+  EXPECT_FALSE(one.excludes_zero());
+}
+
+// two runs' numbers pair on the seeds both have; an undefined value (NaN) drops its seed
+TEST(PairedBySeed, PairsTheSharedSeedsAndLeavesOutUndefinedOnes) {
+  const std::map<std::uint64_t, double> a{{1, 90.0}, {2, 92.0}, {3, 91.0}, {5, 95.0}};
+  const std::map<std::uint64_t, double> b{{2, 80.0}, {3, std::nan("")}, {4, 70.0}, {5, 85.0}, {1, 84.0}};
+  const PairedInterval p = paired_by_seed(a, b, 3);
+  EXPECT_EQ(p.n, 3u);  // seeds 1, 2 and 5; 3 is undefined in b, 4 is not in a
+  EXPECT_NEAR(p.mean, (6.0 + 12.0 + 10.0) / 3, 1e-12);
+  EXPECT_TRUE(p.excludes_zero());
+  EXPECT_EQ(paired_by_seed(a, {{7, 1.0}}, 3).n, 0u);
+}
+
+}  // namespace
+}  // namespace tcva
