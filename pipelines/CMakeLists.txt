@@ -3,7 +3,7 @@
 #   loop/    the closed loop: worlds, episodes, exploration, collection, drives, inspection
 #   report/  the report document, figures, overlays and every table of a run's report
 #   run/     the job graph of `tcva run`, its drive and tune jobs, and the commands behind `tcva`
-#   app/     the `tcva` command line
+#   app/     the `tcva` command line: main.cpp parses, <name>_command.cpp does each subcommand
 # (a CMake check below keeps loop free of report and run, and report free of run)
 find_package(OpenSSL REQUIRED)
 add_subdirectory(config)
@@ -15,7 +15,8 @@ add_subdirectory(run)
 add_library(tcva_pipelines INTERFACE)
 target_link_libraries(tcva_pipelines INTERFACE tcva_pipelines_config tcva_loop tcva_report tcva_run)
 
-add_executable(tcva app/main.cpp)
+add_executable(tcva app/main.cpp app/config_command.cpp app/worldgen_command.cpp app/collect_command.cpp
+  app/train_command.cpp app/drive_command.cpp app/run_command.cpp app/bench_command.cpp)
 target_link_libraries(tcva PRIVATE tcva_run CLI11::CLI11 spdlog::spdlog fmt::fmt)
 # the command sits at build/tcva
 set_target_properties(tcva PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -36,4 +36,21 @@ if "$tcva" drive "$src/configs/quickstart.yaml" --runs "$runs" --checkpoint "$ck
   echo "samples=0 was accepted"; exit 1
 fi
 grep -q "plan.cem.samples" "$out.err" || { cat "$out.err"; exit 1; }
+
+# default paths are the run folder's, as tcva run writes them: drive/<world>/<who>/,
+# tune/<who>/ and models/<type>_seed<s>/ (a drive reference and a one-epoch training)
+run=$runs/quickstart
+rm -rf "$run/drive/test/straight" "$run/models/no_attention_seed3"
+"$tcva" drive "$src/configs/quickstart.yaml" --runs "$runs" --policy straight --episodes 1 --seconds 1 > /dev/null
+test -s "$run/drive/test/straight/summary.json" || { echo "tcva drive --policy straight wrote nothing in drive/test/straight/"; exit 1; }
+# (the checkpoint copied under another seed, so that the run's own drive stays as it was)
+mkdir -p "$out/models/trajectory_attention_seed9" && cp -r "$ckpt" "$out/models/trajectory_attention_seed9/best"
+"$tcva" drive "$src/configs/quickstart.yaml" --runs "$runs" --checkpoint "$out/models/trajectory_attention_seed9/best" \
+  --episodes 1 --seconds 1 --set plan.cem.samples=64 > "$out.default.log" 2>&1
+grep -q "drive: 1 episodes -> $run/drive/test/trajectory_attention_seed9" "$out.default.log" \
+  || { cat "$out.default.log"; echo "a planner drive's default folder is not drive/<world>/<type>_seed<s>"; exit 1; }
+"$tcva" train "$src/configs/quickstart.yaml" --runs "$runs" --model no_attention --seed 3 --set train.epochs=1 > "$out.train.log" 2>&1 \
+  || { cat "$out.train.log"; exit 1; }
+test -d "$run/models/no_attention_seed3/best" || { cat "$out.train.log"; echo "tcva train's default folder is not models/<type>_seed<s>"; exit 1; }
+rm -rf "$run/drive/test/straight" "$run/drive/test/trajectory_attention_seed9" "$run/models/no_attention_seed3"
 echo ok
