@@ -4,13 +4,18 @@
 # per-epoch metrics, results.json, timing and provenance, with every PNG
 # quantised to a palette (pngquant: a third of the bytes). Never datasets,
 # shards, checkpoints or report.html (its images are the PNGs, embedded again;
-# `tcva report` rebuilds it). Ends with the results budget check.
-#   scripts/publish_results.sh runs/toy_swap docs/results/toy_swap
+# `tcva report` rebuilds it). A figure another committed folder already has
+# is linked there instead of copied again (scripts/lean_results.py dedup);
+# --thin keeps only the figures in plots/ (an ablation whose page shows its
+# tables and sweeps). Ends with the results budget check.
+#   scripts/publish_results.sh runs/toy_swap docs/results/toy_swap [--thin]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 command -v pngquant > /dev/null || { echo "publish_results: no pngquant (Debian package pngquant; scripts/setup.sh --tests installs it)"; exit 2; }
 run=${1:?usage: publish_results.sh RUN_DIR DEST}
-dest=${2:?usage: publish_results.sh RUN_DIR DEST}
+dest=${2:?usage: publish_results.sh RUN_DIR DEST [--thin]}
+thin=${3:-}
+[ -z "$thin" ] || [ "$thin" = --thin ] || { echo "publish_results: unknown option $thin (only --thin)"; exit 2; }
 [ -s "$run/report.md" ] || { echo "publish_results: $run has no report.md (tcva run or tcva report first)"; exit 2; }
 mkdir -p "$dest"
 dest=$(cd "$dest" && pwd)
@@ -40,5 +45,7 @@ grep '\.png$' "$copied" | while read -r png; do
   pngquant --quality=60-90 --speed 3 --strip -f --ext .png "$png" || rc=$?
   case "$rc" in 0|98|99) ;; *) echo "publish_results: pngquant failed on $png ($rc)"; exit 1 ;; esac
 done
+[ -z "$thin" ] || /usr/bin/python3 "$here/lean_results.py" thin "$dest"
+/usr/bin/python3 "$here/lean_results.py" dedup "$here/../docs/results"
 echo "publish_results: $(find "$dest" -type f | wc -l) files, $(du -sh "$dest" | cut -f1) in $dest"
 "$here/check_results_budget.sh"

@@ -77,6 +77,9 @@ set_tests_properties(toy_short_run PROPERTIES TIMEOUT 900)
 # docs/results/ stays within docs/results/budget.txt, and the check refuses what it should
 add_test(NAME results_budget COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/results/budget_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(results_budget PROPERTIES TIMEOUT 60)
+# scripts/lean_results.py removes duplicate and thinned figures without leaving a broken link
+add_test(NAME results_lean COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/results/lean_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(results_lean PROPERTIES TIMEOUT 60)
 add_test(NAME icy_hill_run
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/icy_hill_run_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs)
 set_tests_properties(icy_hill_run PROPERTIES TIMEOUT 1200)

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# scripts/lean_results.py: dedup removes a figure another folder already has
+# and points every link at the copy that stays (main runs before ablations);
+# thin removes what is outside plots/ and names it in the report instead of
+# leaving a broken link; both run twice without changing anything more.
+set -euo pipefail
+src=$1
+lean="/usr/bin/python3 $src/scripts/lean_results.py"
+fail() { echo "lean_test: $*"; exit 1; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+r=$tmp/results
+mkdir -p "$r/hill/worlds/train" "$r/ablations/cost/worlds/train" "$r/ablations/cost/plots" "$r/ablations/cost/drive/a"
+printf 'same picture' > "$r/hill/worlds/train/preview.png"
+cp "$r/hill/worlds/train/preview.png" "$r/ablations/cost/worlds/train/preview.png"
+printf 'a map' > "$r/ablations/cost/drive/a/paths.png"
+printf '<svg/>' > "$r/ablations/cost/plots/sweep.svg"
+cat > "$r/ablations/cost/report.md" <<'MD'
+![the world](worlds/train/preview.png)
+![a map](drive/a/paths.png)
+![the sweep](plots/sweep.svg)
+[a page](https://example.org/x.png)
+MD
+
+$lean dedup "$r" > "$tmp/out" || { cat "$tmp/out"; fail "dedup failed"; }
+test -e "$r/hill/worlds/train/preview.png" || fail "dedup removed the main run's copy"
+test ! -e "$r/ablations/cost/worlds/train/preview.png" || fail "dedup kept the ablation's duplicate"
+grep -qF '![the world](../../hill/worlds/train/preview.png)' "$r/ablations/cost/report.md" \
+  || { cat "$r/ablations/cost/report.md"; fail "the link does not point at the copy that stays"; }
+
+$lean thin "$r/ablations/cost" > "$tmp/out" || { cat "$tmp/out"; fail "thin failed"; }
+test ! -e "$r/ablations/cost/drive/a/paths.png" || fail "thin kept a map outside plots/"
+test -e "$r/ablations/cost/plots/sweep.svg" || fail "thin removed a figure in plots/"
+grep -qF '*(figure `drive/a/paths.png` not committed' "$r/ablations/cost/report.md" \
+  || { cat "$r/ablations/cost/report.md"; fail "the report does not name the figure left out"; }
+grep -qF '![the sweep](plots/sweep.svg)' "$r/ablations/cost/report.md" || fail "thin touched a kept figure's link"
+grep -qF '[a page](https://example.org/x.png)' "$r/ablations/cost/report.md" || fail "thin touched a web link"
+
+# idempotent
+cp "$r/ablations/cost/report.md" "$tmp/before.md"
+$lean dedup "$r" > /dev/null && $lean thin "$r/ablations/cost" > /dev/null
+cmp -s "$tmp/before.md" "$r/ablations/cost/report.md" || fail "a second pass changed the report"
+# bad input exits non-zero naming the problem
+if $lean thin "$tmp/nowhere" > "$tmp/out" 2>&1; then fail "thin of a missing folder succeeded"; fi
+grep -q "existing results folder" "$tmp/out" || { cat "$tmp/out"; fail "the error does not say what is wrong"; }
+echo ok
