@@ -12,13 +12,14 @@
 
 #include "h5_util.h"
 #include "shard_layout.h"
+#include "tcva/base/error.h"
 #include "tcva/dataset/shard.h"
 
 namespace tcva::dataset {
 
 std::string sha256_file(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("cannot read " + path);
+  if (!f) throw Error("cannot read " + path);
   EVP_MD_CTX* ctx = EVP_MD_CTX_new();
   EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr);
   std::vector<char> buf(1 << 20);
@@ -88,11 +89,11 @@ ShardWriter::~ShardWriter() {
 void ShardWriter::add(const Episode& e) {
   const hsize_t T = static_cast<hsize_t>(e.steps());
   const hsize_t H = static_cast<hsize_t>(e.height), W = static_cast<hsize_t>(e.width);
-  if (T == 0) throw std::invalid_argument("an episode needs at least one step");
+  if (T == 0) throw Error("an episode needs at least one step");
   // every array checked before anything is written
   auto check = [&](const char* name, std::size_t size, hsize_t per_step) {
     if (size != T * per_step)
-      throw std::invalid_argument("episode array '" + std::string(name) + "' has " + std::to_string(size) + " values for " +
+      throw Error("episode array '" + std::string(name) + "' has " + std::to_string(size) + " values for " +
                                   std::to_string(T) + " steps, expected " + std::to_string(T * per_step));
   };
   check("image", e.image.size(), H * W * 3);

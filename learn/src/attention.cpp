@@ -1,3 +1,4 @@
+#include "tcva/base/error.h"
 #include "tcva/learn/attention.h"
 
 #include <cmath>
@@ -9,13 +10,13 @@ namespace tcva::learn {
 CameraGeometry CameraGeometry::from(const std::vector<double>& K, const std::vector<double>& T, int image_h, int image_w,
                                     const ModelConfig& m) {
   if (m.feature_stride != 4 && m.feature_stride != 8)
-    throw std::invalid_argument("model.feature_stride is " + std::to_string(m.feature_stride) + "; the encoder has feature maps at 4 and 8");
+    throw Error("model.feature_stride is " + std::to_string(m.feature_stride) + "; the encoder has feature maps at 4 and 8");
   return from(K, T, image_h, image_w, m.feature_stride, m.ground_z, m.cells_at_receptive_fields);
 }
 
 CameraGeometry CameraGeometry::from(const std::vector<double>& K, const std::vector<double>& T, int image_h, int image_w,
                                     int stride, double ground_z, bool centred) {
-  if (K.size() != 9 || T.size() != 16) throw std::invalid_argument("camera_K must have 9 values and camera_T_robot_camera 16");
+  if (K.size() != 9 || T.size() != 16) throw Error("camera_K must have 9 values and camera_T_robot_camera 16");
   CameraGeometry g;
   g.centred = centred;
   auto opts = torch::TensorOptions().dtype(torch::kFloat64);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "tcva/base/error.h"
 #include "tcva/learn/lstm_kernel.h"
 
 namespace tcva::learn {
@@ -56,7 +57,7 @@ RolloutEngine::RolloutEngine(TcvaModel model) : model_(std::move(model)) {
 void RolloutEngine::encode(const torch::Tensor& image, const History& history) {
   torch::NoGradGuard no_grad;
   TcvaModelImpl& m = *model_;
-  if (image.size(0) != 1) throw std::invalid_argument("RolloutEngine encodes one image at a time");
+  if (image.size(0) != 1) throw Error("RolloutEngine encodes one image at a time");
   const std::int64_t h = m.config_.hidden;
   const Encoding enc = m.encode(image, history);
   const torch::Tensor& e = enc.embedding;  // [1, E]
@@ -82,7 +83,7 @@ Prediction RolloutEngine::rollout(const torch::Tensor& actions) {
   torch::NoGradGuard no_grad;
   TcvaModelImpl& m = *model_;
   const ModelConfig& c = m.config_;
-  if (!features_.defined()) throw std::invalid_argument("RolloutEngine::rollout before encode");
+  if (!features_.defined()) throw Error("RolloutEngine::rollout before encode");
   const std::int64_t N = actions.size(0), H = actions.size(1), h = c.hidden, G = features_.size(0), C = features_.size(1);
   // time-major [H, N, ...] throughout: each step's rows are contiguous
   const torch::Tensor a = m.action2_(torch::relu(m.action1_(actions.transpose(0, 1).contiguous())));  // [H, N, Ea]

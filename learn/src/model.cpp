@@ -1,3 +1,4 @@
+#include "tcva/base/error.h"
 #include "tcva/learn/model.h"
 
 #include <cmath>
@@ -26,13 +27,13 @@ torch::Tensor to_pixels(const torch::Tensor& images_nhwc) {
 TcvaModelImpl::TcvaModelImpl(const ModelConfig& c, const std::vector<EventInfo>& events, const CameraGeometry& camera)
     : config_(c), events_(events), camera_(camera.to(torch::kFloat32)) {
   if (c.type != "no_attention" && c.type != "self_attention" && c.type != "trajectory_attention")
-    throw std::invalid_argument("model.type '" + c.type + "' is not no_attention, self_attention or trajectory_attention");
+    throw Error("model.type '" + c.type + "' is not no_attention, self_attention or trajectory_attention");
   const int C = 64, G = camera.grid_h * camera.grid_w;
   if (camera.stride != c.feature_stride)
-    throw std::invalid_argument("the camera geometry is for feature stride " + std::to_string(camera.stride) +
+    throw Error("the camera geometry is for feature stride " + std::to_string(camera.stride) +
                                 " but model.feature_stride is " + std::to_string(c.feature_stride));
   if (c.type != "trajectory_attention" && attendable_cells(camera, c.max_sky_fraction).sum().item<double>() <= 0)
-    throw std::invalid_argument("model.max_sky_fraction " + std::to_string(c.max_sky_fraction) +
+    throw Error("model.max_sky_fraction " + std::to_string(c.max_sky_fraction) +
                                 " leaves no feature cell to attend: the horizon lies below every receptive field");
   // encoder: conv1, conv2 (stride 4), conv3 (stride 8); the feature map F_t is
   // conv2's or conv3's output (model.feature_stride); conv3 always feeds a fourth
@@ -68,7 +69,7 @@ Encoding TcvaModelImpl::encode(const torch::Tensor& images, const History& histo
   // the embedding only starts LSTMs: trajectory attention without image routes never reads it
   Encoding enc = encode_pixels(to_pixels(images), lower_init_ || upper_init_);
   if (config_.history > 0) {
-    if (!history.defined()) throw std::invalid_argument("model.history is " + std::to_string(config_.history) + " but no history images were given");
+    if (!history.defined()) throw Error("model.history is " + std::to_string(config_.history) + " but no history images were given");
     enc.history = encode_history(history);
   }
   return enc;
@@ -89,7 +90,7 @@ torch::Tensor TcvaModelImpl::history_masks(const torch::Tensor& embeddings, cons
 
 torch::Tensor TcvaModelImpl::encode_history(const History& h) {
   const std::int64_t B = h.images.size(0), P = h.images.size(1);
-  if (P != config_.history) throw std::invalid_argument("history of " + std::to_string(P) + " images, model.history is " + std::to_string(config_.history));
+  if (P != config_.history) throw Error("history of " + std::to_string(P) + " images, model.history is " + std::to_string(config_.history));
   const torch::Tensor flat = h.images.reshape({B * P, h.images.size(2), h.images.size(3), 3});
   // only self-attention's history masks read the past images' embeddings
   const Encoding past = encode_pixels(to_pixels(flat), config_.type == "self_attention");
@@ -105,7 +106,7 @@ Encoding TcvaModelImpl::encode_pixels(const torch::Tensor& pixels, bool with_emb
   const torch::Tensor x3 = torch::relu(conv3_(x));  // stride 8
   const torch::Tensor& f = config_.feature_stride == 4 ? x : x3;  // [B, C, gh, gw]
   if (f.size(2) != camera_.grid_h || f.size(3) != camera_.grid_w)
-    throw std::invalid_argument("feature map is " + std::to_string(f.size(2)) + "x" + std::to_string(f.size(3)) +
+    throw Error("feature map is " + std::to_string(f.size(2)) + "x" + std::to_string(f.size(3)) +
                                 " but the camera geometry expects " + std::to_string(camera_.grid_h) + "x" +
                                 std::to_string(camera_.grid_w));
   Encoding enc;
@@ -116,13 +117,13 @@ Encoding TcvaModelImpl::encode_pixels(const torch::Tensor& pixels, bool with_emb
 
 Prediction TcvaModelImpl::rollout(const Encoding& enc, const torch::Tensor& actions) {
   const std::int64_t N = actions.size(0), H = actions.size(1), B = enc.features.size(0);
-  if (N % B != 0) throw std::invalid_argument("rollouts must be a multiple of the encoded images");
+  if (N % B != 0) throw Error("rollouts must be a multiple of the encoded images");
   const std::int64_t per = N / B;
   // repeat each image's encoding for its rollouts (views when per == 1 or B == 1)
   auto repeat = [&](const torch::Tensor& t) { return per == 1 ? t : t.repeat_interleave(per, 0); };
   const torch::Tensor embedding = enc.embedding.defined() ? repeat(enc.embedding) : torch::Tensor();
   torch::Tensor a = action2_(torch::relu(action1_(actions)));  // [N, H, Ea]
-  if (config_.history > 0 && !enc.history.defined()) throw std::invalid_argument("model.history > 0 but the encoding has no history state");
+  if (config_.history > 0 && !enc.history.defined()) throw Error("model.history > 0 but the encoding has no history state");
   const torch::Tensor history = config_.history > 0 ? repeat(enc.history) : torch::Tensor();
   // an LSTM's (h_0, c_0): from the image embedding and/or the history state (zeros without either)
   auto start = [&](torch::nn::Linear& from_image, torch::nn::Linear& from_history) {

@@ -1,3 +1,4 @@
+#include "tcva/base/error.h"
 #include "tcva/learn/terrain_change.h"
 
 #include <cmath>
@@ -24,10 +25,10 @@ TerrainChangeScore score_terrain_change(const HorizonLabels& t, const std::vecto
                                         double max_m) {
   const std::size_t n = t.size(), H = static_cast<std::size_t>(t.horizon);
   if (t.label.size() != n * H || t.positions.size() != n * H * 2 || predicted.size() != n * H)
-    throw std::invalid_argument("score_terrain_change: " + std::to_string(n) + " samples of horizon " + std::to_string(H) +
+    throw Error("score_terrain_change: " + std::to_string(n) + " samples of horizon " + std::to_string(H) +
                                 " need " + std::to_string(n * H) + " labels and predictions; got " +
                                 std::to_string(t.label.size()) + " and " + std::to_string(predicted.size()));
-  if (!(bin_m > 0) || !(max_m >= bin_m)) throw std::invalid_argument("score_terrain_change: bins need 0 < bin_m <= max_m");
+  if (!(bin_m > 0) || !(max_m >= bin_m)) throw Error("score_terrain_change: bins need 0 < bin_m <= max_m");
   TerrainChangeScore s;
   const auto bins = static_cast<std::size_t>(std::ceil(max_m / bin_m));
   for (std::size_t b = 0; b < bins; ++b) s.bins.push_back({b * bin_m, std::min(max_m, (b + 1) * bin_m), {}});

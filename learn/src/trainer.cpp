@@ -10,9 +10,10 @@
 #include <sstream>
 #include <thread>
 
-#include "tcva/dataset/dataset.h"
+#include "tcva/base/error.h"
 #include "tcva/base/files.h"
 #include "tcva/base/interrupt.h"
+#include "tcva/dataset/dataset.h"
 #include "tcva/learn/checkpoint.h"
 #include "tcva/learn/loss.h"
 #include "tcva/learn/model.h"
@@ -255,14 +256,14 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
   if (shortened) {
     last = tc.epochs;
     if (!fs::exists(epoch_dir(ckpts, last) / "state.json"))
-      throw std::invalid_argument(fmt::format("{}: train.epochs {} is below the checkpoints' epochs, and checkpoint epoch_{:04d} is missing",
+      throw Error(fmt::format("{}: train.epochs {} is below the checkpoints' epochs, and checkpoint epoch_{:04d} is missing",
                                               ckpts.string(), tc.epochs, last));
   }
   if (last > 0) {
     const fs::path dir = epoch_dir(ckpts, last);
     nlohmann::json st = nlohmann::json::parse(files::read((dir / "state.json").string()));
     if (st.at("config_hash").get<std::string>() != hash)
-      throw std::invalid_argument(dir.string() + " was trained with another config or data; train into a new folder");
+      throw Error(dir.string() + " was trained with another config or data; train into a new folder");
     torch::load(model, (dir / "model.pt").string());
     torch::load(opt, (dir / "optimizer.pt").string());
     r.epochs_done = last;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tcva/base/error.h"
 #include "tcva/physics/drivetrain.h"
 
 namespace tcva::physics {
@@ -150,10 +151,10 @@ struct VehicleSim::Impl {
 
 VehicleSim::VehicleSim(const worldgen::World& world, const VehicleConfig& vehicle, const SimConfig& sim)
     : world_(world), vehicle_(vehicle), sim_(sim), impl_(std::make_unique<Impl>()) {
-  if (sim_.physics_rate < 60) throw std::invalid_argument("sim.physics_rate must be at least 60 Hz");
+  if (sim_.physics_rate < 60) throw Error("sim.physics_rate must be at least 60 Hz");
   double ratio = sim_.physics_rate / sim_.control_rate;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1)
-    throw std::invalid_argument("sim.physics_rate (" + std::to_string(sim_.physics_rate) +
+    throw Error("sim.physics_rate (" + std::to_string(sim_.physics_rate) +
                                 ") must be a whole multiple of sim.control_rate (" + std::to_string(sim_.control_rate) + ")");
   const auto& g = world_.grid();
   const auto& h = world_.heights();

@@ -68,9 +68,6 @@ int main(int argc, char** argv) {
     // config, dataset, checkpoint, divergence: each carries its exit code
     spdlog::error("{}", e.what());
     return e.exit_code();
-  } catch (const std::invalid_argument& e) {
-    spdlog::error("{}", e.what());
-    return kExitBadInput;
   } catch (const YAML::Exception& e) {
     spdlog::error("YAML: {}", e.what());
     return kExitBadInput;

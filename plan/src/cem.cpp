@@ -1,3 +1,4 @@
+#include "tcva/base/error.h"
 #include "tcva/plan/cem.h"
 
 #include <algorithm>
@@ -11,18 +12,18 @@ namespace tcva::plan {
 
 Cem::Cem(const CemConfig& config, int horizon, std::vector<ActionDim> dims)
     : config_(config), H_(horizon), dims_(std::move(dims)) {
-  if (H_ < 1) throw std::invalid_argument("CEM horizon must be at least 1, got " + std::to_string(H_));
-  if (dims_.empty()) throw std::invalid_argument("CEM needs at least one action dimension");
+  if (H_ < 1) throw Error("CEM horizon must be at least 1, got " + std::to_string(H_));
+  if (dims_.empty()) throw Error("CEM needs at least one action dimension");
   for (const auto& d : dims_)
     if (d.kind == ActionDim::Kind::gaussian && !(d.lo <= d.hi))
-      throw std::invalid_argument("CEM bounds [" + std::to_string(d.lo) + ", " + std::to_string(d.hi) + "] are empty");
+      throw Error("CEM bounds [" + std::to_string(d.lo) + ", " + std::to_string(d.hi) + "] are empty");
 }
 
 void Cem::reset() { previous_.clear(); }
 
 void Cem::set_fixed(int dim, double value) {
   if (dim < 0 || dim >= dims() || dims_[dim].kind != ActionDim::Kind::fixed)
-    throw std::invalid_argument("CEM dimension " + std::to_string(dim) + " is not a fixed one");
+    throw Error("CEM dimension " + std::to_string(dim) + " is not a fixed one");
   dims_[dim].value = dims_[dim].lo = dims_[dim].hi = value;
 }
 
@@ -74,7 +75,7 @@ CemResult Cem::optimize(const Objective& objective, Rng& rng, int keep_top) {
     rewards.assign(N, 0.f);
     objective(actions, N, rewards);
     if (static_cast<int>(rewards.size()) != N)
-      throw std::invalid_argument("CEM objective returned " + std::to_string(rewards.size()) + " rewards for " + std::to_string(N) + " sequences");
+      throw Error("CEM objective returned " + std::to_string(rewards.size()) + " rewards for " + std::to_string(N) + " sequences");
     r.evaluations += N;
     // NaN scores rank last; ties go to the earlier sample, so the order is deterministic
     auto score = [&](int k) { return std::isnan(rewards[k]) ? -std::numeric_limits<float>::infinity() : rewards[k]; };

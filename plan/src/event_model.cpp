@@ -1,5 +1,6 @@
 #include "tcva/plan/event_model.h"
 
+#include "tcva/base/error.h"
 #include "tcva/learn/checkpoint.h"
 #include "tcva/learn/inference.h"
 
@@ -16,7 +17,7 @@ class LearnedModel : public EventModel {
   int history() const override { return engine_.model()->config().history; }
   void observe(const torch::Tensor& image, const learn::History& history) override {
     if (image.size(1) != height_ || image.size(2) != width_)
-      throw std::invalid_argument("the camera gives " + std::to_string(image.size(2)) + "x" + std::to_string(image.size(1)) +
+      throw Error("the camera gives " + std::to_string(image.size(2)) + "x" + std::to_string(image.size(1)) +
                                   " images but the model was made for " + std::to_string(width_) + "x" + std::to_string(height_));
     engine_.encode(image, history);
     image_ = image.clone();

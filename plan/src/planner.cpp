@@ -8,6 +8,7 @@
 #include <optional>
 #include <thread>
 
+#include "tcva/base/error.h"
 #include "tcva/plan/event_model.h"
 #include "tcva/plan/rewards.h"
 
@@ -19,7 +20,7 @@ namespace {
 // "plan": the first sample, blindly. Refuse instead.
 void require_finite(const CemResult& r, const char* stage) {
   if (!std::isfinite(r.best_reward))
-    throw std::runtime_error(std::string("the ") + stage + " planner found no sequence with a finite reward (best " +
+    throw Error(std::string("the ") + stage + " planner found no sequence with a finite reward (best " +
                              std::to_string(r.best_reward) + "): the model's predictions are NaN or infinite");
 }
 
@@ -68,12 +69,12 @@ struct Planner::Impl {
 };
 
 Planner::Planner(const PlanConfig& c, std::unique_ptr<EventModel> model, std::unique_ptr<EventModel> lock_model) {
-  if (!model) throw std::invalid_argument("the planner needs a model");
+  if (!model) throw Error("the planner needs a model");
   if (c.steer_min > c.steer_max)
-    throw std::invalid_argument("plan.steer_min " + std::to_string(c.steer_min) + " is above plan.steer_max " + std::to_string(c.steer_max));
-  if (c.lock == "two_stage" && !lock_model) throw std::invalid_argument("plan.lock is two_stage but no lock model (checkpoint) was given");
+    throw Error("plan.steer_min " + std::to_string(c.steer_min) + " is above plan.steer_max " + std::to_string(c.steer_max));
+  if (c.lock == "two_stage" && !lock_model) throw Error("plan.lock is two_stage but no lock model (checkpoint) was given");
   if (c.lock != "two_stage" && lock_model)
-    throw std::invalid_argument("a lock model was given but plan.lock is '" + c.lock + "', not two_stage");
+    throw Error("a lock model was given but plan.lock is '" + c.lock + "', not two_stage");
   impl_ = std::make_unique<Impl>(c, std::move(model), std::move(lock_model));
 }
 Planner::~Planner() = default;
@@ -96,7 +97,7 @@ void Planner::reset() {
 PlanOutput Planner::plan(const PlanInput& in, Rng& rng) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& p = *impl_;
-  if (!in.rgb || in.height <= 0 || in.width <= 0) throw std::invalid_argument("the planner needs a camera frame");
+  if (!in.rgb || in.height <= 0 || in.width <= 0) throw Error("the planner needs a camera frame");
   c10::InferenceMode guard;
   torch::Tensor image = torch::from_blob(const_cast<std::uint8_t*>(in.rgb), {1, in.height, in.width, 3}, torch::kUInt8);
   RewardContext ctx;
@@ -105,7 +106,7 @@ PlanOutput Planner::plan(const PlanInput& in, Rng& rng) {
     if (n > 1e-9) ctx.goal = torch::tensor({static_cast<float>((*in.goal)[0] / n), static_cast<float>((*in.goal)[1] / n)});
     else ctx.goal = torch::zeros({2});
   }
-  if (needs_goal() && !ctx.goal.defined()) throw std::invalid_argument("the reward needs a goal, and none was given");
+  if (needs_goal() && !ctx.goal.defined()) throw Error("the reward needs a goal, and none was given");
 
   // the past frames, for models with a history network
   auto history_of = [&](const EventModel& m) {
@@ -113,7 +114,7 @@ PlanOutput Planner::plan(const PlanInput& in, Rng& rng) {
     const int P = m.history();
     if (P == 0) return h;
     if (static_cast<int>(in.history_rgb.size()) < P || in.history_points.size() != in.history_rgb.size())
-      throw std::invalid_argument("the model reads " + std::to_string(P) + " past frames and their points, the planner was given " +
+      throw Error("the model reads " + std::to_string(P) + " past frames and their points, the planner was given " +
                                   std::to_string(in.history_rgb.size()));
     const std::size_t first = in.history_rgb.size() - static_cast<std::size_t>(P), frame = static_cast<std::size_t>(in.height) * in.width * 3;
     h.images = torch::empty({1, P, in.height, in.width, 3}, torch::kUInt8);

@@ -1,3 +1,4 @@
+#include "tcva/base/error.h"
 #include "tcva/plan/rewards.h"
 
 #include <stdexcept>
@@ -23,13 +24,13 @@ struct EventIndex {
     for (std::size_t k = 0; k < events.size(); ++k) {
       if (events[k].name == name) {
         if (events[k].discrete != discrete)
-          throw std::invalid_argument("reward term '" + term + "' needs '" + name + "' as a " +
+          throw Error("reward term '" + term + "' needs '" + name + "' as a " +
                                       (discrete ? "class" : "continuous") + " event");
         return static_cast<int>(k);
       }
       have += (have.empty() ? "" : ", ") + events[k].name;
     }
-    throw std::invalid_argument("reward term '" + term + "' reads event '" + name + "', which the model does not predict (it predicts: " +
+    throw Error("reward term '" + term + "' reads event '" + name + "', which the model does not predict (it predicts: " +
                                 have + ")");
   }
 };
@@ -79,11 +80,11 @@ class HillTerm : public RewardTerm {
   HillTerm(const RewardTermConfig& c, const EventIndex& idx)
       : event_(idx.find(c.event.empty() ? "delta_position" : c.event, false)), hazards_(c.hazards, idx) {
     if (idx.events[event_].dims != 2)
-      throw std::invalid_argument("reward term 'hill' needs a 2-d displacement event, '" + idx.events[event_].name + "' has " +
+      throw Error("reward term 'hill' needs a 2-d displacement event, '" + idx.events[event_].name + "' has " +
                                   std::to_string(idx.events[event_].dims) + " values");
   }
   torch::Tensor per_step(const learn::Prediction& p, const RewardContext& ctx) const override {
-    if (!ctx.goal.defined()) throw std::invalid_argument("reward term 'hill' needs a goal, and the world has none");
+    if (!ctx.goal.defined()) throw Error("reward term 'hill' needs a goal, and the world has none");
     torch::Tensor progress = torch::matmul(p.events[event_], ctx.goal.to(p.events[event_].dtype()));
     torch::Tensor c = hazards_(p);
     if (!c.defined()) return progress;
@@ -115,14 +116,14 @@ class LockUsageTerm : public RewardTerm {
 }  // namespace
 
 Reward::Reward(const std::vector<RewardTermConfig>& terms, const std::vector<learn::EventInfo>& events) {
-  if (terms.empty()) throw std::invalid_argument("the planner needs at least one reward term");
+  if (terms.empty()) throw Error("the planner needs at least one reward term");
   for (const auto& t : terms) {
     EventIndex idx{events, t.term};
     if (t.term == "offroad") terms_.push_back(std::make_unique<OffroadTerm>(t, idx));
     else if (t.term == "hill") terms_.push_back(std::make_unique<HillTerm>(t, idx)), needs_goal_ = true;
     else if (t.term == "slip") terms_.push_back(std::make_unique<SlipTerm>(t, idx));
     else if (t.term == "lock_usage") terms_.push_back(std::make_unique<LockUsageTerm>());
-    else throw std::invalid_argument("unknown reward term '" + t.term + "' (offroad, hill, slip, lock_usage)");
+    else throw Error("unknown reward term '" + t.term + "' (offroad, hill, slip, lock_usage)");
     weights_.push_back(t.weight);
   }
 }

@@ -7,26 +7,27 @@
 #include <exception>
 #include <stdexcept>
 
+#include "tcva/base/error.h"
 #include "tcva/schema/parameters.h"
 
 namespace tcva::plan {
 
 void check_tune_config(const TuneConfig& c, const CemConfig& cem) {
-  if (c.parameters.empty()) throw std::invalid_argument("tune.parameters is empty: nothing to tune");
+  if (c.parameters.empty()) throw Error("tune.parameters is empty: nothing to tune");
   CemConfig probe = cem;
   const auto declared = schema::numeric_parameters(probe);
   for (std::size_t k = 0; k < c.parameters.size(); ++k) {
     const TuneParameter& p = c.parameters[k];
     auto it = std::find_if(declared.begin(), declared.end(), [&](const schema::Parameter& d) { return d.name == p.name; });
     if (it == declared.end())
-      throw std::invalid_argument(fmt::format("tune.parameters.{}.name: '{}' is not a numeric key of plan.cem (there are: {})", k, p.name,
+      throw Error(fmt::format("tune.parameters.{}.name: '{}' is not a numeric key of plan.cem (there are: {})", k, p.name,
                                               schema::parameter_names(declared)));
-    if (!(p.lo < p.hi)) throw std::invalid_argument(fmt::format("tune.parameters.{} ({}): lo {} must be below hi {}", k, p.name, p.lo, p.hi));
+    if (!(p.lo < p.hi)) throw Error(fmt::format("tune.parameters.{} ({}): lo {} must be below hi {}", k, p.name, p.lo, p.hi));
     if (p.lo < it->lo || p.hi > it->hi)
-      throw std::invalid_argument(fmt::format("tune.parameters.{} ({}): bounds [{}, {}] leave the parameter's range [{}, {}]", k, p.name,
+      throw Error(fmt::format("tune.parameters.{} ({}): bounds [{}, {}] leave the parameter's range [{}, {}]", k, p.name,
                                               p.lo, p.hi, it->lo, it->hi));
     for (std::size_t j = 0; j < k; ++j)
-      if (c.parameters[j].name == p.name) throw std::invalid_argument(fmt::format("tune.parameters.{}: '{}' is listed twice", k, p.name));
+      if (c.parameters[j].name == p.name) throw Error(fmt::format("tune.parameters.{}: '{}' is listed twice", k, p.name));
   }
 }
 
@@ -37,7 +38,7 @@ TuneResult tune_cem(const CemConfig& initial, const TuneConfig& c, const std::fu
                                 : c.algorithm == "GN_DIRECT_L" ? nlopt::GN_DIRECT_L
                                                                : nlopt::LN_BOBYQA;
   if (c.algorithm != "LN_BOBYQA" && c.algorithm != "LN_SBPLX" && c.algorithm != "GN_DIRECT_L")
-    throw std::invalid_argument("tune.algorithm '" + c.algorithm + "' is not LN_BOBYQA, LN_SBPLX or GN_DIRECT_L");
+    throw Error("tune.algorithm '" + c.algorithm + "' is not LN_BOBYQA, LN_SBPLX or GN_DIRECT_L");
   // the optimiser works on [0, 1] per parameter, so that bounds of any scale condition alike
   nlopt::opt opt(algo, static_cast<unsigned>(n));
   opt.set_lower_bounds(std::vector<double>(n, 0.0));
@@ -103,7 +104,7 @@ TuneResult tune_cem(const CemConfig& initial, const TuneConfig& c, const std::fu
   }
   // an interrupted or failed measurement ends the tuning with its own error
   if (ctx.failure) std::rethrow_exception(ctx.failure);
-  if (r.trace.empty()) throw std::runtime_error("tune: NLopt evaluated nothing");
+  if (r.trace.empty()) throw Error("tune: NLopt evaluated nothing");
   for (std::size_t k = 1; k < r.trace.size(); ++k)
     if (r.trace[k].objective > r.trace[r.best].objective) r.best = static_cast<int>(k);
   r.best_cem = ctx.cems[r.best];

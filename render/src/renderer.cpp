@@ -14,6 +14,7 @@
 #include "egl_context.h"
 #include "ground_texture.h"
 #include "shaders.h"
+#include "tcva/base/error.h"
 
 namespace tcva::render {
 
@@ -163,9 +164,9 @@ struct Renderer::Impl {
 
   Impl(const worldgen::World& w, const CameraConfig& cam, const RenderConfig& cfg)
       : world(w), camera(cam), config(cfg), egl(cfg.threads) {
-    if (world.classes().size() > 16) throw std::invalid_argument("the renderer supports at most 16 terrain classes");
+    if (world.classes().size() > 16) throw Error("the renderer supports at most 16 terrain classes");
     int c = config.chunk_cells;
-    if (c & (c - 1)) throw std::invalid_argument("render.chunk_cells must be a power of two, is " + std::to_string(c));
+    if (c & (c - 1)) throw Error("render.chunk_cells must be a power of two, is " + std::to_string(c));
     make_framebuffer();
     sky_program = link_program(shaders::kSkyVertex, shaders::kSkyFragment);
     std::string terrain_fs = replace_all(shaders::kTerrainFragment, "FEATURES_PER_TILE", std::to_string(kFeaturesPerTile) + ".0");

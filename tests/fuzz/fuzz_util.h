@@ -52,7 +52,6 @@ void expect_clear_error_or_result(F&& f) {
   try {
     f();
   } catch (const Error&) {
-  } catch (const std::invalid_argument&) {
   } catch (const YAML::Exception&) {
   } catch (const std::logic_error& e) {
     std::fprintf(stderr, "a logic error escaped: %s\n", e.what());

@@ -4,6 +4,7 @@
 
 #include "support/camera_geometry.h"
 
+#include "tcva/base/error.h"
 #include "tcva/learn/attention.h"
 #include "tcva/learn/loss.h"
 
@@ -335,7 +336,7 @@ TEST_P(HistoryNetwork, OffIsTodaysModelAndOnOnlyAddsToTheInitialStates) {
   const History h = random_history(4, 3, 6);
   const Prediction a = off->forward(b.images, b.actions), z = on->forward(b.images, b.actions, h);
   EXPECT_TRUE(torch::allclose(a.events[0], z.events[0], 1e-5, 1e-6));
-  EXPECT_THROW(on->forward(b.images, b.actions), std::invalid_argument);  // history on: the past frames are needed
+  EXPECT_THROW(on->forward(b.images, b.actions), tcva::Error);  // history on: the past frames are needed
   // with its weights in place the history changes the prediction
   torch::manual_seed(8);
   TcvaModel fresh(c, terrain_event(), default_geometry());

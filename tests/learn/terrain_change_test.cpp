@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tcva/base/error.h"
+
 namespace tcva::learn {
 namespace {
 
@@ -65,7 +67,7 @@ TEST(TerrainChange, ThePathLengthFollowsATurn) {
   h.label = {0, 1};
   h.positions = {3, 4, 3, 5};  // 5 m to the first point, 1 m more to the second
   EXPECT_DOUBLE_EQ(*boundary_distance(h, 0), 6.0);
-  EXPECT_THROW(score_terrain_change(h, {0}), std::invalid_argument);  // one prediction for two steps
+  EXPECT_THROW(score_terrain_change(h, {0}), tcva::Error);  // one prediction for two steps
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "tcva/base/error.h"
 #include "tcva/dataset/dataset.h"
 #include "tcva/learn/checkpoint.h"
 
@@ -231,7 +232,7 @@ TEST_F(Train, FewerEpochsThanTheCheckpointsGiveTheShorterRunsModel) {
       << "the later checkpoints stay, for a run lengthened again";
   // a cut to an epoch whose checkpoint is gone is an error, not a silent retrain
   fs::remove_all(root_ / "long" / "checkpoints" / "epoch_0002");
-  EXPECT_THROW(train(model_, two, options("long", false)), std::invalid_argument);
+  EXPECT_THROW(train(model_, two, options("long", false)), tcva::Error);
 }
 
 // a NaN in the weights (here planted in the checkpoint training resumes from)
@@ -265,7 +266,7 @@ TEST_F(Train, AChangedConfigDoesNotResumeAnotherRunsCheckpoints) {
   config_.epochs = 1;
   train(model_, config_, options("other", false));
   model_.hidden = 8;
-  EXPECT_THROW(train(model_, config_, options("other", false)), std::invalid_argument);
+  EXPECT_THROW(train(model_, config_, options("other", false)), tcva::Error);
 }
 
 // a trajectory checkpoint written before model.trajectory existed was trained

@@ -57,6 +57,42 @@ TEST_F(Cli, BadConfigExitsTwoNamingFileLineAndKeyAndWritesNothing) {
   EXPECT_EQ(tcva("config --help").code, 0);
 }
 
+// one error policy: every subcommand given a missing input file or folder exits
+// 2 (bad input, not a bug) with the missing path in its message
+TEST_F(Cli, EverySubcommandGivenAMissingInputExitsTwoNamingIt) {
+  const std::string missing = (dir_ / "no_such_input").string();
+  const std::string runs = " --runs " + dir_.string();
+  struct Case {
+    std::string what, args;
+  };
+  const std::vector<Case> cases{
+      {"config CONFIG", "config " + missing},
+      {"worldgen CONFIG", "worldgen " + missing + " --out " + (dir_ / "w").string()},
+      {"sim WORLD_DIR", "sim " + missing + " --actions " + missing + ".csv --out " + (dir_ / "t.csv").string()},
+      {"sim --config", "sim " + dir_.string() + " --actions a.csv --out t.csv --config " + missing},
+      {"collect CONFIG", "collect " + missing + " --out " + (dir_ / "c").string()},
+      {"dataset inspect DIR", "dataset inspect " + missing},
+      {"train CONFIG", "train " + missing},
+      {"train --data", "train " + kTiny + " --data " + missing + runs},
+      {"evaluate --checkpoint", "evaluate " + kTiny + " --checkpoint " + missing + runs},
+      {"drive --world", "drive " + kTiny + " --policy straight --world " + missing + runs},
+      {"drive --checkpoint", "drive " + kTiny + " --checkpoint " + missing + runs},
+      {"drive --include", "drive " + kTiny + " --include " + missing + runs},
+      {"tune --checkpoint", "tune " + kTiny + " --checkpoint " + missing + runs},
+      {"run CONFIG", "run " + missing + runs},
+      {"report CONFIG", "report " + missing + runs},
+      {"bench --config", "bench sim --config " + missing},
+      {"bench train --data", "bench train --config " + kTiny + " --data " + missing},
+  };
+  // the run's worlds exist, so that a missing checkpoint is what drive and tune meet
+  ASSERT_EQ(tcva("worldgen " + kTiny + " --out " + (dir_ / "tiny" / "worlds").string()).code, 0);
+  for (const auto& c : cases) {
+    const Result r = tcva(c.args);
+    EXPECT_EQ(r.code, 2) << c.what << ": " << r.output;
+    EXPECT_NE(r.output.find("no_such_input"), std::string::npos) << c.what << " does not name the missing path: " << r.output;
+  }
+}
+
 TEST_F(Cli, SimRejectsBadActionsWithTheirLineAndKeepsAnExistingOutput) {
   ASSERT_EQ(tcva("worldgen " + kTiny + " --out " + (dir_ / "w").string()).code, 0);
   std::ofstream(dir_ / "bad.csv") << "t,steer,throttle,lock\n0,0,1,0\n0.1666667,0,one,0\n";

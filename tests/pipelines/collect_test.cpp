@@ -11,6 +11,7 @@
 #include <fstream>
 #include <thread>
 
+#include "tcva/base/error.h"
 #include "tcva/dataset/dataset.h"
 #include "tcva/pipelines/config.h"
 #include "tcva/pipelines/loop/worlds.h"
@@ -144,7 +145,7 @@ TEST_F(Collect, RefusesToMixShardsOfAnotherConfig) {
   try {
     run(dir_);
     FAIL() << "expected an error";
-  } catch (const std::invalid_argument& e) {
+  } catch (const tcva::Error& e) {
     EXPECT_NE(std::string(e.what()).find("belongs to another config"), std::string::npos) << e.what();
   }
 }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tcva/base/error.h"
 #include "tcva/base/files.h"
 #include "tcva/pipelines/loop/worlds.h"
 #include "tcva/pipelines/run/commands.h"
@@ -145,9 +146,9 @@ TEST_F(DriveFixture, MissingInputsAreClearErrors) {
   DriveOptions o;
   o.progress = false;
   c.drive.policy = "planner";
-  EXPECT_THROW(drive(c, world, o), std::invalid_argument);  // no --checkpoint
+  EXPECT_THROW(drive(c, world, o), tcva::Error);  // no --checkpoint
   c.drive.policy = "scripted";
-  EXPECT_THROW(drive(c, world, o), std::invalid_argument);  // no --actions
+  EXPECT_THROW(drive(c, world, o), tcva::Error);  // no --actions
   o.checkpoint = (dir / "nowhere").string();
   c.drive.policy = "planner";
   EXPECT_ANY_THROW(drive(c, world, o));

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "tcva/base/error.h"
 #include "tcva/schema/parameters.h"
 
 namespace tcva::plan {
@@ -166,11 +167,11 @@ TEST(CemParameters, AreDeclaredByNameWithTheirRanges) {
   EXPECT_EQ(c.samples, 512);
   schema::set_parameter(c, "smoothing", 0.25);
   EXPECT_DOUBLE_EQ(schema::get_parameter(c, "smoothing"), 0.25);
-  EXPECT_THROW(schema::set_parameter(c, "elite_fraction", 0.0), std::invalid_argument);  // outside (0, 1]
+  EXPECT_THROW(schema::set_parameter(c, "elite_fraction", 0.0), tcva::Error);  // outside (0, 1]
   try {
     schema::set_parameter(c, "sample", 3);
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const tcva::Error& e) {
     EXPECT_NE(std::string(e.what()).find("samples"), std::string::npos) << e.what();
   }
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tcva/base/error.h"
 #include "tcva/plan/event_model.h"
 #include "tcva/plan/rewards.h"
 
@@ -118,7 +119,7 @@ TEST(Planner, HillRewardSteersTowardTheGoal) {
   EXPECT_TRUE(planner.needs_goal());
   Rng rng(3);
   PlanInput in = input();
-  EXPECT_THROW(planner.plan(in, rng), std::invalid_argument);  // no goal given
+  EXPECT_THROW(planner.plan(in, rng), tcva::Error);  // no goal given
   in.goal = std::array<double, 2>{0.0, 20.0};  // to the left
   EXPECT_GT(planner.plan(in, rng).steer, 0.3);
   in.goal = std::array<double, 2>{0.0, -20.0};
@@ -149,7 +150,7 @@ TEST(Planner, TwoStageLocksOnlyWhereSlipIsPredicted) {
   };
   PlanConfig c = offroad_config();
   c.lock = "two_stage";
-  EXPECT_THROW(Planner(c, steering()), std::invalid_argument);  // two_stage needs the lock model
+  EXPECT_THROW(Planner(c, steering()), tcva::Error);  // two_stage needs the lock model
   Planner on_ice(c, steering(), lock_model(true));
   Rng rng(4);
   PlanOutput out = on_ice.plan(input(), rng);
@@ -212,7 +213,7 @@ TEST(Planner, RefusesRewardsTheModelCannotScore) {
   try {
     Planner p(c, std::make_unique<StandIn>(kTerrainCollision, 4, [](const torch::Tensor&) { return learn::Prediction{}; }));
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const tcva::Error& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("turbulence_class"), std::string::npos) << what;
     EXPECT_NE(what.find("terrain, collision"), std::string::npos) << what;

@@ -4,6 +4,7 @@
 
 #include <csignal>
 
+#include "tcva/base/error.h"
 #include "tcva/base/interrupt.h"
 
 #include "tcva/plan/cem.h"
@@ -99,11 +100,11 @@ TEST(Tune, RejectsUnknownParametersAndBadBounds) {
   CemConfig cem;
   TuneConfig tc;
   tc.parameters = {{"sample", 1, 10}};
-  EXPECT_THROW(check_tune_config(tc, cem), std::invalid_argument);
+  EXPECT_THROW(check_tune_config(tc, cem), tcva::Error);
   tc.parameters = {{"samples", 10, 1}};
-  EXPECT_THROW(check_tune_config(tc, cem), std::invalid_argument);
+  EXPECT_THROW(check_tune_config(tc, cem), tcva::Error);
   tc.parameters = {{"elite_fraction", 0.1, 2.0}};  // beyond the declared (0, 1]
-  EXPECT_THROW(check_tune_config(tc, cem), std::invalid_argument);
+  EXPECT_THROW(check_tune_config(tc, cem), tcva::Error);
 }
 
 // a measurement that fails (an episode interrupted by Ctrl-C, a broken model)

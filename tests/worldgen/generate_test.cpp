@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "support/trail_config.h"
+#include "tcva/base/error.h"
 #include "tcva/worldgen/transforms.h"
 
 namespace tcva::worldgen {
@@ -105,7 +106,7 @@ TEST(Generate, ShortTrailSectionsHaveSeededLengthsInTheirRange) {
   try {
     generate(c, "bad");
     FAIL() << "section_length [15, 10] was accepted";
-  } catch (const std::invalid_argument& e) {
+  } catch (const tcva::Error& e) {
     EXPECT_NE(std::string(e.what()).find("trail.section_length"), std::string::npos) << e.what();
   }
 }
@@ -179,7 +180,7 @@ TEST(Generate, APatchesBorderIsAWallJustOutsideTheBounds) {
     EXPECT_LE(std::max(std::abs(s.x), std::abs(s.y)), 35 - 12 + 1e-9);
   }
   c.patches.border = 30;  // leaves nothing inside
-  EXPECT_THROW(generate(c, "x"), std::invalid_argument);
+  EXPECT_THROW(generate(c, "x"), tcva::Error);
 }
 
 TEST(Generate, BadParametersAreRejectedWithTheirValues) {
@@ -188,15 +189,15 @@ TEST(Generate, BadParametersAreRejectedWithTheirValues) {
   try {
     generate(c, "x");
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const tcva::Error& e) {
     EXPECT_NE(std::string(e.what()).find("'mud'"), std::string::npos) << e.what();
   }
   c = testing::small_trail();
   c.generator = "patches";
   c.patches.fractions = {1.0};
-  EXPECT_THROW(generate(c, "x"), std::invalid_argument);
+  EXPECT_THROW(generate(c, "x"), tcva::Error);
   c.classes.clear();
-  EXPECT_THROW(generate(c, "x"), std::invalid_argument);
+  EXPECT_THROW(generate(c, "x"), tcva::Error);
 }
 
 TEST(SwapClasses, KeepsEveryObjectAndGeometryAndPermutesTheClassMap) {
@@ -211,8 +212,8 @@ TEST(SwapClasses, KeepsEveryObjectAndGeometryAndPermutesTheClassMap) {
   // micro-roughness moves with the classes: the old rough section is now smooth
   EXPECT_NE(a.heights(), b.heights());
   EXPECT_EQ(swap_classes(b, {1, 0}, "train").heights(), a.heights());
-  EXPECT_THROW(swap_classes(a, {0, 0}, "bad"), std::invalid_argument);
-  EXPECT_THROW(swap_classes(a, {1}, "bad"), std::invalid_argument);
+  EXPECT_THROW(swap_classes(a, {0, 0}, "bad"), tcva::Error);
+  EXPECT_THROW(swap_classes(a, {1}, "bad"), tcva::Error);
 }
 
 }  // namespace

@@ -5,8 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "tcva/worldgen/noise.h"
+#include "tcva/base/error.h"
 #include "tcva/base/rng.h"
+#include "tcva/worldgen/noise.h"
 
 namespace tcva::worldgen {
 
@@ -42,11 +43,11 @@ std::vector<std::uint8_t> quantile_patches(const Grid& g, int K, std::vector<dou
   if (static_cast<int>(fractions.size()) != K) {
     std::ostringstream s;
     s << "fractions has " << fractions.size() << " values but " << K << " classes are defined";
-    throw std::invalid_argument(s.str());
+    throw Error(s.str());
   }
   double total = 0;
   for (double f : fractions) total += f;
-  if (!(total > 0)) throw std::invalid_argument("fractions must not all be zero");
+  if (!(total > 0)) throw Error("fractions must not all be zero");
   std::vector<float> field(g.size());
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
@@ -81,7 +82,7 @@ std::vector<std::uint8_t> graded_patches(const Grid& g, int K, std::vector<doubl
   if (static_cast<int>(base.size()) != K || static_cast<int>(top.size()) != K) {
     std::ostringstream s;
     s << "fractions has " << base.size() << " and fractions_top " << top.size() << " values but " << K << " classes are defined";
-    throw std::invalid_argument(s.str());
+    throw Error(s.str());
   }
   std::vector<float> field(g.size());
   for (int j = 0; j < g.ny; ++j)
@@ -99,7 +100,7 @@ std::vector<std::uint8_t> graded_patches(const Grid& g, int K, std::vector<doubl
     const double t = std::clamp(static_cast<double>(relative_height[n]), 0.0, 1.0), u = (r + 0.5) / order.size();
     double total = 0;
     for (int k = 0; k < K; ++k) total += share[k] = (1 - t) * base[k] + t * top[k];
-    if (!(total > 0)) throw std::invalid_argument("fractions and fractions_top must not both be zero for a class mix");
+    if (!(total > 0)) throw Error("fractions and fractions_top must not both be zero for a class mix");
     int k = 0;
     for (double acc = share[0] / total; k < K - 1 && u >= acc; acc += share[++k] / total) {}
     cls[n] = static_cast<std::uint8_t>(k);
@@ -177,12 +178,12 @@ int class_index(const std::vector<TerrainClass>& classes, const std::string& nam
     if (classes[k].name == name) return static_cast<int>(k);
   std::string names;
   for (const auto& c : classes) names += (names.empty() ? "" : ", ") + c.name;
-  throw std::invalid_argument("trail.sections names class '" + name + "', which is not defined (classes: " + names + ")");
+  throw Error("trail.sections names class '" + name + "', which is not defined (classes: " + names + ")");
 }
 
 WorldData generate_trail(const WorldGenConfig& c) {
   const TrailParams& p = c.trail;
-  if (p.sections.empty()) throw std::invalid_argument("trail.sections is empty");
+  if (p.sections.empty()) throw Error("trail.sections is empty");
   WorldData w;
   double half = p.width / 2 + p.margin;
   w.grid = make_grid(p.length + 2 * p.end_margin, 2 * half, c.cell, -p.end_margin, -half);
@@ -196,7 +197,7 @@ WorldData generate_trail(const WorldGenConfig& c) {
   const auto [lo, hi] = p.section_length;
   if (lo > 0 || hi > 0) {
     if (!(lo > 0 && lo <= hi))
-      throw std::invalid_argument("trail.section_length is [" + std::to_string(lo) + ", " + std::to_string(hi) +
+      throw Error("trail.section_length is [" + std::to_string(lo) + ", " + std::to_string(hi) +
                                   "]: it needs 0 < min <= max");
     Rng lengths(derive_seed(c.seed, kSections));
     for (std::size_t k = 0; section_start.back() < p.length; ++k) {
@@ -303,13 +304,13 @@ WorldData generate_patches(const WorldGenConfig& c) {
   if (p.border > 0 && p.border > p.size / 2 - 15) {
     std::ostringstream s;
     s << "patches.border " << p.border << " leaves no room inside a world of size " << p.size;
-    throw std::invalid_argument(s.str());
+    throw Error(s.str());
   }
   if (p.border > 0 && p.border < p.border_spacing + 1.8) {
     std::ostringstream s;
     s << "patches.border " << p.border << " is too thin for one row of its objects (at least border_spacing + 1.8 = "
       << p.border_spacing + 1.8 << " m)";
-    throw std::invalid_argument(s.str());
+    throw Error(s.str());
   }
   WorldData w;
   w.grid = make_grid(p.size, p.size, c.cell, -p.size / 2, -p.size / 2);
@@ -342,12 +343,12 @@ WorldData generate_patches(const WorldGenConfig& c) {
 WorldData generate_hill(const WorldGenConfig& c) {
   const HillParams& p = c.hill;
   if (p.rock_radius_min > p.rock_radius_max)
-    throw std::invalid_argument("hill.rock_radius_min exceeds hill.rock_radius_max");
-  if (p.spawn_r_min > p.spawn_r_max) throw std::invalid_argument("hill.spawn_r_min exceeds hill.spawn_r_max");
+    throw Error("hill.rock_radius_min exceeds hill.rock_radius_max");
+  if (p.spawn_r_min > p.spawn_r_max) throw Error("hill.spawn_r_min exceeds hill.spawn_r_max");
   if (p.spawn_r_max > p.size / 2 - 3) {
     std::ostringstream s;
     s << "hill.spawn_r_max " << p.spawn_r_max << " leaves the world of half size " << p.size / 2;
-    throw std::invalid_argument(s.str());
+    throw Error(s.str());
   }
   WorldData w;
   w.grid = make_grid(p.size, p.size, c.cell, -p.size / 2, -p.size / 2);
@@ -395,12 +396,12 @@ WorldData generate_hill(const WorldGenConfig& c) {
 }  // namespace
 
 World generate(const WorldGenConfig& c, const std::string& id) {
-  if (c.classes.empty()) throw std::invalid_argument("world '" + id + "': no terrain classes defined");
+  if (c.classes.empty()) throw Error("world '" + id + "': no terrain classes defined");
   WorldData w;
   if (c.generator == "trail") w = generate_trail(c);
   else if (c.generator == "patches") w = generate_patches(c);
   else if (c.generator == "hill") w = generate_hill(c);
-  else throw std::invalid_argument("unknown generator '" + c.generator + "'");
+  else throw Error("unknown generator '" + c.generator + "'");
   w.id = id;
   w.seed = c.seed;
   w.generator = c.generator;

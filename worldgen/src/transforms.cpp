@@ -1,3 +1,4 @@
+#include "tcva/base/error.h"
 #include "tcva/worldgen/transforms.h"
 
 #include <sstream>
@@ -19,7 +20,7 @@ World swap_classes(const World& world, const std::vector<int>& perm, const std::
     s << "swap_classes: [";
     for (std::size_t i = 0; i < perm.size(); ++i) s << (i ? ", " : "") << perm[i];
     s << "] is not a permutation of the " << K << " classes of world '" << world.id() << "'";
-    throw std::invalid_argument(s.str());
+    throw Error(s.str());
   }
   WorldData d = world.data();
   for (auto& c : d.class_map) c = static_cast<std::uint8_t>(perm[c]);

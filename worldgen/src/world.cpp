@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tcva/base/error.h"
 #include "tcva/worldgen/noise.h"
 
 namespace tcva::worldgen {
@@ -14,7 +15,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 [[noreturn]] void invalid(const std::string& id, const std::string& what) {
-  throw std::invalid_argument("world '" + id + "': " + what);
+  throw Error("world '" + id + "': " + what);
 }
 
 // separable box blur of a grid field with radius r (clamped at the borders)
@@ -179,7 +180,7 @@ Pose2 World::sample_spawn(Rng& rng) const {
     p.yaw = std::atan2(std::sin(heading), std::cos(heading));
     if (obstacle_clearance(p.x, p.y) >= s.clearance && data_.bounds.contains(p.x, p.y)) return p;
   }
-  throw std::runtime_error("world '" + data_.id + "': no spawn pose clear of obstacles after 1000 tries");
+  throw Error("world '" + data_.id + "': no spawn pose clear of obstacles after 1000 tries");
 }
 
 }  // namespace tcva::worldgen

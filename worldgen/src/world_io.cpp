@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "tcva/base/error.h"
 #include "tcva/base/files.h"
 #include "tcva/schema/errors.h"
 #include "tcva/schema/yaml_archive.h"
@@ -263,7 +264,7 @@ World load_world(const std::string& dir) {
   d.roughness_seed = f.roughness_seed;
   try {
     return World(std::move(d));
-  } catch (const std::invalid_argument& e) {
+  } catch (const Error& e) {
     bad(yaml.string(), e.what());
   }
 }

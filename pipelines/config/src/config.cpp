@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "tcva/base/error.h"
 #include "tcva/schema/yaml_archive.h"
 
 namespace tcva::pipelines {
@@ -170,7 +171,7 @@ void validate(const LoadedConfig& lc) {
   if (c.plan.steer_min > c.plan.steer_max) fail(lc, "plan.steer_min", fmt::format("{} exceeds plan.steer_max {}", c.plan.steer_min, c.plan.steer_max));
   try {
     plan::check_tune_config(c.tune, c.plan.cem);
-  } catch (const std::invalid_argument& e) {
+  } catch (const Error& e) {
     fail(lc, "tune.parameters", e.what());
   }
 }

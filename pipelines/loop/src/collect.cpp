@@ -1,4 +1,5 @@
 #include "tcva/pipelines/loop/collect.h"
+#include "tcva/base/error.h"
 #include "tcva/pipelines/build_info.h"
 
 #include <fmt/format.h>
@@ -205,7 +206,7 @@ std::vector<std::size_t> selected_worlds(const TcvaConfig& c, const std::vector<
   for (const auto& name : c.collect.worlds) {
     bool found = false;
     for (const auto& w : worlds) found = found || w.name == name;
-    if (!found) throw std::invalid_argument("collect.worlds names '" + name + "', which is not a world of the run");
+    if (!found) throw Error("collect.worlds names '" + name + "', which is not a world of the run");
   }
   return selected;
 }
@@ -253,7 +254,7 @@ CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds
     std::string hash;
     if (dataset::read_sidecar(sidecar.string(), rec, hash) && fs::exists(job.path)) {
       if (hash != hashes[job.world])
-        throw std::invalid_argument(fmt::format("{} belongs to another config (config_hash {}, this config {}): collect into a "
+        throw Error(fmt::format("{} belongs to another config (config_hash {}, this config {}): collect into a "
                                                 "new folder or remove it (`tcva run --force` replaces a run's data)",
                                                 sidecar.string(), hash, hashes[job.world]));
       ++result.shards_skipped;

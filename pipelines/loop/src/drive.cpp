@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 
+#include "tcva/base/error.h"
 #include "tcva/base/files.h"
 #include "tcva/base/statistics.h"
 #include "tcva/pipelines/loop/csv.h"
@@ -279,16 +280,16 @@ std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::W
   std::vector<physics::Action> script;
   std::optional<plan::Planner> planner;
   if (policy_name == "scripted") {
-    if (o.actions_csv.empty()) throw std::invalid_argument("drive.policy scripted needs --actions CSV");
+    if (o.actions_csv.empty()) throw Error("drive.policy scripted needs --actions CSV");
     script = read_actions_csv(o.actions_csv, c.sim.control_rate);
   } else if (policy_name == "planner") {
-    if (o.checkpoint.empty()) throw std::invalid_argument("drive.policy planner needs --checkpoint DIR");
+    if (o.checkpoint.empty()) throw Error("drive.policy planner needs --checkpoint DIR");
     plan::set_torch_threads(c.threads);
     planner.emplace(plan::load_planner(c.plan, o.checkpoint, o.lock_checkpoint));
     if (planner->needs_goal() && !world.data().goal)
-      throw std::invalid_argument("the reward needs a goal, and world '" + world.id() + "' has none");
+      throw Error("the reward needs a goal, and world '" + world.id() + "' has none");
   } else if (policy_name == "goal" && !world.data().goal) {
-    throw std::invalid_argument("drive.policy goal steers to the world's goal, and world '" + world.id() + "' has none");
+    throw Error("drive.policy goal steers to the world's goal, and world '" + world.id() + "' has none");
   }
   const bool write = !o.out_dir.empty();
   const fs::path out(o.out_dir);

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "tcva/base/error.h"
 #include "tcva/worldgen/transforms.h"
 
 namespace tcva::pipelines {
@@ -10,7 +11,7 @@ worldgen::WorldGenConfig generator_settings(const TcvaConfig& config, const std:
   for (const auto& w : config.worlds) {
     if (w.name != world) continue;
     if (w.from.empty()) {
-      if (!w.generate) throw std::invalid_argument("world '" + world + "' has neither 'generate' nor 'from'");
+      if (!w.generate) throw Error("world '" + world + "' has neither 'generate' nor 'from'");
       return *w.generate;
     }
     worldgen::WorldGenConfig g = generator_settings(config, w.from);
@@ -18,7 +19,7 @@ worldgen::WorldGenConfig generator_settings(const TcvaConfig& config, const std:
     if (w.palette) g.palette = *w.palette;
     return g;
   }
-  throw std::invalid_argument("no world named '" + world + "'");
+  throw Error("no world named '" + world + "'");
 }
 
 std::vector<NamedWorld> build_worlds(const TcvaConfig& config) {
@@ -35,11 +36,11 @@ std::vector<NamedWorld> build_worlds(const TcvaConfig& config) {
     const worldgen::World* source = nullptr;
     for (const auto& o : out)
       if (o.name == w.from) source = &o.world;
-    if (!source) throw std::invalid_argument("world '" + w.name + "' derives from unknown world '" + w.from + "'");
+    if (!source) throw Error("world '" + w.name + "' derives from unknown world '" + w.from + "'");
     out.push_back({w.name, worldgen::swap_classes(*source, w.swap_classes, id)});
-  } catch (const std::invalid_argument& e) {
+  } catch (const Error& e) {
     // name the world and its config entry
-    throw std::invalid_argument("worlds[" + std::to_string(i) + "] '" + config.worlds[i].name + "': " + e.what());
+    throw Error("worlds[" + std::to_string(i) + "] '" + config.worlds[i].name + "': " + e.what());
   }
   return out;
 }
@@ -52,7 +53,7 @@ worldgen::World with_friction(const worldgen::World& world, const std::string& t
       cls.friction = mu;
       found = true;
     }
-  if (!found) throw std::invalid_argument("world '" + world.id() + "' has no terrain class '" + terrain + "' to vary the friction of");
+  if (!found) throw Error("world '" + world.id() + "' has no terrain class '" + terrain + "' to vary the friction of");
   d.id = id;
   return worldgen::World(std::move(d));
 }

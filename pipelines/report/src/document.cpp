@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <sys/wait.h>
 
+#include "tcva/base/error.h"
 #include "tcva/base/files.h"
 
 namespace fs = std::filesystem;
@@ -55,7 +56,7 @@ std::string mime_of(const std::string& path) {
   if (ext == ".png") return "image/png";
   if (ext == ".svg") return "image/svg+xml";
   if (ext == ".jpg" || ext == ".jpeg") return "image/jpeg";
-  throw std::invalid_argument("report image " + path + ": not a .png, .svg or .jpg");
+  throw Error("report image " + path + ": not a .png, .svg or .jpg");
 }
 
 
@@ -68,7 +69,7 @@ void ReportDocument::table(const std::vector<std::string>& header, const std::ve
   Block b{Block::table, 0, "", "", {header}};
   for (const auto& r : rows) {
     if (r.size() != header.size())
-      throw std::invalid_argument(fmt::format("report table: a row has {} cells, the header {}", r.size(), header.size()));
+      throw Error(fmt::format("report table: a row has {} cells, the header {}", r.size(), header.size()));
     b.rows.push_back(r);
   }
   blocks_.push_back(std::move(b));
@@ -117,7 +118,7 @@ std::string ReportDocument::html(const std::string& dir, const std::string& titl
       case Block::preformatted: h += "<pre>" + escape_html(b.text) + "</pre>\n"; break;
       case Block::image: {
         const fs::path file = fs::path(dir) / b.path;
-        if (!fs::is_regular_file(file)) throw std::runtime_error("report image " + file.string() + " does not exist");
+        if (!fs::is_regular_file(file)) throw Error("report image " + file.string() + " does not exist");
         h += "<figure><img alt=\"" + escape_html(b.text) + "\" src=\"data:" + mime_of(b.path) + ";base64," +
              base64(files::read(file.string())) + "\"><figcaption>" + inline_html(b.text) + "</figcaption></figure>\n";
         break;

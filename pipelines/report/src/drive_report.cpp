@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "tcva/base/error.h"
 #include "tcva/base/files.h"
 #include "tcva/base/statistics.h"
 #include "tcva/pipelines/loop/csv.h"
@@ -68,7 +69,7 @@ std::map<std::uint64_t, double> returns_by_seed(const fs::path& csv) {
   if (!fs::exists(csv)) return out;
   const CsvTable t = read_csv_table(csv.string());
   const int seed = t.column("seed"), ret = t.column("offroad_return");
-  if (seed < 0 || ret < 0) throw std::runtime_error(csv.string() + " has no seed or offroad_return column");
+  if (seed < 0 || ret < 0) throw Error(csv.string() + " has no seed or offroad_return column");
   for (const auto& cells : t.rows) out[std::stoull(cells.at(seed))] = std::stod(cells.at(ret));
   return out;
 }
@@ -246,7 +247,7 @@ nlohmann::json tune_section(ReportDocument& doc, const TcvaConfig& c, const RunF
     // trace.csv: evaluation, the parameters..., value, ms_per_plan, objective
     const CsvTable trace = read_csv_table((dir / "trace.csv").string());
     const int evaluation = trace.column("evaluation"), objective = trace.column("objective");
-    if (evaluation < 0 || objective < 0) throw std::runtime_error((dir / "trace.csv").string() + " has no evaluation or objective column");
+    if (evaluation < 0 || objective < 0) throw Error((dir / "trace.csv").string() + " has no evaluation or objective column");
     Series s{model_label(type), {}, {}, {}, false}, best{model_label(type) + ", best so far", {}, {}, {}, true};
     for (const auto& cells : trace.rows) {
       const double x = std::stod(cells.at(evaluation)), y = std::stod(cells.at(objective));

@@ -12,6 +12,7 @@
 #include <optional>
 #include <set>
 
+#include "tcva/base/error.h"
 #include "tcva/base/files.h"
 #include "tcva/base/statistics.h"
 #include "tcva/pipelines/loop/csv.h"
@@ -53,7 +54,7 @@ struct Driver {
 double configured_friction(const TcvaConfig& c, const std::string& world, const std::string& terrain) {
   for (const auto& cls : generator_settings(c, world).classes)
     if (cls.name == terrain) return cls.friction;
-  throw std::invalid_argument("world '" + world + "' has no terrain class '" + terrain + "'");
+  throw Error("world '" + world + "' has no terrain class '" + terrain + "'");
 }
 
 std::string share_label(double share) { return fmt::format("{:g} %", 100 * share); }
@@ -97,7 +98,7 @@ class Episodes {
       const CsvTable* t = table(rf_.drive(w, who) / "episodes.csv");
       if (!t) continue;
       const int k = t->column(column);
-      if (k < 0) throw std::runtime_error((rf_.drive(w, who) / "episodes.csv").string() + " has no " + column + " column");
+      if (k < 0) throw Error((rf_.drive(w, who) / "episodes.csv").string() + " has no " + column + " column");
       for (const auto& cells : t->rows) {
         const std::string& x = cells.at(static_cast<std::size_t>(k));
         v.push_back(x.empty() ? 0.0 : std::stod(x));

@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "tcva/base/error.h"
 #include "tcva/pipelines/loop/images.h"
 
 namespace fs = std::filesystem;
@@ -85,7 +86,7 @@ void write_side_by_side_overlays(const std::vector<LabelledCheckpoint>& models, 
     std::vector<cv::Mat> row;
     for (std::size_t j = 0; j < maps.size(); ++j) {
       if (k >= maps[j].size() || maps[j][k].image != maps[0][k].image)
-        throw std::invalid_argument("side-by-side overlays: " + models[j].checkpoint_dir + " sees other samples than " +
+        throw Error("side-by-side overlays: " + models[j].checkpoint_dir + " sees other samples than " +
                                     models[0].checkpoint_dir);
       row.push_back(draw_overlay(maps[j][k]));
     }

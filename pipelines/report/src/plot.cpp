@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <sys/wait.h>
 
+#include "tcva/base/error.h"
 #include "tcva/base/files.h"
 
 namespace fs = std::filesystem;
@@ -30,7 +31,7 @@ void plot(const std::vector<Panel>& panels, const std::string& out_stem, int wid
     for (std::size_t s = 0; s < panels[p].series.size(); ++s) {
       const Series& se = panels[p].series[s];
       if (se.x.size() != se.mean.size() || (!se.sd.empty() && se.sd.size() != se.mean.size()))
-        throw std::invalid_argument("plot " + out_stem + ": series '" + se.label + "' has unequal x, mean and sd lengths");
+        throw Error("plot " + out_stem + ": series '" + se.label + "' has unequal x, mean and sd lengths");
       gp += fmt::format("$d{}_{} << EOD\n", p, s);
       for (std::size_t k = 0; k < se.x.size(); ++k) {
         const double sd = se.sd.empty() ? 0 : se.sd[k];
@@ -74,13 +75,13 @@ void plot(const std::vector<Panel>& panels, const std::string& out_stem, int wid
   const std::string cmd = "gnuplot " + arg + "' 2>&1";
   std::string out;
   FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) throw std::runtime_error("cannot start gnuplot for " + out_stem + " (Debian package gnuplot-nox)");
+  if (!pipe) throw Error("cannot start gnuplot for " + out_stem + " (Debian package gnuplot-nox)");
   char buf[4096];
   std::size_t n;
   while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
   const int status = ::pclose(pipe);
   if (status != 0 || !fs::exists(out_stem + ".png") || !fs::exists(out_stem + ".svg"))
-    throw std::runtime_error(fmt::format("gnuplot failed on {}.gp (exit {}; is the Debian package gnuplot-nox installed?): {}",
+    throw Error(fmt::format("gnuplot failed on {}.gp (exit {}; is the Debian package gnuplot-nox installed?): {}",
                                          out_stem, WIFEXITED(status) ? WEXITSTATUS(status) : -1, out));
 }
 

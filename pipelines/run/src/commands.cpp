@@ -16,6 +16,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "tcva/base/error.h"
 #include "tcva/base/files.h"
 #include "tcva/base/rng.h"
 #include "tcva/learn/train.h"
@@ -67,7 +68,7 @@ void write_worlds(const TcvaConfig& config, const std::string& out_dir, const st
     spdlog::info("world {}: {}x{} cells of {} m, {} obstacles, {} scenery objects -> {}", w.name, w.world.grid().nx - 1,
                  w.world.grid().ny - 1, w.world.grid().cell, w.world.obstacles().size(), w.world.scenery().size(), dir.string());
   }
-  if (!found) throw std::invalid_argument("no world named '" + only + "' in the config");
+  if (!found) throw Error("no world named '" + only + "' in the config");
 }
 
 void simulate(const TcvaConfig& config, const SimOptions& o) {
@@ -90,11 +91,11 @@ void simulate(const TcvaConfig& config, const SimOptions& o) {
 
 nlohmann::json bench_sim(const TcvaConfig& config, const std::string& world_name, int blocks, int steps_per_block) {
   std::vector<NamedWorld> worlds = build_worlds(config);
-  if (worlds.empty()) throw std::invalid_argument("the config defines no worlds to benchmark on");
+  if (worlds.empty()) throw Error("the config defines no worlds to benchmark on");
   const NamedWorld* nw = &worlds.front();
   for (const auto& w : worlds)
     if (w.name == world_name) nw = &w;
-  if (!world_name.empty() && nw->name != world_name) throw std::invalid_argument("no world named '" + world_name + "'");
+  if (!world_name.empty() && nw->name != world_name) throw Error("no world named '" + world_name + "'");
   const worldgen::World& world = nw->world;
   physics::VehicleSim sim(world, config.vehicle, config.sim);
   render::Renderer renderer(world, config.camera, config.render);
@@ -167,7 +168,7 @@ nlohmann::json bench_collect(const TcvaConfig& config, int samples_per_worker) {
   // the first world, every shard the same size, compression as configured
   TcvaConfig c = config;
   std::vector<NamedWorld> worlds = build_worlds(c);
-  if (worlds.empty()) throw std::invalid_argument("the config defines no worlds");
+  if (worlds.empty()) throw Error("the config defines no worlds");
   worlds.erase(worlds.begin() + 1, worlds.end());
   c.collect.worlds = {worlds[0].name};
   c.collect.shard_samples = samples_per_worker;

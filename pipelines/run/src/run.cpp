@@ -15,6 +15,7 @@
 #include <iostream>
 #include <thread>
 
+#include "tcva/base/error.h"
 #include "tcva/base/files.h"
 #include "tcva/base/interrupt.h"
 #include "tcva/learn/train.h"
@@ -227,7 +228,7 @@ void add_training_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
   const TcvaConfig& c = ctx->config;
   const auto& ex = c.experiment;
   if (ex.models.empty()) return;
-  if (ex.seeds.empty()) throw std::invalid_argument("experiment.models names models but experiment.seeds is empty");
+  if (ex.seeds.empty()) throw Error("experiment.models names models but experiment.seeds is empty");
   // seed by seed, every model of a seed before the next seed, so that a serial
   // run cut short still compares all models (over fewer seeds)
   for (auto seed : ex.seeds) {
@@ -421,7 +422,7 @@ const JobResources& phase_resources(const ClusterConfig& c, const std::string& p
 void report(const LoadedConfig& lc, const std::string& runs_dir) {
   const TcvaConfig& c = lc.config;
   const RunFolder rf = RunFolder::of(c, runs_dir);
-  if (!fs::exists(rf.worlds())) throw std::invalid_argument("no run folder with worlds at " + rf.dir.string() + " (tcva run first)");
+  if (!fs::exists(rf.worlds())) throw Error("no run folder with worlds at " + rf.dir.string() + " (tcva run first)");
   // fig. 5 as soon as the first seed's models exist (tcva run draws it after the last seed);
   // a re-drive ablation (models_from) has no data of its own to draw them on
   const auto& ex = c.experiment;

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <set>
 
+#include "tcva/base/error.h"
 #include "tcva/base/files.h"
 #include "tcva/pipelines/loop/drive.h"
 #include "tcva/pipelines/run/jobs.h"
@@ -66,7 +67,7 @@ std::string drive_key(const TcvaConfig& c, const DriveJob& j, const std::string&
 const worldgen::World& find_world(const std::vector<NamedWorld>& worlds, const std::string& name, const char* key) {
   for (const auto& w : worlds)
     if (w.name == name) return w.world;
-  throw std::invalid_argument(fmt::format("{} names world '{}', which the run does not define", key, name));
+  throw Error(fmt::format("{} names world '{}', which the run does not define", key, name));
 }
 
 // the config a job drives with: the run's, or the run's with tune's best.yaml merged in

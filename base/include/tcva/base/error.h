@@ -2,7 +2,10 @@
 // Error: the base of the failures tcva expects and explains (a bad config, a
 // broken dataset or checkpoint, a training run that diverged). Its message
 // names the file, key or value at fault; the tcva command prints it and exits
-// with exit_code(). Anything else that escapes a command is a bug (exit 1).
+// with exit_code(). Every bad input is one (tests/base/error_policy_test.sh
+// keeps std::invalid_argument out of the libraries); a std::runtime_error is
+// left for failures of the machine (fork, OpenGL, an HDF5 call). Anything that
+// is not an Error and escapes a command is a bug (exit 1).
 #include <stdexcept>
 #include <string>
 

@@ -32,7 +32,7 @@ class RewardTerm {
 
 class Reward {
  public:
-  // builds the terms; throws std::invalid_argument naming the term and the
+  // builds the terms; throws tcva::Error naming the term and the
   // event when the model does not predict what a term reads
   Reward(const std::vector<RewardTermConfig>& terms, const std::vector<learn::EventInfo>& events);
   // trajectory reward per rollout [N]

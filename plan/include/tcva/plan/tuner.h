@@ -67,7 +67,7 @@ struct TuneResult {
 };
 
 // checks names and bounds against plan.cem's declared parameters; throws
-// std::invalid_argument naming the parameter
+// tcva::Error naming the parameter
 void check_tune_config(const TuneConfig& config, const CemConfig& cem);
 
 // maximises objective(cem) over the parameters from `initial` (clamped into the bounds)

@@ -14,6 +14,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "tcva/base/error.h"
 #include "tcva/schema/spec.h"
 
 namespace tcva::schema {
@@ -86,7 +87,7 @@ double get_parameter(T& obj, const std::string& name) {
   detail::for_each_numeric(obj, [&](const std::string& n, auto& field, const char*, const Spec&) {
     if (n == name) out = static_cast<double>(field), found = true;
   });
-  if (!found) throw std::invalid_argument("no numeric parameter '" + name + "' (there are: " + parameter_names(numeric_parameters(obj)) + ")");
+  if (!found) throw Error("no numeric parameter '" + name + "' (there are: " + parameter_names(numeric_parameters(obj)) + ")");
   return out;
 }
 
@@ -101,10 +102,10 @@ void set_parameter(T& obj, const std::string& name, double value) {
     using F = std::decay_t<decltype(field)>;
     const double v = std::is_integral_v<F> ? std::round(value) : value;
     if (!std::isfinite(v) || !spec.admits(v))
-      throw std::invalid_argument("parameter '" + name + "' = " + std::to_string(value) + " is outside " + spec.describe());
+      throw Error("parameter '" + name + "' = " + std::to_string(value) + " is outside " + spec.describe());
     field = static_cast<F>(v);
   });
-  if (!found) throw std::invalid_argument("no numeric parameter '" + name + "' (there are: " + parameter_names(numeric_parameters(obj)) + ")");
+  if (!found) throw Error("no numeric parameter '" + name + "' (there are: " + parameter_names(numeric_parameters(obj)) + ")");
 }
 
 }  // namespace tcva::schema

@@ -146,7 +146,7 @@ struct WorldGenConfig {
   }
 };
 
-// builds a world; throws std::invalid_argument naming the bad parameter
+// builds a world; throws tcva::Error naming the bad parameter
 World generate(const WorldGenConfig& config, const std::string& id);
 
 }  // namespace tcva::worldgen

@@ -192,7 +192,7 @@ struct WorldData {
 
 class World {
  public:
-  // validates (sizes agree, class ids defined, ...) and throws std::invalid_argument
+  // validates (sizes agree, class ids defined, ...) and throws tcva::Error
   // with the offending values; quantises base heights to 16 bits
   explicit World(WorldData data);
 
