@@ -23,39 +23,31 @@ namespace {
 constexpr int kFormat = 1;
 
 // world.yaml: everything but the two grids
+// world.yaml: the format version, the heightmap's quantisation and every
+// field of WorldData but the two grids (heightmap.png, classes.png), visited
+// once in WorldData's own members, so that saving and loading cannot drift
 struct WorldFile {
   int format = kFormat;
-  std::string id;
-  std::uint64_t seed = 0;
-  std::string generator;
-  Grid grid;
   double base_min = 0, base_step = 0;
-  std::uint64_t roughness_seed = 0;
-  std::vector<TerrainClass> classes;
-  SpawnRegion spawn;
-  Bounds bounds;
-  std::optional<Goal> goal;
-  std::vector<Obstacle> obstacles;
-  std::vector<SceneryObject> scenery;
-  Palette palette;
+  WorldData data;
 
   template <class V>
   void visit(V& v) {
     v("format", format, "world file format version", schema::Spec().range(kFormat, kFormat));
-    v("id", id, "world name", schema::Spec().required());
-    v("seed", seed, "generator seed");
-    v("generator", generator, "generator that made the world");
-    v("grid", grid, "heightfield grid", schema::Spec().required());
+    v("id", data.id, "world name", schema::Spec().required());
+    v("seed", data.seed, "generator seed");
+    v("generator", data.generator, "generator that made the world");
+    v("grid", data.grid, "heightfield grid", schema::Spec().required());
     v("base_min", base_min, "height of heightmap value 0 [m]");
     v("base_step", base_step, "height of one heightmap step [m]", schema::Spec().min(0));
-    v("roughness_seed", roughness_seed, "seed of the micro-roughness field");
-    v("classes", classes, "terrain classes in id order", schema::Spec().required());
-    v("spawn", spawn, "start region");
-    v("bounds", bounds, "drivable region");
-    v("goal", goal, "optional goal");
-    v("obstacles", obstacles, "colliding objects");
-    v("scenery", scenery, "non-colliding objects");
-    v("palette", palette, "colours of objects and sky");
+    v("roughness_seed", data.roughness_seed, "seed of the micro-roughness field");
+    v("classes", data.classes, "terrain classes in id order", schema::Spec().required());
+    v("spawn", data.spawn, "start region");
+    v("bounds", data.bounds, "drivable region");
+    v("goal", data.goal, "optional goal");
+    v("obstacles", data.obstacles, "colliding objects");
+    v("scenery", data.scenery, "non-colliding objects");
+    v("palette", data.palette, "colours of objects and sky");
   }
 };
 
@@ -174,21 +166,10 @@ void save_world(const World& world, const std::string& dir) {
 
   // the files aside; a failed write (a full disk) leaves no half folder behind
   try {
-    WorldFile f;
-    f.id = d.id;
-    f.seed = d.seed;
-    f.generator = d.generator;
-    f.grid = g;
-    f.base_min = world.base_min();
-    f.base_step = world.base_step();
-    f.roughness_seed = d.roughness_seed;
-    f.classes = d.classes;
-    f.spawn = d.spawn;
-    f.bounds = d.bounds;
-    f.goal = d.goal;
-    f.obstacles = d.obstacles;
-    f.scenery = d.scenery;
-    f.palette = d.palette;
+    // the grids go to PNGs, not into world.yaml
+    WorldFile f{kFormat, world.base_min(), world.base_step(), d};
+    f.data.base_heights.clear();
+    f.data.class_map.clear();
     write_text((tmp / "world.yaml").string(), schema::to_yaml_string(f));
 
     std::vector<std::uint16_t> q(g.size());
@@ -220,7 +201,8 @@ World load_world(const std::string& dir) {
   if (!fs::is_directory(root)) bad(dir, "not a world folder (no such directory)");
   if (!fs::exists(yaml)) bad(yaml.string(), "missing: a world folder needs world.yaml, heightmap.png and classes.png");
   WorldFile f = schema::load_file<WorldFile>(yaml.string());
-  const Grid& g = f.grid;
+  WorldData& d = f.data;
+  const Grid& g = d.grid;
 
   auto read_grid_png = [&](const char* name, int depth) {
     fs::path p = root / name;
@@ -237,31 +219,19 @@ World load_world(const std::string& dir) {
   cv::Mat hm = read_grid_png("heightmap.png", CV_16U);
   cv::Mat cm = read_grid_png("classes.png", CV_8U);
 
-  WorldData d;
-  d.id = f.id;
-  d.seed = f.seed;
-  d.generator = f.generator;
-  d.grid = g;
+  // the grids from the PNGs, row 0 north
   d.base_heights.resize(g.size());
   d.class_map.resize(g.size());
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
       d.base_heights[g.index(i, j)] = static_cast<float>(f.base_min + hm.at<std::uint16_t>(g.ny - 1 - j, i) * f.base_step);
       std::uint8_t c = cm.at<std::uint8_t>(g.ny - 1 - j, i);
-      if (c >= f.classes.size())
+      if (c >= d.classes.size())
         bad((root / "classes.png").string(), "pixel (" + std::to_string(i) + ", " + std::to_string(g.ny - 1 - j) +
                                                  ") has class id " + std::to_string(c) + " but world.yaml defines " +
-                                                 std::to_string(f.classes.size()) + " classes");
+                                                 std::to_string(d.classes.size()) + " classes");
       d.class_map[g.index(i, j)] = c;
     }
-  d.classes = f.classes;
-  d.obstacles = f.obstacles;
-  d.scenery = f.scenery;
-  d.palette = f.palette;
-  d.spawn = f.spawn;
-  d.bounds = f.bounds;
-  d.goal = f.goal;
-  d.roughness_seed = f.roughness_seed;
   try {
     return World(std::move(d));
   } catch (const Error& e) {
