@@ -515,18 +515,17 @@ Panel per_step_panel(const TcvaConfig& c, const Results& r, const std::string& s
   return p;
 }
 
-}  // namespace
+// the panels that have a curve, drawn into plots/<stem>.{svg,png} and shown
+// with the caption (nothing when none has)
+void figure(ReportDocument& doc, const RunFolder& rf, std::vector<Panel> panels, const std::string& stem, const std::string& caption) {
+  panels.erase(std::remove_if(panels.begin(), panels.end(), [](const Panel& p) { return p.series.empty(); }), panels.end());
+  if (panels.empty()) return;
+  plot(panels, (rf.plots() / stem).string());
+  doc.image("plots/" + stem + ".svg", caption);
+}
 
-void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
-  const TcvaConfig& c = lc.config;
-  ReportDocument doc;
-  doc.heading(1, c.name);
-  doc.paragraph(fmt::format("Config `{}`, tcva {} (commit `{}`); resolved config in `config.yaml`, provenance in "
-                            "`provenance.yaml`.",
-                            lc.file, build::version(), build::git_commit()));
-  if (!c.experiment.about.empty()) doc.paragraph(c.experiment.about);
-
-  // worlds: which served which purpose
+// the worlds, and which served which purpose (trains, tests, driven, unused)
+void worlds_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
   doc.heading(2, "Worlds");
   std::vector<std::vector<std::string>> world_rows;
   const auto& ex = c.experiment;
@@ -548,8 +547,12 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
   for (const auto& w : c.worlds)
     if (fs::exists(rf.worlds() / w.name / "preview.png"))
       doc.image("worlds/" + w.name + "/preview.png", "world " + w.name + ": classes, trees, rocks, scenery, spawn region");
+}
 
-  // datasets
+// what each collected dataset holds (tcva dataset inspect), with its contact sheet
+void datasets_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+  const auto& ex = c.experiment;
+  const bool trains = !ex.models.empty() && ex.models_from.empty();
   if (trains) doc.heading(2, "Datasets");
   for (const auto& w : c.worlds) {
     const fs::path j = rf.data(w.name) / "inspect.json";
@@ -564,6 +567,111 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
     if (fs::exists(rf.data(w.name) / "contact_sheet.png"))
       doc.image("data/" + w.name + "/contact_sheet.png", "frames of " + w.name + ", spread evenly over the dataset");
   }
+}
+
+// table I and its figures per event (in the report), and the headline tables
+// (table I, the changed steps, the paired differences) of a prediction experiment
+void accuracy_sections(ReportDocument& doc, ReportDocument& headline, const TcvaConfig& c, const RunFolder& rf,
+                       const Results& r, const nlohmann::json& results) {
+  const PaperTable* paper = c.experiment.paper.empty() ? nullptr : paper_table(c.experiment.paper);
+  for (const auto& event : r.events) {
+    doc.heading(3, event + (paper && paper->event == event ? " — " + paper->caption : ""));
+    accuracy_table(doc, c, r, event);
+    // a prediction experiment's headline is table I (a closed-loop one's is its drive table)
+    if (c.experiment.drive_worlds.empty()) {
+      headline.heading(3, event + (paper && paper->event == event ? " — " + paper->caption : ""));
+      accuracy_table(headline, c, r, event);
+      changed_table(headline, c, r, event);
+      paired_table(headline, c, r, event);
+      comparison_table(headline, c, rf, results, event);
+    }
+    const bool has_test = !c.train.test_world.empty();
+    // validation beside the test world, where there is one
+    auto sets = [&](auto panel) {
+      std::vector<Panel> v{panel("validation")};
+      if (has_test) v.push_back(panel("test"));
+      return v;
+    };
+    figure(doc, rf, sets([&](const char* set) { return per_epoch_panel(c, r, rf, set, event); }), event + "_accuracy_per_epoch",
+           "accuracy per training epoch, mean ± σ over seeds (band): validation cannot reveal a model that learned the scenery, the test world can");
+    figure(doc, rf, sets([&](const char* set) { return per_step_panel(c, r, set, event); }), event + "_accuracy_per_step",
+           "accuracy per horizon step at the best-validation epoch, mean ± σ over seeds");
+    changed_table(doc, c, r, event);
+    paired_table(doc, c, r, event);
+    comparison_table(doc, c, rf, results, event);
+    figure(doc, rf, sets([&](const char* set) { return boundary_panel(c, r, set, event); }), event + "_accuracy_by_boundary_distance",
+           "accuracy over the horizon against the distance along the driven path from the vehicle to the first "
+           "position on other terrain (2 m bins; samples without a change within the horizon are left out), "
+           "mean ± σ over seeds; the rules dashed");
+    reading_table(doc, c, r, event);
+  }
+}
+
+// every model's best epoch and accuracy, seed by seed
+void per_seed_section(ReportDocument& doc, const TcvaConfig& c, const Results& r) {
+  std::vector<std::vector<std::string>> seed_rows;
+  for (const auto& type : c.experiment.models)
+    for (std::size_t k = 0; k < r.seeds.size(); ++k) {
+      std::vector<std::string> row{model_label(type), std::to_string(r.seeds[k]), std::to_string(r.best_epoch.at(type)[k])};
+      for (const char* set : {"validation", "test"})
+        for (const auto& event : r.events) {
+          const auto& m = r.sets.at(type);
+          row.push_back(m.count(set) && m.at(set).count(event) ? fmt::format("{:.1f}", 100 * m.at(set).at(event).accuracy[k]) : "–");
+        }
+      seed_rows.push_back(row);
+    }
+  std::vector<std::string> header{"model", "seed", "best epoch"};
+  for (const char* set : {"validation", "test"})
+    for (const auto& event : r.events) header.push_back(std::string(set) + " " + event);
+  doc.heading(3, "Per seed");
+  doc.table(header, seed_rows);
+
+}
+
+// fig. 5: every model's masks on the same images
+void attention_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+  doc.heading(2, "Attention (fig. 5)");
+  doc.paragraph("The same images for every model (seed " + std::to_string(c.experiment.seeds.front()) +
+                "): the true future trajectory (white), the masks summed over the horizon (red) and trajectory "
+                "attention's predicted ground points (yellow). No-attention has no mask.");
+  for (const char* set : {"validation", "test"})
+    if (fs::exists(rf.overlays() / (std::string(set) + ".png")))
+      doc.image("overlays/" + std::string(set) + ".png", std::string(set) + " images, models side by side");
+}
+
+// seconds of work per kind of stage (timing.json), as table rows with the total
+std::vector<std::vector<std::string>> time_rows(const RunFolder& rf) {
+  std::vector<std::vector<std::string>> rows;
+  if (fs::exists(rf.dir / "timing.json")) {
+    std::map<std::string, double> by_stage;
+    double total = 0;
+    const nlohmann::json timing = nlohmann::json::parse(files::read((rf.dir / "timing.json").string()));
+    for (auto& [stage, s] : timing.items()) {
+      // a kind of stage: train, evaluate, drive, tune, ...; the sweep's and the tuned drives apart
+      std::string kind = stage.substr(0, stage.find('_'));
+      if (stage.find("_frac") != std::string::npos) kind += " (fig. 6 sweep)";
+      if (stage.size() > 6 && stage.compare(stage.size() - 6, 6, "_tuned") == 0) kind += " (tuned CEM)";
+      by_stage[kind] += s.get<double>();
+      total += s.get<double>();
+    }
+    for (const auto& [stage, s] : by_stage) rows.push_back({stage, fmt::format("{:.0f}", s), fmt::format("{:.1f}", s / 60)});
+    rows.push_back({"**total**", fmt::format("**{:.0f}**", total), fmt::format("**{:.1f}**", total / 60)});
+  }
+  return rows;
+}
+
+}  // namespace
+
+void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
+  const TcvaConfig& c = lc.config;
+  ReportDocument doc;
+  doc.heading(1, c.name);
+  doc.paragraph(fmt::format("Config `{}`, tcva {} (commit `{}`); resolved config in `config.yaml`, provenance in "
+                            "`provenance.yaml`.",
+                            lc.file, build::version(), build::git_commit()));
+  if (!c.experiment.about.empty()) doc.paragraph(c.experiment.about);
+  worlds_section(doc, c, rf);
+  datasets_section(doc, c, rf);
 
   // headline.md: the headline tables and the wall time alone, for the experiment page and the README (scripts/readme_table.py pastes it)
   ReportDocument headline;
@@ -583,70 +691,9 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
         "train and validation are the two parts of the training world's data; test is the test world. Baselines on the "
         "same samples: the training split's majority class; the constant class (the class under the vehicle now, "
         "for the whole horizon: an oracle, since it reads the label under the vehicle, which no model is given); the scenery-only rule (the class the nearest scenery announces now). Best model per row in bold.");
-    const PaperTable* paper = c.experiment.paper.empty() ? nullptr : paper_table(c.experiment.paper);
-    for (const auto& event : r.events) {
-      doc.heading(3, event + (paper && paper->event == event ? " — " + paper->caption : ""));
-      accuracy_table(doc, c, r, event);
-      // a prediction experiment's headline is table I (a closed-loop one's is its drive table)
-      if (c.experiment.drive_worlds.empty()) {
-        headline.heading(3, event + (paper && paper->event == event ? " — " + paper->caption : ""));
-        accuracy_table(headline, c, r, event);
-        changed_table(headline, c, r, event);
-        paired_table(headline, c, r, event);
-        comparison_table(headline, c, rf, results, event);
-      }
-      const bool has_test = !c.train.test_world.empty();
-      std::vector<Panel> epochs{per_epoch_panel(c, r, rf, "validation", event)};
-      if (has_test) epochs.push_back(per_epoch_panel(c, r, rf, "test", event));
-      epochs.erase(std::remove_if(epochs.begin(), epochs.end(), [](const Panel& p) { return p.series.empty(); }), epochs.end());
-      if (!epochs.empty()) plot(epochs, (rf.plots() / (event + "_accuracy_per_epoch")).string());
-      if (!epochs.empty()) doc.image("plots/" + event + "_accuracy_per_epoch.svg",
-                "accuracy per training epoch, mean ± σ over seeds (band): validation cannot reveal a model that learned the scenery, the test world can");
-      std::vector<Panel> steps{per_step_panel(c, r, "validation", event)};
-      if (has_test) steps.push_back(per_step_panel(c, r, "test", event));
-      steps.erase(std::remove_if(steps.begin(), steps.end(), [](const Panel& p) { return p.series.empty(); }), steps.end());
-      if (!steps.empty()) plot(steps, (rf.plots() / (event + "_accuracy_per_step")).string());
-      if (!steps.empty()) doc.image("plots/" + event + "_accuracy_per_step.svg", "accuracy per horizon step at the best-validation epoch, mean ± σ over seeds");
-      changed_table(doc, c, r, event);
-      paired_table(doc, c, r, event);
-      comparison_table(doc, c, rf, results, event);
-      std::vector<Panel> dist{boundary_panel(c, r, "validation", event)};
-      if (has_test) dist.push_back(boundary_panel(c, r, "test", event));
-      dist.erase(std::remove_if(dist.begin(), dist.end(), [](const Panel& p) { return p.series.empty(); }), dist.end());
-      if (!dist.empty()) {
-        plot(dist, (rf.plots() / (event + "_accuracy_by_boundary_distance")).string());
-        doc.image("plots/" + event + "_accuracy_by_boundary_distance.svg",
-                  "accuracy over the horizon against the distance along the driven path from the vehicle to the first "
-                  "position on other terrain (2 m bins; samples without a change within the horizon are left out), "
-                  "mean ± σ over seeds; the rules dashed");
-      }
-      reading_table(doc, c, r, event);
-    }
-    // per seed, for the record
-    std::vector<std::vector<std::string>> seed_rows;
-    for (const auto& type : c.experiment.models)
-      for (std::size_t k = 0; k < r.seeds.size(); ++k) {
-        std::vector<std::string> row{model_label(type), std::to_string(r.seeds[k]), std::to_string(r.best_epoch.at(type)[k])};
-        for (const char* set : {"validation", "test"})
-          for (const auto& event : r.events) {
-            const auto& m = r.sets.at(type);
-            row.push_back(m.count(set) && m.at(set).count(event) ? fmt::format("{:.1f}", 100 * m.at(set).at(event).accuracy[k]) : "–");
-          }
-        seed_rows.push_back(row);
-      }
-    std::vector<std::string> header{"model", "seed", "best epoch"};
-    for (const char* set : {"validation", "test"})
-      for (const auto& event : r.events) header.push_back(std::string(set) + " " + event);
-    doc.heading(3, "Per seed");
-    doc.table(header, seed_rows);
-
-    doc.heading(2, "Attention (fig. 5)");
-    doc.paragraph("The same images for every model (seed " + std::to_string(c.experiment.seeds.front()) +
-                  "): the true future trajectory (white), the masks summed over the horizon (red) and trajectory "
-                  "attention's predicted ground points (yellow). No-attention has no mask.");
-    for (const char* set : {"validation", "test"})
-      if (fs::exists(rf.overlays() / (std::string(set) + ".png")))
-        doc.image("overlays/" + std::string(set) + ".png", std::string(set) + " images, models side by side");
+    accuracy_sections(doc, headline, c, rf, r, results);
+    per_seed_section(doc, c, r);
+    attention_section(doc, c, rf);
   }
 
   // table II, the tuning, fig. 6
@@ -659,26 +706,11 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
 
   // where the time went
   doc.heading(2, "Machine and wall time");
-  std::vector<std::vector<std::string>> time_rows;
-  if (fs::exists(rf.dir / "timing.json")) {
-    std::map<std::string, double> by_stage;
-    double total = 0;
-    const nlohmann::json timing = nlohmann::json::parse(files::read((rf.dir / "timing.json").string()));
-    for (auto& [stage, s] : timing.items()) {
-      // a kind of stage: train, evaluate, drive, tune, ...; the sweep's and the tuned drives apart
-      std::string kind = stage.substr(0, stage.find('_'));
-      if (stage.find("_frac") != std::string::npos) kind += " (fig. 6 sweep)";
-      if (stage.size() > 6 && stage.compare(stage.size() - 6, 6, "_tuned") == 0) kind += " (tuned CEM)";
-      by_stage[kind] += s.get<double>();
-      total += s.get<double>();
-    }
-    for (const auto& [stage, s] : by_stage) time_rows.push_back({stage, fmt::format("{:.0f}", s), fmt::format("{:.1f}", s / 60)});
-    time_rows.push_back({"**total**", fmt::format("**{:.0f}**", total), fmt::format("**{:.1f}**", total / 60)});
-  }
+  const std::vector<std::vector<std::string>> times = time_rows(rf);
   const std::string time_note = machine_summary() + ". Seconds of work per stage, summed over the runs that did it (a resumed run "
                                 "adds its part; a skipped stage adds nothing).";
   doc.paragraph(time_note);
-  doc.table({"stage", "seconds", "minutes"}, time_rows);
+  doc.table({"stage", "seconds", "minutes"}, times);
 
   if (results.contains("drive") || (!r.seeds.empty() && c.experiment.drive_worlds.empty())) {
     if (results.contains("drive")) {
@@ -686,7 +718,7 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
       else drive_tables(headline, c, rf);
     }
     headline.paragraph(time_note);
-    headline.table({"stage", "seconds", "minutes"}, time_rows);
+    headline.table({"stage", "seconds", "minutes"}, times);
     files::write_atomic((rf.dir / "headline.md").string(), headline.markdown());
   }
 
