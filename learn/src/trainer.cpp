@@ -212,6 +212,143 @@ std::string metrics_header(const std::vector<EventInfo>& ev, bool test) {
   return h + ",seconds\n";
 }
 
+// what a run carries from epoch to epoch, and into a checkpoint's state.json
+struct Progress {
+  TrainResult r;
+  int bad_epochs = 0;
+  std::string metrics;  // metrics.csv so far
+};
+
+// resumes after the last complete checkpoint in ckpts (0: none). A run
+// shortened below its checkpoints: its first epochs are the same, so the model
+// is the checkpoint at train.epochs, with best/ and metrics as they were then
+int resume(const TrainConfig& tc, const fs::path& out, const fs::path& ckpts, const std::string& hash, TcvaModel& model,
+           torch::optim::Adam& opt, Progress& p) {
+  int last = 0;
+  for (const auto& e : fs::directory_iterator(ckpts)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("epoch_", 0) == 0 && fs::exists(e.path() / "state.json") && name.find(".tmp") == std::string::npos)
+      last = std::max(last, std::stoi(name.substr(6)));
+  }
+  const bool shortened = last > tc.epochs;
+  if (shortened) {
+    last = tc.epochs;
+    if (!fs::exists(epoch_dir(ckpts, last) / "state.json"))
+      throw Error(fmt::format("{}: train.epochs {} is below the checkpoints' epochs, and checkpoint epoch_{:04d} is missing",
+                              ckpts.string(), tc.epochs, last));
+  }
+  if (last == 0) return 0;
+  const fs::path dir = epoch_dir(ckpts, last);
+  nlohmann::json st = nlohmann::json::parse(files::read((dir / "state.json").string()));
+  if (st.at("config_hash").get<std::string>() != hash)
+    throw Error(dir.string() + " was trained with another config or data; train into a new folder");
+  torch::load(model, (dir / "model.pt").string());
+  torch::load(opt, (dir / "optimizer.pt").string());
+  TrainResult& r = p.r;
+  r.epochs_done = last;
+  r.best_epoch = st.at("best_epoch").get<int>();
+  r.best_validation_loss = st.at("best_validation_loss").get<double>();
+  r.best_validation_metrics = st.at("best_validation_metrics").get<std::vector<double>>();
+  p.bad_epochs = st.at("bad_epochs").get<int>();
+  p.metrics = st.at("metrics").get<std::string>();
+  r.resumed = true;
+  spdlog::info("train: resuming after epoch {}", last);
+  // a kill between replacing best/ and renaming its successor leaves none: restore it
+  const fs::path best_src = epoch_dir(ckpts, r.best_epoch);
+  if (shortened) {
+    spdlog::info("train: train.epochs {} is below the checkpoints': the model is epoch {}'s, best is epoch {}", tc.epochs, last,
+                 r.best_epoch);
+    replace_best(out, best_src);
+    files::write_atomic((out / "metrics.csv").string(), p.metrics);
+  }
+  if (!fs::exists(out / "best") && r.best_epoch > 0 && fs::exists(best_src)) fs::copy(best_src, out / "best", fs::copy_options::recursive);
+  return last;
+}
+
+// the per-epoch test pass: every test sample, or a fixed seeded subsample (the same every epoch)
+std::vector<std::int64_t> test_subsample(const std::optional<SampleSet>& test, const TrainConfig& tc) {
+  std::vector<std::int64_t> idx;
+  if (!test) return idx;
+  for (std::size_t k = 0; k < test->size(); ++k) idx.push_back(static_cast<std::int64_t>(k));
+  if (tc.test_samples > 0 && static_cast<std::size_t>(tc.test_samples) < idx.size()) {
+    idx = shuffled(idx, derive_seed(tc.seed, 0x7e5b));
+    idx.resize(static_cast<std::size_t>(tc.test_samples));
+    std::sort(idx.begin(), idx.end());
+  }
+  return idx;
+}
+
+// one pass over the training split in the epoch's seeded order; the mean loss
+// per sample. A non-finite loss or gradient stops training naming the step.
+double train_epoch(TcvaModel& model, torch::optim::Adam& opt, const SampleSet& s, const std::vector<std::int64_t>& train_idx,
+                   const ModelConfig& mc, const TrainConfig& tc, const TrainOptions& o, int epoch, const fs::path& out,
+                   long long& progress_done, long long progress_total) {
+  std::vector<std::int64_t> order = shuffled(train_idx, derive_seed(tc.seed, static_cast<std::uint64_t>(epoch)));
+  // batches are assembled in this thread: a copy of ~0.1 ms per batch against
+  // a ~25 ms step; a prefetch thread measured slower (950 vs 1,211 samples/s
+  // on 60,000 samples), as it preempts one of torch's OpenMP threads
+  double loss_sum = 0;
+  std::size_t seen = 0;
+  for (std::size_t b0 = 0; b0 < order.size(); b0 += tc.batch) {
+    // a safe point: the epoch's partial work is dropped, its last checkpoint stays and a rerun resumes after it
+    if (interrupt::requested())
+      interrupt::check(fmt::format("epoch {} of training ({})", epoch,
+                                   epoch == 1 ? "no checkpoint yet" : fmt::format("the checkpoint of epoch {} is kept", epoch - 1)).c_str());
+    std::vector<std::int64_t> part(order.begin() + b0, order.begin() + std::min(order.size(), b0 + tc.batch));
+    Batch b = make_batch(s, part);
+    Loss l = compute_loss(model->forward(b.images, b.actions, b.history), b, mc, model->events());
+    const double total = l.total.item<double>();
+    const std::size_t step = b0 / static_cast<std::size_t>(tc.batch) + 1;
+    if (!std::isfinite(total)) diverged(fmt::format("the loss is {}", total), l, model->events(), epoch, step, out);
+    opt.zero_grad();
+    l.total.backward();
+    for (const auto& p : model->named_parameters())
+      if (p.value().grad().defined() && !torch::isfinite(p.value().grad()).all().item<bool>())
+        diverged("the gradient of " + p.key() + " is not finite", l, model->events(), epoch, step, out);
+    opt.step();
+    loss_sum += total * b.mask.size(0);
+    seen += static_cast<std::size_t>(b.mask.size(0));
+    progress_done += b.mask.size(0);
+    if (o.on_batch) o.on_batch(progress_done, progress_total);
+  }
+  return loss_sum / std::max<std::size_t>(1, seen);
+}
+
+// an epoch's checkpoint: model, optimizer and state.json (what resuming and
+// inference need), written aside, then renamed into place
+void write_checkpoint(const fs::path& dir, TcvaModel& model, torch::optim::Adam& opt, const Progress& p, const std::string& hash,
+                      const ModelConfig& mc, const TrainConfig& tc, const SampleSet& s, const nlohmann::json& prior, int epoch) {
+  const fs::path tmp = dir.string() + ".tmp";
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  // serialised in memory and written by write_atomic: torch's own file writer
+  // aborts the process (an exception from a destructor) when the disk is full
+  std::ostringstream model_bytes, opt_bytes;
+  torch::save(model, model_bytes);
+  torch::save(opt, opt_bytes);
+  files::write_atomic((tmp / "model.pt").string(), model_bytes.str());
+  files::write_atomic((tmp / "optimizer.pt").string(), opt_bytes.str());
+  nlohmann::json st;
+  st["epoch"] = epoch;
+  st["best_epoch"] = p.r.best_epoch;
+  st["best_validation_loss"] = p.r.best_validation_loss;
+  st["best_validation_metrics"] = p.r.best_validation_metrics;
+  st["bad_epochs"] = p.bad_epochs;
+  st["config_hash"] = hash;
+  st["model_config"] = schema::to_yaml_string(mc);
+  st["train_config"] = schema::to_yaml_string(tc);
+  st["camera_K"] = s.camera_K;
+  st["camera_T_robot_camera"] = s.camera_T_robot_camera;
+  st["image"] = {s.height, s.width};
+  st["class_names"] = s.class_names;
+  st["events"] = events_json(s.events);
+  st["priors"] = prior;
+  st["metrics"] = p.metrics;
+  files::write_atomic((tmp / "state.json").string(), st.dump(2) + "\n");
+  fs::remove_all(dir);
+  fs::rename(tmp, dir);
+}
+
 }  // namespace
 
 TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptions& o) {
@@ -239,99 +376,23 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
   hashed.test_samples = 0;
   const std::string config_text = schema::to_yaml_string(mc) + schema::to_yaml_string(hashed);
   const std::string hash = files::digest(config_text + o.train_dir + "|" + o.test_dir);
-  TrainResult r;
+  Progress p;
+  TrainResult& r = p.r;
   r.best_validation_loss = std::numeric_limits<double>::infinity();
-  int bad_epochs = 0;
-  std::string metrics = metrics_header(model->events(), test.has_value());
-  // resume after the last complete checkpoint
-  int last = 0;
-  for (const auto& e : fs::directory_iterator(ckpts)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind("epoch_", 0) == 0 && fs::exists(e.path() / "state.json") && name.find(".tmp") == std::string::npos)
-      last = std::max(last, std::stoi(name.substr(6)));
-  }
-  // a run shortened below its checkpoints: its first epochs are the same, so
-  // the model is the checkpoint at train.epochs, with best/ and metrics as they were then
-  const bool shortened = last > tc.epochs;
-  if (shortened) {
-    last = tc.epochs;
-    if (!fs::exists(epoch_dir(ckpts, last) / "state.json"))
-      throw Error(fmt::format("{}: train.epochs {} is below the checkpoints' epochs, and checkpoint epoch_{:04d} is missing",
-                                              ckpts.string(), tc.epochs, last));
-  }
-  if (last > 0) {
-    const fs::path dir = epoch_dir(ckpts, last);
-    nlohmann::json st = nlohmann::json::parse(files::read((dir / "state.json").string()));
-    if (st.at("config_hash").get<std::string>() != hash)
-      throw Error(dir.string() + " was trained with another config or data; train into a new folder");
-    torch::load(model, (dir / "model.pt").string());
-    torch::load(opt, (dir / "optimizer.pt").string());
-    r.epochs_done = last;
-    r.best_epoch = st.at("best_epoch").get<int>();
-    r.best_validation_loss = st.at("best_validation_loss").get<double>();
-    r.best_validation_metrics = st.at("best_validation_metrics").get<std::vector<double>>();
-    bad_epochs = st.at("bad_epochs").get<int>();
-    metrics = st.at("metrics").get<std::string>();
-    r.resumed = true;
-    spdlog::info("train: resuming after epoch {}", last);
-    // a kill between replacing best/ and renaming its successor leaves none: restore it
-    const fs::path best_src = epoch_dir(ckpts, r.best_epoch);
-    if (shortened) {
-      spdlog::info("train: train.epochs {} is below the checkpoints': the model is epoch {}'s, best is epoch {}", tc.epochs, last,
-                   r.best_epoch);
-      replace_best(out, best_src);
-      files::write_atomic((out / "metrics.csv").string(), metrics);
-    }
-    if (!fs::exists(out / "best") && r.best_epoch > 0 && fs::exists(best_src)) fs::copy(best_src, out / "best", fs::copy_options::recursive);
-  }
+  p.metrics = metrics_header(model->events(), test.has_value());
+  const int last = resume(tc, out, ckpts, hash, model, opt, p);
   const nlohmann::json prior = priors(s, sp.train);
-  // the per-epoch test pass: every test sample, or a fixed seeded subsample (the same every epoch)
-  std::vector<std::int64_t> test_idx;
-  if (test) {
-    for (std::size_t k = 0; k < test->size(); ++k) test_idx.push_back(static_cast<std::int64_t>(k));
-    if (tc.test_samples > 0 && static_cast<std::size_t>(tc.test_samples) < test_idx.size()) {
-      test_idx = shuffled(test_idx, derive_seed(tc.seed, 0x7e5b));
-      test_idx.resize(static_cast<std::size_t>(tc.test_samples));
-      std::sort(test_idx.begin(), test_idx.end());
-    }
-  }
+  const std::vector<std::int64_t> test_idx = test_subsample(test, tc);
 
   double epoch_seconds = 0;
   const long long progress_total = static_cast<long long>(sp.train.size()) * std::max(0, tc.epochs - r.epochs_done);
   long long progress_done = 0;
   for (int epoch = r.epochs_done + 1; epoch <= tc.epochs; ++epoch) {
-    if (tc.patience > 0 && bad_epochs >= tc.patience) break;
+    if (tc.patience > 0 && p.bad_epochs >= tc.patience) break;
     auto t0 = std::chrono::steady_clock::now();
-    std::vector<std::int64_t> order = shuffled(sp.train, derive_seed(tc.seed, static_cast<std::uint64_t>(epoch)));
-    // batches are assembled in this thread: a copy of ~0.1 ms per batch against
-    // a ~25 ms step; a prefetch thread measured slower (950 vs 1,211 samples/s
-    // on 60,000 samples), as it preempts one of torch's OpenMP threads
-    double loss_sum = 0;
-    std::size_t seen = 0;
-    for (std::size_t b0 = 0; b0 < order.size(); b0 += tc.batch) {
-      // a safe point: the epoch's partial work is dropped, its last checkpoint stays and a rerun resumes after it
-      if (interrupt::requested())
-        interrupt::check(fmt::format("epoch {} of training ({})", epoch,
-                                     epoch == 1 ? "no checkpoint yet" : fmt::format("the checkpoint of epoch {} is kept", epoch - 1)).c_str());
-      std::vector<std::int64_t> part(order.begin() + b0, order.begin() + std::min(order.size(), b0 + tc.batch));
-      Batch b = make_batch(s, part);
-      Loss l = compute_loss(model->forward(b.images, b.actions, b.history), b, mc, model->events());
-      const double total = l.total.item<double>();
-      const std::size_t step = b0 / static_cast<std::size_t>(tc.batch) + 1;
-      if (!std::isfinite(total)) diverged(fmt::format("the loss is {}", total), l, model->events(), epoch, step, out);
-      opt.zero_grad();
-      l.total.backward();
-      for (const auto& p : model->named_parameters())
-        if (p.value().grad().defined() && !torch::isfinite(p.value().grad()).all().item<bool>())
-          diverged("the gradient of " + p.key() + " is not finite", l, model->events(), epoch, step, out);
-      opt.step();
-      loss_sum += total * b.mask.size(0);
-      seen += static_cast<std::size_t>(b.mask.size(0));
-      progress_done += b.mask.size(0);
-      if (o.on_batch) o.on_batch(progress_done, progress_total);
-    }
+    const double train_loss = train_epoch(model, opt, s, sp.train, mc, tc, o, epoch, out, progress_done, progress_total);
     Metrics val = measure(model, s, sp.validation.empty() ? sp.train : sp.validation, tc.batch);
-    std::string row = fmt::format("{},{},{},{}", epoch, loss_sum / std::max<std::size_t>(1, seen), val.loss, val.attention);
+    std::string row = fmt::format("{},{},{},{}", epoch, train_loss, val.loss, val.attention);
     for (double v : val.event_loss) row += fmt::format(",{}", v);
     for (double v : val.metric) row += fmt::format(",{}", v);
     if (test) {
@@ -347,53 +408,25 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     row += fmt::format(",{:.3f}\n", seconds);
-    metrics += row;
+    p.metrics += row;
     const bool better = val.loss < r.best_validation_loss;
     if (better) {
       r.best_validation_loss = val.loss;
       r.best_validation_metrics = val.metric;
       r.best_epoch = epoch;
-      bad_epochs = 0;
+      p.bad_epochs = 0;
     } else {
-      ++bad_epochs;
+      ++p.bad_epochs;
     }
     r.epochs_done = epoch;
-    // the checkpoint: written aside, then renamed into place
-    const fs::path dir = epoch_dir(ckpts, epoch), tmp = dir.string() + ".tmp";
-    fs::remove_all(tmp);
-    fs::create_directories(tmp);
-    // serialised in memory and written by write_atomic: torch's own file writer
-    // aborts the process (an exception from a destructor) when the disk is full
-    std::ostringstream model_bytes, opt_bytes;
-    torch::save(model, model_bytes);
-    torch::save(opt, opt_bytes);
-    files::write_atomic((tmp / "model.pt").string(), model_bytes.str());
-    files::write_atomic((tmp / "optimizer.pt").string(), opt_bytes.str());
-    nlohmann::json st;
-    st["epoch"] = epoch;
-    st["best_epoch"] = r.best_epoch;
-    st["best_validation_loss"] = r.best_validation_loss;
-    st["best_validation_metrics"] = r.best_validation_metrics;
-    st["bad_epochs"] = bad_epochs;
-    st["config_hash"] = hash;
-    st["model_config"] = schema::to_yaml_string(mc);
-    st["train_config"] = schema::to_yaml_string(tc);
-    st["camera_K"] = s.camera_K;
-    st["camera_T_robot_camera"] = s.camera_T_robot_camera;
-    st["image"] = {s.height, s.width};
-    st["class_names"] = s.class_names;
-    st["events"] = events_json(s.events);
-    st["priors"] = prior;
-    st["metrics"] = metrics;
-    files::write_atomic((tmp / "state.json").string(), st.dump(2) + "\n");
-    fs::remove_all(dir);
-    fs::rename(tmp, dir);
-    files::write_atomic((out / "metrics.csv").string(), metrics);
+    const fs::path dir = epoch_dir(ckpts, epoch);
+    write_checkpoint(dir, model, opt, p, hash, mc, tc, s, prior, epoch);
+    files::write_atomic((out / "metrics.csv").string(), p.metrics);
     if (better) replace_best(out, dir);
     epoch_seconds += seconds;
     if (o.progress)
       spdlog::info("train {} epoch {}/{}: train loss {:.4f}, validation loss {:.4f}{}, {:.1f} s, ETA {:.0f} s", mc.type, epoch,
-                   tc.epochs, loss_sum / std::max<std::size_t>(1, seen), val.loss, better ? " (best)" : "", seconds,
+                   tc.epochs, train_loss, val.loss, better ? " (best)" : "", seconds,
                    epoch_seconds / (epoch - (r.resumed ? last : 0)) * (tc.epochs - epoch));
   }
   return r;
