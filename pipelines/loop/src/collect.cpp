@@ -229,22 +229,20 @@ void collect_manifests(const TcvaConfig& c, const std::vector<NamedWorld>& world
   }
 }
 
-CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds, const CollectOptions& o) {
-  auto t0 = std::chrono::steady_clock::now();
-  // every shard of every selected world, in a fixed order
+namespace {
+
+// every shard of every selected world in a fixed order, this job's part of
+// them, without the finished ones (counted in result); shards of another config refused
+std::vector<Job> shards_to_make(const TcvaConfig& c, const std::vector<NamedWorld>& worlds, const CollectOptions& o,
+                                const std::map<std::size_t, std::string>& hashes, CollectResult& result) {
   std::vector<Job> all;
-  const std::vector<std::size_t> selected = selected_worlds(c, worlds);
-  std::map<std::size_t, std::string> hashes;
-  for (std::size_t w : selected) {
+  for (const auto& [w, hash] : hashes) {
     const std::string dir = (fs::path(o.out_dir) / worlds[w].name).string();
-    hashes[w] = collect_config_hash(c, worlds[w].name);
     const int n = shard_count(c.collect);
     for (int k = std::max(0, o.first_shard); k < n && (o.last_shard < 0 || k <= o.last_shard); ++k)
       all.push_back({w, k, n, std::min(c.collect.shard_samples, c.collect.samples - k * c.collect.shard_samples),
                      (fs::path(dir) / (shard_name(k) + ".h5")).string()});
   }
-  // this job's part; finished shards are skipped, shards of another config refused
-  CollectResult result;
   std::vector<Job> todo;
   for (std::size_t g = 0; g < all.size(); ++g) {
     if (static_cast<int>(g % o.shard_count) != o.shard_index) continue;
@@ -253,10 +251,10 @@ CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds
     dataset::ShardRecord rec;
     std::string hash;
     if (dataset::read_sidecar(sidecar.string(), rec, hash) && fs::exists(job.path)) {
-      if (hash != hashes[job.world])
+      if (hash != hashes.at(job.world))
         throw Error(fmt::format("{} belongs to another config (config_hash {}, this config {}): collect into a "
-                                                "new folder or remove it (`tcva run --force` replaces a run's data)",
-                                                sidecar.string(), hash, hashes[job.world]));
+                                "new folder or remove it (`tcva run --force` replaces a run's data)",
+                                sidecar.string(), hash, hashes.at(job.world)));
       ++result.shards_skipped;
       continue;
     }
@@ -266,63 +264,58 @@ CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds
       if (e.path().filename().string().rfind(fs::path(job.path).filename().string() + ".tmp-", 0) == 0) fs::remove(e.path());
     todo.push_back(job);
   }
-  long long total = 0;
-  for (const auto& j : todo) total += j.samples;
-  spdlog::info("collect: {} shards to make ({} samples), {} already complete", todo.size(), total, result.shards_skipped);
+  return todo;
+}
 
-  // worker processes: the renderer and Bullet are not shared across threads
-  int workers = o.workers > 0 ? o.workers : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  workers = std::max(1, std::min<int>(workers, static_cast<int>(todo.size())));
-  Progress progress(total, o.progress);
-  struct Child {
-    pid_t pid;
-    int fd;
-    std::string buffer;
-  };
-  std::vector<Child> children;
-  std::fflush(nullptr);
-  for (int w = 0; w < workers && !todo.empty(); ++w) {
-    int fds[2];
-    if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
-    pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("fork failed");
-    if (pid == 0) {
-      // worker: dies with its parent, reports "p <samples>", "s <shard>" and "e <exit code> <message>" lines
-      prctl(PR_SET_PDEATHSIG, SIGKILL);
-      interrupt::install_worker_handlers();
-      close(fds[0]);
-      FILE* out = fdopen(fds[1], "w");
-      int code = 0;
-      try {
-        WorldRig rig;
-        for (std::size_t k = w; k < todo.size(); k += workers) {
-          const Job& job = todo[k];
-          dataset::ShardRecord rec = make_shard(c, worlds[job.world].world, job, hashes[job.world], rig, [&](int n) {
-            std::fprintf(out, "p %d\n", n);
-            std::fflush(out);
-          });
-          dataset::write_sidecar(fs::path(job.path).parent_path().string(), rec, hashes[job.world]);
-          std::fprintf(out, "s %s\n", job.path.c_str());
-          std::fflush(out);
-        }
-      } catch (const Interrupted& e) {
-        // the shard in hand is dropped (its writer removes the temporary file), finished ones stay
-        code = e.exit_code();
-      } catch (const Error& e) {
-        std::fprintf(out, "e %d %s\n", e.exit_code(), e.what());
-        code = 1;
-      } catch (const std::exception& e) {
-        std::fprintf(out, "e %d %s\n", static_cast<int>(kExitBug), e.what());
-        code = 1;
-      }
-      std::fclose(out);
-      std::_Exit(code);
+// a worker process: shards first, first + step, ... of todo, reported on fd as
+// "p <samples>", "s <shard>" and "e <exit code> <message>" lines; it dies with its parent
+[[noreturn]] void worker(const TcvaConfig& c, const std::vector<NamedWorld>& worlds, const std::vector<Job>& todo, std::size_t first,
+                         std::size_t step, const std::map<std::size_t, std::string>& hashes, int fd) {
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  interrupt::install_worker_handlers();
+  FILE* out = fdopen(fd, "w");
+  int code = 0;
+  try {
+    WorldRig rig;
+    for (std::size_t k = first; k < todo.size(); k += step) {
+      const Job& job = todo[k];
+      dataset::ShardRecord rec = make_shard(c, worlds[job.world].world, job, hashes.at(job.world), rig, [&](int n) {
+        std::fprintf(out, "p %d\n", n);
+        std::fflush(out);
+      });
+      dataset::write_sidecar(fs::path(job.path).parent_path().string(), rec, hashes.at(job.world));
+      std::fprintf(out, "s %s\n", job.path.c_str());
+      std::fflush(out);
     }
-    close(fds[1]);
-    children.push_back({pid, fds[0], ""});
+  } catch (const Interrupted& e) {
+    // the shard in hand is dropped (its writer removes the temporary file), finished ones stay
+    code = e.exit_code();
+  } catch (const Error& e) {
+    std::fprintf(out, "e %d %s\n", e.exit_code(), e.what());
+    code = 1;
+  } catch (const std::exception& e) {
+    std::fprintf(out, "e %d %s\n", static_cast<int>(kExitBug), e.what());
+    code = 1;
   }
-  std::vector<std::string> errors;
-  int error_code = kExitBug;  // the first error's
+  std::fclose(out);
+  std::_Exit(code);
+}
+
+// a worker as the parent sees it: its process, the read end of its pipe and a partial line
+struct Child {
+  pid_t pid;
+  int fd;
+  std::string buffer;
+};
+
+// what the workers reported that went wrong: the first error's message and exit code first
+struct WorkerErrors {
+  std::vector<std::string> messages;
+  int exit_code = kExitBug;
+};
+
+// reads the workers' lines until every pipe has closed, passing a stop request on to them
+void follow_workers(std::vector<Child>& children, Progress& progress, CollectResult& result, WorkerErrors& errors) {
   std::vector<pollfd> fds;
   for (auto& ch : children) fds.push_back({ch.fd, POLLIN, 0});
   std::size_t open = children.size();
@@ -358,8 +351,8 @@ CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds
         } else if (line.rfind("e ", 0) == 0) {
           // "e <exit code> <message>": a worker's Error keeps its exit code
           const std::size_t sp = line.find(' ', 2);
-          errors.push_back(line.substr(sp + 1));
-          if (errors.size() == 1) error_code = std::atoi(line.substr(2, sp - 2).c_str());
+          errors.messages.push_back(line.substr(sp + 1));
+          if (errors.messages.size() == 1) errors.exit_code = std::atoi(line.substr(2, sp - 2).c_str());
         }
       }
     }
@@ -368,12 +361,46 @@ CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds
     int status = 0;
     waitpid(ch.pid, &status, 0);
     if ((!WIFEXITED(status) || WEXITSTATUS(status) != 0) && !interrupt::requested())
-      if (errors.empty()) errors.push_back(fmt::format("worker {} ended abnormally (status {})", ch.pid, status));
+      if (errors.messages.empty()) errors.messages.push_back(fmt::format("worker {} ended abnormally (status {})", ch.pid, status));
   }
+}
+
+}  // namespace
+
+CollectResult collect(const TcvaConfig& c, const std::vector<NamedWorld>& worlds, const CollectOptions& o) {
+  auto t0 = std::chrono::steady_clock::now();
+  std::map<std::size_t, std::string> hashes;
+  for (std::size_t w : selected_worlds(c, worlds)) hashes[w] = collect_config_hash(c, worlds[w].name);
+  CollectResult result;
+  const std::vector<Job> todo = shards_to_make(c, worlds, o, hashes, result);
+  long long total = 0;
+  for (const auto& j : todo) total += j.samples;
+  spdlog::info("collect: {} shards to make ({} samples), {} already complete", todo.size(), total, result.shards_skipped);
+
+  // worker processes: the renderer and Bullet are not shared across threads
+  int workers = o.workers > 0 ? o.workers : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  workers = std::max(1, std::min<int>(workers, static_cast<int>(todo.size())));
+  Progress progress(total, o.progress);
+  std::vector<Child> children;
+  std::fflush(nullptr);
+  for (int w = 0; w < workers && !todo.empty(); ++w) {
+    int fds[2];
+    if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+    pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+      close(fds[0]);
+      worker(c, worlds, todo, static_cast<std::size_t>(w), static_cast<std::size_t>(workers), hashes, fds[1]);
+    }
+    close(fds[1]);
+    children.push_back({pid, fds[0], ""});
+  }
+  WorkerErrors errors;
+  follow_workers(children, progress, result, errors);
   progress.finish();
   // the manifests list every complete shard in each folder, whoever made it
   if (o.manifests) collect_manifests(c, worlds, o.out_dir);
-  if (!errors.empty()) throw Error("collect failed: " + errors.front(), error_code);
+  if (!errors.messages.empty()) throw Error("collect failed: " + errors.messages.front(), errors.exit_code);
   interrupt::check("collect (the finished shards are kept)");
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
