@@ -273,12 +273,13 @@ worldgen::Pose2 episode_start(const worldgen::World& world, std::uint64_t seed) 
   return world.sample_spawn(rng);
 }
 
-std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::World& world, const DriveOptions& o, int first,
-                                          int count) {
-  const DriveConfig& dc = c.drive;
-  const std::string& policy_name = dc.policy;
-  std::vector<physics::Action> script;
-  std::optional<plan::Planner> planner;
+namespace {
+
+// what drive.policy needs before the first episode: the scripted actions, or
+// the planner and its model; a policy that needs a goal in a world without one is refused
+void prepare_policy(const TcvaConfig& c, const worldgen::World& world, const DriveOptions& o, std::vector<physics::Action>& script,
+                    std::optional<plan::Planner>& planner) {
+  const std::string& policy_name = c.drive.policy;
   if (policy_name == "scripted") {
     if (o.actions_csv.empty()) throw Error("drive.policy scripted needs --actions CSV");
     script = read_actions_csv(o.actions_csv, c.sim.control_rate);
@@ -291,6 +292,60 @@ std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::W
   } else if (policy_name == "goal" && !world.data().goal) {
     throw Error("drive.policy goal steers to the world's goal, and world '" + world.id() + "' has none");
   }
+}
+
+// the frames and poses an episode has seen so far (a history network reads the last ones)
+struct SeenSoFar {
+  std::vector<std::vector<std::uint8_t>> frames;
+  std::vector<physics::Pose> poses;
+};
+
+// what the planner plans from at a step: the image, the throttle rule's
+// throttle, the lock now, the goal in the robot frame, and for a history
+// network of `history` steps the frames of steps t-P .. t-1 (clamped at the start, as in training)
+plan::PlanInput planner_input(const TcvaConfig& c, const Observation& obs, bool lock_now, const std::optional<worldgen::Goal>& goal,
+                              int history, SeenSoFar& seen) {
+  plan::PlanInput in;
+  in.rgb = obs.image->rgb.data();
+  in.height = obs.image->height;
+  in.width = obs.image->width;
+  in.throttle = throttle_command(c.collect.exploration.throttle, obs.speed, c.vehicle.no_load_speed);
+  in.lock_now = lock_now;
+  if (goal) in.goal = learn::in_robot_frame(obs.pose.x, obs.pose.y, obs.pose.yaw, goal->x, goal->y);
+  if (history > 0) {
+    seen.frames.push_back(obs.image->rgb);
+    seen.poses.push_back(obs.pose);
+    for (int j = 0; j < history; ++j) {
+      const auto k = static_cast<std::size_t>(std::max(0, obs.step - history + j));
+      in.history_rgb.push_back(seen.frames[k].data());
+      in.history_points.push_back(learn::in_robot_frame(seen.poses[k].x, seen.poses[k].y, seen.poses[k].yaw, obs.pose.x, obs.pose.y));
+    }
+  }
+  return in;
+}
+
+// the episode's rows of steps.csv: one per step with the action, the outcome and the planner's time and reward
+std::string steps_rows(std::size_t episode, std::uint64_t seed, const std::vector<StepRecord>& records, const std::vector<StepInfo>& info) {
+  std::string rows;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const auto& a = records[i].action;
+    const auto& r = records[i].result;
+    rows += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", episode, seed, i, r.pose.x, r.pose.y, r.pose.yaw, r.speed,
+                        a.steer, a.throttle, a.lock ? 1 : 0, r.terrain, r.turbulence_class, r.collision ? 1 : 0, r.slip ? 1 : 0,
+                        info[i].plan_ms, info[i].predicted);
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::World& world, const DriveOptions& o, int first,
+                                          int count) {
+  const DriveConfig& dc = c.drive;
+  const std::string& policy_name = dc.policy;
+  std::vector<physics::Action> script;
+  std::optional<plan::Planner> planner;
+  prepare_policy(c, world, o, script, planner);
   const bool write = !o.out_dir.empty();
   const fs::path out(o.out_dir);
   if (write) fs::create_directories(out / "episodes");
@@ -325,8 +380,7 @@ std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::W
 
     bool lock_now = false;
     plan::PlanOutput last;
-    std::vector<std::vector<std::uint8_t>> seen_frames;  // this episode's frames so far (models with a history network)
-    std::vector<physics::Pose> seen_poses;
+    SeenSoFar seen;  // this episode's frames and poses so far (models with a history network)
     std::vector<StepInfo> info;
     std::vector<cv::Mat> frames;
     ExpertLock expert(c.collect.exploration.lock.expert_hold_steps);
@@ -337,24 +391,8 @@ std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::W
       const double throttle = throttle_command(c.collect.exploration.throttle, obs.speed, c.vehicle.no_load_speed);
       if (policy_name == "straight") return physics::Action{0.0, throttle, false};
       if (policy_name == "goal") return physics::Action{goal_steer(obs.pose, *goal, dc.goal_gain), throttle, false};
-      plan::PlanInput in;
-      in.rgb = obs.image->rgb.data();
-      in.height = obs.image->height;
-      in.width = obs.image->width;
-      in.throttle = throttle_command(c.collect.exploration.throttle, obs.speed, c.vehicle.no_load_speed);
-      in.lock_now = lock_now;
-      if (goal) in.goal = learn::in_robot_frame(obs.pose.x, obs.pose.y, obs.pose.yaw, goal->x, goal->y);
+      plan::PlanInput in = planner_input(c, obs, lock_now, goal, planner->history(), seen);
       in.want_paths = strip && obs.step % dc.strip_every == 0;
-      // the history network's input: the frames of steps t-P .. t-1 (clamped at the start, as in training)
-      if (const int P = planner->history(); P > 0) {
-        seen_frames.push_back(obs.image->rgb);
-        seen_poses.push_back(obs.pose);
-        for (int j = 0; j < P; ++j) {
-          const auto k = static_cast<std::size_t>(std::max(0, obs.step - P + j));
-          in.history_rgb.push_back(seen_frames[k].data());
-          in.history_points.push_back(learn::in_robot_frame(seen_poses[k].x, seen_poses[k].y, seen_poses[k].yaw, obs.pose.x, obs.pose.y));
-        }
-      }
       last = planner->plan(in, plan_rng);
       return physics::Action{last.steer, last.throttle, last.lock};
     };
@@ -399,14 +437,7 @@ std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::W
     if (write) {
       files::write_atomic((out / "episodes" / episode_file(d.index, seed)).string(),
                           trajectory_csv(records, c.sim.control_rate, world.classes()));
-      for (std::size_t i = 0; i < records.size(); ++i) {
-        const auto& a = records[i].action;
-        const auto& r = records[i].result;
-        d.steps_rows += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, seed, i, r.pose.x, r.pose.y, r.pose.yaw, r.speed,
-                                 a.steer, a.throttle, a.lock ? 1 : 0, r.terrain, r.turbulence_class, r.collision ? 1 : 0, r.slip ? 1 : 0,
-                                 info[i].plan_ms,
-                                 info[i].predicted);
-      }
+      d.steps_rows = steps_rows(k, seed, records, info);
       if (!frames.empty()) write_png((out / fmt::format("frames_{:03d}.png", k)).string(), tile_sheet(frames, 4));
     }
     driven.push_back(std::move(d));
