@@ -89,6 +89,17 @@ Pose pose_from(const Eigen::Isometry3d& T) {
   return p;
 }
 
+namespace {
+
+// what one control step's physics substeps add up for its labels
+struct StepSensing {
+  double acc_sq = 0, rate_sq = 0;  // squared vertical acceleration and roll/pitch rate, summed over substeps
+  int slip_steps = 0;
+  bool collision = false;
+};
+
+}  // namespace
+
 struct VehicleSim::Impl {
   // static shapes survive resets; everything dynamic is rebuilt
   std::unique_ptr<btHeightfieldTerrainShape> terrain_shape;
@@ -117,6 +128,12 @@ struct VehicleSim::Impl {
   double steer_angle = 0;   // current front wheel angle [rad]
   double slow_time = 0;     // time spent below stuck_speed while throttling [s]
   bool have_chassis = false;
+
+  void steer(double target, double max_delta);
+  void wheel_contacts(const worldgen::World& world, double obstacle_friction, double traction[4], double wheel_speed[4]);
+  bool drive(const VehicleConfig& v, const SensorConfig& sc, double throttle, bool locked, const double traction[4],
+             const double wheel_speed[4]);
+  void sense(double dt, btVector3& prev_vel, StepSensing& acc);
 
   void destroy_world() {
     if (dynamics) {
@@ -286,6 +303,101 @@ void VehicleSim::reset(const worldgen::Pose2& start) {
   for (int w = 0; w < 4; ++w) m.vehicle->setBrake(0, w);
 }
 
+// steering with a slew-rate limit, toward target [rad]
+void VehicleSim::Impl::steer(double target, double max_delta) {
+  steer_angle += std::clamp(target - steer_angle, -max_delta, max_delta);
+  vehicle->setSteeringValue(static_cast<btScalar>(steer_angle), 0);
+  vehicle->setSteeringValue(static_cast<btScalar>(steer_angle), 1);
+}
+
+// per-wheel friction from the class under each contact point (Bullet ignores
+// the ground body's friction for ray-cast wheels): each wheel's traction limit
+// and its contact's forward speed
+void VehicleSim::Impl::wheel_contacts(const worldgen::World& world, double obstacle_friction, double traction[4],
+                                      double wheel_speed[4]) {
+  const btVector3 fwd = chassis->getWorldTransform().getBasis().getColumn(1);
+  const auto& classes = world.classes();
+  for (int w = 0; w < 4; ++w) {
+    btWheelInfo& wi = vehicle->getWheelInfo(w);
+    double mu = obstacle_friction;
+    wheel_terrain[w] = -1;
+    if (wi.m_raycastInfo.m_isInContact && raycaster->hit_tag(wi.m_raycastInfo.m_hardPointWS) == kTerrain) {
+      const btVector3& p = wi.m_raycastInfo.m_contactPointWS;
+      int c = world.class_at(p.x(), p.y());
+      wheel_terrain[w] = c;
+      mu = classes[c].friction;
+    }
+    wi.m_frictionSlip = static_cast<btScalar>(mu);
+    wheel_friction[w] = mu;
+    traction[w] = wi.m_raycastInfo.m_isInContact ? mu * wi.m_wheelsSuspensionForce : 0.0;
+    btVector3 rel = wi.m_raycastInfo.m_contactPointWS - chassis->getCenterOfMassPosition();
+    wheel_speed[w] = chassis->getVelocityInLocalPoint(rel).dot(fwd);
+  }
+}
+
+// the motor's force split over the driven axles by their differentials (open
+// or locked) and applied to the wheels; true when a driven wheel slips
+bool VehicleSim::Impl::drive(const VehicleConfig& v, const SensorConfig& sc, double throttle, bool locked, const double traction[4],
+                             const double wheel_speed[4]) {
+  const bool front_driven = v.drive != "rwd", rear_driven = v.drive != "fwd";
+  const int driven_axles = (front_driven ? 1 : 0) + (rear_driven ? 1 : 0);
+  const btVector3 fwd = chassis->getWorldTransform().getBasis().getColumn(1);
+  const double speed = chassis->getLinearVelocity().dot(fwd);
+  const double total = motor_force(throttle, speed, v.max_drive_force, v.no_load_speed);
+  bool slip = false;
+  for (int axle = 0; axle < 2; ++axle) {
+    bool driven = axle == 0 ? front_driven : rear_driven;
+    int l = axle * 2, r = axle * 2 + 1;
+    if (!driven) {
+      wheel_drive[l] = wheel_drive[r] = 0;
+      continue;
+    }
+    AxleInput in;
+    in.demand = total / driven_axles;
+    in.traction_left = traction[l];
+    in.traction_right = traction[r];
+    in.locked = locked;
+    in.speed_left = wheel_speed[l];
+    in.speed_right = wheel_speed[r];
+    in.lock_coupling = v.lock_coupling;
+    in.slip_margin = sc.slip_margin;
+    AxleOutput out = split_axle(in);
+    wheel_drive[l] = out.force_left;
+    wheel_drive[r] = out.force_right;
+    slip = slip || out.slip;
+    for (int w : {l, r})
+      if (vehicle->getWheelInfo(w).m_raycastInfo.m_isInContact && vehicle->getWheelInfo(w).m_skidInfo < sc.slip_skid_threshold)
+        slip = true;
+  }
+  for (int w = 0; w < 4; ++w) vehicle->applyEngineForce(static_cast<btScalar>(wheel_drive[w]), w);
+  // rolling resistance and drag act on the chassis against its motion
+  const double resist = v.rolling_resistance * v.mass * kGravity * std::tanh(speed / 0.2) + v.drag * speed * std::abs(speed);
+  chassis->applyCentralForce(fwd * static_cast<btScalar>(-resist));
+  return slip;
+}
+
+// a substep's sensor readings: vertical acceleration (from the velocity before it),
+// roll and pitch rates, and contact of the chassis with an obstacle
+void VehicleSim::Impl::sense(double dt, btVector3& prev_vel, StepSensing& acc) {
+  btVector3 vel = chassis->getLinearVelocity();
+  double az = (vel.z() - prev_vel.z()) / dt;
+  prev_vel = vel;
+  acc.acc_sq += az * az;
+  btVector3 w_world = chassis->getAngularVelocity();
+  const btMatrix3x3& B = chassis->getWorldTransform().getBasis();
+  // robot x = body y (forward), robot y = -body x (left)
+  double roll_rate = w_world.dot(B.getColumn(1)), pitch_rate = -w_world.dot(B.getColumn(0));
+  acc.rate_sq += roll_rate * roll_rate + pitch_rate * pitch_rate;
+  int manifolds = dispatcher->getNumManifolds();
+  for (int k = 0; k < manifolds && !acc.collision; ++k) {
+    btPersistentManifold* pm = dispatcher->getManifoldByIndexInternal(k);
+    int a = pm->getBody0()->getUserIndex(), b = pm->getBody1()->getUserIndex();
+    if (!((a == kChassis && b == kObstacle) || (a == kObstacle && b == kChassis))) continue;
+    for (int c = 0; c < pm->getNumContacts(); ++c)
+      if (pm->getContactPoint(c).getDistance() < 0.01f) acc.collision = true;
+  }
+}
+
 StepResult VehicleSim::step(const Action& action) {
   Impl& m = *impl_;
   const VehicleConfig& v = vehicle_;
@@ -295,101 +407,20 @@ StepResult VehicleSim::step(const Action& action) {
   const double steer_target = std::clamp(action.steer, -1.0, 1.0) * v.max_steer_deg * kPi / 180;
   const double throttle = std::clamp(action.throttle, -1.0, 1.0);
   const bool locked = action.lock || v.differential == "locked";
-  const bool front_driven = v.drive != "rwd", rear_driven = v.drive != "fwd";
-  const int driven_axles = (front_driven ? 1 : 0) + (rear_driven ? 1 : 0);
-  const auto& classes = world_.classes();
 
-  double acc_sq = 0, rate_sq = 0;
-  int slip_steps = 0;
-  bool collision = false;
+  // the physics substeps: steer, wheel contacts, motor and drivetrain, step, sense
+  StepSensing acc;
   btVector3 prev_vel = m.chassis->getLinearVelocity();
-
   for (int s = 0; s < n; ++s) {
-    // steering with a slew-rate limit
-    double max_delta = v.steer_rate_deg > 0 ? v.steer_rate_deg * kPi / 180 * dt : 1e9;
-    m.steer_angle += std::clamp(steer_target - m.steer_angle, -max_delta, max_delta);
-    m.vehicle->setSteeringValue(static_cast<btScalar>(m.steer_angle), 0);
-    m.vehicle->setSteeringValue(static_cast<btScalar>(m.steer_angle), 1);
-
-    // per-wheel friction from the class under each contact point (Bullet
-    // ignores the ground body's friction for ray-cast wheels)
+    m.steer(steer_target, v.steer_rate_deg > 0 ? v.steer_rate_deg * kPi / 180 * dt : 1e9);
     double traction[4], wheel_speed[4];
-    const btTransform& chassis_tf = m.chassis->getWorldTransform();
-    const btVector3 fwd = chassis_tf.getBasis().getColumn(1);
-    for (int w = 0; w < 4; ++w) {
-      btWheelInfo& wi = m.vehicle->getWheelInfo(w);
-      double mu = v.obstacle_friction;
-      m.wheel_terrain[w] = -1;
-      if (wi.m_raycastInfo.m_isInContact && m.raycaster->hit_tag(wi.m_raycastInfo.m_hardPointWS) == kTerrain) {
-        const btVector3& p = wi.m_raycastInfo.m_contactPointWS;
-        int c = world_.class_at(p.x(), p.y());
-        m.wheel_terrain[w] = c;
-        mu = classes[c].friction;
-      }
-      wi.m_frictionSlip = static_cast<btScalar>(mu);
-      m.wheel_friction[w] = mu;
-      traction[w] = wi.m_raycastInfo.m_isInContact ? mu * wi.m_wheelsSuspensionForce : 0.0;
-      btVector3 rel = wi.m_raycastInfo.m_contactPointWS - m.chassis->getCenterOfMassPosition();
-      wheel_speed[w] = m.chassis->getVelocityInLocalPoint(rel).dot(fwd);
-    }
-
-    // motor and differentials
-    double speed = m.chassis->getLinearVelocity().dot(fwd);
-    double total = motor_force(throttle, speed, v.max_drive_force, v.no_load_speed);
-    bool slip = false;
-    for (int axle = 0; axle < 2; ++axle) {
-      bool driven = axle == 0 ? front_driven : rear_driven;
-      int l = axle * 2, r = axle * 2 + 1;
-      if (!driven) {
-        m.wheel_drive[l] = m.wheel_drive[r] = 0;
-        continue;
-      }
-      AxleInput in;
-      in.demand = total / driven_axles;
-      in.traction_left = traction[l];
-      in.traction_right = traction[r];
-      in.locked = locked;
-      in.speed_left = wheel_speed[l];
-      in.speed_right = wheel_speed[r];
-      in.lock_coupling = v.lock_coupling;
-      in.slip_margin = sc.slip_margin;
-      AxleOutput out = split_axle(in);
-      m.wheel_drive[l] = out.force_left;
-      m.wheel_drive[r] = out.force_right;
-      slip = slip || out.slip;
-      for (int w : {l, r})
-        if (m.vehicle->getWheelInfo(w).m_raycastInfo.m_isInContact && m.vehicle->getWheelInfo(w).m_skidInfo < sc.slip_skid_threshold)
-          slip = true;
-    }
-    for (int w = 0; w < 4; ++w) m.vehicle->applyEngineForce(static_cast<btScalar>(m.wheel_drive[w]), w);
-
-    // rolling resistance and drag act on the chassis against its motion
-    double resist = v.rolling_resistance * v.mass * kGravity * std::tanh(speed / 0.2) + v.drag * speed * std::abs(speed);
-    m.chassis->applyCentralForce(fwd * static_cast<btScalar>(-resist));
-
+    m.wheel_contacts(world_, v.obstacle_friction, traction, wheel_speed);
+    const bool slip = m.drive(v, sc, throttle, locked, traction, wheel_speed);
     m.dynamics->stepSimulation(static_cast<btScalar>(dt), 0, static_cast<btScalar>(dt));
-
-    // sensors for this physics step
-    btVector3 vel = m.chassis->getLinearVelocity();
-    double az = (vel.z() - prev_vel.z()) / dt;
-    prev_vel = vel;
-    acc_sq += az * az;
-    btVector3 w_world = m.chassis->getAngularVelocity();
-    const btMatrix3x3& B = m.chassis->getWorldTransform().getBasis();
-    // robot x = body y (forward), robot y = -body x (left)
-    double roll_rate = w_world.dot(B.getColumn(1)), pitch_rate = -w_world.dot(B.getColumn(0));
-    rate_sq += roll_rate * roll_rate + pitch_rate * pitch_rate;
-    if (slip) ++slip_steps;
-    int manifolds = m.dispatcher->getNumManifolds();
-    for (int k = 0; k < manifolds && !collision; ++k) {
-      btPersistentManifold* pm = m.dispatcher->getManifoldByIndexInternal(k);
-      int a = pm->getBody0()->getUserIndex(), b = pm->getBody1()->getUserIndex();
-      if (!((a == kChassis && b == kObstacle) || (a == kObstacle && b == kChassis))) continue;
-      for (int c = 0; c < pm->getNumContacts(); ++c)
-        if (pm->getContactPoint(c).getDistance() < 0.01f) collision = true;
-    }
+    m.sense(dt, prev_vel, acc);
+    if (slip) ++acc.slip_steps;
   }
-
+  // the control step's labels from what its substeps sensed
   StepResult r;
   r.step = m.step_index++;
   r.time = m.step_index / sim_.control_rate;
@@ -397,15 +428,15 @@ StepResult VehicleSim::step(const Action& action) {
   r.speed = speed();
   r.yaw_rate = m.chassis->getAngularVelocity().z();
   r.terrain = world_.class_at(r.pose.x, r.pose.y);
-  r.vertical_accel_rms = std::sqrt(acc_sq / n);
-  r.angular_rate_rms = std::sqrt(rate_sq / n);
+  r.vertical_accel_rms = std::sqrt(acc.acc_sq / n);
+  r.angular_rate_rms = std::sqrt(acc.rate_sq / n);
   r.turbulence = r.vertical_accel_rms + sc.turbulence_rate_weight * r.angular_rate_rms;
   r.turbulence_class = 0;
   for (double edge : sc.turbulence_bins)
     if (r.turbulence >= edge) ++r.turbulence_class;
-  r.collision = collision;
-  r.slip_fraction = static_cast<double>(slip_steps) / n;
-  r.slip = r.slip_fraction >= sc.slip_min_fraction && slip_steps > 0;
+  r.collision = acc.collision;
+  r.slip_fraction = static_cast<double>(acc.slip_steps) / n;
+  r.slip = r.slip_fraction >= sc.slip_min_fraction && acc.slip_steps > 0;
   bool trying = std::abs(throttle) >= sc.stuck_throttle;
   if (trying && std::abs(r.speed) < sc.stuck_speed) m.slow_time += 1.0 / sim_.control_rate;
   else m.slow_time = 0;
@@ -415,6 +446,7 @@ StepResult VehicleSim::step(const Action& action) {
   r.flipped = std::abs(r.pose.roll) > flip || std::abs(r.pose.pitch) > flip;
   return r;
 }
+
 
 Eigen::Isometry3d VehicleSim::chassis_pose() const {
   Eigen::Isometry3d T = to_eigen(impl_->chassis->getWorldTransform());
