@@ -221,12 +221,21 @@ struct Renderer::Impl {
 
   // terrain: chunks of chunk_cells, one mesh per LOD (step 1, 2, 4, ...) with skirts
   void build_terrain() {
+    std::vector<Vertex> verts;
+    std::vector<std::uint32_t> idx;
+    terrain_mesh(verts, idx);
+    upload_terrain(verts, idx);
+    make_class_texture();
+    make_pattern_textures();
+  }
+
+  // the terrain as chunks of chunk_cells, each at every level of detail (a
+  // vertex every 2^lod cells, skirts below the coarser levels), into verts and idx
+  void terrain_mesh(std::vector<Vertex>& verts, std::vector<std::uint32_t>& idx) {
     const auto& g = world.grid();
     const auto& h = world.heights();
     const int C = config.chunk_cells;
     const int lods = static_cast<int>(config.lod_distances.size()) + 1;
-    std::vector<Vertex> verts;
-    std::vector<std::uint32_t> idx;
     auto normal = [&](int i, int j) {
       int i0 = std::max(0, i - 1), i1 = std::min(g.nx - 1, i + 1), j0 = std::max(0, j - 1), j1 = std::min(g.ny - 1, j + 1);
       double dx = (h[g.index(i1, j)] - h[g.index(i0, j)]) / ((i1 - i0) * g.cell);
@@ -269,34 +278,8 @@ struct Renderer::Impl {
             }
           // skirts hide cracks between neighbours of different LOD
           if (lod > 0) {
-            double depth = step * g.cell;
-            auto edge = [&](std::vector<std::uint32_t> ring) {
-              for (std::size_t e = 0; e + 1 < ring.size(); ++e) {
-                std::uint32_t a = ring[e], b = ring[e + 1];
-                auto drop = [&](std::uint32_t v) {
-                  Vertex d = verts[v];
-                  d.p[2] -= static_cast<float>(depth);
-                  verts.push_back(d);
-                  return static_cast<std::uint32_t>(verts.size() - 1);
-                };
-                std::uint32_t a2 = drop(a), b2 = drop(b);
-                idx.insert(idx.end(), {a, a2, b, b, a2, b2});
-              }
-            };
-            const int hgt = static_cast<int>(js.size());
-            std::vector<std::uint32_t> s, n2, wst, est;
-            for (int a = 0; a < w; ++a) {
-              s.push_back(base + a);
-              n2.push_back(base + (hgt - 1) * w + a);
-            }
-            for (int b = 0; b < hgt; ++b) {
-              wst.push_back(base + b * w);
-              est.push_back(base + b * w + w - 1);
-            }
-            edge(s);
-            edge(n2);
-            edge(wst);
-            edge(est);
+            const double depth = step * g.cell;
+            add_skirts(verts, idx, base, w, static_cast<int>(js.size()), depth);
             zlo = std::min(zlo, zhi - (zhi - zlo) - depth);
           }
           ch.offsets.push_back(static_cast<GLsizei>(start * sizeof(std::uint32_t)));
@@ -306,6 +289,41 @@ struct Renderer::Impl {
         ch.hi = Eigen::Vector3d(g.x0 + i_end * g.cell, g.y0 + j_end * g.cell, zhi);
         chunks.push_back(std::move(ch));
       }
+  }
+
+  // skirts below a chunk's four edges at one level of detail: the grid of
+  // w x hgt vertices from base, each edge dropped by depth
+  void add_skirts(std::vector<Vertex>& verts, std::vector<std::uint32_t>& idx, std::uint32_t base, int w, int hgt, double depth) {
+    auto edge = [&](std::vector<std::uint32_t> ring) {
+      for (std::size_t e = 0; e + 1 < ring.size(); ++e) {
+        std::uint32_t a = ring[e], b = ring[e + 1];
+        auto drop = [&](std::uint32_t v) {
+          Vertex d = verts[v];
+          d.p[2] -= static_cast<float>(depth);
+          verts.push_back(d);
+          return static_cast<std::uint32_t>(verts.size() - 1);
+        };
+        std::uint32_t a2 = drop(a), b2 = drop(b);
+        idx.insert(idx.end(), {a, a2, b, b, a2, b2});
+      }
+    };
+    std::vector<std::uint32_t> s, n2, wst, est;
+    for (int a = 0; a < w; ++a) {
+      s.push_back(base + a);
+      n2.push_back(base + (hgt - 1) * w + a);
+    }
+    for (int b = 0; b < hgt; ++b) {
+      wst.push_back(base + b * w);
+      est.push_back(base + b * w + w - 1);
+    }
+    edge(s);
+    edge(n2);
+    edge(wst);
+    edge(est);
+  }
+
+  // the mesh into the terrain's vertex array and buffers
+  void upload_terrain(const std::vector<Vertex>& verts, const std::vector<std::uint32_t>& idx) {
     if (verts.size() > 0xffffffffu) throw std::runtime_error("terrain mesh too large");
     glGenVertexArrays(1, &terrain_vao);
     glBindVertexArray(terrain_vao);
@@ -321,6 +339,10 @@ struct Renderer::Impl {
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(3 * sizeof(float)));
     glBindVertexArray(0);
 
+  }
+
+  void make_class_texture() {
+    const auto& g = world.grid();
     // class ids, texel (i, j) = vertex (i, j)
     glGenTextures(1, &class_texture);
     glBindTexture(GL_TEXTURE_2D, class_texture);
@@ -331,6 +353,9 @@ struct Renderer::Impl {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 
+  }
+
+  void make_pattern_textures() {
     // one mipmapped, tiling pattern layer per class
     const auto& classes = world.classes();
     const GLsizei K = static_cast<GLsizei>(classes.size());
@@ -521,17 +546,8 @@ struct Renderer::Impl {
   void draw(const Eigen::Isometry3d& T_world_robot, std::uint8_t* out) {
     egl.make_current();
     const int W = camera.width(), H = camera.height();
-    Eigen::Isometry3d T_world_cam = T_world_robot * camera.T_robot_camera();
-    Frustum fr;
-    fr.T_cam_world = T_world_cam.inverse();
-    fr.eye = T_world_cam.translation();
-    const Eigen::Matrix3d& K = camera.K();
-    fr.tl = K(0, 2) / K(0, 0);
-    fr.tr = (W - K(0, 2)) / K(0, 0);
-    fr.tt = K(1, 2) / K(1, 1);
-    fr.tb = (H - K(1, 2)) / K(1, 1);
-    fr.n = camera.config().near;
-    fr.f = std::min(camera.config().far, config.fog_end);
+    const Eigen::Isometry3d T_world_cam = T_world_robot * camera.T_robot_camera();
+    const Frustum fr = frustum(T_world_cam);
     Eigen::Matrix4f view_proj = (camera.gl_projection() * fr.T_cam_world.matrix()).cast<float>();
     Eigen::Matrix4f inv_view_proj = view_proj.inverse();
     stats = FrameStats{};
@@ -570,27 +586,7 @@ struct Renderer::Impl {
 
     // terrain chunks in view, coarser with distance
     common(terrain_program);
-    const auto& g = world.grid();
-    const auto& classes = world.classes();
-    std::vector<float> cc(48, 0.f), cs(16, 1.f), cn(16, 0.f);
-    for (std::size_t k = 0; k < classes.size(); ++k) {
-      const auto& a = classes[k].appearance;
-      for (int c = 0; c < 3; ++c) cc[k * 3 + c] = static_cast<float>(a.color[c]);
-      cs[k] = static_cast<float>(a.scale);
-      cn[k] = static_cast<float>(a.contrast);
-    }
-    glUniform3fv(glGetUniformLocation(terrain_program, "class_color"), 16, cc.data());
-    glUniform1fv(glGetUniformLocation(terrain_program, "class_scale"), 16, cs.data());
-    glUniform1fv(glGetUniformLocation(terrain_program, "class_contrast"), 16, cn.data());
-    glUniform2f(glGetUniformLocation(terrain_program, "grid_origin"), static_cast<float>(g.x0), static_cast<float>(g.y0));
-    glUniform1f(glGetUniformLocation(terrain_program, "grid_cell"), static_cast<float>(g.cell));
-    glUniform2i(glGetUniformLocation(terrain_program, "grid_size"), g.nx, g.ny);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, class_texture);
-    glUniform1i(glGetUniformLocation(terrain_program, "class_map"), 0);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D_ARRAY, pattern_texture);
-    glUniform1i(glGetUniformLocation(terrain_program, "patterns"), 1);
+    terrain_uniforms();
     const auto& lod = config.lod_distances;
     // terrain detail steps at every LOD distance
     draw_chunks(fr, terrain_vao, chunks, [&](double d) {
@@ -613,23 +609,75 @@ struct Renderer::Impl {
       glDisable(GL_DEPTH_TEST);
       common(object_program);
       glUniform1i(glGetUniformLocation(object_program, "unlit"), 1);
-      std::vector<float> mb;
-      for (const auto& m : markers) {
-        float row[16] = {0};
-        for (int r = 0; r < 3; ++r) {
-          row[r * 4 + r] = static_cast<float>(m.radius);
-          row[r * 4 + 3] = static_cast<float>(m.position[r]);
-        }
-        for (int c = 0; c < 3; ++c) row[12 + c] = static_cast<float>(m.color[c]);
-        mb.insert(mb.end(), row, row + 16);
-      }
+      const std::vector<float> mb = marker_instances();
       draw_markers(mb);
       glEnable(GL_DEPTH_TEST);
     }
 
+    read_pixels(out);
+  }
+
+  // the view volume of the camera at T_world_cam, cut at the fog's end
+  Frustum frustum(const Eigen::Isometry3d& T_world_cam) const {
+    Frustum fr;
+    const int W = camera.width(), H = camera.height();
+    fr.T_cam_world = T_world_cam.inverse();
+    fr.eye = T_world_cam.translation();
+    const Eigen::Matrix3d& K = camera.K();
+    fr.tl = K(0, 2) / K(0, 0);
+    fr.tr = (W - K(0, 2)) / K(0, 0);
+    fr.tt = K(1, 2) / K(1, 1);
+    fr.tb = (H - K(1, 2)) / K(1, 1);
+    fr.n = camera.config().near;
+    fr.f = std::min(camera.config().far, config.fog_end);
+    return fr;
+  }
+
+  // the terrain program's per-class colours, pattern scales and contrasts, the grid and the textures
+  void terrain_uniforms() {
+    const auto& g = world.grid();
+    const auto& classes = world.classes();
+    std::vector<float> cc(48, 0.f), cs(16, 1.f), cn(16, 0.f);
+    for (std::size_t k = 0; k < classes.size(); ++k) {
+      const auto& a = classes[k].appearance;
+      for (int c = 0; c < 3; ++c) cc[k * 3 + c] = static_cast<float>(a.color[c]);
+      cs[k] = static_cast<float>(a.scale);
+      cn[k] = static_cast<float>(a.contrast);
+    }
+    glUniform3fv(glGetUniformLocation(terrain_program, "class_color"), 16, cc.data());
+    glUniform1fv(glGetUniformLocation(terrain_program, "class_scale"), 16, cs.data());
+    glUniform1fv(glGetUniformLocation(terrain_program, "class_contrast"), 16, cn.data());
+    glUniform2f(glGetUniformLocation(terrain_program, "grid_origin"), static_cast<float>(g.x0), static_cast<float>(g.y0));
+    glUniform1f(glGetUniformLocation(terrain_program, "grid_cell"), static_cast<float>(g.cell));
+    glUniform2i(glGetUniformLocation(terrain_program, "grid_size"), g.nx, g.ny);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, class_texture);
+    glUniform1i(glGetUniformLocation(terrain_program, "class_map"), 0);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, pattern_texture);
+    glUniform1i(glGetUniformLocation(terrain_program, "patterns"), 1);
+  }
+
+  // the markers as instance rows: a 3x4 scale-and-place matrix and a colour
+  std::vector<float> marker_instances() const {
+    std::vector<float> mb;
+    for (const auto& m : markers) {
+      float row[16] = {0};
+      for (int r = 0; r < 3; ++r) {
+        row[r * 4 + r] = static_cast<float>(m.radius);
+        row[r * 4 + 3] = static_cast<float>(m.position[r]);
+      }
+      for (int c = 0; c < 3; ++c) row[12 + c] = static_cast<float>(m.color[c]);
+      mb.insert(mb.end(), row, row + 16);
+    }
+    return mb;
+  }
+
+  // the frame into out, top row first (GL rows run bottom to top)
+  void read_pixels(std::uint8_t* out) const {
+    const int W = camera.width(), H = camera.height();
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, W, H, GL_RGB, GL_UNSIGNED_BYTE, out);
-    // GL rows run bottom to top; images run top to bottom
     std::vector<std::uint8_t> row(static_cast<std::size_t>(W) * 3);
     for (int r = 0; r < H / 2; ++r) {
       std::uint8_t* a = out + static_cast<std::size_t>(r) * W * 3;
