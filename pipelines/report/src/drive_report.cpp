@@ -11,6 +11,7 @@
 #include "tcva/base/error.h"
 #include "tcva/base/files.h"
 #include "tcva/base/statistics.h"
+#include "tcva/pipelines/drivers.h"
 #include "tcva/pipelines/loop/csv.h"
 #include "tcva/pipelines/loop/drive.h"
 #include "tcva/pipelines/report/document.h"
@@ -26,15 +27,11 @@ namespace {
 nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(files::read(p.string())); }
 
 // who drove, in the table's column order: the models of a seed, then the references
-struct Driver {
-  std::string who, label, type;  // type: the model type, or the reference policy
-  bool model = false;
-};
-
+// table II's drivers: the models of a training seed on the whole data, then the references
 std::vector<Driver> drivers(const TcvaConfig& c, std::uint64_t seed) {
   std::vector<Driver> d;
-  for (const auto& t : c.experiment.models) d.push_back({driver_name(t, seed), model_label(t), t, true});
-  for (const auto& r : c.experiment.references) d.push_back({r, model_label(r), r, false});
+  for (const auto& t : c.experiment.models) d.push_back(model_driver(t, seed));
+  for (const auto& r : reference_drivers(c.experiment)) d.push_back(r);
   return d;
 }
 

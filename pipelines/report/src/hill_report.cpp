@@ -15,6 +15,7 @@
 #include "tcva/base/error.h"
 #include "tcva/base/files.h"
 #include "tcva/base/statistics.h"
+#include "tcva/pipelines/drivers.h"
 #include "tcva/pipelines/loop/csv.h"
 #include "tcva/pipelines/loop/drive.h"
 #include "tcva/pipelines/loop/worlds.h"
@@ -43,12 +44,6 @@ std::vector<Row> rows_of(const TcvaConfig& c) {
   return rows;
 }
 
-// who drives in the tables: a model (type at a share, with a lock rule) or a reference policy
-struct Driver {
-  std::string who, label, type;
-  double share = 1.0;
-  bool model = false;
-};
 
 // the friction a world's config gives a terrain class
 double configured_friction(const TcvaConfig& c, const std::string& world, const std::string& terrain) {
@@ -59,31 +54,22 @@ double configured_friction(const TcvaConfig& c, const std::string& world, const 
 
 std::string share_label(double share) { return fmt::format("{:g} %", 100 * share); }
 
+// the models of the first drive seed at a share and lock rule, labelled by type alone
 std::vector<Driver> model_drivers(const TcvaConfig& c, double share, const std::string& lock) {
   std::vector<Driver> d;
-  for (const auto& t : c.experiment.models)
-    d.push_back({driver_name(t, c.experiment.drive_seeds.front(), share, lock), model_label(t), t, share, true});
+  for (const auto& t : c.experiment.models) d.push_back(model_driver(t, c.experiment.drive_seeds.front(), share, lock));
   return d;
 }
 
-std::vector<Driver> reference_drivers(const TcvaConfig& c) {
-  std::vector<Driver> d;
-  for (const auto& r : c.experiment.references) d.push_back({r, model_label(r), r, 1.0, false});
-  return d;
-}
-
-// everyone who drives: the references, then the models per share and lock rule
+// everyone who drives (the first drive seed's models): the references, then the
+// models per share and lock rule, labelled with them
 std::vector<Driver> all_drivers(const TcvaConfig& c) {
-  const auto& ex = c.experiment;
-  std::vector<Driver> everyone = reference_drivers(c);
-  std::vector<double> shares{1.0};
-  shares.insert(shares.end(), ex.drive_fractions.begin(), ex.drive_fractions.end());
-  for (double share : shares)
-    for (const auto& lock : ex.model_locks)
-      for (auto d : model_drivers(c, share, lock)) {
-        d.label += (share < 1.0 ? ", " + share_label(share) + " data" : "") + (lock == "policy" ? "" : ", lock " + lock);
-        everyone.push_back(d);
-      }
+  std::vector<Driver> everyone = reference_drivers(c.experiment);
+  for (Driver d : model_drivers(c.experiment))
+    if (d.seed == c.experiment.drive_seeds.front()) {
+      d.label = driver_label(d);
+      everyone.push_back(d);
+    }
   return everyone;
 }
 

@@ -15,6 +15,7 @@
 
 #include "tcva/base/error.h"
 #include "tcva/base/files.h"
+#include "tcva/pipelines/drivers.h"
 #include "tcva/pipelines/loop/drive.h"
 #include "tcva/pipelines/run/jobs.h"
 #include "tcva/schema/yaml_archive.h"
@@ -180,48 +181,45 @@ void add_drive_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
   if (ex.drive_worlds.empty()) return;
   // every job, in order: references and models per world, then tune, then the tuned models per world
   const bool two_stage = c.plan.lock == "two_stage";
-  std::vector<double> shares{1.0};
-  shares.insert(shares.end(), ex.drive_fractions.begin(), ex.drive_fractions.end());
   const std::vector<std::string> drive_worlds = drive_world_names(c);
   // the job that trains a checkpoint of this run (none for another run's models)
   auto trainer = [&](const std::string& checkpoint) {
     const std::string id = "train_" + fs::path(checkpoint).parent_path().filename().string();
     return g.find(id) ? std::vector<std::string>{id} : std::vector<std::string>{};
   };
-  auto model_job = [&](const std::string& type, std::uint64_t seed, double share, const std::string& lock) {
+  auto model_job = [&](const Driver& d) {
     DriveJob j;
-    j.who = driver_name(type, seed, share, lock);
+    j.who = d.who;
     j.policy = "planner";
-    j.lock = lock;
-    j.checkpoint = (rf.model(type, seed, share) / "best").string();
-    if (two_stage) j.lock_checkpoint = (rf.lock_model(ex, type, seed, share) / "best").string();
+    j.lock = d.lock;
+    j.checkpoint = (rf.model(d.type, d.seed, d.share) / "best").string();
+    if (two_stage) j.lock_checkpoint = (rf.lock_model(ex, d.type, d.seed, d.share) / "best").string();
     j.deps = {"worldgen"};
     for (const auto& ckpt : {j.checkpoint, j.lock_checkpoint})
       if (!ckpt.empty())
-        for (const auto& d : trainer(ckpt)) j.deps.push_back(d);
+        for (const auto& dep : trainer(ckpt)) j.deps.push_back(dep);
     return j;
   };
+  // tuning: the main models only (the whole data, the first lock rule)
+  auto tuned_too = [&](const Driver& d) { return d.share >= 1.0 && d.lock == ex.model_locks.front(); };
   auto add_models = [&](bool tuned) {
     for (const auto& world : drive_worlds)
-      for (auto seed : ex.drive_seeds)
-        for (double share : shares)
-          for (const auto& lock : ex.model_locks)
-            for (const auto& type : ex.models) {
-              if (tuned && (share < 1.0 || lock != ex.model_locks.front())) continue;  // tuning: the main models only
-              DriveJob j = model_job(type, seed, share, lock);
-              j.stage = fmt::format("drive_{}_{}{}", j.who, world, tuned ? "_tuned" : "");
-              j.world = world;
-              j.tuned = tuned;
-              if (tuned) j.deps.push_back("tune_" + j.who);
-              add_drive(ctx, g, j);
-            }
+      for (const Driver& d : model_drivers(ex)) {
+        if (tuned && !tuned_too(d)) continue;
+        DriveJob j = model_job(d);
+        j.stage = fmt::format("drive_{}_{}{}", j.who, world, tuned ? "_tuned" : "");
+        j.world = world;
+        j.tuned = tuned;
+        if (tuned) j.deps.push_back("tune_" + j.who);
+        add_drive(ctx, g, j);
+      }
   };
   for (const auto& world : drive_worlds)
-    for (const auto& name : ex.references) {
-      const ReferencePolicy ref = reference_policy(name);
+    for (const Driver& d : reference_drivers(ex)) {
+      const ReferencePolicy ref = reference_policy(d.who);
       DriveJob j;
-      j.stage = fmt::format("drive_{}_{}", name, world);
-      j.who = name;
+      j.stage = fmt::format("drive_{}_{}", d.who, world);
+      j.who = d.who;
       j.world = world;
       j.policy = ref.policy;
       j.lock = ref.lock;
@@ -230,19 +228,19 @@ void add_drive_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
     }
   add_models(false);
   if (ex.tune) {
-    for (auto seed : ex.drive_seeds)
-      for (const auto& type : ex.models) {
-        DriveJob j = model_job(type, seed, 1.0, ex.model_locks.front());
-        j.stage = "tune_" + j.who;
-        j.tune = true;
-        g.add({j.stage, "tune", j.deps, [ctx, j] { return drive_key(job_config(ctx->loaded, ctx->folder, j), j, ctx->world_key); },
-               [ctx, j] {
-                 const TcvaConfig c = job_config(ctx->loaded, ctx->folder, j);
-                 DriveOptions o = drive_options(ctx->folder, j);
-                 o.on_episode = episode_log(j.stage, true);
-                 tune(c, find_world(ctx->worlds(), c.tune.world, "tune.world"), o);
-               }});
-      }
+    for (const Driver& d : model_drivers(ex)) {
+      if (!tuned_too(d)) continue;
+      DriveJob j = model_job(d);
+      j.stage = "tune_" + j.who;
+      j.tune = true;
+      g.add({j.stage, "tune", j.deps, [ctx, j] { return drive_key(job_config(ctx->loaded, ctx->folder, j), j, ctx->world_key); },
+             [ctx, j] {
+               const TcvaConfig c = job_config(ctx->loaded, ctx->folder, j);
+               DriveOptions o = drive_options(ctx->folder, j);
+               o.on_episode = episode_log(j.stage, true);
+               tune(c, find_world(ctx->worlds(), c.tune.world, "tune.world"), o);
+             }});
+    }
     add_models(true);
   }
 }
