@@ -82,4 +82,4 @@ experiment:
   models: [no_attention, self_attention, trajectory_attention]
   seeds: [1, 2, 3, 4, 5, 6]
   overlays: 8
-  paper: table_I
+  paper: ""             # not the paper's experiment: its table I is the long-section toy (configs/toy_swap.yaml)

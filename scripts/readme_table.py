@@ -218,7 +218,8 @@ def toy_headline(name):
         changed = [cell(e["terrain_change"].get("changed_accuracy", [])) for e in ev]
         lines.append("| changed steps | " + " | ".join(changed) + " | "
                      + cell(ev[0]["terrain_change"].get("changed_baseline_constant_class", [])) + " |")
-    lines.append("| all steps, paper | " + " | ".join(paper["test"]) + " | |")
+    if name == "toy_swap":  # the paper's toy; toy_short is not in the paper
+        lines.append("| all steps, paper | " + " | ".join(paper["test"]) + " | |")
     return lines
 
 
