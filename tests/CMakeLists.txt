@@ -77,6 +77,9 @@ set_tests_properties(toy_short_run PROPERTIES TIMEOUT 900)
 # docs/results/ stays within docs/results/budget.txt, and the check refuses what it should
 add_test(NAME results_budget COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/results/budget_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(results_budget PROPERTIES TIMEOUT 60)
+# no function over 120 lines, main over 80 (scripts/check_function_length.py)
+add_test(NAME function_length COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_function_length.py)
+set_tests_properties(function_length PROPERTIES TIMEOUT 60)
 # bad input is a tcva::Error everywhere (base/error.h), never std::invalid_argument
 add_test(NAME error_policy COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/base/error_policy_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(error_policy PROPERTIES TIMEOUT 60)
