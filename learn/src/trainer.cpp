@@ -253,15 +253,19 @@ int resume(const TrainConfig& tc, const fs::path& out, const fs::path& ckpts, co
   p.metrics = st.at("metrics").get<std::string>();
   r.resumed = true;
   spdlog::info("train: resuming after epoch {}", last);
-  // a kill between replacing best/ and renaming its successor leaves none: restore it
-  const fs::path best_src = epoch_dir(ckpts, r.best_epoch);
-  if (shortened) {
+  if (shortened)
     spdlog::info("train: train.epochs {} is below the checkpoints': the model is epoch {}'s, best is epoch {}", tc.epochs, last,
                  r.best_epoch);
-    replace_best(out, best_src);
+  // metrics.csv and best/ as the checkpoint has them: a kill after the
+  // checkpoint's rename and before they were written (or in the middle of
+  // replacing best/) leaves them an epoch behind, or best/ gone
+  if (!fs::exists(out / "metrics.csv") || files::read((out / "metrics.csv").string()) != p.metrics)
     files::write_atomic((out / "metrics.csv").string(), p.metrics);
-  }
-  if (!fs::exists(out / "best") && r.best_epoch > 0 && fs::exists(best_src)) fs::copy(best_src, out / "best", fs::copy_options::recursive);
+  const fs::path best_src = epoch_dir(ckpts, r.best_epoch);
+  const fs::path best_state = out / "best" / "state.json";
+  const bool best_current = fs::exists(best_state) &&
+                            nlohmann::json::parse(files::read(best_state.string())).value("epoch", -1) == r.best_epoch;
+  if (!best_current && r.best_epoch > 0 && fs::exists(best_src)) replace_best(out, best_src);
   return last;
 }
 

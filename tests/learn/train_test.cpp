@@ -235,6 +235,29 @@ TEST_F(Train, FewerEpochsThanTheCheckpointsGiveTheShorterRunsModel) {
   EXPECT_THROW(train(model_, two, options("long", false)), tcva::Error);
 }
 
+// a kill after an epoch's checkpoint is renamed into place, but before
+// metrics.csv and best/ follow it (or in the middle of replacing best/): the
+// rerun finds nothing left to train, and puts them where the checkpoint says
+TEST_F(Train, AKillAfterTheCheckpointLeavesMetricsAndBestRepairedByTheRerun) {
+  train(model_, config_, options("whole", false));
+  const fs::path run = root_ / "whole";
+  const std::string metrics = read(run / "metrics.csv");
+  const std::string best = read(run / "best" / "model.pt");
+  const int best_epoch = nlohmann::json::parse(read(run / "best" / "state.json"))["epoch"].get<int>();
+  // the state after epoch 3's rename: metrics.csv still epoch 2's, best/ an older epoch's (or gone)
+  std::ofstream(run / "metrics.csv") << nlohmann::json::parse(read(run / "checkpoints" / "epoch_0002" / "state.json"))["metrics"].get<std::string>();
+  fs::remove_all(run / "best");
+  fs::copy(run / "checkpoints" / (best_epoch == 1 ? "epoch_0002" : "epoch_0001"), run / "best", fs::copy_options::recursive);
+  TrainResult r = train(model_, config_, options("whole", false));
+  EXPECT_EQ(r.epochs_done, 3);
+  EXPECT_EQ(read(run / "metrics.csv"), metrics);
+  EXPECT_EQ(read(run / "best" / "model.pt"), best);
+  // and best/ gone entirely comes back too
+  fs::remove_all(run / "best");
+  train(model_, config_, options("whole", false));
+  EXPECT_EQ(read(run / "best" / "model.pt"), best);
+}
+
 // a NaN in the weights (here planted in the checkpoint training resumes from)
 // stops the next step with the epoch, step and terms named; nothing more is written
 TEST_F(Train, ANonFiniteLossStopsTrainingNamingTheEpochStepAndTerms) {
