@@ -35,6 +35,17 @@ std::string who(const Options& o, const std::string& policy) {
   return p.filename() == "best" ? p.parent_path().filename().string() : p.filename().string();
 }
 
+// the world folder (--world, else the run's world of that name) and the model's checkpoints
+std::string world_folder(const Options& o, const pipelines::RunFolder& run, const std::string& world) {
+  return !o.world.empty() ? o.world : (run.worlds() / world).string();
+}
+pipelines::DriveOptions model_options(const Options& o) {
+  pipelines::DriveOptions d;
+  d.checkpoint = o.checkpoint;
+  d.lock_checkpoint = o.lock_checkpoint;
+  return d;
+}
+
 void add_model_options(CLI::App* cmd, Options& o) {
   cmd->add_option("--lock-checkpoint", o.lock_checkpoint, "lock model checkpoint folder (plan.lock two_stage)");
   cmd->add_option("--include", o.includes, "merge a YAML fragment (e.g. tune's best.yaml) before --set (repeatable)");
@@ -63,11 +74,9 @@ Command add_drive(CLI::App& app, Shared& shared) {
             if (o->seconds) cfg.drive.seconds = *o->seconds;
             if (o->episodes) cfg.drive.seeds = pipelines::episode_seeds(cfg.drive, *o->episodes);
             const pipelines::RunFolder run(fs::path(shared.runs_dir) / cfg.name);
-            const std::string world_dir = !o->world.empty() ? o->world : (run.worlds() / cfg.drive.world).string();
+            const std::string world_dir = world_folder(*o, run, cfg.drive.world);
             const std::string world_name = fs::path(world_dir).lexically_normal().filename().string();
-            pipelines::DriveOptions d;
-            d.checkpoint = o->checkpoint;
-            d.lock_checkpoint = o->lock_checkpoint;
+            pipelines::DriveOptions d = model_options(*o);
             d.actions_csv = o->actions;
             d.out_dir = !o->out.empty() ? o->out : run.drive(world_name, who(*o, cfg.drive.policy)).string();
             auto r = pipelines::drive(cfg, worldgen::load_world(world_dir), d);
@@ -90,10 +99,8 @@ Command add_tune(CLI::App& app, Shared& shared) {
   return {cmd, [o, &shared] {
             auto cfg = pipelines::load_config(o->config, shared.overrides, o->includes).config;
             const pipelines::RunFolder run(fs::path(shared.runs_dir) / cfg.name);
-            const std::string world_dir = !o->world.empty() ? o->world : (run.worlds() / cfg.tune.world).string();
-            pipelines::DriveOptions d;
-            d.checkpoint = o->checkpoint;
-            d.lock_checkpoint = o->lock_checkpoint;
+            const std::string world_dir = world_folder(*o, run, cfg.tune.world);
+            pipelines::DriveOptions d = model_options(*o);
             d.out_dir = !o->out.empty() ? o->out : run.tune(who(*o, "planner")).string();
             auto j = pipelines::tune(cfg, worldgen::load_world(world_dir), d);
             std::cout << j.dump(2) << "\n";

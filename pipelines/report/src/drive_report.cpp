@@ -198,15 +198,13 @@ nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const Run
   doc.table({"world", "policy", "episodes ended by", "distance [m]", "planner ms per step"}, end_rows);
 
   // top-down maps and first-person frame strips (the paper's fig. 7)
-  std::vector<DrivePictures> pictures;
-  for (const auto& d : who) pictures.push_back({d.who, d.label, d.model});
-  drive_pictures(doc, c, rf, pictures,
+  drive_pictures(doc, c, rf, who,
                  "Top-down, every episode of a policy on one world (default CEM): the start (dot), the path, and a red cross "
                  "where an event ended it. The class colours are the world preview's.");
   return all;
 }
 
-void drive_pictures(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, const std::vector<DrivePictures>& who,
+void drive_pictures(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, const std::vector<Driver>& who,
                     const std::string& maps_text) {
   const auto& ex = c.experiment;
   doc.heading(3, "Maps of the episodes");
@@ -216,7 +214,7 @@ void drive_pictures(ReportDocument& doc, const TcvaConfig& c, const RunFolder& r
       const fs::path p = rf.drive(world, d.who) / "paths.png";
       if (fs::exists(p)) doc.image(fs::relative(p, rf.dir).string(), fmt::format("{} on the {} world", d.label, world));
     }
-  if (std::none_of(who.begin(), who.end(), [](const DrivePictures& d) { return d.model; })) return;  // strips are the models'
+  if (std::none_of(who.begin(), who.end(), [](const Driver& d) { return d.model; })) return;  // strips are the models'
   doc.heading(3, "Frame strips (fig. 7)");
   doc.paragraph("The first episode of each model, a frame every " + std::to_string(c.drive.strip_every) +
                 " control steps: the camera image with the best planned rollouts projected into it (green: the chosen one; "

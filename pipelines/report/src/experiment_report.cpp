@@ -306,6 +306,13 @@ void changed_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, c
   doc.table(header, rows);
 }
 
+// a paired difference in a table: "+m [lo, hi]", marked within noise where
+// the interval holds 0; "–" with fewer than two pairs
+std::string interval_cell(const PairedInterval& p) {
+  if (p.n < 2) return "–";
+  return fmt::format("{:+.1f} [{:+.1f}, {:+.1f}]{}", p.mean, p.lo, p.hi, p.excludes_zero() ? "" : " (within noise)");
+}
+
 // the method against each other model and the oracle, seed by seed: every seed's
 // models share its split and the test world's samples, so the differences pair
 void paired_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, const std::string& event) {
@@ -333,9 +340,7 @@ void paired_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, co
     std::vector<double> d;
     for (std::size_t k = 0; k < a->size(); ++k)
       if (!std::isnan((*a)[k]) && !std::isnan((*b)[k])) d.push_back(100 * ((*a)[k] - (*b)[k]));
-    const PairedInterval p = paired_bootstrap(d, seed);
-    if (p.n < 2) return "–";
-    return fmt::format("{:+.1f} [{:+.1f}, {:+.1f}]{}", p.mean, p.lo, p.hi, p.excludes_zero() ? "" : " (within noise)");
+    return interval_cell(paired_bootstrap(d, seed));
   };
   std::vector<std::vector<std::string>> rows;
   std::uint64_t seed = 1;
@@ -394,8 +399,7 @@ void comparison_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder&
   auto cell = [&](const std::map<std::uint64_t, double>& a, const std::map<std::uint64_t, double>& b, std::size_t* n) {
     const PairedInterval p = paired_by_seed(a, b, resample_seed++);
     if (n) *n = std::max(*n, p.n);
-    if (p.n < 2) return std::string("–");
-    return fmt::format("{:+.1f} [{:+.1f}, {:+.1f}]{}", p.mean, p.lo, p.hi, p.excludes_zero() ? "" : " (within noise)");
+    return interval_cell(p);
   };
   const std::string method = "trajectory_attention";
   const auto base_method = per_seed(base, method);

@@ -209,8 +209,7 @@ void friction_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder& r
 void table_iii(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes) {
   const auto& ex = c.experiment;
   const std::vector<Row> rows = rows_of(c);
-  std::vector<double> shares{1.0};
-  shares.insert(shares.end(), ex.drive_fractions.begin(), ex.drive_fractions.end());
+  const std::vector<double> shares = drive_shares(ex);
   const PaperDriveTable* paper = ex.paper.empty() ? nullptr : paper_drive_table(ex.paper);
   struct Metric {
     const char* key;
@@ -335,9 +334,7 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunF
     }
   doc.table({"world", "driver", "episodes ended by", "planner ms per step"}, end_rows);
 
-  std::vector<DrivePictures> pictures;
-  for (const auto& d : everyone) pictures.push_back({d.who, d.label, d.model});
-  drive_pictures(doc, c, rf, pictures,
+  drive_pictures(doc, c, rf, everyone,
                  "Top-down, every episode of a driver on one world: the start (dot), the path coloured by the lock (orange "
                  "where locked), and a red cross where an event ended it.");
   return out;

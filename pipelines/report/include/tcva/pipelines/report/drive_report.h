@@ -3,6 +3,7 @@
 // table II from drive/, the tuning from tune/, fig. 6 from the sweep's models
 #include <nlohmann/json.hpp>
 
+#include "tcva/pipelines/drivers.h"
 #include "tcva/pipelines/report/document.h"
 #include "tcva/pipelines/run_folder.h"
 
@@ -17,11 +18,8 @@ nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& config, cons
 void drive_tables(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run);
 
 // the maps of every drive (paths.png) and the models' first-person frame strips (fig. 7), per drive world
-struct DrivePictures {
-  std::string who, label;
-  bool model = false;  // frame strips are drawn for models only
-};
-void drive_pictures(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run, const std::vector<DrivePictures>& who,
+// (frame strips are drawn for models only)
+void drive_pictures(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run, const std::vector<Driver>& who,
                     const std::string& maps_text);
 
 // each tuned model's NLopt trace and the parameters it chose
