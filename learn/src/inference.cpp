@@ -28,7 +28,8 @@ torch::Tensor pass_input(const torch::Tensor& a, std::int64_t features, const to
 }
 
 // runs one LSTM over x, returns the hidden states [H, N, h] (a view into x)
-torch::Tensor run_pass(torch::Tensor& x, const torch::Tensor& weights, const torch::Tensor& c0, std::int64_t hidden) {
+torch::Tensor run_pass(torch::Tensor& x, const torch::Tensor& weights, const torch::Tensor& c0, std::int64_t hidden,
+                       const kernel::TrajectoryPool* pooled_gates = nullptr) {
   const std::int64_t H = x.size(0) - 1, N = x.size(1), in = x.size(2) - hidden;
   torch::Tensor c = c0.expand({N, hidden}).contiguous();
   kernel::LstmPass p;
@@ -39,6 +40,7 @@ torch::Tensor run_pass(torch::Tensor& x, const torch::Tensor& weights, const tor
   p.rows = N;
   p.x = x.data_ptr<float>();
   p.c = c.data_ptr<float>();
+  p.pooled_gates = pooled_gates;
   kernel::run_lstm(p);
   return x.narrow(0, 1, H).narrow(-1, in, hidden);
 }
@@ -71,9 +73,15 @@ void RolloutEngine::encode(const torch::Tensor& image, const History& history) {
   if (m.lower_) initial(m.lower_init_, m.history_lower_, lower_h0_, lower_c0_);
   initial(m.upper_init_, m.history_upper_, upper_h0_, upper_c0_);
   features_ = enc.features[0].contiguous();  // [G, C]
+  const std::int64_t C = features_.size(1);
+  if (m.config_.type == "trajectory_attention") {
+    // the pooled feature's gates are the pool of each cell's gates: the pass adds them, x has no feature columns
+    upper_action_w_ = upper_w_.narrow(0, C, upper_w_.size(0) - C).contiguous();
+    feature_gates_ = torch::matmul(features_, upper_w_.narrow(0, 0, C)).contiguous();
+  }
   if (m.config_.type == "no_attention") {
     // the mean feature's gates are the same every step: fold them into the bias row
-    const std::int64_t C = features_.size(1), Ea = m.config_.action_embedding;
+    const std::int64_t Ea = m.config_.action_embedding;
     no_attention_upper_w_ = upper_w_.narrow(0, C, upper_w_.size(0) - C).clone();
     no_attention_upper_w_[Ea] += torch::matmul(mean_pool(features_, m.config_, m.camera_), upper_w_.narrow(0, 0, C));
   }
@@ -87,34 +95,35 @@ Prediction RolloutEngine::rollout(const torch::Tensor& actions) {
   const std::int64_t N = actions.size(0), H = actions.size(1), h = c.hidden, G = features_.size(0), C = features_.size(1);
   // time-major [H, N, ...] throughout: each step's rows are contiguous
   const torch::Tensor a = m.action2_(torch::relu(m.action1_(actions.transpose(0, 1).contiguous())));  // [H, N, Ea]
-  const bool attention = c.type != "no_attention";
-  torch::Tensor upper_x = pass_input(a, attention ? C : 0, upper_h0_, h);
+  const bool trajectory = c.type == "trajectory_attention", self = c.type == "self_attention";
+  // self-attention writes its pooled features into x's first C columns; trajectory attention pools into the gates
+  torch::Tensor upper_x = pass_input(a, self ? C : 0, upper_h0_, h);
+  const torch::Tensor* upper_w = self ? &upper_w_ : trajectory ? &upper_action_w_ : &no_attention_upper_w_;
+  kernel::TrajectoryPool pool;
+  torch::Tensor pool_grid, pool_log_sigma2;  // the pool's points, alive until the upper pass has read them
   Prediction out;
 
-  if (attention) {
+  if (trajectory || self) {
     // lower LSTM over the whole horizon, then every step's attention at once
     torch::Tensor lower_x = pass_input(a, 0, lower_h0_, h);
     const torch::Tensor hs = run_pass(lower_x, lower_w_, lower_c0_, h);
     const torch::Tensor o = m.attention_head_(hs);  // [H, N, 3 or G]
-    if (c.type == "trajectory_attention") {
-      // the pooled features of every step straight from the points: no [H N, G] masks
+    if (trajectory) {
+      // every step's pooled gates straight from the points, inside the upper pass: no [H N, G] masks
       TrajectoryMasks t = trajectory_points(o, c, m.camera_);
       out.attention_xy = t.xy.transpose(0, 1);
       out.log_sigma2 = t.log_sigma2.transpose(0, 1);
-      const torch::Tensor grid = t.grid.contiguous(), log_sigma2 = t.log_sigma2.contiguous();
-      kernel::TrajectoryPool pool;
-      pool.grid = grid.data_ptr<float>();
-      pool.log_sigma2 = log_sigma2.data_ptr<float>();
+      pool_grid = t.grid.contiguous();
+      pool_log_sigma2 = t.log_sigma2.contiguous();
+      pool.grid = pool_grid.data_ptr<float>();
+      pool.log_sigma2 = pool_log_sigma2.data_ptr<float>();
       pool.attendable = attendable_.data_ptr<float>();
-      pool.features = features_.data_ptr<float>();
+      pool.features = feature_gates_.data_ptr<float>();
       pool.rows = H * N;
       pool.grid_h = m.camera_.grid_h;
       pool.grid_w = m.camera_.grid_w;
-      pool.channels = C;
+      pool.channels = 4 * h;
       pool.cutoff = static_cast<float>(c.trajectory.mask_cutoff);
-      pool.out = upper_x.data_ptr<float>();
-      pool.ld_out = upper_x.size(2);
-      kernel::trajectory_pool(pool);
     } else {
       // pooled features of every step, written into the upper LSTM's input columns
       const torch::Tensor masks = self_attention_masks(o, c, m.camera_).contiguous();  // [H, N, G]
@@ -123,7 +132,7 @@ Prediction RolloutEngine::rollout(const torch::Tensor& actions) {
     }
   }
 
-  const torch::Tensor hs = run_pass(upper_x, attention ? upper_w_ : no_attention_upper_w_, upper_c0_, h);
+  const torch::Tensor hs = run_pass(upper_x, *upper_w, upper_c0_, h, trajectory ? &pool : nullptr);
   for (auto& head : m.heads_) out.events.push_back(head(hs).transpose(0, 1));
   return out;
 }

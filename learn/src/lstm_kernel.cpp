@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -41,6 +42,45 @@ void cell(const float* __restrict gates, float* __restrict c, float* __restrict 
   }
 }
 
+// a thread's buffers for pool_row: the normal CDF at every cell edge, and each column's share
+struct PoolScratch {
+  explicit PoolScratch(const TrajectoryPool& p)
+      : col_edge(static_cast<std::size_t>(p.grid_w + 1)), row_edge(static_cast<std::size_t>(p.grid_h + 1)),
+        col(static_cast<std::size_t>(p.grid_w)) {}
+  std::vector<float> col_edge, row_edge, col;
+};
+
+// adds row r's pooled feature into o[0, channels): each cell's share is (erf(hi) - erf(lo)) / 2 per axis
+void pool_row(const TrajectoryPool& p, std::int64_t r, float* __restrict o, PoolScratch& s) {
+  const std::int64_t gh = p.grid_h, gw = p.grid_w, C = p.channels;
+  const float u = p.grid[2 * r], v = p.grid[2 * r + 1];
+  const float inv = std::exp(-0.5f * p.log_sigma2[r]) * static_cast<float>(M_SQRT1_2);  // 1 / (sigma sqrt 2)
+  float* __restrict col_edge = s.col_edge.data();
+  float* __restrict row_edge = s.row_edge.data();
+  float* __restrict col = s.col.data();
+  // int counters: AVX2 has no vector int64 -> float conversion, and without one erf stayed scalar (measured)
+  const int edges_w = static_cast<int>(gw) + 1, edges_h = static_cast<int>(gh) + 1;
+#pragma omp simd
+  for (int k = 0; k < edges_w; ++k) col_edge[k] = std::erf((static_cast<float>(k) - 0.5f - u) * inv);
+#pragma omp simd
+  for (int k = 0; k < edges_h; ++k) row_edge[k] = std::erf((static_cast<float>(k) - 0.5f - v) * inv);
+  for (std::int64_t j = 0; j < gw; ++j) col[j] = 0.5f * (col_edge[j + 1] - col_edge[j]);
+  for (std::int64_t i = 0; i < gh; ++i) {
+    // both factors are at most 1: a row below the cutoff has no cell above it
+    const float ri = 0.5f * (row_edge[i + 1] - row_edge[i]);
+    if (ri <= 0 || ri < p.cutoff) continue;
+    for (std::int64_t j = 0; j < gw; ++j) {
+      float w = ri * col[j];
+      if (w <= 0 || w < p.cutoff) continue;
+      w *= p.attendable[i * gw + j];
+      if (w == 0) continue;
+      const float* __restrict f = p.features + (i * gw + j) * C;
+#pragma omp simd
+      for (std::int64_t c = 0; c < C; ++c) o[c] += w * f[c];
+    }
+  }
+}
+
 }  // namespace
 
 void run_lstm(const LstmPass& p) {
@@ -48,9 +88,13 @@ void run_lstm(const LstmPass& p) {
   const std::int64_t step_stride = p.rows * k;
   // first error of any thread, rethrown after the parallel region
   dnnl_status_t status = dnnl_success;
+  if (p.pooled_gates && (p.pooled_gates->channels != 4 * h || p.pooled_gates->rows != p.steps * p.rows))
+    throw std::logic_error("run_lstm: the pooled gates must have 4 hidden channels and steps x rows rows");
 #pragma omp parallel
   {
     std::vector<float> gates(static_cast<std::size_t>(kBlock * 4 * h));
+    std::optional<PoolScratch> scratch;
+    if (p.pooled_gates) scratch.emplace(*p.pooled_gates);
 #pragma omp for schedule(static)
     for (std::int64_t b = 0; b < blocks; ++b) {
       const std::int64_t r0 = b * kBlock, rows = std::min(kBlock, p.rows - r0);
@@ -63,6 +107,8 @@ void run_lstm(const LstmPass& p) {
           status = s;
           break;
         }
+        if (p.pooled_gates)
+          for (std::int64_t r = 0; r < rows; ++r) pool_row(*p.pooled_gates, t * p.rows + r0 + r, gates.data() + r * 4 * h, *scratch);
         cell(gates.data(), p.c + r0 * h, x + step_stride + p.inputs, rows, h, k);
       }
     }
@@ -71,37 +117,14 @@ void run_lstm(const LstmPass& p) {
 }
 
 void trajectory_pool(const TrajectoryPool& p) {
-  const std::int64_t gh = p.grid_h, gw = p.grid_w, C = p.channels;
 #pragma omp parallel
   {
-    // the normal CDF at every cell edge, then each cell's share: (erf(hi) - erf(lo)) / 2
-    std::vector<float> col_edge(static_cast<std::size_t>(gw + 1)), row_edge(static_cast<std::size_t>(gh + 1));
-    std::vector<float> col(static_cast<std::size_t>(gw));
+    PoolScratch scratch(p);
 #pragma omp for schedule(static)
     for (std::int64_t r = 0; r < p.rows; ++r) {
-      const float u = p.grid[2 * r], v = p.grid[2 * r + 1];
-      const float inv = std::exp(-0.5f * p.log_sigma2[r]) * static_cast<float>(M_SQRT1_2);  // 1 / (sigma sqrt 2)
-#pragma omp simd
-      for (std::int64_t k = 0; k <= gw; ++k) col_edge[k] = std::erf((static_cast<float>(k) - 0.5f - u) * inv);
-#pragma omp simd
-      for (std::int64_t k = 0; k <= gh; ++k) row_edge[k] = std::erf((static_cast<float>(k) - 0.5f - v) * inv);
-      for (std::int64_t j = 0; j < gw; ++j) col[j] = 0.5f * (col_edge[j + 1] - col_edge[j]);
-      float* __restrict o = p.out + r * p.ld_out;
-      std::fill(o, o + C, 0.0f);
-      for (std::int64_t i = 0; i < gh; ++i) {
-        // both factors are at most 1: a row below the cutoff has no cell above it
-        const float ri = 0.5f * (row_edge[i + 1] - row_edge[i]);
-        if (ri <= 0 || ri < p.cutoff) continue;
-        for (std::int64_t j = 0; j < gw; ++j) {
-          float w = ri * col[j];
-          if (w <= 0 || w < p.cutoff) continue;
-          w *= p.attendable[i * gw + j];
-          if (w == 0) continue;
-          const float* __restrict f = p.features + (i * gw + j) * C;
-#pragma omp simd
-          for (std::int64_t c = 0; c < C; ++c) o[c] += w * f[c];
-        }
-      }
+      float* o = p.out + r * p.ld_out;
+      std::fill(o, o + p.channels, 0.0f);
+      pool_row(p, r, o, scratch);
     }
   }
 }

@@ -12,7 +12,10 @@ namespace tcva::plan {
 // multiply-adds x 2 of one rollout step (action embedding, lower LSTM,
 // attention, pooling, upper LSTM, heads), plus the per-rollout initial states;
 // no-attention's pooled feature is the same every step and the engine folds it
-// into the upper LSTM's bias, so its feature columns cost nothing per step
+// into the upper LSTM's bias, so its feature columns cost nothing per step.
+// Trajectory attention's are counted as the model computes them (C x 4h): the
+// engine pools each cell's gates instead (a handful of cells of 4h each), so
+// its GFLOP/s is an effective rate
 double rollout_flops(const learn::ModelConfig& m, const std::vector<learn::EventInfo>& events, int grid, int channels) {
   const double h = m.hidden, ea = m.action_embedding, e = m.image_embedding, H = m.horizon, G = grid, C = channels;
   double step = 2 * (3 * ea + ea * ea);

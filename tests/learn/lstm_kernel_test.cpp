@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 namespace tcva::learn::kernel {
@@ -130,6 +131,87 @@ TEST(TrajectoryPool, MatchesTheMasksTimesTheFeaturesInDouble) {
     EXPECT_LT(worst, 2e-5) << "cutoff " << cutoff;
     EXPECT_LT(near_cutoff, 5);
   }
+}
+
+// the pooled gates against the pooled features in x's columns: pooling each
+// cell's feature times the input weights into the gates is the same product,
+// summed in another order (trajectory attention's upper LSTM in the planner)
+TEST(LstmKernel, PooledGatesMatchThePooledFeaturesAsInputs) {
+  const std::int64_t gh = 6, gw = 8, C = 16, Ea = 3, h = 12, steps = 3, rows = 200;  // 200 rows: a partial block
+  const std::int64_t in_full = C + Ea, k_full = in_full + h, k_rest = Ea + h;
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<float> where(-1.0f, 9.0f), log_s2(-3.0f, 1.0f), unit(-1.0f, 1.0f);
+  std::vector<float> grid(steps * rows * 2), ls2(steps * rows), features(gh * gw * C), attendable(gh * gw, 1.0f);
+  std::vector<float> w_full(k_full * 4 * h), x_rest_in(steps * rows * Ea), h0(rows * h), c0(rows * h);
+  for (auto* v : {&grid, &features, &w_full, &x_rest_in, &h0, &c0})
+    for (auto& e : *v) e = v == &grid ? where(gen) : unit(gen);
+  for (auto& e : ls2) e = log_s2(gen);
+  attendable[5] = 0.0f;
+  TrajectoryPool pool;
+  pool.grid = grid.data();
+  pool.log_sigma2 = ls2.data();
+  pool.attendable = attendable.data();
+  pool.rows = steps * rows;
+  pool.grid_h = gh;
+  pool.grid_w = gw;
+  pool.cutoff = 0.005f;
+
+  // the reference: pooled features written into x's first C columns, the full weights
+  std::vector<float> x_full((steps + 1) * rows * k_full, 0.0f), pooled(steps * rows * C);
+  pool.features = features.data();
+  pool.channels = C;
+  pool.out = pooled.data();
+  pool.ld_out = C;
+  trajectory_pool(pool);
+  // the same pass with the feature rows' products pooled into the gates
+  std::vector<float> x_rest((steps + 1) * rows * k_rest, 0.0f), w_rest(w_full.begin() + C * 4 * h, w_full.end());
+  std::vector<float> cell_gates(gh * gw * 4 * h, 0.0f);
+  for (std::int64_t g = 0; g < gh * gw; ++g)
+    for (std::int64_t c = 0; c < C; ++c)
+      for (std::int64_t j = 0; j < 4 * h; ++j) cell_gates[g * 4 * h + j] += features[g * C + c] * w_full[c * 4 * h + j];
+  for (std::int64_t t = 0; t < steps; ++t)
+    for (std::int64_t r = 0; r < rows; ++r) {
+      for (std::int64_t c = 0; c < C; ++c) x_full[(t * rows + r) * k_full + c] = pooled[(t * rows + r) * C + c];
+      for (std::int64_t j = 0; j < Ea; ++j)
+        x_full[(t * rows + r) * k_full + C + j] = x_rest[(t * rows + r) * k_rest + j] = x_rest_in[(t * rows + r) * Ea + j];
+    }
+  for (std::int64_t r = 0; r < rows; ++r)
+    for (std::int64_t j = 0; j < h; ++j) x_full[r * k_full + in_full + j] = x_rest[r * k_rest + Ea + j] = h0[r * h + j];
+  std::vector<float> c_full = c0, c_rest = c0;
+  LstmPass full;
+  full.weights = w_full.data();
+  full.inputs = in_full;
+  full.hidden = h;
+  full.steps = steps;
+  full.rows = rows;
+  full.x = x_full.data();
+  full.c = c_full.data();
+  run_lstm(full);
+  pool.features = cell_gates.data();
+  pool.channels = 4 * h;
+  pool.out = nullptr;
+  LstmPass rest = full;
+  rest.weights = w_rest.data();
+  rest.inputs = Ea;
+  rest.x = x_rest.data();
+  rest.c = c_rest.data();
+  rest.pooled_gates = &pool;
+  run_lstm(rest);
+
+  double worst = 0, largest = 0;
+  for (std::int64_t t = 1; t <= steps; ++t)
+    for (std::int64_t r = 0; r < rows; ++r)
+      for (std::int64_t j = 0; j < h; ++j) {
+        const float a = x_full[(t * rows + r) * k_full + in_full + j], b = x_rest[(t * rows + r) * k_rest + Ea + j];
+        worst = std::max(worst, static_cast<double>(std::abs(a - b)));
+        largest = std::max(largest, static_cast<double>(std::abs(a)));
+      }
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_GT(largest, 0.1) << "the hidden states should not all be near 0";
+
+  // the pass refuses pooled gates of the wrong width
+  pool.channels = C;
+  EXPECT_THROW(run_lstm(rest), std::logic_error);
 }
 
 }  // namespace

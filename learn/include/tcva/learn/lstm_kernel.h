@@ -11,6 +11,8 @@
 
 namespace tcva::learn::kernel {
 
+struct TrajectoryPool;  // below
+
 struct LstmPass {
   // [inputs + hidden, 4 hidden] row-major, gates i, f, g, o (PyTorch's order):
   // the input rows (a bias row among them meets a column of ones), then W_hh^T
@@ -25,6 +27,13 @@ struct LstmPass {
   float* x = nullptr;
   // [rows, hidden]: the initial cell state, left holding the last one
   float* c = nullptr;
+  // optional: an input pooled straight into the gates. Its rows are the
+  // pass's steps x rows, time-major (step t's row r is t rows + r), its
+  // features each cell's feature times the input weights ([cells, 4 hidden]),
+  // so that the gates get the pooled feature's product without its columns in
+  // x: a handful of cells of 4 hidden each, where the product read every
+  // channel. Its out and ld_out are not used.
+  const TrajectoryPool* pooled_gates = nullptr;
 };
 
 void run_lstm(const LstmPass& pass);
