@@ -130,15 +130,15 @@ TrajectoryMasks trajectory_points(const torch::Tensor& head, const ModelConfig& 
   TrajectoryMasks out;
   out.xy = head.narrow(-1, 0, 2);
   torch::Tensor predicted = head.select(-1, 2);
-  const std::string& rule = c.trajectory.sigma;
-  if (rule == "predicted") {
+  const SigmaRule rule = c.trajectory.sigma;
+  if (rule == SigmaRule::predicted) {
     // a free sigma, capped (a large one lets far steps see the scenery)
     out.log_sigma2 = predicted.clamp_max(2 * std::log(c.sigma_max));
   } else {
     // the footprint's size on the feature grid at the point's depth: footprint * fx / (depth * stride) cells
     const double fx = g.K[0][0].item<double>();
     torch::Tensor footprint = 2 * torch::log(c.trajectory.footprint * fx / (ground_depth(out.xy, g) * g.stride));
-    out.log_sigma2 = rule == "footprint" ? footprint : torch::minimum(predicted, footprint);
+    out.log_sigma2 = rule == SigmaRule::footprint ? footprint : torch::minimum(predicted, footprint);
   }
   out.grid = pixels_to_grid(project_to_pixels(out.xy, g), g);
   // below 0.05 cells a mask is one cell already; the floor keeps 1 / sigma finite

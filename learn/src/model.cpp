@@ -82,7 +82,7 @@ torch::Tensor TcvaModelImpl::history_masks(const torch::Tensor& embeddings, cons
   if (config_.type == "trajectory_attention") {
     // the current location is known: a Gaussian of the ground footprint there, no prediction
     ModelConfig fixed = config_;
-    fixed.trajectory.sigma = "footprint";
+    fixed.trajectory.sigma = SigmaRule::footprint;
     return trajectory_masks(torch::cat({points.reshape({n, 2}), torch::zeros({n, 1}, points.options())}, -1), fixed, camera_).masks;
   }
   return mean_pool_weights(config_, camera_).to(points.scalar_type()).expand({n, G});

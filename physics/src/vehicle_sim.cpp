@@ -183,7 +183,7 @@ VehicleSim::VehicleSim(const worldgen::World& world, const VehicleConfig& vehicl
   m.terrain_origin = btVector3(static_cast<btScalar>(g.x0 + g.width() / 2), static_cast<btScalar>(g.y0 + g.depth() / 2),
                                static_cast<btScalar>((world_.height_min() + world_.height_max()) / 2.0));
   for (const auto& o : world_.obstacles()) {
-    if (o.kind == "tree")
+    if (o.kind == worldgen::ObstacleKind::tree)
       m.obstacle_shapes.push_back(std::make_unique<btCylinderShapeZ>(
           btVector3(static_cast<btScalar>(o.radius), static_cast<btScalar>(o.radius), static_cast<btScalar>(o.height / 2 + 0.25))));
     else
@@ -233,7 +233,7 @@ void VehicleSim::reset(const worldgen::Pose2& start) {
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     const auto& o = obstacles[k];
     double ground = world_.height_at(o.x, o.y);
-    double z = o.kind == "tree" ? ground + o.height / 2 - 0.25 : ground + o.height - o.radius;
+    double z = o.kind == worldgen::ObstacleKind::tree ? ground + o.height / 2 - 0.25 : ground + o.height - o.radius;
     t.setIdentity();
     t.setOrigin(btVector3(static_cast<btScalar>(o.x), static_cast<btScalar>(o.y), static_cast<btScalar>(z)));
     m.add_static(m.obstacle_shapes[k].get(), t, kObstacle, 0.8);
@@ -339,7 +339,7 @@ void VehicleSim::Impl::wheel_contacts(const worldgen::World& world, double obsta
 // or locked) and applied to the wheels; true when a driven wheel slips
 bool VehicleSim::Impl::drive(const VehicleConfig& v, const SensorConfig& sc, double throttle, bool locked, const double traction[4],
                              const double wheel_speed[4]) {
-  const bool front_driven = v.drive != "rwd", rear_driven = v.drive != "fwd";
+  const bool front_driven = v.drive != DrivenAxles::rwd, rear_driven = v.drive != DrivenAxles::fwd;
   const int driven_axles = (front_driven ? 1 : 0) + (rear_driven ? 1 : 0);
   const btVector3 fwd = chassis->getWorldTransform().getBasis().getColumn(1);
   const double speed = chassis->getLinearVelocity().dot(fwd);
@@ -406,7 +406,7 @@ StepResult VehicleSim::step(const Action& action) {
   const double dt = 1.0 / sim_.physics_rate;
   const double steer_target = std::clamp(action.steer, -1.0, 1.0) * v.max_steer_deg * kPi / 180;
   const double throttle = std::clamp(action.throttle, -1.0, 1.0);
-  const bool locked = action.lock || v.differential == "locked";
+  const bool locked = action.lock || v.differential == Differential::locked;
 
   // the physics substeps: steer, wheel contacts, motor and drivetrain, step, sense
   StepSensing acc;
@@ -465,7 +465,7 @@ int VehicleSim::steps() const { return impl_->step_index; }
 
 std::vector<WheelState> VehicleSim::wheels() const {
   const Impl& m = *impl_;
-  const bool front_driven = vehicle_.drive != "rwd", rear_driven = vehicle_.drive != "fwd";
+  const bool front_driven = vehicle_.drive != DrivenAxles::rwd, rear_driven = vehicle_.drive != DrivenAxles::fwd;
   std::vector<WheelState> out(4);
   for (int w = 0; w < 4; ++w) {
     const btWheelInfo& wi = m.vehicle->getWheelInfo(w);

@@ -28,8 +28,8 @@ struct Options {
 };
 
 // who drives, as the run folder names it: a model's folder (models/<type>_seed<s>/best -> <type>_seed<s>), else the policy
-std::string who(const Options& o, const std::string& policy) {
-  if (policy != "planner" || o.checkpoint.empty()) return policy;
+std::string who(const Options& o, pipelines::DrivePolicy policy) {
+  if (policy != pipelines::DrivePolicy::planner || o.checkpoint.empty()) return schema::name_of(policy);
   fs::path p = fs::path(o.checkpoint).lexically_normal();
   if (p.filename().empty()) p = p.parent_path();
   return p.filename() == "best" ? p.parent_path().filename().string() : p.filename().string();
@@ -63,14 +63,14 @@ Command add_drive(CLI::App& app, Shared& shared) {
   cmd->add_option("--episodes", o->episodes, "episodes (the first N seeds)")->check(CLI::Range(1, 1000000));
   cmd->add_option("--seconds", o->seconds, "episode length [s] (overrides drive.seconds)")->check(CLI::PositiveNumber);
   cmd->add_option("--policy", o->policy, "planner, random, straight, goal (steers at the world's goal) or scripted (overrides drive.policy)")
-      ->check(CLI::IsMember({"planner", "random", "straight", "goal", "scripted"}));
+      ->check(CLI::IsMember(schema::enum_choices<pipelines::DrivePolicy>()));
   cmd->add_option("--actions", o->actions, "policy scripted: CSV with columns t,steer,throttle,lock");
   cmd->add_option("--out", o->out, "output folder (default: runs/<name>/drive/<world>/<who>, who the policy or the checkpoint's model)");
   add_set(cmd, shared);
   add_runs(cmd, shared, "for the default world and output");
   return {cmd, [o, &shared] {
             auto cfg = pipelines::load_config(o->config, shared.overrides, o->includes).config;
-            if (!o->policy.empty()) cfg.drive.policy = o->policy;
+            if (!o->policy.empty()) cfg.drive.policy = schema::enum_value<pipelines::DrivePolicy>(o->policy);
             if (o->seconds) cfg.drive.seconds = *o->seconds;
             if (o->episodes) cfg.drive.seeds = pipelines::episode_seeds(cfg.drive, *o->episodes);
             const pipelines::RunFolder run(fs::path(shared.runs_dir) / cfg.name);
@@ -101,7 +101,7 @@ Command add_tune(CLI::App& app, Shared& shared) {
             const pipelines::RunFolder run(fs::path(shared.runs_dir) / cfg.name);
             const std::string world_dir = world_folder(*o, run, cfg.tune.world);
             pipelines::DriveOptions d = model_options(*o);
-            d.out_dir = !o->out.empty() ? o->out : run.tune(who(*o, "planner")).string();
+            d.out_dir = !o->out.empty() ? o->out : run.tune(who(*o, pipelines::DrivePolicy::planner)).string();
             auto j = pipelines::tune(cfg, worldgen::load_world(world_dir), d);
             std::cout << j.dump(2) << "\n";
             spdlog::info("tune: trace and best.yaml in {}", d.out_dir);

@@ -53,7 +53,7 @@ nlohmann::json bench_plan(const learn::ModelConfig& model_config, const PlanConf
   learn::TcvaModel net(mc, events, camera);
   PlanConfig pc = plan_config;
   pc.rewards = {RewardTermConfig{}};  // offroad, eq. 11
-  pc.lock = "off";
+  pc.lock = PlanLock::off;
   pc.top_rollouts = 0;
   Planner planner(pc, wrap_model(net, o.image_height, o.image_width));
 

@@ -24,10 +24,10 @@ void require_finite(const CemResult& r, const char* stage) {
                              std::to_string(r.best_reward) + "): the model's predictions are NaN or infinite");
 }
 
-ActionDim lock_dim(const std::string& mode, bool lock_now) {
-  if (mode == "joint") return ActionDim::bernoulli();
-  if (mode == "on") return ActionDim::fixed(1);
-  if (mode == "two_stage") return ActionDim::fixed(lock_now ? 1 : 0);
+ActionDim lock_dim(PlanLock mode, bool lock_now) {
+  if (mode == PlanLock::joint) return ActionDim::bernoulli();
+  if (mode == PlanLock::on) return ActionDim::fixed(1);
+  if (mode == PlanLock::two_stage) return ActionDim::fixed(lock_now ? 1 : 0);
   return ActionDim::fixed(0);
 }
 
@@ -72,9 +72,9 @@ Planner::Planner(const PlanConfig& c, std::unique_ptr<EventModel> model, std::un
   if (!model) throw Error("the planner needs a model");
   if (c.steer_min > c.steer_max)
     throw Error("plan.steer_min " + std::to_string(c.steer_min) + " is above plan.steer_max " + std::to_string(c.steer_max));
-  if (c.lock == "two_stage" && !lock_model) throw Error("plan.lock is two_stage but no lock model (checkpoint) was given");
-  if (c.lock != "two_stage" && lock_model)
-    throw Error("a lock model was given but plan.lock is '" + c.lock + "', not two_stage");
+  if (c.lock == PlanLock::two_stage && !lock_model) throw Error("plan.lock is two_stage but no lock model (checkpoint) was given");
+  if (c.lock != PlanLock::two_stage && lock_model)
+    throw Error("a lock model was given but plan.lock is '" + schema::name_of(c.lock) + "', not two_stage");
   impl_ = std::make_unique<Impl>(c, std::move(model), std::move(lock_model));
 }
 Planner::~Planner() = default;
@@ -131,7 +131,7 @@ PlanOutput Planner::plan(const PlanInput& in, Rng& rng) {
   p.model->observe(image, history_of(*p.model));
   const int H = p.model->horizon();
   p.cem.set_fixed(1, in.throttle);
-  if (p.config.lock != "joint") p.cem.set_fixed(2, lock_dim(p.config.lock, in.lock_now).value);
+  if (p.config.lock != PlanLock::joint) p.cem.set_fixed(2, lock_dim(p.config.lock, in.lock_now).value);
   ModelObjective objective{*p.model, p.reward, ctx, H};
   CemResult r = p.cem.optimize(std::ref(objective), rng, p.config.top_rollouts);
   require_finite(r, "steering");

@@ -118,12 +118,13 @@ class LockUsageTerm : public RewardTerm {
 Reward::Reward(const std::vector<RewardTermConfig>& terms, const std::vector<learn::EventInfo>& events) {
   if (terms.empty()) throw Error("the planner needs at least one reward term");
   for (const auto& t : terms) {
-    EventIndex idx{events, t.term};
-    if (t.term == "offroad") terms_.push_back(std::make_unique<OffroadTerm>(t, idx));
-    else if (t.term == "hill") terms_.push_back(std::make_unique<HillTerm>(t, idx)), needs_goal_ = true;
-    else if (t.term == "slip") terms_.push_back(std::make_unique<SlipTerm>(t, idx));
-    else if (t.term == "lock_usage") terms_.push_back(std::make_unique<LockUsageTerm>());
-    else throw Error("unknown reward term '" + t.term + "' (offroad, hill, slip, lock_usage)");
+    EventIndex idx{events, schema::name_of(t.term)};
+    switch (t.term) {
+      case RewardTermKind::offroad: terms_.push_back(std::make_unique<OffroadTerm>(t, idx)); break;
+      case RewardTermKind::hill: terms_.push_back(std::make_unique<HillTerm>(t, idx)), needs_goal_ = true; break;
+      case RewardTermKind::slip: terms_.push_back(std::make_unique<SlipTerm>(t, idx)); break;
+      case RewardTermKind::lock_usage: terms_.push_back(std::make_unique<LockUsageTerm>()); break;
+    }
     weights_.push_back(t.weight);
   }
 }

@@ -34,11 +34,9 @@ void check_tune_config(const TuneConfig& c, const CemConfig& cem) {
 TuneResult tune_cem(const CemConfig& initial, const TuneConfig& c, const std::function<Measurement(const CemConfig&)>& measure) {
   check_tune_config(c, initial);
   const std::size_t n = c.parameters.size();
-  const nlopt::algorithm algo = c.algorithm == "LN_SBPLX"      ? nlopt::LN_SBPLX
-                                : c.algorithm == "GN_DIRECT_L" ? nlopt::GN_DIRECT_L
-                                                               : nlopt::LN_BOBYQA;
-  if (c.algorithm != "LN_BOBYQA" && c.algorithm != "LN_SBPLX" && c.algorithm != "GN_DIRECT_L")
-    throw Error("tune.algorithm '" + c.algorithm + "' is not LN_BOBYQA, LN_SBPLX or GN_DIRECT_L");
+  const nlopt::algorithm algo = c.algorithm == TuneAlgorithm::LN_SBPLX      ? nlopt::LN_SBPLX
+                                : c.algorithm == TuneAlgorithm::GN_DIRECT_L ? nlopt::GN_DIRECT_L
+                                                                            : nlopt::LN_BOBYQA;
   // the optimiser works on [0, 1] per parameter, so that bounds of any scale condition alike
   nlopt::opt opt(algo, static_cast<unsigned>(n));
   opt.set_lower_bounds(std::vector<double>(n, 0.0));
@@ -125,7 +123,7 @@ std::string trace_csv(const TuneResult& r, const TuneConfig& c) {
 
 std::string best_yaml(const TuneResult& r, const TuneConfig& c) {
   std::string s = fmt::format("# tcva tune: best of {} evaluations (objective {}), {}\nplan:\n  cem:\n", r.trace.size(),
-                              r.trace[r.best].objective, c.algorithm);
+                              r.trace[r.best].objective, schema::name_of(c.algorithm));
   for (std::size_t k = 0; k < c.parameters.size(); ++k) s += fmt::format("    {}: {}\n", c.parameters[k].name, r.trace[r.best].parameters[k]);
   return s;
 }

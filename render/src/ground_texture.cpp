@@ -40,9 +40,9 @@ double vnoise(double x, double y, int px, int py, std::uint32_t seed) {
 double vnoise(double x, double y, int period, std::uint32_t seed) { return vnoise(x, y, period, period, seed); }
 
 // x, y in feature units over one tile of kFeaturesPerTile features
-double pattern_at(const std::string& kind, double x, double y, std::uint32_t seed) {
+double pattern_at(worldgen::Pattern kind, double x, double y, std::uint32_t seed) {
   const int P = kFeaturesPerTile;
-  if (kind == "noise") {
+  if (kind == worldgen::Pattern::noise) {
     // soft mottling over several scales
     double m = 0, a = 0.6;
     for (int o = 0; o < 4; ++o) {
@@ -52,13 +52,13 @@ double pattern_at(const std::string& kind, double x, double y, std::uint32_t see
     }
     return m;
   }
-  if (kind == "speckle") {
+  if (kind == worldgen::Pattern::speckle) {
     // sparse bright and dark grains over faint mottling
     double r = lattice(static_cast<int>(std::floor(x * 2)), static_cast<int>(std::floor(y * 2)), P * 2, seed);
     double grain = r > 0.8 ? 1.0 : (r < 0.2 ? -1.0 : 0.0);
     return 0.8 * grain + 0.3 * vnoise(x * 0.5, y * 0.5, P / 2, seed + 9);
   }
-  if (kind == "stripes") {
+  if (kind == worldgen::Pattern::stripes) {
     // long streaks along x, like polished ice
     return 0.8 * vnoise(x * 0.25, y * 2, P / 4, P * 2, seed) + 0.3 * vnoise(x * 2, y * 2, P * 2, seed + 5);
   }
@@ -85,7 +85,7 @@ double pattern_at(const std::string& kind, double x, double y, std::uint32_t see
 
 }  // namespace
 
-std::vector<std::uint8_t> bake_pattern(const std::string& pattern, std::uint32_t seed) {
+std::vector<std::uint8_t> bake_pattern(worldgen::Pattern pattern, std::uint32_t seed) {
   const int N = kTextureSize;
   std::vector<double> m(static_cast<std::size_t>(N) * N);
   double mean = 0;

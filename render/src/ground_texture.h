@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "tcva/worldgen/terrain_class.h"
+
 namespace tcva::render {
 
 // texels per tile side and pattern features per tile side
@@ -14,6 +16,6 @@ inline constexpr int kFeaturesPerTile = 8;
 
 // modulation in [-1, 1] encoded as 0..255, kTextureSize^2 texels, row-major;
 // deterministic in (pattern, seed); tiles seamlessly
-std::vector<std::uint8_t> bake_pattern(const std::string& pattern, std::uint32_t seed);
+std::vector<std::uint8_t> bake_pattern(worldgen::Pattern pattern, std::uint32_t seed);
 
 }  // namespace tcva::render

@@ -425,7 +425,7 @@ struct Renderer::Impl {
     const worldgen::Palette& pal = world.data().palette;
     for (const auto& o : world.obstacles()) {
       double ground = world.height_at(o.x, o.y);
-      if (o.kind == "tree") {
+      if (o.kind == worldgen::ObstacleKind::tree) {
         add_instance({o.x, o.y, ground + o.height / 2 - 0.25}, {o.radius, o.radius, o.height / 2 + 0.25},
                      shade(pal.trunk, o.shade), o.shade, false);
         // the crown: round for a broadleaf (shape 0.85), tall and narrow for a conifer
@@ -440,7 +440,7 @@ struct Renderer::Impl {
       }
     }
     for (const auto& s : world.scenery()) {
-      const std::array<double, 3> col = s.kind == "canopy" ? pal.scenery_canopy : s.kind == "foliage" ? pal.foliage : pal.outcrop;
+      const std::array<double, 3> col = s.kind == worldgen::SceneryKind::canopy ? pal.scenery_canopy : s.kind == worldgen::SceneryKind::foliage ? pal.foliage : pal.outcrop;
       add_instance({s.x, s.y, world.height_at(s.x, s.y) + s.z}, {s.rx, s.ry, s.rz}, shade(col, s.shade), s.shade + 3, true);
     }
   }

@@ -28,8 +28,8 @@ TEST_P(EngineMatchesModel, OnEveryOutput) {
   ModelConfig c;
   c.type = GetParam().type;
   c.upper_init_from_image = GetParam().image_init == "upper";
-  c.trajectory.image_init = GetParam().image_init;
-  c.trajectory.sigma = GetParam().sigma;
+  c.trajectory.image_init = schema::enum_value<ImageInit>(GetParam().image_init);
+  c.trajectory.sigma = schema::enum_value<SigmaRule>(GetParam().sigma);
   c.hidden = GetParam().hidden;
   c.history = GetParam().history;
   c.horizon = 7;

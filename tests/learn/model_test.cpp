@@ -233,9 +233,9 @@ TEST_P(ImageRoute, ReachesPixelsOutsideTheTrajectoryMasks) {
   torch::Tensor outside = receptive_support(masks, g.grid_h, g.grid_w).logical_not();
   ModelConfig c = traj;
   c.type = GetParam().first;
-  c.trajectory.image_init = GetParam().second;
+  c.trajectory.image_init = schema::enum_value<ImageInit>(GetParam().second);
   auto dep = pixel_dependence(c, 11);
-  EXPECT_GT(dep.gradient.masked_select(outside).abs().max().item<double>(), 0.0) << c.type << " " << c.trajectory.image_init;
+  EXPECT_GT(dep.gradient.masked_select(outside).abs().max().item<double>(), 0.0) << c.type << " " << GetParam().second;
 }
 INSTANTIATE_TEST_SUITE_P(Models, ImageRoute,
                          ::testing::Values(std::make_pair("no_attention", "none"), std::make_pair("self_attention", "none"),
@@ -268,7 +268,7 @@ TEST(Model, FootprintSigmaShrinksWithDepthAndMasksStayNormalised) {
   EXPECT_TRUE(torch::equal(ground.masks[0] > 0, (t.masks[0] > 0) & (g.sky_fraction == 0)));
   EXPECT_GT(ground.masks[0].sum().item<double>(), 0.0);
   // the predicted rule takes the head's sigma, capped at sigma_max
-  c.trajectory.sigma = "predicted";
+  c.trajectory.sigma = SigmaRule::predicted;
   EXPECT_NEAR(trajectory_masks(head, c, g).log_sigma2[0].item<double>(), 2 * std::log(c.sigma_max), 1e-6);
 }
 

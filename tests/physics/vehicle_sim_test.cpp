@@ -162,7 +162,7 @@ TEST(VehicleSim, CollisionWithTreeAtTheStepOfContactAndNoneWhenPassing) {
   auto run = [](double tree_y) {
     TestWorld tw;
     worldgen::Obstacle tree;
-    tree.kind = "tree";
+    tree.kind = worldgen::ObstacleKind::tree;
     tree.x = 12;
     tree.y = tree_y;
     tree.radius = 0.25;

@@ -57,6 +57,33 @@ TEST_F(Cli, BadConfigExitsTwoNamingFileLineAndKeyAndWritesNothing) {
   EXPECT_EQ(tcva("config --help").code, 0);
 }
 
+// typed choices: an unknown value of an enum key (in a file, in a world's
+// generator, or in --set) exits 2 naming the file, line, key and every accepted
+// name; `tcva config --explain` lists those names, and `drive --help` the policies
+TEST_F(Cli, AnUnknownEnumValueNamesFileLineKeyAndTheAcceptedNames) {
+  std::ofstream(dir_ / "bad.yaml") << "name: x\nvehicle:\n  drive: 4wd\n";
+  Result r = tcva("config " + (dir_ / "bad.yaml").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml:3:3: vehicle.drive: '4wd' is not one of rwd|fwd|awd"), std::string::npos) << r.output;
+  std::ofstream(dir_ / "bad_world.yaml") << "name: x\nworlds:\n  - name: train\n    generate:\n      generator: trial\n";
+  r = tcva("config " + (dir_ / "bad_world.yaml").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad_world.yaml:5:7: worlds[0].generate.generator: 'trial' is not one of trail|patches|hill "
+                          "(did you mean 'trail'?)"),
+            std::string::npos)
+      << r.output;
+  r = tcva("config " + kTiny + " --set plan.lock=twostage");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("plan.lock: 'twostage' is not one of off|on|joint|two_stage (did you mean 'two_stage'?)"),
+            std::string::npos) << r.output;
+  r = tcva("config " + kTiny + " --explain");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("one of planner|random|straight|goal|scripted"), std::string::npos);
+  EXPECT_NE(r.output.find("one of off|on|joint|two_stage"), std::string::npos);
+  r = tcva("drive --help");
+  EXPECT_NE(r.output.find("{planner,random,straight,goal,scripted}"), std::string::npos) << r.output;
+}
+
 // one error policy: every subcommand given a missing input file or folder exits
 // 2 (bad input, not a bug) with the missing path in its message
 TEST_F(Cli, EverySubcommandGivenAMissingInputExitsTwoNamingIt) {

@@ -155,7 +155,7 @@ TEST(ConfigInclude, LaterFilesOverrideEarlierKeyByKeyAndListsWhole) {
   const TcvaConfig c = load_config(top).config;
   EXPECT_EQ(c.name, "top");                    // the including file over all its includes
   EXPECT_EQ(c.vehicle.mass, 16);               // the later include over the earlier
-  EXPECT_EQ(c.vehicle.drive, "rwd");           // key by key: the base's sibling key stays
+  EXPECT_EQ(c.vehicle.drive, physics::DrivenAxles::rwd);           // key by key: the base's sibling key stays
   EXPECT_EQ(c.drive.seconds, 9);               // a nested include's key, relative to its own folder
   EXPECT_EQ(c.drive.episodes, 3);
   EXPECT_EQ(c.drive.seeds, (std::vector<std::uint64_t>{7}));  // a list is replaced whole

@@ -39,7 +39,7 @@ TEST_F(DriveFixture, ScriptedDriveReproducesSimOnTheSameActions) {
     for (int k = 0; k < 18; ++k) f << k / 6.0 << "," << 0.3 * std::sin(k * 0.5) << ",0.5," << (k % 4 == 0) << "\n";
   }
   const worldgen::World world = worldgen::load_world((dir / "worlds" / "train").string());
-  c.drive.policy = "scripted";
+  c.drive.policy = DrivePolicy::scripted;
   c.drive.seeds = {7};
   c.drive.seconds = 10;
   DriveOptions o;
@@ -65,7 +65,7 @@ TEST_F(DriveFixture, ScriptedDriveReproducesSimOnTheSameActions) {
 
 TEST_F(DriveFixture, StartsDependOnlyOnTheSeedAndRunsReplayExactly) {
   const worldgen::World world = worldgen::load_world((dir / "worlds" / "train").string());
-  c.drive.policy = "random";
+  c.drive.policy = DrivePolicy::random;
   c.drive.seeds = {3, 11};
   c.drive.seconds = 2;
   c.drive.frame_strips = 1;
@@ -97,7 +97,7 @@ TEST_F(DriveFixture, StartsDependOnlyOnTheSeedAndRunsReplayExactly) {
 // the wheel held straight at the exploration's throttle
 TEST_F(DriveFixture, TheStraightAheadReferenceHoldsTheWheelOnTheSharedStarts) {
   const worldgen::World world = worldgen::load_world((dir / "worlds" / "train").string());
-  c.drive.policy = "straight";
+  c.drive.policy = DrivePolicy::straight;
   c.drive.seeds = {3, 11};
   c.drive.seconds = 2;
   DriveOptions o;
@@ -145,12 +145,12 @@ TEST_F(DriveFixture, MissingInputsAreClearErrors) {
   const worldgen::World world = worldgen::load_world((dir / "worlds" / "train").string());
   DriveOptions o;
   o.progress = false;
-  c.drive.policy = "planner";
+  c.drive.policy = DrivePolicy::planner;
   EXPECT_THROW(drive(c, world, o), tcva::Error);  // no --checkpoint
-  c.drive.policy = "scripted";
+  c.drive.policy = DrivePolicy::scripted;
   EXPECT_THROW(drive(c, world, o), tcva::Error);  // no --actions
   o.checkpoint = (dir / "nowhere").string();
-  c.drive.policy = "planner";
+  c.drive.policy = DrivePolicy::planner;
   EXPECT_ANY_THROW(drive(c, world, o));
 }
 
@@ -162,19 +162,19 @@ TEST(IcyHill, TheLockMattersOnIceAndNotOnDirt) {
   TcvaConfig c = load_config(std::string(TCVA_SOURCE_DIR) + "/configs/icy_hill.yaml").config;
   c.worlds.resize(1);  // the train hill
   const worldgen::World hill = build_worlds(c).front().world;
-  c.drive.policy = "goal";
+  c.drive.policy = DrivePolicy::goal;
   c.drive.episodes = 16;
   DriveOptions o;
   o.progress = false;
-  auto route = [&](const worldgen::World& w, const std::string& lock) {
+  auto route = [&](const worldgen::World& w, DriveLock lock) {
     c.drive.lock = lock;
     return drive(c, w, o).summary["route_percent"]["mean"].get<double>();
   };
-  const double never = route(hill, "off"), always = route(hill, "on"), expert = route(hill, "expert");
+  const double never = route(hill, DriveLock::off), always = route(hill, DriveLock::on), expert = route(hill, DriveLock::expert);
   EXPECT_GT(always, never + 8) << "never " << never << " always " << always;
   EXPECT_GT(expert, never + 8) << "never " << never << " expert " << expert;
   const worldgen::World dirt = with_friction(hill, "ice", 0.9, "icy_hill/train_ice0.9");
-  const double dirt_never = route(dirt, "off"), dirt_always = route(dirt, "on");
+  const double dirt_never = route(dirt, DriveLock::off), dirt_always = route(dirt, DriveLock::on);
   EXPECT_NEAR(dirt_never, dirt_always, 6.0);
   EXPECT_GT(dirt_never, never + 8) << "ice should cost the never-locking driver";
 }

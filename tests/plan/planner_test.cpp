@@ -38,7 +38,7 @@ PlanConfig offroad_config() {
   PlanConfig c;
   c.cem.samples = 256;
   c.cem.iterations = 3;
-  c.rewards = {RewardTermConfig{"offroad", 1.0, "terrain", {"collision"}}};
+  c.rewards = {RewardTermConfig{RewardTermKind::offroad, 1.0, "terrain", {"collision"}}};
   return c;
 }
 
@@ -114,7 +114,7 @@ TEST(Planner, HillRewardSteersTowardTheGoal) {
     return p;
   });
   PlanConfig c = offroad_config();
-  c.rewards = {RewardTermConfig{"hill", 1.0, "", {"collision"}}};
+  c.rewards = {RewardTermConfig{RewardTermKind::hill, 1.0, "", {"collision"}}};
   Planner planner(c, std::move(model));
   EXPECT_TRUE(planner.needs_goal());
   Rng rng(3);
@@ -149,7 +149,7 @@ TEST(Planner, TwoStageLocksOnlyWhereSlipIsPredicted) {
     });
   };
   PlanConfig c = offroad_config();
-  c.lock = "two_stage";
+  c.lock = PlanLock::two_stage;
   EXPECT_THROW(Planner(c, steering()), tcva::Error);  // two_stage needs the lock model
   Planner on_ice(c, steering(), lock_model(true));
   Rng rng(4);
@@ -195,7 +195,7 @@ TEST(Planner, TwoStageLockPlanDependsOnThePlannedSteering) {
     });
   };
   PlanConfig c = offroad_config();
-  c.lock = "two_stage";
+  c.lock = PlanLock::two_stage;
   Rng rng(5);
   Planner left(c, steering(+1), ice_on_the_left());
   PlanOutput go_left = left.plan(input(), rng);
@@ -209,7 +209,7 @@ TEST(Planner, TwoStageLockPlanDependsOnThePlannedSteering) {
 
 TEST(Planner, RefusesRewardsTheModelCannotScore) {
   PlanConfig c = offroad_config();
-  c.rewards = {RewardTermConfig{"offroad", 1.0, "turbulence_class", {"collision"}}};
+  c.rewards = {RewardTermConfig{RewardTermKind::offroad, 1.0, "turbulence_class", {"collision"}}};
   try {
     Planner p(c, std::make_unique<StandIn>(kTerrainCollision, 4, [](const torch::Tensor&) { return learn::Prediction{}; }));
     FAIL();

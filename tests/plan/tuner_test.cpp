@@ -32,7 +32,7 @@ Measurement cem_quality(const CemConfig& c) {
   return {sum / 3, static_cast<double>(c.samples * c.iterations) * 1e-3};
 }
 
-class Tune : public ::testing::TestWithParam<std::string> {};
+class Tune : public ::testing::TestWithParam<TuneAlgorithm> {};
 
 TEST_P(Tune, ImprovesOnPoorInitialParametersAndWritesATrace) {
   CemConfig initial;
@@ -61,7 +61,8 @@ TEST_P(Tune, ImprovesOnPoorInitialParametersAndWritesATrace) {
   EXPECT_NE(yaml.find("plan:\n  cem:\n    elite_fraction: "), std::string::npos) << yaml;
 }
 
-INSTANTIATE_TEST_SUITE_P(Algorithms, Tune, ::testing::Values("LN_BOBYQA", "LN_SBPLX", "GN_DIRECT_L"));
+INSTANTIATE_TEST_SUITE_P(Algorithms, Tune, ::testing::Values(TuneAlgorithm::LN_BOBYQA, TuneAlgorithm::LN_SBPLX, TuneAlgorithm::GN_DIRECT_L),
+                         [](const auto& info) { return schema::name_of(info.param); });
 
 TEST(Tune, ThePenaltyTradesReturnForTime) {
   CemConfig initial;
@@ -90,7 +91,7 @@ TEST_P(Tune, TheFirstEvaluationIsTheConfiguredCem) {
   tc.parameters = {{"init_std", 0.1, 1.2}, {"elite_fraction", 0.01, 0.2}};
   tc.evaluations = 3;
   TuneResult r = tune_cem(initial, tc, cem_quality);
-  if (tc.algorithm == "GN_DIRECT_L") GTEST_SKIP() << "DIRECT starts at the centre of the box by design";
+  if (tc.algorithm == TuneAlgorithm::GN_DIRECT_L) GTEST_SKIP() << "DIRECT starts at the centre of the box by design";
   ASSERT_FALSE(r.trace.empty());
   EXPECT_DOUBLE_EQ(r.trace[0].parameters[0], 0.5);
   EXPECT_NEAR(r.trace[0].parameters[1], 0.05, 1e-12);

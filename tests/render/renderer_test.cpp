@@ -14,7 +14,7 @@ using tcva::testing::TestWorld;
 
 constexpr double kDeg = 3.14159265358979323846 / 180;
 
-worldgen::TerrainClass grey_class(const std::string& name, const std::string& pattern, double scale, double contrast) {
+worldgen::TerrainClass grey_class(const std::string& name, worldgen::Pattern pattern, double scale, double contrast) {
   worldgen::TerrainClass c = make_class(name, 0.9);
   c.appearance.color = {0.40, 0.40, 0.40};
   c.appearance.pattern = pattern;
@@ -55,7 +55,7 @@ class ProjectionTest : public ::testing::TestWithParam<std::pair<int, int>> {};
 
 TEST_P(ProjectionTest, MarkersOnTheGroundLandWithinOnePixelOfKRtX) {
   TestWorld tw;
-  tw.classes = {grey_class("ground", "noise", 1.0, 0.2)};
+  tw.classes = {grey_class("ground", worldgen::Pattern::noise, 1.0, 0.2)};
   worldgen::World world = tw.build();
   CameraConfig cam;
   cam.width = GetParam().first;
@@ -151,8 +151,8 @@ TEST(Renderer, ClassesDifferVisiblyButNotByMeanColour) {
     Renderer renderer(world, CameraConfig{});
     return renderer.render(robot_pose(0, 0, 0.3, 0));
   };
-  Image smooth = view(grey_class("smooth", "noise", 1.5, 0.15));
-  Image rough = view(grey_class("rough", "cobble", 0.35, 0.45));
+  Image smooth = view(grey_class("smooth", worldgen::Pattern::noise, 1.5, 0.15));
+  Image rough = view(grey_class("rough", worldgen::Pattern::cobble, 0.35, 0.45));
   ASSERT_EQ(smooth.rgb.size(), rough.rgb.size());
   double diff = 0;
   for (std::size_t k = 0; k < smooth.rgb.size(); ++k) diff += std::abs(int(smooth.rgb[k]) - int(rough.rgb[k]));
@@ -165,7 +165,7 @@ TEST(Renderer, ClassesDifferVisiblyButNotByMeanColour) {
 
 TEST(Renderer, SamePoseGivesIdenticalBytes) {
   TestWorld tw;
-  tw.classes = {grey_class("a", "speckle", 0.4, 0.4)};
+  tw.classes = {grey_class("a", worldgen::Pattern::speckle, 0.4, 0.4)};
   worldgen::Obstacle tree;
   tree.x = 6;
   tree.y = 1;
@@ -182,9 +182,9 @@ TEST(Renderer, SamePoseGivesIdenticalBytes) {
 
 TEST(Renderer, ObstaclesAppearWhereTheyStand) {
   TestWorld tw;
-  tw.classes = {grey_class("a", "noise", 1.0, 0.1)};
+  tw.classes = {grey_class("a", worldgen::Pattern::noise, 1.0, 0.1)};
   worldgen::Obstacle rock;
-  rock.kind = "rock";
+  rock.kind = worldgen::ObstacleKind::rock;
   rock.x = 5;
   rock.y = 0;
   rock.radius = 0.6;

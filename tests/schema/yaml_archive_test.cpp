@@ -5,13 +5,17 @@
 namespace tcva::schema {
 namespace {
 
+enum class Tyre { knobbly, slick, all_season };
+constexpr EnumName<Tyre> kTyreNames[] = {{Tyre::knobbly, "knobbly"}, {Tyre::slick, "slick"}, {Tyre::all_season, "all_season"}};
+constexpr const auto& enum_names(Tyre) { return kTyreNames; }
+
 struct Wheel {
   double radius = 0.1;
-  std::string kind = "knobbly";
+  Tyre kind = Tyre::knobbly;
   template <class V>
   void visit(V& v) {
     v("radius", radius, "wheel radius [m]", Spec().above(0).max(2));
-    v("kind", kind, "tyre", Spec().one_of({"knobbly", "slick"}));
+    v("kind", kind, "tyre");
   }
 };
 
@@ -24,6 +28,8 @@ struct Car {
   Wheel front;
   std::vector<Wheel> spares;
   std::optional<double> top_speed;
+  std::string colour = "red";        // an open set would stay a string with its choices
+  std::vector<Tyre> allowed{Tyre::knobbly};
   template <class V>
   void visit(V& v) {
     v("name", name, "what it is called", Spec().required());
@@ -34,6 +40,8 @@ struct Car {
     v("front", front, "front wheels");
     v("spares", spares, "spare wheels");
     v("top_speed", top_speed, "optional [m/s]", Spec().above(0));
+    v("colour", colour, "paint", Spec().one_of({"red", "blue"}));
+    v("allowed", allowed, "tyres it may wear");
   }
 };
 
@@ -63,9 +71,9 @@ TEST(YamlArchive, ReadsEveryKindOfFieldAndKeepsDefaults) {
   EXPECT_TRUE(c.lights);
   EXPECT_EQ(c.gears, (std::vector<double>{3, 4, 5}));
   EXPECT_DOUBLE_EQ(c.front.radius, 0.2);
-  EXPECT_EQ(c.front.kind, "knobbly");
+  EXPECT_EQ(c.front.kind, Tyre::knobbly);
   ASSERT_EQ(c.spares.size(), 2u);
-  EXPECT_EQ(c.spares[0].kind, "slick");
+  EXPECT_EQ(c.spares[0].kind, Tyre::slick);
   EXPECT_DOUBLE_EQ(c.spares[1].radius, 0.3);
   ASSERT_TRUE(c.top_speed);
   EXPECT_DOUBLE_EQ(*c.top_speed, 7);
@@ -96,7 +104,7 @@ TEST(YamlArchive, OverridesSetNestedKeysAndListItems) {
   Car c = load("name: a\nspares: [{radius: 0.1}, {radius: 0.2}]\n",
                {"mass=20", "front.kind=slick", "spares.1.radius=0.25", "gears=[9]"});
   EXPECT_DOUBLE_EQ(c.mass, 20);
-  EXPECT_EQ(c.front.kind, "slick");
+  EXPECT_EQ(c.front.kind, Tyre::slick);
   EXPECT_DOUBLE_EQ(c.spares[1].radius, 0.25);
   EXPECT_EQ(c.gears, std::vector<double>{9});
   // an override is checked like the file
@@ -104,6 +112,33 @@ TEST(YamlArchive, OverridesSetNestedKeysAndListItems) {
   EXPECT_NE(error_of("name: a\n", {"frnt.radius=1"}).find("did you mean 'front'"), std::string::npos);
   EXPECT_NE(error_of("name: a\nspares: []\n", {"spares.3.radius=1"}).find("not an index"), std::string::npos);
   EXPECT_NE(error_of("name: a\n", {"mass"}).find("expected KEY=VALUE"), std::string::npos);
+}
+
+// an enum field reads and writes its names; an unknown name fails with the
+// file, line, column, key and every accepted name, like a string's choices
+TEST(YamlArchive, EnumFieldsReadWriteAndRefuseUnknownNames) {
+  Car c = load("name: a\nfront: {kind: all_season}\nallowed: [slick, knobbly]\n");
+  EXPECT_EQ(c.front.kind, Tyre::all_season);
+  EXPECT_EQ(c.allowed, (std::vector<Tyre>{Tyre::slick, Tyre::knobbly}));
+  const std::string text = to_yaml_string(c);
+  EXPECT_NE(text.find("kind: all_season\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("allowed: [slick, knobbly]"), std::string::npos) << text;
+  EXPECT_EQ(load(text).front.kind, Tyre::all_season);
+
+  const std::string e = error_of("name: a\nfront:\n  kind: slik\n");
+  EXPECT_NE(e.find("car.yaml:3:9: front.kind: 'slik' is not one of knobbly|slick|all_season (did you mean 'slick'?)"),
+            std::string::npos) << e;
+  const std::string in_list = error_of("name: a\nallowed: [slick, winter]\n");
+  EXPECT_NE(in_list.find("car.yaml:2:18: allowed[1]: 'winter' is not one of knobbly|slick|all_season"), std::string::npos)
+      << in_list;
+  EXPECT_NE(error_of("name: a\nfront: {kind: [slick]}\n").find("front.kind: expected a string"), std::string::npos);
+  EXPECT_NE(error_of("name: a\n", {"front.kind=2"}).find("front.kind: '2' is not one of"), std::string::npos);
+
+  EXPECT_EQ(name_of(Tyre::all_season), "all_season");
+  EXPECT_EQ(enum_choices<Tyre>(), (std::vector<std::string>{"knobbly", "slick", "all_season"}));
+  EXPECT_EQ(enum_value<Tyre>("slick"), Tyre::slick);
+  EXPECT_THROW(enum_value<Tyre>("winter"), std::logic_error);
+  EXPECT_THROW(name_of(static_cast<Tyre>(7)), std::logic_error);
 }
 
 TEST(YamlArchive, DumpedYamlLoadsBackToTheSameValues) {
@@ -127,7 +162,11 @@ TEST(YamlArchive, ExplainListsEveryKeyWithTypeDefaultAndRange) {
   EXPECT_EQ(find("wheels")->value, "4");
   EXPECT_EQ(find("wheels")->accepts, "[3, 8]");
   ASSERT_TRUE(find("front.kind"));
-  EXPECT_EQ(find("front.kind")->accepts, "one of knobbly|slick");
+  EXPECT_EQ(find("front.kind")->type, "string");
+  EXPECT_EQ(find("front.kind")->value, "knobbly");
+  EXPECT_EQ(find("front.kind")->accepts, "one of knobbly|slick|all_season");
+  EXPECT_EQ(find("allowed")->accepts, "one of knobbly|slick|all_season");
+  EXPECT_EQ(find("colour")->accepts, "one of red|blue");
   ASSERT_TRUE(find("spares[].radius"));
   EXPECT_EQ(find("mass")->doc, "[kg]");
 }

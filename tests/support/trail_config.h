@@ -6,14 +6,14 @@ namespace tcva::testing {
 
 inline worldgen::WorldGenConfig small_trail(std::uint64_t seed = 3) {
   worldgen::WorldGenConfig c;
-  c.generator = "trail";
+  c.generator = worldgen::Generator::trail;
   c.seed = seed;
   c.cell = 0.25;
   worldgen::TerrainClass smooth;
   smooth.name = "smooth";
   smooth.friction = 0.9;
-  smooth.scenery = "forest";
-  smooth.appearance.pattern = "noise";
+  smooth.scenery = worldgen::ClassScenery::forest;
+  smooth.appearance.pattern = worldgen::Pattern::noise;
   smooth.appearance.scale = 1.5;
   smooth.appearance.contrast = 0.15;
   worldgen::TerrainClass rough = smooth;
@@ -21,8 +21,8 @@ inline worldgen::WorldGenConfig small_trail(std::uint64_t seed = 3) {
   rough.friction = 0.8;
   rough.roughness_amplitude = 0.04;
   rough.roughness_wavelength = 0.6;
-  rough.scenery = "rocky";
-  rough.appearance.pattern = "cobble";
+  rough.scenery = worldgen::ClassScenery::rocky;
+  rough.appearance.pattern = worldgen::Pattern::cobble;
   rough.appearance.scale = 0.35;
   rough.appearance.contrast = 0.45;
   c.classes = {smooth, rough};

@@ -25,7 +25,7 @@ bool same_objects(const World& a, const World& b) {
 }
 
 TEST(Generate, SameConfigAndSeedGiveTheSameWorld) {
-  for (const char* gen : {"trail", "patches", "hill"}) {
+  for (Generator gen : {Generator::trail, Generator::patches, Generator::hill}) {
     WorldGenConfig c = testing::small_trail();
     c.generator = gen;
     c.cell = 0.5;
@@ -33,12 +33,12 @@ TEST(Generate, SameConfigAndSeedGiveTheSameWorld) {
     c.hill.spawn_r_min = 30;
     c.hill.spawn_r_max = 35;
     World a = generate(c, "a"), b = generate(c, "b");
-    EXPECT_EQ(a.heights(), b.heights()) << gen;
-    EXPECT_EQ(a.data().class_map, b.data().class_map) << gen;
-    EXPECT_TRUE(same_objects(a, b)) << gen;
+    EXPECT_EQ(a.heights(), b.heights()) << schema::name_of(gen);
+    EXPECT_EQ(a.data().class_map, b.data().class_map) << schema::name_of(gen);
+    EXPECT_TRUE(same_objects(a, b)) << schema::name_of(gen);
     c.seed += 1;
     World d = generate(c, "d");
-    EXPECT_NE(a.heights(), d.heights()) << gen << ": another seed must give another world";
+    EXPECT_NE(a.heights(), d.heights()) << schema::name_of(gen) << ": another seed must give another world";
   }
 }
 
@@ -54,8 +54,8 @@ TEST(Generate, TrailSectionsAreLongAndScenerySignalsTheirClass) {
   int forest = 0, rocky = 0;
   for (const auto& s : w.scenery()) {
     int cls = w.class_at(s.x, 0);
-    if (s.kind == "canopy" || s.kind == "foliage") {
-      EXPECT_EQ(cls, 0) << s.kind << " at x=" << s.x << " must stand by smooth ground";
+    if (s.kind == SceneryKind::canopy || s.kind == SceneryKind::foliage) {
+      EXPECT_EQ(cls, 0) << schema::name_of(s.kind) << " at x=" << s.x << " must stand by smooth ground";
       ++forest;
     } else {
       EXPECT_EQ(cls, 1) << "outcrop at x=" << s.x << " must stand by rough ground";
@@ -63,13 +63,13 @@ TEST(Generate, TrailSectionsAreLongAndScenerySignalsTheirClass) {
     }
   }
   for (const auto& o : w.obstacles())
-    EXPECT_EQ(w.class_at(o.x, 0), o.kind == "tree" ? 0 : 1) << o.kind << " at x=" << o.x;
+    EXPECT_EQ(w.class_at(o.x, 0), o.kind == ObstacleKind::tree ? 0 : 1) << schema::name_of(o.kind) << " at x=" << o.x;
   EXPECT_GT(forest, 20);
   EXPECT_GT(rocky, 5);
   // canopies overhang the corridor edges
   int overhanging = 0;
   for (const auto& s : w.scenery())
-    if (s.kind == "canopy" && std::abs(s.y) - s.ry < c.trail.width / 2) ++overhanging;
+    if (s.kind == SceneryKind::canopy && std::abs(s.y) - s.ry < c.trail.width / 2) ++overhanging;
   EXPECT_GT(overhanging, 10);
 }
 
@@ -96,7 +96,7 @@ TEST(Generate, ShortTrailSectionsHaveSeededLengthsInTheirRange) {
   }
   for (std::size_t k = 0; k < classes.size(); ++k) EXPECT_EQ(classes[k], static_cast<int>(k % 2)) << "the cycle smooth, rough";
   for (const auto& o : w.obstacles())
-    EXPECT_EQ(w.class_at(o.x, 0), o.kind == "tree" ? 0 : 1) << o.kind << " at x=" << o.x;
+    EXPECT_EQ(w.class_at(o.x, 0), o.kind == ObstacleKind::tree ? 0 : 1) << schema::name_of(o.kind) << " at x=" << o.x;
   // the same seed the same lengths, another seed others
   EXPECT_EQ(generate(c, "again").data().class_map, w.data().class_map);
   c.seed += 1;
@@ -127,7 +127,7 @@ TEST(Generate, RoughClassesCarryMicroRoughness) {
 
 TEST(Generate, PatchesMatchTheirFractionsAndHillHasItsGoalOnTop) {
   WorldGenConfig c = testing::small_trail();
-  c.generator = "patches";
+  c.generator = Generator::patches;
   c.cell = 0.5;
   c.patches.size = 100;
   c.patches.fractions = {0.7, 0.3};
@@ -136,7 +136,7 @@ TEST(Generate, PatchesMatchTheirFractionsAndHillHasItsGoalOnTop) {
   for (auto k : p.data().class_map) ones += k;
   EXPECT_NEAR(ones / p.data().class_map.size(), 0.3, 0.02);
   EXPECT_FALSE(p.obstacles().empty());
-  c.generator = "hill";
+  c.generator = Generator::hill;
   c.hill.size = 190;
   World h = generate(c, "hill");
   ASSERT_TRUE(h.data().goal.has_value());
@@ -158,7 +158,7 @@ TEST(Generate, PatchesMatchTheirFractionsAndHillHasItsGoalOnTop) {
 // drivable bounds, with no gap the buggy (1.2 m wide) could pass between two of its objects
 TEST(Generate, APatchesBorderIsAWallJustOutsideTheBounds) {
   WorldGenConfig c = testing::small_trail();
-  c.generator = "patches";
+  c.generator = Generator::patches;
   c.cell = 0.5;
   c.patches.size = 80;
   c.patches.border = 5;
@@ -193,7 +193,7 @@ TEST(Generate, BadParametersAreRejectedWithTheirValues) {
     EXPECT_NE(std::string(e.what()).find("'mud'"), std::string::npos) << e.what();
   }
   c = testing::small_trail();
-  c.generator = "patches";
+  c.generator = Generator::patches;
   c.patches.fractions = {1.0};
   EXPECT_THROW(generate(c, "x"), tcva::Error);
   c.classes.clear();

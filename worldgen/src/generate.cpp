@@ -127,7 +127,7 @@ std::vector<std::pair<double, double>> scatter(Rng& rng, int count, double x0, d
 
 Obstacle make_tree(Rng& rng, double x, double y) {
   Obstacle o;
-  o.kind = "tree";
+  o.kind = ObstacleKind::tree;
   o.x = x;
   o.y = y;
   o.radius = rng.uniform(0.15, 0.32);
@@ -139,7 +139,7 @@ Obstacle make_tree(Rng& rng, double x, double y) {
 
 Obstacle make_rock(Rng& rng, double x, double y, double r_min, double r_max) {
   Obstacle o;
-  o.kind = "rock";
+  o.kind = ObstacleKind::rock;
   o.x = x;
   o.y = y;
   o.radius = rng.uniform(r_min, r_max);
@@ -148,18 +148,18 @@ Obstacle make_rock(Rng& rng, double x, double y, double r_min, double r_max) {
   return o;
 }
 
-SceneryObject make_scenery(Rng& rng, const std::string& kind, double x, double y) {
+SceneryObject make_scenery(Rng& rng, SceneryKind kind, double x, double y) {
   SceneryObject s;
   s.kind = kind;
   s.x = x;
   s.y = y;
   s.shade = rng.uniform();
-  if (kind == "foliage") {
+  if (kind == SceneryKind::foliage) {
     s.rx = rng.uniform(0.5, 1.1);
     s.ry = s.rx * rng.uniform(0.8, 1.2);
     s.rz = s.rx * rng.uniform(0.6, 0.9);
     s.z = s.rz * 0.5;
-  } else if (kind == "outcrop") {
+  } else if (kind == SceneryKind::outcrop) {
     s.rx = rng.uniform(2.0, 4.0);
     s.ry = rng.uniform(2.0, 4.0);
     s.rz = rng.uniform(1.5, 4.0);
@@ -226,35 +226,35 @@ WorldData generate_trail(const WorldGenConfig& c) {
   Rng rng(derive_seed(c.seed, kObjects));
   const double edge = p.width / 2;
   for (int s = 0; s < n; ++s) {
-    const std::string& kind = c.classes[section_class[s]].scenery;
+    const ClassScenery kind = c.classes[section_class[s]].scenery;
     const double xa = section_start[s], xb = section_start[s + 1];
     const double seg = equal ? p.length / n : xb - xa;  // equal sections: exactly the length every earlier world used
     for (int side : {-1, 1}) {
-      if (kind == "forest") {
+      if (kind == ClassScenery::forest) {
         int trees = static_cast<int>(seg * (p.margin - 2.5) / (p.tree_spacing * p.tree_spacing));
         for (auto [x, y] : scatter(rng, trees, xa + 0.5, xb - 0.5, edge + 1.5, half - 1.0, p.tree_spacing * 0.6))
           w.obstacles.push_back(make_tree(rng, x, side * y));
         for (double x = xa + rng.uniform(0, p.canopy_spacing); x < xb; x += p.canopy_spacing * rng.uniform(0.7, 1.3)) {
-          SceneryObject o = make_scenery(rng, "canopy", x, side * (edge + rng.uniform(-1.5, 2.5)));
+          SceneryObject o = make_scenery(rng, SceneryKind::canopy, x, side * (edge + rng.uniform(-1.5, 2.5)));
           o.z = p.canopy_height + rng.uniform(-0.5, 1.0);
           w.scenery.push_back(o);
         }
         for (double x = xa + rng.uniform(0, p.foliage_spacing); x < xb; x += p.foliage_spacing * rng.uniform(0.6, 1.4))
-          w.scenery.push_back(make_scenery(rng, "foliage", x, side * (edge + rng.uniform(0.8, 5.0))));
-      } else if (kind == "rocky") {
+          w.scenery.push_back(make_scenery(rng, SceneryKind::foliage, x, side * (edge + rng.uniform(0.8, 5.0))));
+      } else if (kind == ClassScenery::rocky) {
         for (double x = xa + rng.uniform(0, p.outcrop_spacing); x < xb - 1; x += p.outcrop_spacing * rng.uniform(0.7, 1.3))
-          w.scenery.push_back(make_scenery(rng, "outcrop", x, side * (edge + rng.uniform(5.0, std::max(5.5, p.margin - 4)))));
+          w.scenery.push_back(make_scenery(rng, SceneryKind::outcrop, x, side * (edge + rng.uniform(5.0, std::max(5.5, p.margin - 4)))));
         for (double x = xa + rng.uniform(0, 12); x < xb - 1; x += 12 * rng.uniform(0.7, 1.3))
           w.obstacles.push_back(make_rock(rng, x, side * (edge + rng.uniform(2.5, 4.0)), 0.4, 0.8));
       }
     }
   }
-  w.spawn.shape = "rect";
+  w.spawn.shape = SpawnShape::rect;
   w.spawn.cx = p.length / 2;
   w.spawn.cy = 0;
   w.spawn.half_x = std::max(0.0, p.length / 2 - 5);
   w.spawn.half_y = std::max(0.0, edge - 3);
-  w.spawn.heading = "fixed";
+  w.spawn.heading = SpawnHeading::fixed;
   w.spawn.yaw_deg = 0;
   w.spawn.yaw_spread_deg = 25;
   w.spawn.both_ways = true;
@@ -271,11 +271,12 @@ void scatter_scenery(WorldData& w, const WorldGenConfig& c, Rng& rng, double fol
   double p_foliage = total > 0 ? static_cast<double>(foliage) / total : 0;
   for (int k = 0; k < total; ++k) {
     double x = rng.uniform(g.x0 + 2, g.x_max() - 2), y = rng.uniform(g.y0 + 2, g.y_max() - 2);
-    const std::string& pref = c.classes[w.class_map[g.index(static_cast<int>(std::lround((x - g.x0) / g.cell)),
+    const ClassScenery pref = c.classes[w.class_map[g.index(static_cast<int>(std::lround((x - g.x0) / g.cell)),
                                                             static_cast<int>(std::lround((y - g.y0) / g.cell)))]]
                                   .scenery;
-    std::string kind = rng.uniform() < p_foliage ? "foliage" : "outcrop";
-    if (pref != "none" && rng.uniform() < correlation) kind = pref == "forest" ? "foliage" : "outcrop";
+    SceneryKind kind = rng.uniform() < p_foliage ? SceneryKind::foliage : SceneryKind::outcrop;
+    if (pref != ClassScenery::none && rng.uniform() < correlation)
+      kind = pref == ClassScenery::forest ? SceneryKind::foliage : SceneryKind::outcrop;
     w.scenery.push_back(make_scenery(rng, kind, x, y));
   }
 }
@@ -333,9 +334,9 @@ WorldData generate_patches(const WorldGenConfig& c) {
   }
   Rng srng(derive_seed(c.seed, kScenery));
   scatter_scenery(w, c, srng, p.foliage_density, p.outcrop_density, p.scenery_correlation);
-  w.spawn.shape = "rect";
+  w.spawn.shape = SpawnShape::rect;
   w.spawn.half_x = w.spawn.half_y = inner - 12;
-  w.spawn.heading = "random";
+  w.spawn.heading = SpawnHeading::random;
   w.spawn.clearance = 3.0;
   return w;
 }
@@ -384,10 +385,10 @@ WorldData generate_hill(const WorldGenConfig& c) {
   Rng srng(derive_seed(c.seed, kScenery));
   scatter_scenery(w, c, srng, 15, 2, 0);
   w.goal = Goal{0, 0, 4};
-  w.spawn.shape = "ring";
+  w.spawn.shape = SpawnShape::ring;
   w.spawn.r_min = p.spawn_r_min;
   w.spawn.r_max = p.spawn_r_max;
-  w.spawn.heading = "toward_centre";
+  w.spawn.heading = SpawnHeading::toward_centre;
   w.spawn.yaw_spread_deg = 30;
   w.spawn.clearance = 3.0;
   return w;
@@ -398,13 +399,14 @@ WorldData generate_hill(const WorldGenConfig& c) {
 World generate(const WorldGenConfig& c, const std::string& id) {
   if (c.classes.empty()) throw Error("world '" + id + "': no terrain classes defined");
   WorldData w;
-  if (c.generator == "trail") w = generate_trail(c);
-  else if (c.generator == "patches") w = generate_patches(c);
-  else if (c.generator == "hill") w = generate_hill(c);
-  else throw Error("unknown generator '" + c.generator + "'");
+  switch (c.generator) {
+    case Generator::trail: w = generate_trail(c); break;
+    case Generator::patches: w = generate_patches(c); break;
+    case Generator::hill: w = generate_hill(c); break;
+  }
   w.id = id;
   w.seed = c.seed;
-  w.generator = c.generator;
+  w.generator = schema::name_of(c.generator);
   w.classes = c.classes;
   w.palette = c.palette;
   w.roughness_seed = derive_seed(c.seed, kRoughness);

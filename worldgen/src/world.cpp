@@ -91,7 +91,7 @@ void World::validate() const {
   for (const auto& o : d.obstacles)
     if (!g.contains(o.x, o.y)) {
       std::ostringstream s;
-      s << o.kind << " at (" << o.x << ", " << o.y << ") lies outside the grid";
+      s << schema::name_of(o.kind) << " at (" << o.x << ", " << o.y << ") lies outside the grid";
       invalid(d.id, s.str());
     }
 }
@@ -163,7 +163,7 @@ Pose2 World::sample_spawn(Rng& rng) const {
   const SpawnRegion& s = data_.spawn;
   for (int attempt = 0; attempt < 1000; ++attempt) {
     Pose2 p;
-    if (s.shape == "ring") {
+    if (s.shape == SpawnShape::ring) {
       double a = rng.uniform(0, 2 * kPi);
       double r = std::sqrt(rng.uniform(s.r_min * s.r_min, s.r_max * s.r_max));
       p.x = s.cx + r * std::cos(a);
@@ -173,8 +173,8 @@ Pose2 World::sample_spawn(Rng& rng) const {
       p.y = s.cy + rng.uniform(-s.half_y, s.half_y);
     }
     double heading = s.yaw_deg * kPi / 180;
-    if (s.heading == "toward_centre") heading = std::atan2(s.cy - p.y, s.cx - p.x);
-    if (s.heading == "random") heading = rng.uniform(-kPi, kPi);
+    if (s.heading == SpawnHeading::toward_centre) heading = std::atan2(s.cy - p.y, s.cx - p.x);
+    if (s.heading == SpawnHeading::random) heading = rng.uniform(-kPi, kPi);
     heading += rng.uniform(-1, 1) * s.yaw_spread_deg * kPi / 180;
     if (s.both_ways && rng.bernoulli(0.5)) heading += kPi;
     p.yaw = std::atan2(std::sin(heading), std::cos(heading));

@@ -116,12 +116,12 @@ cv::Mat preview_image(const World& world, int max_px) {
     }
   auto px = [&](double metres) { return std::max(1, static_cast<int>(std::lround(metres / mpp))); };
   for (const auto& s : world.scenery()) {
-    cv::Scalar col = s.kind == "canopy" ? cv::Scalar(30, 90, 30) : s.kind == "foliage" ? cv::Scalar(60, 200, 60)
+    cv::Scalar col = s.kind == SceneryKind::canopy ? cv::Scalar(30, 90, 30) : s.kind == SceneryKind::foliage ? cv::Scalar(60, 200, 60)
                                                                                          : cv::Scalar(40, 80, 140);
     cv::ellipse(img, to_px(s.x, s.y), cv::Size(px(s.rx), px(s.ry)), 0, 0, 360, col, 1, cv::LINE_AA);
   }
   for (const auto& o : world.obstacles()) {
-    if (o.kind == "tree") {
+    if (o.kind == ObstacleKind::tree) {
       if (o.canopy_radius > 0) cv::circle(img, to_px(o.x, o.y), px(o.canopy_radius), cv::Scalar(20, 110, 20), 1, cv::LINE_AA);
       cv::circle(img, to_px(o.x, o.y), std::max(2, px(o.radius)), cv::Scalar(20, 50, 90), cv::FILLED, cv::LINE_AA);
     } else {
@@ -131,7 +131,7 @@ cv::Mat preview_image(const World& world, int max_px) {
   const Bounds& b = world.data().bounds;
   cv::rectangle(img, to_px(b.x_min, b.y_max), to_px(b.x_max, b.y_min), cv::Scalar(255, 255, 255), 1);
   const SpawnRegion& s = world.data().spawn;
-  if (s.shape == "ring") {
+  if (s.shape == SpawnShape::ring) {
     cv::circle(img, to_px(s.cx, s.cy), px(s.r_min), cv::Scalar(0, 220, 255), 1, cv::LINE_AA);
     cv::circle(img, to_px(s.cx, s.cy), px(s.r_max), cv::Scalar(0, 220, 255), 1, cv::LINE_AA);
   } else {

@@ -142,14 +142,14 @@ void validate(const LoadedConfig& lc) {
     fail(lc, "experiment.models_from", "'" + ex.models_from + "' must name another run (letters, digits, '-' or '_')");
   if (!ex.friction_sweep.values.empty() && ex.friction_sweep.terrain.empty())
     fail(lc, "experiment.friction_sweep.terrain", "friction_sweep.values is given but no terrain class");
-  if (c.plan.lock == "two_stage" && !ex.models.empty()) {
+  if (c.plan.lock == plan::PlanLock::two_stage && !ex.models.empty()) {
     const auto& ev = c.lock_model.events;
     if (std::none_of(ev.begin(), ev.end(), [](const learn::EventConfig& e) { return e.name == "slip"; }))
       fail(lc, "lock_model.events", "plan.lock two_stage plans the lock on predicted slip: the lock model must predict slip");
   }
-  if (!ex.lock_network_type.empty() && ex.lock_networks != "shared")
+  if (!ex.lock_network_type.empty() && ex.lock_networks != LockNetworks::shared)
     fail(lc, "experiment.lock_network_type", "'" + ex.lock_network_type + "' names a shared lock network's type, but "
-         "experiment.lock_networks is '" + ex.lock_networks + "' (each model trains its own)");
+         "experiment.lock_networks is '" + schema::name_of(ex.lock_networks) + "' (each model trains its own)");
   if (!ex.fractions.empty() && ex.fraction_seeds.empty())
     fail(lc, "experiment.fraction_seeds", "experiment.fractions asks for a sweep but no seed is given");
   // an episode seed twice would count one episode twice

@@ -90,7 +90,7 @@ std::int32_t scenery_class_at(const worldgen::World& w, double x, double y) {
     }
   }
   if (!best) return -1;
-  const std::string tag = best->kind == "outcrop" ? "rocky" : "forest";
+  const worldgen::ClassScenery tag = best->kind == worldgen::SceneryKind::outcrop ? worldgen::ClassScenery::rocky : worldgen::ClassScenery::forest;
   for (std::size_t k = 0; k < w.classes().size(); ++k)
     if (w.classes()[k].scenery == tag) return static_cast<std::int32_t>(k);
   return -1;

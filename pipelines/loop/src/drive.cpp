@@ -279,17 +279,17 @@ namespace {
 // the planner and its model; a policy that needs a goal in a world without one is refused
 void prepare_policy(const TcvaConfig& c, const worldgen::World& world, const DriveOptions& o, std::vector<physics::Action>& script,
                     std::optional<plan::Planner>& planner) {
-  const std::string& policy_name = c.drive.policy;
-  if (policy_name == "scripted") {
+  const DrivePolicy policy = c.drive.policy;
+  if (policy == DrivePolicy::scripted) {
     if (o.actions_csv.empty()) throw Error("drive.policy scripted needs --actions CSV");
     script = read_actions_csv(o.actions_csv, c.sim.control_rate);
-  } else if (policy_name == "planner") {
+  } else if (policy == DrivePolicy::planner) {
     if (o.checkpoint.empty()) throw Error("drive.policy planner needs --checkpoint DIR");
     plan::set_torch_threads(c.threads);
     planner.emplace(plan::load_planner(c.plan, o.checkpoint, o.lock_checkpoint));
     if (planner->needs_goal() && !world.data().goal)
       throw Error("the reward needs a goal, and world '" + world.id() + "' has none");
-  } else if (policy_name == "goal" && !world.data().goal) {
+  } else if (policy == DrivePolicy::goal && !world.data().goal) {
     throw Error("drive.policy goal steers to the world's goal, and world '" + world.id() + "' has none");
   }
 }
@@ -342,7 +342,6 @@ std::string steps_rows(std::size_t episode, std::uint64_t seed, const std::vecto
 std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::World& world, const DriveOptions& o, int first,
                                           int count) {
   const DriveConfig& dc = c.drive;
-  const std::string& policy_name = dc.policy;
   std::vector<physics::Action> script;
   std::optional<plan::Planner> planner;
   prepare_policy(c, world, o, script, planner);
@@ -362,7 +361,7 @@ std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::W
 
   std::vector<DrivenEpisode> driven;
   const long long todo = static_cast<long long>(stop - begin) * max_steps;
-  Progress bar(todo, o.progress, "drive " + policy_name, "steps");
+  Progress bar(todo, o.progress, "drive " + schema::name_of(dc.policy), "steps");
   long long done_steps = 0;
   for (std::size_t k = begin; k < stop; ++k) {
     const std::uint64_t seed = seeds[k];
@@ -386,11 +385,11 @@ std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::W
     ExpertLock expert(c.collect.exploration.lock.expert_hold_steps);
     // the policy's action, then drive.lock's rule over its lock
     const Policy chosen = [&](const Observation& obs) -> physics::Action {
-      if (policy_name == "scripted") return replay(obs);
-      if (policy_name == "random") return explorer(obs);
+      if (dc.policy == DrivePolicy::scripted) return replay(obs);
+      if (dc.policy == DrivePolicy::random) return explorer(obs);
       const double throttle = throttle_command(c.collect.exploration.throttle, obs.speed, c.vehicle.no_load_speed);
-      if (policy_name == "straight") return physics::Action{0.0, throttle, false};
-      if (policy_name == "goal") return physics::Action{goal_steer(obs.pose, *goal, dc.goal_gain), throttle, false};
+      if (dc.policy == DrivePolicy::straight) return physics::Action{0.0, throttle, false};
+      if (dc.policy == DrivePolicy::goal) return physics::Action{goal_steer(obs.pose, *goal, dc.goal_gain), throttle, false};
       plan::PlanInput in = planner_input(c, obs, lock_now, goal, planner->history(), seen);
       in.want_paths = strip && obs.step % dc.strip_every == 0;
       last = planner->plan(in, plan_rng);
@@ -398,13 +397,13 @@ std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::W
     };
     const Policy policy = [&](const Observation& obs) {
       physics::Action a = chosen(obs);
-      if (dc.lock == "off") a.lock = false;
-      else if (dc.lock == "on") a.lock = true;
-      else if (dc.lock == "expert") a.lock = expert(obs.last);
+      if (dc.lock == DriveLock::off) a.lock = false;
+      else if (dc.lock == DriveLock::on) a.lock = true;
+      else if (dc.lock == DriveLock::expert) a.lock = expert(obs.last);
       return a;
     };
     std::string end = dataset::kTimeLimit;
-    const int steps_allowed = policy_name == "scripted" ? std::min<int>(max_steps, static_cast<int>(script.size())) : max_steps;
+    const int steps_allowed = dc.policy == DrivePolicy::scripted ? std::min<int>(max_steps, static_cast<int>(script.size())) : max_steps;
     auto records = run_episode(sim, planner || strip ? renderer.get() : nullptr, policy, steps_allowed,
                                [&](const Observation& obs, const StepRecord& rec) {
                                  lock_now = rec.action.lock;
@@ -450,7 +449,6 @@ std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::W
 DriveResult write_drive(const TcvaConfig& c, const worldgen::World& world, const DriveOptions& o,
                         const std::vector<DrivenEpisode>& driven) {
   const DriveConfig& dc = c.drive;
-  const std::string& policy_name = dc.policy;
   DriveResult result;
   std::vector<std::vector<physics::Pose>> paths;
   std::vector<std::vector<bool>> locks;  // per episode and step: driven locked
@@ -463,8 +461,8 @@ DriveResult write_drive(const TcvaConfig& c, const worldgen::World& world, const
   }
   const bool write = !o.out_dir.empty();
   const fs::path out(o.out_dir);
-  result.summary = summarize(result.episodes, policy_name, world.classes());
-  result.summary["lock"] = dc.lock;
+  result.summary = summarize(result.episodes, schema::name_of(dc.policy), world.classes());
+  result.summary["lock"] = schema::name_of(dc.lock);
   result.summary["world"] = world.id();
   result.summary["checkpoint"] = o.checkpoint;
   if (!o.lock_checkpoint.empty()) result.summary["lock_checkpoint"] = o.lock_checkpoint;
@@ -549,7 +547,7 @@ nlohmann::json tune(const TcvaConfig& c, const worldgen::World& world, const Dri
   plan::TuneResult r = plan::tune_cem(c.plan.cem, tc, [&](const plan::CemConfig& cem) {
     TcvaConfig cc = c;
     cc.plan.cem = cem;
-    cc.drive.policy = "planner";
+    cc.drive.policy = DrivePolicy::planner;
     cc.drive.seeds = tc.seeds;
     cc.drive.seconds = tc.seconds;
     DriveOptions d = o;
@@ -565,7 +563,7 @@ nlohmann::json tune(const TcvaConfig& c, const worldgen::World& world, const Dri
     return m;
   });
   nlohmann::json j;
-  j["algorithm"] = tc.algorithm;
+  j["algorithm"] = schema::name_of(tc.algorithm);
   j["evaluations"] = r.trace.size();
   j["stop_reason"] = r.stop_reason;
   j["objective"] = hill ? "mean route_percent" : "mean offroad_return";

@@ -89,7 +89,7 @@ void drive_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf)
   if (ex.drive_worlds.empty() || ex.drive_seeds.empty()) return;
   const std::vector<Driver> who = drivers(c, ex.drive_seeds.front());
   const nlohmann::json all = read_summaries(c, rf, who);
-  const PaperDriveTable* paper = ex.paper.empty() ? nullptr : paper_drive_table(ex.paper);
+  const PaperDriveTable* paper = ex.paper == Paper::none ? nullptr : paper_drive_table(schema::name_of(ex.paper));
   struct Metric {
     const char* key;
     const char* title;
@@ -163,11 +163,11 @@ nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const Run
   if (all.is_null()) return nullptr;
 
   const int episodes = static_cast<int>(episode_seeds(c.drive).size());
-  const PaperDriveTable* paper = ex.paper.empty() ? nullptr : paper_drive_table(ex.paper);
+  const PaperDriveTable* paper = ex.paper == Paper::none ? nullptr : paper_drive_table(schema::name_of(ex.paper));
   doc.heading(2, fmt::format("Closed loop{} ({} episodes of {:g} s per world)", paper ? " — table II" : "", episodes, c.drive.seconds));
   // what the planner optimises, and whether tuning saw any of these episodes
   std::string reward;
-  for (const auto& r : c.plan.rewards) reward += fmt::format("{}{}", reward.empty() ? "" : " + ", r.term == "offroad" ? "eq. 11" : r.term);
+  for (const auto& r : c.plan.rewards) reward += fmt::format("{}{}", reward.empty() ? "" : " + ", r.term == plan::RewardTermKind::offroad ? "eq. 11" : schema::name_of(r.term));
   const std::vector<std::uint64_t> drive_seeds = episode_seeds(c.drive);
   bool shared = false;
   for (auto k : c.tune.seeds) shared = shared || std::find(drive_seeds.begin(), drive_seeds.end(), k) != drive_seeds.end();
@@ -268,7 +268,7 @@ nlohmann::json tune_section(ReportDocument& doc, const TcvaConfig& c, const RunF
       "numbers) and scores them by their mean return (route percent on a world with a goal) less any planning-time "
       "penalty (`tune.budget_ms`). The first evaluation is NLopt's starting point: the configured CEM for BOBYQA and "
       "SBPLX when it lies inside the bounds, the centre of the box for DIRECT.",
-      c.tune.algorithm, [&] {
+      schema::name_of(c.tune.algorithm), [&] {
         std::string s;
         for (const auto& p : c.tune.parameters) s += fmt::format("{}{} ∈ [{:g}, {:g}]", s.empty() ? "" : ", ", p.name, p.lo, p.hi);
         return s;
@@ -306,7 +306,7 @@ nlohmann::json sweep_section(ReportDocument& doc, const TcvaConfig& c, const Run
         }
   if (acc.empty()) return nullptr;
   nlohmann::json out;
-  doc.heading(2, ex.paper == "table_III" ? "Data efficiency (fig. 9)" : "Data efficiency (fig. 6)");
+  doc.heading(2, ex.paper == Paper::table_III ? "Data efficiency (fig. 9)" : "Data efficiency (fig. 6)");
   doc.paragraph(fmt::format(
       "Every model retrained on a share of the training split (the same split per seed; the smaller sets are subsets "
       "drawn with the seed), then scored on the validation split and the test world: accuracy averaged over the "

@@ -225,7 +225,7 @@ nlohmann::json results_json(const TcvaConfig& c, const Results& r) {
 // table I's layout: rows train / validation / test (and the paper's rows), columns the models, then the baselines
 void accuracy_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, const std::string& event) {
   const auto& models = c.experiment.models;
-  const PaperTable* paper = c.experiment.paper.empty() ? nullptr : paper_table(c.experiment.paper);
+  const PaperTable* paper = c.experiment.paper == Paper::none ? nullptr : paper_table(schema::name_of(c.experiment.paper));
   if (paper && paper->event != event) paper = nullptr;
   std::vector<std::string> header{"set"};
   for (const auto& m : models) header.push_back(model_label(m));
@@ -542,7 +542,7 @@ void worlds_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& r
                                                               100 * (1 - c.train.validation_fraction), 100 * c.train.validation_fraction);
     else if (trains && w.name == c.train.test_world) role = "tests generalisation only (never used to choose a model or an epoch)";
     if (driven) role += std::string(role.empty() ? "driven" : "; driven") + (trains && w.name != c.train.world ? " (a test world)" : "");
-    std::string how = w.from.empty() ? fmt::format("generated ({})", w.generate ? w.generate->generator : "?")
+    std::string how = w.from.empty() ? fmt::format("generated ({})", w.generate ? schema::name_of(w.generate->generator) : std::string("?"))
                                      : (w.swap_classes.empty() ? "reseeded from " : "classes swapped from ") + w.from;
     if (w.palette) how += ", its own colours and tree species";
     world_rows.push_back({w.name, how, role});
@@ -577,7 +577,7 @@ void datasets_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder&
 // (table I, the changed steps, the paired differences) of a prediction experiment
 void accuracy_sections(ReportDocument& doc, ReportDocument& headline, const TcvaConfig& c, const RunFolder& rf,
                        const Results& r, const nlohmann::json& results) {
-  const PaperTable* paper = c.experiment.paper.empty() ? nullptr : paper_table(c.experiment.paper);
+  const PaperTable* paper = c.experiment.paper == Paper::none ? nullptr : paper_table(schema::name_of(c.experiment.paper));
   for (const auto& event : r.events) {
     doc.heading(3, event + (paper && paper->event == event ? " — " + paper->caption : ""));
     accuracy_table(doc, c, r, event);

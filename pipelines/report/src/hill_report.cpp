@@ -55,7 +55,7 @@ double configured_friction(const TcvaConfig& c, const std::string& world, const 
 std::string share_label(double share) { return fmt::format("{:g} %", 100 * share); }
 
 // the models of the first drive seed at a share and lock rule, labelled by type alone
-std::vector<Driver> model_drivers(const TcvaConfig& c, double share, const std::string& lock) {
+std::vector<Driver> model_drivers(const TcvaConfig& c, double share, DriveLock lock) {
   std::vector<Driver> d;
   for (const auto& t : c.experiment.models) d.push_back(model_driver(t, c.experiment.drive_seeds.front(), share, lock));
   return d;
@@ -210,7 +210,7 @@ void table_iii(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes) {
   const auto& ex = c.experiment;
   const std::vector<Row> rows = rows_of(c);
   const std::vector<double> shares = drive_shares(ex);
-  const PaperDriveTable* paper = ex.paper.empty() ? nullptr : paper_drive_table(ex.paper);
+  const PaperDriveTable* paper = ex.paper == Paper::none ? nullptr : paper_drive_table(schema::name_of(ex.paper));
   struct Metric {
     const char* key;
     const char* title;
@@ -279,7 +279,7 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunF
   if (out.is_null()) return nullptr;
 
   const int per_world = static_cast<int>(episode_seeds(c.drive).size());
-  const PaperDriveTable* paper = ex.paper.empty() ? nullptr : paper_drive_table(ex.paper);
+  const PaperDriveTable* paper = ex.paper == Paper::none ? nullptr : paper_drive_table(schema::name_of(ex.paper));
   doc.heading(2, fmt::format("Closed loop on the hill{} ({} episodes of {:g} s per world)", paper ? " — table III" : "", per_world,
                              c.drive.seconds));
   std::string row_text;
@@ -298,8 +298,8 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunF
                         : fmt::format(" The planner: CEM with N = {} and {} iterations over the steering network's reward "
                                       "(eq. 12), lock {}; best model per row in bold.",
                                       c.plan.cem.samples, c.plan.cem.iterations,
-                                      c.plan.lock == "two_stage" ? "planned by the lock network over H = 2 given the planned steering (two-stage)"
-                                                                 : "'" + c.plan.lock + "'")));
+                                      c.plan.lock == plan::PlanLock::two_stage ? "planned by the lock network over H = 2 given the planned steering (two-stage)"
+                                                                 : "'" + schema::name_of(c.plan.lock) + "'")));
   if (!ex.models.empty()) table_iii(doc, c, episodes);
   lock_table(doc, c, episodes);
   doc.heading(3, "Lock use and slip per terrain class (pooled steps)");

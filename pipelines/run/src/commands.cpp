@@ -54,7 +54,7 @@ double median(std::vector<double> v) {
 worldgen::Pose2 default_start(const worldgen::World& world) {
   const auto& s = world.data().spawn;
   double yaw = s.yaw_deg * kPi / 180;
-  if (s.heading == "toward_centre" && s.shape == "ring") return {s.cx + s.r_max, s.cy, kPi};
+  if (s.heading == worldgen::SpawnHeading::toward_centre && s.shape == worldgen::SpawnShape::ring) return {s.cx + s.r_max, s.cy, kPi};
   return {s.cx, s.cy, yaw};
 }
 

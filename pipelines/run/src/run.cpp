@@ -218,7 +218,7 @@ void add_net_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const std
 void add_model_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const std::string& type, std::uint64_t seed, double fraction,
                     bool train_sets) {
   add_net_jobs(ctx, g, type, seed, fraction, train_sets, false);
-  if (ctx->config.plan.lock == "two_stage" && ctx->config.experiment.lock_networks == "each")
+  if (ctx->config.plan.lock == plan::PlanLock::two_stage && ctx->config.experiment.lock_networks == LockNetworks::each)
     add_net_jobs(ctx, g, type, seed, fraction, train_sets, true);
 }
 
@@ -234,7 +234,7 @@ void add_training_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
   for (auto seed : ex.seeds) {
     for (const auto& type : ex.models) add_model_jobs(ctx, g, type, seed, 1.0, true);
     // experiment.lock_networks shared: the seed's one lock network, on the whole split, for all its planners
-    if (c.plan.lock == "two_stage" && ex.lock_networks == "shared")
+    if (c.plan.lock == plan::PlanLock::two_stage && ex.lock_networks == LockNetworks::shared)
       add_net_jobs(ctx, g, RunFolder::shared_lock_type(ex), seed, 1.0, true, true);
   }
   // fig. 5: every model on the same validation and test images, side by side (the first seed)

@@ -29,8 +29,8 @@ namespace {
 // one stage of the drive phase: who drives where, and how much simulated time it is
 struct DriveJob {
   std::string stage, who, world;  // world: empty for a tune job
-  std::string policy;             // planner | random | straight | goal
-  std::string lock = "policy";    // drive.lock of the job
+  DrivePolicy policy = DrivePolicy::planner;
+  DriveLock lock = DriveLock::policy;  // drive.lock of the job
   std::string checkpoint;         // planner: best/ of the model
   std::string lock_checkpoint;    // planner with plan.lock two_stage: best/ of its lock network
   bool tuned = false;             // with the CEM parameters tune found for `who`
@@ -44,7 +44,7 @@ struct DriveJob {
 // (who drives is the job's, not drive.policy) or, for a tune job, tune's alone
 std::string drive_key(const TcvaConfig& c, const DriveJob& j, const std::string& world_key) {
   std::string k = schema::to_yaml_string(c.vehicle) + schema::to_yaml_string(c.sim) + schema::to_yaml_string(c.camera) +
-                  schema::to_yaml_string(c.render) + schema::to_yaml_string(c.collect.exploration) + j.policy + j.world + world_key;
+                  schema::to_yaml_string(c.render) + schema::to_yaml_string(c.collect.exploration) + schema::name_of(j.policy) + j.world + world_key;
   auto input = [&](const std::string& checkpoint) {
     const fs::path p = fs::path(checkpoint) / "state.json";
     if (!fs::exists(p))
@@ -52,15 +52,17 @@ std::string drive_key(const TcvaConfig& c, const DriveJob& j, const std::string&
                                  c.experiment.models_from.empty() ? "" : " (run '" + c.experiment.models_from + "' trains it)"));
     return files::read(p.string());
   };
-  if (j.policy == "planner") k += schema::to_yaml_string(c.plan) + input(j.checkpoint);
+  if (j.policy == DrivePolicy::planner) k += schema::to_yaml_string(c.plan) + input(j.checkpoint);
   if (!j.lock_checkpoint.empty()) k += input(j.lock_checkpoint);
   if (j.tune) {
     k += schema::to_yaml_string(c.tune);
   } else {
+    // who drives is the job's: drive.policy keyed as empty, as the key has always had it
     DriveConfig d = c.drive;
-    d.policy.clear();
     d.lock = j.lock;
-    k += schema::to_yaml_string(d);
+    YAML::Node n = schema::to_yaml(d);
+    n["policy"] = "";
+    k += schema::emit(n);
   }
   return files::digest(k);
 }
@@ -180,7 +182,7 @@ void add_drive_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
   const auto& ex = c.experiment;
   if (ex.drive_worlds.empty()) return;
   // every job, in order: references and models per world, then tune, then the tuned models per world
-  const bool two_stage = c.plan.lock == "two_stage";
+  const bool two_stage = c.plan.lock == plan::PlanLock::two_stage;
   const std::vector<std::string> drive_worlds = drive_world_names(c);
   // the job that trains a checkpoint of this run (none for another run's models)
   auto trainer = [&](const std::string& checkpoint) {
@@ -190,7 +192,7 @@ void add_drive_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
   auto model_job = [&](const Driver& d) {
     DriveJob j;
     j.who = d.who;
-    j.policy = "planner";
+    j.policy = DrivePolicy::planner;
     j.lock = d.lock;
     j.checkpoint = (rf.model(d.type, d.seed, d.share) / "best").string();
     if (two_stage) j.lock_checkpoint = (rf.lock_model(ex, d.type, d.seed, d.share) / "best").string();
@@ -216,7 +218,7 @@ void add_drive_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
   };
   for (const auto& world : drive_worlds)
     for (const Driver& d : reference_drivers(ex)) {
-      const ReferencePolicy ref = reference_policy(d.who);
+      const ReferencePolicy ref = reference_policy(schema::enum_value<Reference>(d.who));
       DriveJob j;
       j.stage = fmt::format("drive_{}_{}", d.who, world);
       j.who = d.who;

@@ -32,21 +32,31 @@ struct EventConfig {
 // receptive field reaches above the horizon are never attended, since at this
 // resolution their features carry the scenery (far steps then rely on what the
 // upper LSTM carries over from the near ones).
+// which of trajectory attention's LSTMs start from the image embedding
+enum class ImageInit { none, lower, upper, both };
+constexpr schema::EnumName<ImageInit> kImageInitNames[] = {
+    {ImageInit::none, "none"}, {ImageInit::lower, "lower"}, {ImageInit::upper, "upper"}, {ImageInit::both, "both"}};
+constexpr const auto& enum_names(ImageInit) { return kImageInitNames; }
+
+// a trajectory mask's sigma: predicted, the predicted one capped at the footprint's projection, or that projection
+enum class SigmaRule { predicted, footprint_cap, footprint };
+constexpr schema::EnumName<SigmaRule> kSigmaRuleNames[] = {
+    {SigmaRule::predicted, "predicted"}, {SigmaRule::footprint_cap, "footprint_cap"}, {SigmaRule::footprint, "footprint"}};
+constexpr const auto& enum_names(SigmaRule) { return kSigmaRuleNames; }
+
 struct TrajectoryAttentionConfig {
-  std::string image_init = "none";  // none | lower | upper | both: LSTMs started from the image embedding
-  std::string sigma = "footprint_cap";  // predicted | footprint_cap | footprint
+  ImageInit image_init = ImageInit::none;
+  SigmaRule sigma = SigmaRule::footprint_cap;
   double footprint = 0.45;          // ground footprint of a mask [m] (sigma = footprint * fx / (depth * stride))
   double mask_cutoff = 0.005;       // cells with less mask mass than this are zero: compact support
   double max_sky_fraction = 0.0;    // cells whose receptive field is more above the horizon than this are never attended (1: off)
   template <class V>
   void visit(V& v) {
     v("image_init", image_init,
-      "LSTMs of trajectory attention started from the image embedding (the paper's fig. 2: lower; each is a route for the scenery)",
-      schema::Spec().one_of({"none", "lower", "upper", "both"}));
+      "LSTMs of trajectory attention started from the image embedding (the paper's fig. 2: lower; each is a route for the scenery)");
     v("sigma", sigma,
       "mask sigma: predicted (capped at model.sigma_max), footprint_cap (predicted, capped at the footprint's projection) "
-      "or footprint (the footprint's projection)",
-      schema::Spec().one_of({"predicted", "footprint_cap", "footprint"}));
+      "or footprint (the footprint's projection)");
     v("footprint", footprint, "ground footprint of a mask [m]: sigma = footprint * fx / (depth * stride) [cells]",
       schema::Spec().above(0).max(100));
     v("mask_cutoff", mask_cutoff, "cells with less mask mass are zero (compact support; 0 = off)", schema::Spec().range(0, 0.5));
@@ -109,11 +119,11 @@ struct ModelConfig {
 // LSTM by upper_init_from_image, trajectory attention's by trajectory.image_init
 inline bool lower_init_from_image(const ModelConfig& c) {
   if (c.type == "self_attention") return true;
-  if (c.type == "trajectory_attention") return c.trajectory.image_init == "lower" || c.trajectory.image_init == "both";
+  if (c.type == "trajectory_attention") return c.trajectory.image_init == ImageInit::lower || c.trajectory.image_init == ImageInit::both;
   return false;
 }
 inline bool upper_init_from_image(const ModelConfig& c) {
-  if (c.type == "trajectory_attention") return c.trajectory.image_init == "upper" || c.trajectory.image_init == "both";
+  if (c.type == "trajectory_attention") return c.trajectory.image_init == ImageInit::upper || c.trajectory.image_init == ImageInit::both;
   return c.upper_init_from_image;
 }
 

@@ -9,6 +9,17 @@
 
 namespace tcva::physics {
 
+// which axles the motor drives
+enum class DrivenAxles { rwd, fwd, awd };
+constexpr schema::EnumName<DrivenAxles> kDrivenAxlesNames[] = {
+    {DrivenAxles::rwd, "rwd"}, {DrivenAxles::fwd, "fwd"}, {DrivenAxles::awd, "awd"}};
+constexpr const auto& enum_names(DrivenAxles) { return kDrivenAxlesNames; }
+
+// the differentials when the action does not lock them
+enum class Differential { open, locked };
+constexpr schema::EnumName<Differential> kDifferentialNames[] = {{Differential::open, "open"}, {Differential::locked, "locked"}};
+constexpr const auto& enum_names(Differential) { return kDifferentialNames; }
+
 struct SuspensionConfig {
   double rest_length = 0.10;        // [m]
   double stiffness = 45.0;          // Bullet units: force per metre per kg of chassis [1/s^2]
@@ -39,8 +50,8 @@ struct VehicleConfig {
   SuspensionConfig suspension;
   double max_steer_deg = 28;      // steering angle at steer = 1
   double steer_rate_deg = 360;    // steering slew rate [deg/s] (0: instant)
-  std::string drive = "awd";      // rwd | fwd | awd
-  std::string differential = "open";  // default when the action does not lock: open | locked
+  DrivenAxles drive = DrivenAxles::awd;
+  Differential differential = Differential::open;  // when the action does not lock
   double max_drive_force = 60;    // total tractive force at stall and full throttle [N]
   double no_load_speed = 7.5;     // speed at which the motor's force falls to zero [m/s]
   double rolling_resistance = 0.05;   // coefficient (force / weight)
@@ -62,9 +73,8 @@ struct VehicleConfig {
     v("suspension", suspension, "suspension, as Bullet's btRaycastVehicle models it");
     v("max_steer_deg", max_steer_deg, "front wheel angle at steer = 1 [deg]", schema::Spec().range(0, 60));
     v("steer_rate_deg", steer_rate_deg, "steering slew rate [deg/s], 0 = instant", schema::Spec().range(0, 10000));
-    v("drive", drive, "driven axles", schema::Spec().one_of({"rwd", "fwd", "awd"}));
-    v("differential", differential, "differential when the action does not ask for the lock",
-      schema::Spec().one_of({"open", "locked"}));
+    v("drive", drive, "driven axles");
+    v("differential", differential, "differential when the action does not ask for the lock");
     v("max_drive_force", max_drive_force, "total tractive force at stall and full throttle [N]", schema::Spec().above(0));
     v("no_load_speed", no_load_speed, "speed at which the motor force reaches zero at full throttle [m/s]",
       schema::Spec().above(0).max(100));

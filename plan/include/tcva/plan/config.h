@@ -41,14 +41,19 @@ struct CemConfig {
 //   slip       -sum_i p(slip_i)
 //   lock_usage -sum_i lock_i                                  (penalises the action itself)
 // c_i is the probability that any of `hazards` happens at step i.
+enum class RewardTermKind { offroad, hill, slip, lock_usage };
+constexpr schema::EnumName<RewardTermKind> kRewardTermKindNames[] = {
+    {RewardTermKind::offroad, "offroad"}, {RewardTermKind::hill, "hill"}, {RewardTermKind::slip, "slip"}, {RewardTermKind::lock_usage, "lock_usage"}};
+constexpr const auto& enum_names(RewardTermKind) { return kRewardTermKindNames; }
+
 struct RewardTermConfig {
-  std::string term = "offroad";
+  RewardTermKind term = RewardTermKind::offroad;
   double weight = 1.0;
   std::string event;                               // empty: the term's default
   std::vector<std::string> hazards{"collision"};   // offroad, hill
   template <class V>
   void visit(V& v) {
-    v("term", term, "reward term", schema::Spec().one_of({"offroad", "hill", "slip", "lock_usage"}));
+    v("term", term, "reward term");
     v("weight", weight, "weight of the term", schema::Spec().range(-1e6, 1e6));
     v("event", event, "event the term reads (default: turbulence_class for offroad, delta_position for hill, slip for slip)");
     v("hazards", hazards, "events counted as collisions (offroad, hill)",
@@ -59,7 +64,7 @@ struct RewardTermConfig {
 // the differential-lock planner of the hill experiment's second stage
 struct LockStageConfig {
   CemConfig cem{64, 2, 0.1, 0.5, 0.02, 0.0, 0.5, 0.02, false};
-  std::vector<RewardTermConfig> rewards{{"slip", 1.0, "", {}}, {"lock_usage", 0.1, "", {}}};
+  std::vector<RewardTermConfig> rewards{{RewardTermKind::slip, 1.0, "", {}}, {RewardTermKind::lock_usage, 0.1, "", {}}};
   template <class V>
   void visit(V& v) {
     v("cem", cem, "CEM of the lock stage (Bernoulli over the lock only)");
@@ -67,13 +72,18 @@ struct LockStageConfig {
   }
 };
 
+// the differential lock: off / on, a fixed lock; joint, a Bernoulli CEM together
+// with steering; two_stage, steering first, then the lock network (paper IV-F)
+enum class PlanLock { off, on, joint, two_stage };
+constexpr schema::EnumName<PlanLock> kPlanLockNames[] = {
+    {PlanLock::off, "off"}, {PlanLock::on, "on"}, {PlanLock::joint, "joint"}, {PlanLock::two_stage, "two_stage"}};
+constexpr const auto& enum_names(PlanLock) { return kPlanLockNames; }
+
 struct PlanConfig {
   CemConfig cem;
   std::vector<RewardTermConfig> rewards{RewardTermConfig{}};
   double steer_min = -1, steer_max = 1;
-  // off / on: a fixed lock; joint: Bernoulli CEM together with steering;
-  // two_stage: steering first, then the lock network (paper IV-F)
-  std::string lock = "off";
+  PlanLock lock = PlanLock::off;
   LockStageConfig lock_stage;
   int top_rollouts = 5;  // best rollouts kept per plan for pictures
   template <class V>
@@ -82,7 +92,7 @@ struct PlanConfig {
     v("rewards", rewards, "reward terms, summed with their weights");
     v("steer_min", steer_min, "lowest planned steering", schema::Spec().range(-1, 1));
     v("steer_max", steer_max, "highest planned steering", schema::Spec().range(-1, 1));
-    v("lock", lock, "differential lock", schema::Spec().one_of({"off", "on", "joint", "two_stage"}));
+    v("lock", lock, "differential lock");
     v("lock_stage", lock_stage, "two_stage: the lock planner");
     v("top_rollouts", top_rollouts, "best rollouts kept per plan (pictures)", schema::Spec().range(0, 1000));
   }

@@ -25,8 +25,14 @@ struct TuneParameter {
   }
 };
 
+// NLopt's local derivative-free BOBYQA and Subplex, and global DIRECT-L
+enum class TuneAlgorithm { LN_BOBYQA, LN_SBPLX, GN_DIRECT_L };
+constexpr schema::EnumName<TuneAlgorithm> kTuneAlgorithmNames[] = {
+    {TuneAlgorithm::LN_BOBYQA, "LN_BOBYQA"}, {TuneAlgorithm::LN_SBPLX, "LN_SBPLX"}, {TuneAlgorithm::GN_DIRECT_L, "GN_DIRECT_L"}};
+constexpr const auto& enum_names(TuneAlgorithm) { return kTuneAlgorithmNames; }
+
 struct TuneConfig {
-  std::string algorithm = "LN_BOBYQA";
+  TuneAlgorithm algorithm = TuneAlgorithm::LN_BOBYQA;
   std::vector<TuneParameter> parameters{{"samples", 64, 2048}, {"elite_fraction", 0.01, 0.3}, {"init_std", 0.1, 1.5}};
   int evaluations = 20;                        // objective evaluations at most
   std::string world = "train";                 // world of the run whose episodes score a config
@@ -36,7 +42,7 @@ struct TuneConfig {
   double penalty_per_ms = 0;                   // objective lost per ms above the budget
   template <class V>
   void visit(V& v) {
-    v("algorithm", algorithm, "NLopt algorithm", schema::Spec().one_of({"LN_BOBYQA", "LN_SBPLX", "GN_DIRECT_L"}));
+    v("algorithm", algorithm, "NLopt algorithm");
     v("parameters", parameters, "CEM parameters searched, with bounds");
     v("evaluations", evaluations, "objective evaluations at most", schema::Spec().range(1, 100000));
     v("world", world, "world whose episodes score each config");

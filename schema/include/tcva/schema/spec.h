@@ -1,6 +1,7 @@
 #pragma once
 // what a config field accepts beyond its C++ type: a numeric range, a list of
-// string choices, or being required. Every field of every config struct is
+// string choices, or being required (a closed set of choices is better an
+// enum: tcva/schema/enums.h). Every field of every config struct is
 // declared once, with its Spec, in the struct's visit() function:
 //
 //   template <class V> void visit(V& v) {
@@ -15,6 +16,8 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include "tcva/schema/enums.h"
 
 namespace tcva::schema {
 

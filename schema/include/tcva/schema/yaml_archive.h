@@ -120,6 +120,13 @@ class YamlReader {
         fail_at(n, file_, key, "expected a list of " + std::to_string(value.size()) + " values");
       for (std::size_t i = 0; i < value.size(); ++i)
         read_value(n[i], value[i], key + "[" + std::to_string(i) + "]", spec);
+    } else if constexpr (is_named_enum<T>::value) {
+      std::string name;
+      read_scalar(n, name, file_, key);
+      Spec named = spec;
+      named.choices = enum_choices<T>();
+      check_spec(n, name, named, file_, key);
+      enum_from_name(name, value);
     } else {
       read_scalar(n, value, file_, key);
       if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
@@ -173,6 +180,8 @@ class YamlWriter {
       // lists of numbers and strings on one line
       if constexpr (!is_visitable<typename T::value_type>::value) seq.SetStyle(YAML::EmitterStyle::Flow);
       return seq;
+    } else if constexpr (is_named_enum<T>::value) {
+      return YAML::Node(name_of(value));
     } else if constexpr (std::is_floating_point_v<T>) {
       return YAML::Node(shortest(static_cast<double>(value)));
     } else {
@@ -223,15 +232,29 @@ class Explainer {
       item.visit(sub);
       rows.insert(rows.end(), sub.rows.begin(), sub.rows.end());
     } else {
-      rows.push_back({key, type_name<T>(), flow(YamlWriter::encode(value)), spec.describe(), doc});
+      rows.push_back({key, type_name<T>(), flow(YamlWriter::encode(value)), accepts<T>(spec), doc});
     }
   }
   std::vector<FieldDoc> rows;
 
  private:
+  // an enum's (or a list of enums') names, else the Spec's range or choices
+  template <class T>
+  static std::string accepts(const Spec& spec) {
+    if constexpr (is_vector<T>::value) {
+      return accepts<typename T::value_type>(spec);
+    } else if constexpr (is_named_enum<T>::value) {
+      Spec named = spec;
+      named.choices = enum_choices<T>();
+      return named.describe();
+    } else {
+      return spec.describe();
+    }
+  }
   template <class T>
   static std::string type_name() {
     if constexpr (std::is_same_v<T, bool>) return "bool";
+    else if constexpr (is_named_enum<T>::value) return "string";
     else if constexpr (std::is_integral_v<T>) return "int";
     else if constexpr (std::is_floating_point_v<T>) return "number";
     else if constexpr (std::is_same_v<T, std::string>) return "string";

@@ -122,8 +122,13 @@ struct HillParams {
   }
 };
 
+enum class Generator { trail, patches, hill };
+constexpr schema::EnumName<Generator> kGeneratorNames[] = {
+    {Generator::trail, "trail"}, {Generator::patches, "patches"}, {Generator::hill, "hill"}};
+constexpr const auto& enum_names(Generator) { return kGeneratorNames; }
+
 struct WorldGenConfig {
-  std::string generator = "trail";
+  Generator generator = Generator::trail;
   std::uint64_t seed = 1;
   double cell = 0.25;
   std::vector<TerrainClass> classes;
@@ -134,7 +139,7 @@ struct WorldGenConfig {
   Palette palette;
   template <class V>
   void visit(V& v) {
-    v("generator", generator, "world generator", schema::Spec().one_of({"trail", "patches", "hill"}));
+    v("generator", generator, "world generator");
     v("seed", seed, "generator seed");
     v("cell", cell, "heightfield vertex spacing [m]", schema::Spec().range(0.05, 5));
     v("classes", classes, "terrain classes, in id order");

@@ -9,20 +9,31 @@
 
 namespace tcva::worldgen {
 
+// the structure of a ground texture
+enum class Pattern { noise, speckle, stripes, cobble };
+constexpr schema::EnumName<Pattern> kPatternNames[] = {
+    {Pattern::noise, "noise"}, {Pattern::speckle, "speckle"}, {Pattern::stripes, "stripes"}, {Pattern::cobble, "cobble"}};
+constexpr const auto& enum_names(Pattern) { return kPatternNames; }
+
+// the scenery the correlated generators place over a class
+enum class ClassScenery { none, forest, rocky };
+constexpr schema::EnumName<ClassScenery> kClassSceneryNames[] = {
+    {ClassScenery::none, "none"}, {ClassScenery::forest, "forest"}, {ClassScenery::rocky, "rocky"}};
+constexpr const auto& enum_names(ClassScenery) { return kClassSceneryNames; }
+
 // a procedural ground texture. Patterns modulate brightness around the same
 // base colour, so classes differ by texture (structure, scale, contrast) rather
 // than by mean colour, as a real ground would.
 struct Appearance {
   std::array<double, 3> color{0.45, 0.42, 0.36};  // linear RGB in [0, 1]
-  std::string pattern = "noise";
+  Pattern pattern = Pattern::noise;
   double scale = 0.5;     // feature size [m]
   double contrast = 0.3;  // relative brightness modulation
 
   template <class V>
   void visit(V& v) {
     v("color", color, "mean linear RGB of the ground, each in [0, 1]", schema::Spec().range(0, 1));
-    v("pattern", pattern, "texture structure",
-      schema::Spec().one_of({"noise", "speckle", "stripes", "cobble"}));
+    v("pattern", pattern, "texture structure");
     v("scale", scale, "size of one texture feature [m]", schema::Spec().above(0.01).max(20));
     v("contrast", contrast, "brightness modulation around the mean colour", schema::Spec().range(0, 1));
   }
@@ -33,7 +44,7 @@ struct TerrainClass {
   double friction = 0.9;               // tyre-ground friction coefficient mu
   double roughness_amplitude = 0.0;    // micro-roughness peak height [m]
   double roughness_wavelength = 0.8;   // micro-roughness feature size [m]
-  std::string scenery = "none";        // scenery kind the correlated generators place by this class
+  ClassScenery scenery = ClassScenery::none;  // what the correlated generators place over this class
   Appearance appearance;
 
   template <class V>
@@ -44,8 +55,7 @@ struct TerrainClass {
       schema::Spec().range(0, 0.5));
     v("roughness_wavelength", roughness_wavelength, "micro-roughness feature size [m]",
       schema::Spec().range(0.1, 20));
-    v("scenery", scenery, "scenery placed over this class by correlated generators",
-      schema::Spec().one_of({"none", "forest", "rocky"}));
+    v("scenery", scenery, "scenery placed over this class by correlated generators");
     v("appearance", appearance, "procedural ground texture");
   }
 };

@@ -45,9 +45,13 @@ struct Grid {
   }
 };
 
+enum class ObstacleKind { tree, rock };
+constexpr schema::EnumName<ObstacleKind> kObstacleKindNames[] = {{ObstacleKind::tree, "tree"}, {ObstacleKind::rock, "rock"}};
+constexpr const auto& enum_names(ObstacleKind) { return kObstacleKindNames; }
+
 // a colliding static object, standing on the ground at (x, y)
 struct Obstacle {
-  std::string kind = "tree";   // tree | rock
+  ObstacleKind kind = ObstacleKind::tree;
   double x = 0, y = 0;
   double radius = 0.2;         // trunk radius (tree) or rock radius [m]
   double height = 4.0;         // trunk height (tree) [m]; rock: height of its top above ground
@@ -56,7 +60,7 @@ struct Obstacle {
 
   template <class V>
   void visit(V& v) {
-    v("kind", kind, "obstacle type", schema::Spec().one_of({"tree", "rock"}));
+    v("kind", kind, "obstacle type");
     v("x", x, "position [m]");
     v("y", y, "position [m]");
     v("radius", radius, "trunk or rock radius [m]", schema::Spec().above(0).max(20));
@@ -68,15 +72,20 @@ struct Obstacle {
 
 // non-colliding scenery: an ellipsoid (canopy, foliage, outcrop) with centre
 // z above the ground at (x, y)
+enum class SceneryKind { canopy, foliage, outcrop };
+constexpr schema::EnumName<SceneryKind> kSceneryKindNames[] = {
+    {SceneryKind::canopy, "canopy"}, {SceneryKind::foliage, "foliage"}, {SceneryKind::outcrop, "outcrop"}};
+constexpr const auto& enum_names(SceneryKind) { return kSceneryKindNames; }
+
 struct SceneryObject {
-  std::string kind = "foliage";  // canopy | foliage | outcrop
+  SceneryKind kind = SceneryKind::foliage;
   double x = 0, y = 0, z = 0;
   double rx = 1, ry = 1, rz = 1;
   double shade = 0.5;
 
   template <class V>
   void visit(V& v) {
-    v("kind", kind, "scenery type", schema::Spec().one_of({"canopy", "foliage", "outcrop"}));
+    v("kind", kind, "scenery type");
     v("x", x, "centre x [m]");
     v("y", y, "centre y [m]");
     v("z", z, "centre height above the ground [m]");
@@ -120,13 +129,23 @@ struct Pose2 {
   double x = 0, y = 0, yaw = 0;  // yaw [rad], counter-clockwise from +x
 };
 
+enum class SpawnShape { rect, ring };
+constexpr schema::EnumName<SpawnShape> kSpawnShapeNames[] = {{SpawnShape::rect, "rect"}, {SpawnShape::ring, "ring"}};
+constexpr const auto& enum_names(SpawnShape) { return kSpawnShapeNames; }
+
+// a start's heading: fixed (yaw_deg), towards the region's centre, or uniform
+enum class SpawnHeading { fixed, toward_centre, random };
+constexpr schema::EnumName<SpawnHeading> kSpawnHeadingNames[] = {
+    {SpawnHeading::fixed, "fixed"}, {SpawnHeading::toward_centre, "toward_centre"}, {SpawnHeading::random, "random"}};
+constexpr const auto& enum_names(SpawnHeading) { return kSpawnHeadingNames; }
+
 // where episodes start: a rectangle or a ring, with a heading rule
 struct SpawnRegion {
-  std::string shape = "rect";        // rect | ring
+  SpawnShape shape = SpawnShape::rect;
   double cx = 0, cy = 0;
   double half_x = 1, half_y = 1;     // rect half sizes [m]
   double r_min = 0, r_max = 1;       // ring radii [m]
-  std::string heading = "fixed";     // fixed | toward_centre | random
+  SpawnHeading heading = SpawnHeading::fixed;
   double yaw_deg = 0;                // fixed heading
   double yaw_spread_deg = 0;         // uniform +- spread around the heading
   bool both_ways = false;            // also the opposite heading, half the time
@@ -134,14 +153,14 @@ struct SpawnRegion {
 
   template <class V>
   void visit(V& v) {
-    v("shape", shape, "region shape", schema::Spec().one_of({"rect", "ring"}));
+    v("shape", shape, "region shape");
     v("cx", cx, "centre x [m]");
     v("cy", cy, "centre y [m]");
     v("half_x", half_x, "rect half size along x [m]", schema::Spec().min(0));
     v("half_y", half_y, "rect half size along y [m]", schema::Spec().min(0));
     v("r_min", r_min, "ring inner radius [m]", schema::Spec().min(0));
     v("r_max", r_max, "ring outer radius [m]", schema::Spec().min(0));
-    v("heading", heading, "heading rule", schema::Spec().one_of({"fixed", "toward_centre", "random"}));
+    v("heading", heading, "heading rule");
     v("yaw_deg", yaw_deg, "heading for 'fixed' [deg]");
     v("yaw_spread_deg", yaw_spread_deg, "uniform spread around the heading [deg]", schema::Spec().range(0, 180));
     v("both_ways", both_ways, "use the opposite heading half of the time");

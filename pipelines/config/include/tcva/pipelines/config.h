@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -92,12 +93,45 @@ inline std::vector<std::string> with_empty(std::vector<std::string> choices) {
   return choices;
 }
 
+// who drives (drive.policy): the planner over a model, the collection's random
+// exploration, straight ahead or towards the world's goal at the exploration's
+// throttle, or a scripted action list
+enum class DrivePolicy { planner, random, straight, goal, scripted };
+constexpr schema::EnumName<DrivePolicy> kDrivePolicyNames[] = {{DrivePolicy::planner, "planner"}, {DrivePolicy::random, "random"},
+                                                               {DrivePolicy::straight, "straight"}, {DrivePolicy::goal, "goal"},
+                                                               {DrivePolicy::scripted, "scripted"}};
+constexpr const auto& enum_names(DrivePolicy) { return kDrivePolicyNames; }
+
+// the lock a drive applies (drive.lock, experiment.model_locks): what the policy chose, never, always, or the expert rule
+enum class DriveLock { policy, off, on, expert };
+constexpr schema::EnumName<DriveLock> kDriveLockNames[] = {
+    {DriveLock::policy, "policy"}, {DriveLock::off, "off"}, {DriveLock::on, "on"}, {DriveLock::expert, "expert"}};
+constexpr const auto& enum_names(DriveLock) { return kDriveLockNames; }
+
+// the reference policies of experiment.references (reference_policy: what each drives with)
+enum class Reference { random, straight, never_lock, always_lock, expert_lock };
+constexpr schema::EnumName<Reference> kReferenceNames[] = {{Reference::random, "random"}, {Reference::straight, "straight"},
+                                                           {Reference::never_lock, "never_lock"}, {Reference::always_lock, "always_lock"},
+                                                           {Reference::expert_lock, "expert_lock"}};
+constexpr const auto& enum_names(Reference) { return kReferenceNames; }
+
+// plan.lock two_stage: a lock network per model type, seed and share, or one per seed shared by all
+enum class LockNetworks { each, shared };
+constexpr schema::EnumName<LockNetworks> kLockNetworksNames[] = {{LockNetworks::each, "each"}, {LockNetworks::shared, "shared"}};
+constexpr const auto& enum_names(LockNetworks) { return kLockNetworksNames; }
+
+// the paper's table a report sets beside ours (none: "")
+enum class Paper { none, table_I, table_II, table_III };
+constexpr schema::EnumName<Paper> kPaperNames[] = {
+    {Paper::none, ""}, {Paper::table_I, "table_I"}, {Paper::table_II, "table_II"}, {Paper::table_III, "table_III"}};
+constexpr const auto& enum_names(Paper) { return kPaperNames; }
+
 // which models `tcva run` trains and compares, over which seeds
 struct ExperimentConfig {
   std::vector<std::string> models = learn::kModelTypes;
   std::vector<std::uint64_t> seeds{1};
   int overlays = 8;  // fig. 5 rows: validation and test images, every model side by side
-  std::string paper;  // the paper's table to set beside ours in the report ("" none)
+  Paper paper = Paper::none;  // the paper's table to set beside ours in the report
   std::string about;  // what the experiment shows and which world served which purpose (the report's opening)
   // fig. 6: every model retrained on these shares of the training split (1.0, the full set, is the main run)
   std::vector<double> fractions;
@@ -105,11 +139,11 @@ struct ExperimentConfig {
   // table II: the models of drive_seeds drive drive.episodes on each of drive_worlds, and so do the references
   std::vector<std::string> drive_worlds;
   std::vector<std::uint64_t> drive_seeds{1};
-  std::vector<std::string> references;
+  std::vector<Reference> references;
   bool tune = false;  // NLopt on tune.world per driven model, then every drive again with the tuned CEM
   std::vector<double> drive_fractions;       // table III: the smaller training sets whose models drive too
-  std::vector<std::string> model_locks{"policy"};  // each model drives once per drive.lock rule (the lock-policy ablation)
-  std::string lock_networks = "each";        // plan.lock two_stage: a lock network per model, or one shared by all
+  std::vector<DriveLock> model_locks{DriveLock::policy};  // each model drives once per drive.lock rule (the lock-policy ablation)
+  LockNetworks lock_networks = LockNetworks::each;        // plan.lock two_stage: a lock network per model, or one shared by all
   std::string lock_network_type;             // lock_networks shared: its model type (empty: the first of models)
   std::vector<WorldGroup> world_groups;      // drive tables' rows pooling worlds (empty: a row per drive world)
   FrictionSweep friction_sweep;
@@ -122,8 +156,7 @@ struct ExperimentConfig {
     v("seeds", seeds, "training seeds; results are reported as mean +- sigma over them");
     v("overlays", overlays, "attention overlay rows (validation and test images, every model side by side)",
       schema::Spec().range(0, 1000));
-    v("paper", paper, "the paper's table set beside ours in the report (empty: none)",
-      schema::Spec().one_of({"", "table_I", "table_II", "table_III"}));
+    v("paper", paper, "the paper's table set beside ours in the report (empty: none)");
     v("about", about, "the report's opening: what the experiment shows, which world served which purpose");
     v("fractions", fractions, "fig. 6: shares of the training split every model is also trained on (the full set is the main run)",
       schema::Spec().above(0).max(1));
@@ -131,16 +164,15 @@ struct ExperimentConfig {
     v("drive_worlds", drive_worlds, "table II: worlds every model and reference policy drives in (empty: no drive stage)");
     v("drive_seeds", drive_seeds, "table II: the training seeds whose models drive");
     v("references", references, "reference policies driven on the same starts: random exploration, straight ahead, "
-      "or towards the goal with the lock never, always or by the expert rule (the hill's lock-matters check)",
-      schema::Spec().one_of({"random", "straight", "never_lock", "always_lock", "expert_lock"}));
+      "or towards the goal with the lock never, always or by the expert rule (the hill's lock-matters check)");
     v("tune", tune, "NLopt-tune each driven model's CEM on tune.world, then drive again with the tuned parameters");
     v("drive_fractions", drive_fractions, "table III: shares of experiment.fractions whose models also drive",
       schema::Spec().above(0).below(1));
     v("model_locks", model_locks, "each model drives once per lock rule: policy (the planner's plan.lock, e.g. the learned "
-      "lock network), off, on, or the expert rule", schema::Spec().one_of({"policy", "off", "on", "expert"}));
+      "lock network), off, on, or the expert rule");
     v("lock_networks", lock_networks, "plan.lock two_stage: each model type, seed and share trains its own lock network "
       "(the paper), or shared: the first model type's on the whole training split locks for every planner of its seed "
-      "(a third of the training time)", schema::Spec().one_of({"each", "shared"}));
+      "(a third of the training time)");
     v("lock_network_type", lock_network_type, "lock_networks shared: the shared lock network's model type, trained "
       "even when no planner is of that type, so that an ablation driving fewer models keeps the main run's lock "
       "(empty: the first of experiment.models)",
@@ -156,13 +188,18 @@ struct ExperimentConfig {
 
 // a reference policy of experiment.references: which drive.policy and drive.lock it drives with
 struct ReferencePolicy {
-  std::string policy, lock;
+  DrivePolicy policy;
+  DriveLock lock;
 };
-inline ReferencePolicy reference_policy(const std::string& name) {
-  if (name == "never_lock") return {"goal", "off"};
-  if (name == "always_lock") return {"goal", "on"};
-  if (name == "expert_lock") return {"goal", "expert"};
-  return {name, "policy"};
+inline ReferencePolicy reference_policy(Reference r) {
+  switch (r) {
+    case Reference::random: return {DrivePolicy::random, DriveLock::policy};
+    case Reference::straight: return {DrivePolicy::straight, DriveLock::policy};
+    case Reference::never_lock: return {DrivePolicy::goal, DriveLock::off};
+    case Reference::always_lock: return {DrivePolicy::goal, DriveLock::on};
+    case Reference::expert_lock: return {DrivePolicy::goal, DriveLock::expert};
+  }
+  throw std::logic_error("reference_policy: an unnamed reference");
 }
 
 // what `tcva drive` runs: episodes from shared start poses (a start depends
@@ -172,8 +209,8 @@ struct DriveConfig {
   int episodes = 4;                  // episodes when `seeds` is empty (seeds 1..episodes)
   std::vector<std::uint64_t> seeds;  // episode seeds
   double seconds = 30;               // episode length [s]
-  std::string policy = "planner";    // planner | random (the collection's exploration) | straight | goal | scripted
-  std::string lock = "policy";       // policy (what the policy chose) | off | on | expert
+  DrivePolicy policy = DrivePolicy::planner;
+  DriveLock lock = DriveLock::policy;
   double goal_gain = 1.5;            // goal policy: steer per radian of bearing to the goal
   int frame_strips = 2;              // episodes drawn as first-person frame strips
   int strip_frames = 8;              // frames per strip
@@ -185,11 +222,9 @@ struct DriveConfig {
     v("seeds", seeds, "episode seeds (start poses and all randomness); empty: 1..episodes");
     v("seconds", seconds, "episode length [s]", schema::Spec().above(0).max(36000));
     v("policy", policy, "who drives: the planner, the collection's random exploration, straight ahead at the "
-      "exploration's throttle, towards the world's goal at that throttle, or a scripted action list",
-      schema::Spec().one_of({"planner", "random", "straight", "goal", "scripted"}));
+      "exploration's throttle, towards the world's goal at that throttle, or a scripted action list");
     v("lock", lock, "differential lock: as the policy chose (the planner's plan.lock), never, always, or the expert "
-      "rule of collect.exploration.lock (lock while slipping, then expert_hold_steps)",
-      schema::Spec().one_of({"policy", "off", "on", "expert"}));
+      "rule of collect.exploration.lock (lock while slipping, then expert_hold_steps)");
     v("goal_gain", goal_gain, "goal policy: steering per radian of bearing to the goal", schema::Spec().range(0, 100));
     v("frame_strips", frame_strips, "episodes drawn as frame strips with the best rollouts", schema::Spec().range(0, 1000));
     v("strip_frames", strip_frames, "frames per strip", schema::Spec().range(1, 1000));

@@ -19,22 +19,25 @@ struct Driver {
   std::string type;   // the model type, or the reference's name
   std::uint64_t seed = 0;
   double share = 1.0;
-  std::string lock = "policy";
+  DriveLock lock = DriveLock::policy;
   bool model = false;
 };
 
-inline Driver reference_driver(const std::string& name) { return {name, model_label(name), name, 0, 1.0, "policy", false}; }
+inline Driver reference_driver(Reference r) {
+  const std::string name = schema::name_of(r);
+  return {name, model_label(name), name, 0, 1.0, DriveLock::policy, false};
+}
 
 // a model's driver; its label names the type alone (tables that show several
 // shares or lock rules add them: driver_label)
-inline Driver model_driver(const std::string& type, std::uint64_t seed, double share = 1.0, const std::string& lock = "policy") {
+inline Driver model_driver(const std::string& type, std::uint64_t seed, double share = 1.0, DriveLock lock = DriveLock::policy) {
   return {driver_name(type, seed, share, lock), model_label(type), type, seed, share, lock, true};
 }
 
 // a model driver's label with its share of the data and its lock rule when they are not the defaults
 inline std::string driver_label(const Driver& d) {
   if (!d.model) return d.label;
-  return d.label + (d.share < 1.0 ? fmt::format(", {:g} % data", 100 * d.share) : "") + (d.lock == "policy" ? "" : ", lock " + d.lock);
+  return d.label + (d.share < 1.0 ? fmt::format(", {:g} % data", 100 * d.share) : "") + (d.lock == DriveLock::policy ? "" : ", lock " + schema::name_of(d.lock));
 }
 
 // the shares of the data whose models drive: the whole set, then experiment.drive_fractions
@@ -49,14 +52,14 @@ inline std::vector<Driver> model_drivers(const ExperimentConfig& ex) {
   std::vector<Driver> d;
   for (auto seed : ex.drive_seeds)
     for (double share : drive_shares(ex))
-      for (const auto& lock : ex.model_locks)
+      for (DriveLock lock : ex.model_locks)
         for (const auto& type : ex.models) d.push_back(model_driver(type, seed, share, lock));
   return d;
 }
 
 inline std::vector<Driver> reference_drivers(const ExperimentConfig& ex) {
   std::vector<Driver> d;
-  for (const auto& r : ex.references) d.push_back(reference_driver(r));
+  for (Reference r : ex.references) d.push_back(reference_driver(r));
   return d;
 }
 

@@ -34,7 +34,7 @@ struct RunFolder {
   // the lock network a planner of a type, seed and share plans its lock with:
   // its own, or (experiment.lock_networks shared) the shared type's on the whole split
   std::filesystem::path lock_model(const ExperimentConfig& ex, const std::string& type, std::uint64_t seed, double fraction) const {
-    if (ex.lock_networks == "shared" && !ex.models.empty()) return model(shared_lock_type(ex), seed, 1.0, true);
+    if (ex.lock_networks == LockNetworks::shared && !ex.models.empty()) return model(shared_lock_type(ex), seed, 1.0, true);
     return model(type, seed, fraction, true);
   }
   // experiment.lock_networks shared: experiment.lock_network_type, or the first model type
@@ -59,8 +59,8 @@ struct RunFolder {
 // who drives: a model of a seed (of a smaller training set; with a lock rule
 // other than its planner's), as drive/ and tune/ name it
 inline std::string driver_name(const std::string& type, std::uint64_t seed, double fraction = 1.0,
-                               const std::string& lock = "policy") {
-  return RunFolder::model_name(type, seed, fraction) + (lock == "policy" ? "" : "_lock_" + lock);
+                               DriveLock lock = DriveLock::policy) {
+  return RunFolder::model_name(type, seed, fraction) + (lock == DriveLock::policy ? "" : "_lock_" + schema::name_of(lock));
 }
 
 // a friction-sweep copy of a drive world: <world>_<terrain><mu>
