@@ -28,7 +28,7 @@ Checkpoint load_checkpoint(const std::string& dir) {
     c.config = schema::load_node<ModelConfig>(model_yaml, state_file.string());
     // a trajectory model trained before model.trajectory existed computed other masks from other inputs:
     // loading it with today's defaults would run a function it was never trained as
-    if (c.config.type == "trajectory_attention" && !model_yaml["trajectory"])
+    if (model_type(c.config.type).trajectory_settings && !model_yaml["trajectory"])
       throw CheckpointError(state_file.string(),
                                   "a trajectory_attention checkpoint from before model.trajectory (its masks and initial "
                                   "states differ from today's model); retrain it");

@@ -74,12 +74,13 @@ void RolloutEngine::encode(const torch::Tensor& image, const History& history) {
   initial(m.upper_init_, m.history_upper_, upper_h0_, upper_c0_);
   features_ = enc.features[0].contiguous();  // [G, C]
   const std::int64_t C = features_.size(1);
-  if (m.config_.type == "trajectory_attention") {
+  const AttentionKind kind = model_type(m.config_.type).attention;
+  if (kind == AttentionKind::points) {
     // the pooled feature's gates are the pool of each cell's gates: the pass adds them, x has no feature columns
     upper_action_w_ = upper_w_.narrow(0, C, upper_w_.size(0) - C).contiguous();
     feature_gates_ = torch::matmul(features_, upper_w_.narrow(0, 0, C)).contiguous();
   }
-  if (m.config_.type == "no_attention") {
+  if (kind == AttentionKind::mean) {
     // the mean feature's gates are the same every step: fold them into the bias row
     const std::int64_t Ea = m.config_.action_embedding;
     no_attention_upper_w_ = upper_w_.narrow(0, C, upper_w_.size(0) - C).clone();
@@ -95,7 +96,8 @@ Prediction RolloutEngine::rollout(const torch::Tensor& actions) {
   const std::int64_t N = actions.size(0), H = actions.size(1), h = c.hidden, G = features_.size(0), C = features_.size(1);
   // time-major [H, N, ...] throughout: each step's rows are contiguous
   const torch::Tensor a = m.action2_(torch::relu(m.action1_(actions.transpose(0, 1).contiguous())));  // [H, N, Ea]
-  const bool trajectory = c.type == "trajectory_attention", self = c.type == "self_attention";
+  const AttentionKind kind = model_type(c.type).attention;
+  const bool trajectory = kind == AttentionKind::points, self = kind == AttentionKind::cells;
   // self-attention writes its pooled features into x's first C columns; trajectory attention pools into the gates
   torch::Tensor upper_x = pass_input(a, self ? C : 0, upper_h0_, h);
   const torch::Tensor* upper_w = self ? &upper_w_ : trajectory ? &upper_action_w_ : &no_attention_upper_w_;

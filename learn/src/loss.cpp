@@ -24,7 +24,7 @@ Loss compute_loss(const Prediction& p, const Batch& b, const ModelConfig& config
     out.total = out.total + config.events[k].weight * term;
   }
   out.attention = torch::zeros({}, b.mask.options());
-  if (config.type == "trajectory_attention") {
+  if (model_type(config.type).position_loss()) {
     out.attention = ((p.attention_xy - b.positions).pow(2).sum(-1) * b.mask).sum() / B;
     out.total = out.total + config.attention_weight * out.attention;
   }

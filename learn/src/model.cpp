@@ -26,13 +26,12 @@ torch::Tensor to_pixels(const torch::Tensor& images_nhwc) {
 
 TcvaModelImpl::TcvaModelImpl(const ModelConfig& c, const std::vector<EventInfo>& events, const CameraGeometry& camera)
     : config_(c), events_(events), camera_(camera.to(torch::kFloat32)) {
-  if (c.type != "no_attention" && c.type != "self_attention" && c.type != "trajectory_attention")
-    throw Error("model.type '" + c.type + "' is not no_attention, self_attention or trajectory_attention");
+  const ModelType& type = model_type(c.type);
   const int C = 64, G = camera.grid_h * camera.grid_w;
   if (camera.stride != c.feature_stride)
     throw Error("the camera geometry is for feature stride " + std::to_string(camera.stride) +
                                 " but model.feature_stride is " + std::to_string(c.feature_stride));
-  if (c.type != "trajectory_attention" && attendable_cells(camera, c.max_sky_fraction).sum().item<double>() <= 0)
+  if (!type.trajectory_settings && attendable_cells(camera, c.max_sky_fraction).sum().item<double>() <= 0)
     throw Error("model.max_sky_fraction " + std::to_string(c.max_sky_fraction) +
                                 " leaves no feature cell to attend: the horizon lies below every receptive field");
   // encoder: conv1, conv2 (stride 4), conv3 (stride 8); the feature map F_t is
@@ -45,18 +44,18 @@ TcvaModelImpl::TcvaModelImpl(const ModelConfig& c, const std::vector<EventInfo>&
   embed_ = register_module("embed", torch::nn::Linear(128, c.image_embedding));
   action1_ = register_module("action1", torch::nn::Linear(3, c.action_embedding));
   action2_ = register_module("action2", torch::nn::Linear(c.action_embedding, c.action_embedding));
-  if (c.type != "no_attention") {
+  if (type.attends()) {
     lower_ = register_module("lower", torch::nn::LSTM(torch::nn::LSTMOptions(c.action_embedding, c.hidden).batch_first(true)));
     if (lower_init_from_image(c)) lower_init_ = register_module("lower_init", torch::nn::Linear(c.image_embedding, 2 * c.hidden));
     // trajectory attention: x, y, log sigma^2; self attention: one logit per feature cell
-    attention_head_ = register_module("attention_head", torch::nn::Linear(c.hidden, c.type == "trajectory_attention" ? 3 : G));
+    attention_head_ = register_module("attention_head", torch::nn::Linear(c.hidden, type.attention == AttentionKind::points ? 3 : G));
   }
   upper_ = register_module("upper", torch::nn::LSTM(torch::nn::LSTMOptions(C + c.action_embedding, c.hidden).batch_first(true)));
   if (upper_init_from_image(c)) upper_init_ = register_module("upper_init", torch::nn::Linear(c.image_embedding, 2 * c.hidden));
   if (c.history > 0) {
-    if (c.type == "self_attention") history_attention_ = register_module("history_attention", torch::nn::Linear(c.image_embedding, G));
+    if (type.attention == AttentionKind::cells) history_attention_ = register_module("history_attention", torch::nn::Linear(c.image_embedding, G));
     history_lstm_ = register_module("history_lstm", torch::nn::LSTM(torch::nn::LSTMOptions(C, c.history_hidden).batch_first(true)));
-    if (c.type != "no_attention") history_lower_ = register_module("history_lower", torch::nn::Linear(c.history_hidden, 2 * c.hidden));
+    if (type.attends()) history_lower_ = register_module("history_lower", torch::nn::Linear(c.history_hidden, 2 * c.hidden));
     history_upper_ = register_module("history_upper", torch::nn::Linear(c.history_hidden, 2 * c.hidden));
   }
   for (std::size_t k = 0; k < events.size(); ++k) {
@@ -78,12 +77,15 @@ Encoding TcvaModelImpl::encode(const torch::Tensor& images, const History& histo
 torch::Tensor TcvaModelImpl::history_masks(const torch::Tensor& embeddings, const torch::Tensor& points) {
   // one past image per point; only self-attention reads the embeddings (undefined for the others)
   const std::int64_t n = points.numel() / 2, G = camera_.grid_h * camera_.grid_w;
-  if (config_.type == "self_attention") return self_attention_masks(history_attention_(embeddings), config_, camera_);
-  if (config_.type == "trajectory_attention") {
-    // the current location is known: a Gaussian of the ground footprint there, no prediction
-    ModelConfig fixed = config_;
-    fixed.trajectory.sigma = SigmaRule::footprint;
-    return trajectory_masks(torch::cat({points.reshape({n, 2}), torch::zeros({n, 1}, points.options())}, -1), fixed, camera_).masks;
+  switch (model_type(config_.type).attention) {
+    case AttentionKind::cells: return self_attention_masks(history_attention_(embeddings), config_, camera_);
+    case AttentionKind::points: {
+      // the current location is known: a Gaussian of the ground footprint there, no prediction
+      ModelConfig fixed = config_;
+      fixed.trajectory.sigma = SigmaRule::footprint;
+      return trajectory_masks(torch::cat({points.reshape({n, 2}), torch::zeros({n, 1}, points.options())}, -1), fixed, camera_).masks;
+    }
+    case AttentionKind::mean: break;
   }
   return mean_pool_weights(config_, camera_).to(points.scalar_type()).expand({n, G});
 }
@@ -92,8 +94,8 @@ torch::Tensor TcvaModelImpl::encode_history(const History& h) {
   const std::int64_t B = h.images.size(0), P = h.images.size(1);
   if (P != config_.history) throw Error("history of " + std::to_string(P) + " images, model.history is " + std::to_string(config_.history));
   const torch::Tensor flat = h.images.reshape({B * P, h.images.size(2), h.images.size(3), 3});
-  // only self-attention's history masks read the past images' embeddings
-  const Encoding past = encode_pixels(to_pixels(flat), config_.type == "self_attention");
+  // only masks over cells (self-attention's) read the past images' embeddings
+  const Encoding past = encode_pixels(to_pixels(flat), model_type(config_.type).attention == AttentionKind::cells);
   // each past image pooled by its mask: [B*P, 1, G] x [B*P, G, C]
   const torch::Tensor masks = history_masks(past.embedding, h.points.to(torch::kFloat32));
   const torch::Tensor pooled = torch::bmm(masks.unsqueeze(1), past.features).view({B, P, -1});
@@ -135,12 +137,13 @@ Prediction TcvaModelImpl::rollout(const Encoding& enc, const torch::Tensor& acti
   };
   Prediction out;
   torch::Tensor attended;
-  if (config_.type == "no_attention") {
+  const AttentionKind kind = model_type(config_.type).attention;
+  if (kind == AttentionKind::mean) {
     attended = repeat(mean_pool(enc.features, config_, camera_)).unsqueeze(1).expand({N, H, enc.features.size(2)});
   } else {
     auto lower = lower_->forward(a, start(lower_init_, history_lower_));
     torch::Tensor o = attention_head_(std::get<0>(lower));  // [N, H, 3 or G]
-    if (config_.type == "trajectory_attention") {
+    if (kind == AttentionKind::points) {
       TrajectoryMasks t = trajectory_masks(o, config_, camera_);
       out.attention_xy = t.xy;
       out.log_sigma2 = t.log_sigma2;

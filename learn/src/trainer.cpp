@@ -142,7 +142,7 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
     m.metric[k] /= std::max(1.0, count);
     for (int t = 0; t < H; ++t) m.per_step[k][t] /= std::max(1.0, count_step[t]);
   }
-  if (model->config().type != "no_attention")
+  if (model_type(model->config().type).attends())
     for (int t = 0; t < H; ++t) m.ground_mass.push_back(mass[t] / std::max(1.0, count_step[t]));
   m.loss = loss_sum / std::max<std::size_t>(1, idx.size());
   for (auto& v : m.event_loss) v /= std::max<std::size_t>(1, idx.size());
@@ -367,7 +367,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
   }
   Split sp = split(s.size(), tc);
   TcvaModel model = make_model(mc, s, tc.seed);
-  const double decay = mc.type == "no_attention" ? tc.weight_decay_no_attention : tc.weight_decay;
+  const double decay = model_type(mc.type).own_weight_decay ? tc.weight_decay_no_attention : tc.weight_decay;
   torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(tc.learning_rate).weight_decay(decay));
 
   const fs::path out(o.out_dir), ckpts = out / "checkpoints";
@@ -545,7 +545,7 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
     }
     j["events"][e.name] = ej;
   }
-  if (mc.type == "trajectory_attention") j["attention_loss"] = m.attention;
+  if (model_type(mc.type).position_loss()) j["attention_loss"] = m.attention;
   if (!m.ground_mass.empty()) {
     // per horizon step, the masks' mean mass on cells that see only ground, and how many steps keep at least half there
     j["ground_mass_per_step"] = m.ground_mass;

@@ -27,7 +27,7 @@ Command add_train(CLI::App& app, Shared& shared) {
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("train", "train a model on a collected dataset");
   cmd->add_option("CONFIG", o->config, "YAML config")->required();
-  cmd->add_option("--model", o->model, "model type (overrides model.type)")->check(CLI::IsMember(learn::kModelTypes));
+  cmd->add_option("--model", o->model, "model type (overrides model.type)")->check(CLI::IsMember(learn::model_type_names()));
   cmd->add_option("--seed", o->seed, "seed (overrides train.seed)");
   cmd->add_option("--fraction", o->fraction, "share of the training samples (overrides train.fraction)");
   cmd->add_option("--data", o->data, "training dataset (default: runs/<name>/data/<train.world>)");

@@ -20,13 +20,14 @@ double rollout_flops(const learn::ModelConfig& m, const std::vector<learn::Event
   const double h = m.hidden, ea = m.action_embedding, e = m.image_embedding, H = m.horizon, G = grid, C = channels;
   double step = 2 * (3 * ea + ea * ea);
   double per_rollout = 0;
-  if (m.type != "no_attention") {
+  const learn::AttentionKind kind = learn::model_type(m.type).attention;
+  if (kind != learn::AttentionKind::mean) {
     step += 2 * 4 * h * (ea + h);
     if (learn::lower_init_from_image(m)) per_rollout += 2 * e * 2 * h;
-    step += m.type == "trajectory_attention" ? 2 * h * 3 + 10 * G : 2 * h * G + 3 * G;
+    step += kind == learn::AttentionKind::points ? 2 * h * 3 + 10 * G : 2 * h * G + 3 * G;
     step += 2 * G * C;
   }
-  step += 2 * 4 * h * ((m.type == "no_attention" ? 0 : C) + ea + h);
+  step += 2 * 4 * h * ((kind == learn::AttentionKind::mean ? 0 : C) + ea + h);
   if (learn::upper_init_from_image(m)) per_rollout += 2 * e * 2 * h;
   for (const auto& ev : events) step += 2 * h * (ev.discrete ? ev.classes : ev.dims);
   return step * H + per_rollout;

@@ -31,7 +31,7 @@ class LearnedModel : public EventModel {
   }
   std::array<int, 2> attention_grid() const override {
     const auto& m = engine_.model();
-    if (m->config().type == "no_attention") return {0, 0};
+    if (!learn::model_type(m->config().type).attends()) return {0, 0};
     return {m->camera().grid_h, m->camera().grid_w};
   }
   std::array<double, 2> attention_cells() const override {

@@ -54,7 +54,37 @@ TEST_P(Overfit, EachModelOverfitsOneFixedBatch) {
   EXPECT_LT(last, first / 10) << c.type << ": loss " << first << " -> " << last;
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, Overfit, ::testing::Values("no_attention", "self_attention", "trajectory_attention"));
+// every registered type: a new entry of model_types() is tested here without a test of its own
+INSTANTIATE_TEST_SUITE_P(Models, Overfit, ::testing::ValuesIn(model_type_names()), [](const auto& info) { return info.param; });
+
+// the registry: each type's modules follow its entry, and a name without an entry is refused naming the types
+TEST(ModelType, ModulesFollowTheEntryAndAnUnknownTypeIsRefused) {
+  for (const ModelType& t : model_types()) {
+    ModelConfig c;
+    c.type = t.name;
+    TcvaModel m(c, terrain_event(), default_geometry());
+    bool lower = false;
+    std::int64_t head = 0;
+    for (const auto& p : m->named_parameters()) {
+      lower = lower || p.key().rfind("lower.", 0) == 0;
+      if (p.key() == "attention_head.weight") head = p.value().size(0);
+    }
+    EXPECT_EQ(lower, t.attends()) << t.name;
+    EXPECT_EQ(head, t.attention == AttentionKind::points ? 3 : t.attends() ? default_geometry().grid_h * default_geometry().grid_w : 0)
+        << t.name;
+  }
+  EXPECT_EQ(std::string(model_type("self_attention").label), "self-attention");
+  EXPECT_EQ(method_type_name(), "trajectory_attention");
+  ModelConfig c;
+  c.type = "cross_attention";
+  try {
+    TcvaModel m(c, terrain_event(), default_geometry());
+    ADD_FAILURE() << "an unknown type was built";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'cross_attention' is none of no_attention, self_attention, trajectory_attention"),
+              std::string::npos) << e.what();
+  }
+}
 
 TEST(Model, TheAttentionLossAloneMovesPredictedPositionsOntoTheTrajectory) {
   torch::manual_seed(4);

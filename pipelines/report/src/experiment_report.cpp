@@ -318,7 +318,7 @@ std::string interval_cell(const PairedInterval& p) {
 void paired_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, const std::string& event) {
   const auto& models = c.experiment.models;
   const std::string method =
-      std::find(models.begin(), models.end(), "trajectory_attention") != models.end() ? "trajectory_attention" : models.back();
+      std::find(models.begin(), models.end(), learn::method_type_name()) != models.end() ? learn::method_type_name() : models.back();
   const SetResult* m = find_result(r, method, "test", event);
   if (!m || m->accuracy.size() < 2) return;
   struct Against {
@@ -401,7 +401,7 @@ void comparison_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder&
     if (n) *n = std::max(*n, p.n);
     return interval_cell(p);
   };
-  const std::string method = "trajectory_attention";
+  const std::string method = learn::method_type_name();
   const auto base_method = per_seed(base, method);
   std::vector<std::vector<std::string>> rows;
   std::size_t n = 0;

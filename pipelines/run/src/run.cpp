@@ -71,7 +71,7 @@ learn::ModelConfig model_config(const TcvaConfig& c, const std::string& type, bo
   learn::ModelConfig mc = lock ? c.lock_model : c.model;
   mc.type = type;
   const learn::ModelConfig defaults;
-  if (type == "trajectory_attention") {
+  if (learn::model_type(type).trajectory_settings) {
     mc.upper_init_from_image = defaults.upper_init_from_image;
     mc.max_sky_fraction = defaults.max_sky_fraction;
   } else {

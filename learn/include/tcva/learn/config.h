@@ -4,12 +4,11 @@
 #include <string>
 #include <vector>
 
+#include "tcva/learn/model_type.h"
 #include "tcva/schema/spec.h"
 
 namespace tcva::learn {
 
-// the three model variants (paper III): model.type, experiment.models, --model
-inline const std::vector<std::string> kModelTypes{"no_attention", "self_attention", "trajectory_attention"};
 
 // one predicted event; discrete events are classified, continuous ones regressed
 struct EventConfig {
@@ -67,7 +66,7 @@ struct TrajectoryAttentionConfig {
 };
 
 struct ModelConfig {
-  std::string type = "trajectory_attention";  // no_attention | self_attention | trajectory_attention
+  std::string type = "trajectory_attention";  // a name of model_types() (model_type.h)
   int horizon = 12;
   int hidden = 64;            // LSTM width
   int action_embedding = 16;
@@ -85,7 +84,7 @@ struct ModelConfig {
   int history_hidden = 256;   // its LSTM width
   template <class V>
   void visit(V& v) {
-    v("type", type, "model variant", schema::Spec().one_of(kModelTypes));
+    v("type", type, "model variant", schema::Spec().one_of(model_type_names()));
     v("horizon", horizon, "predicted steps H", schema::Spec().range(1, 100));
     v("hidden", hidden, "LSTM hidden size", schema::Spec().range(4, 4096));
     v("action_embedding", action_embedding, "action embedding size", schema::Spec().range(1, 1024));
@@ -118,12 +117,13 @@ struct ModelConfig {
 // lower LSTM always (its masks are read off the image), the baselines' upper
 // LSTM by upper_init_from_image, trajectory attention's by trajectory.image_init
 inline bool lower_init_from_image(const ModelConfig& c) {
-  if (c.type == "self_attention") return true;
-  if (c.type == "trajectory_attention") return c.trajectory.image_init == ImageInit::lower || c.trajectory.image_init == ImageInit::both;
-  return false;
+  const ModelType& t = model_type(c.type);
+  if (t.trajectory_settings) return c.trajectory.image_init == ImageInit::lower || c.trajectory.image_init == ImageInit::both;
+  return t.attention == AttentionKind::cells;
 }
 inline bool upper_init_from_image(const ModelConfig& c) {
-  if (c.type == "trajectory_attention") return c.trajectory.image_init == ImageInit::upper || c.trajectory.image_init == ImageInit::both;
+  if (model_type(c.type).trajectory_settings)
+    return c.trajectory.image_init == ImageInit::upper || c.trajectory.image_init == ImageInit::both;
   return c.upper_init_from_image;
 }
 

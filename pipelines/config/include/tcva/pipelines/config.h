@@ -128,7 +128,7 @@ constexpr const auto& enum_names(Paper) { return kPaperNames; }
 
 // which models `tcva run` trains and compares, over which seeds
 struct ExperimentConfig {
-  std::vector<std::string> models = learn::kModelTypes;
+  std::vector<std::string> models = learn::model_type_names();
   std::vector<std::uint64_t> seeds{1};
   int overlays = 8;  // fig. 5 rows: validation and test images, every model side by side
   Paper paper = Paper::none;  // the paper's table to set beside ours in the report
@@ -152,7 +152,7 @@ struct ExperimentConfig {
   template <class V>
   void visit(V& v) {
     v("models", models, "model types to train and compare (empty: no training)",
-      schema::Spec().one_of(learn::kModelTypes));
+      schema::Spec().one_of(learn::model_type_names()));
     v("seeds", seeds, "training seeds; results are reported as mean +- sigma over them");
     v("overlays", overlays, "attention overlay rows (validation and test images, every model side by side)",
       schema::Spec().range(0, 1000));
@@ -176,7 +176,7 @@ struct ExperimentConfig {
     v("lock_network_type", lock_network_type, "lock_networks shared: the shared lock network's model type, trained "
       "even when no planner is of that type, so that an ablation driving fewer models keeps the main run's lock "
       "(empty: the first of experiment.models)",
-      schema::Spec().one_of(with_empty(learn::kModelTypes)));
+      schema::Spec().one_of(with_empty(learn::model_type_names())));
     v("world_groups", world_groups, "rows of the drive tables that pool several drive worlds' episodes (empty: one row per world)");
     v("friction_sweep", friction_sweep, "ablation: drive every world again with one class's friction at each value");
     v("models_from", models_from, "drive the trained models of this other run (runs/<models_from>/models/) and train "

@@ -70,9 +70,8 @@ inline std::string friction_world(const std::string& world, const std::string& t
 
 // a model type (or reference policy) as the paper's tables name it
 inline std::string model_label(const std::string& type) {
-  if (type == "no_attention") return "no-attention";
-  if (type == "self_attention") return "self-attention";
-  if (type == "trajectory_attention") return "trajectory attention";
+  for (const auto& t : learn::model_types())
+    if (type == t.name) return t.label;
   if (type == "random") return "random exploration";
   if (type == "straight") return "straight ahead";
   if (type == "never_lock") return "to the goal, never lock";
