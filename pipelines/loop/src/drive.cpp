@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -324,6 +325,37 @@ plan::PlanInput planner_input(const TcvaConfig& c, const Observation& obs, bool 
   return in;
 }
 
+// the one place a drive.policy becomes the action at a step: the scripted
+// actions, the collection's random exploration, straight ahead or towards the
+// goal at the exploration's throttle, or the planner (`plan`, which holds the
+// planner's episode state)
+Policy policy_of(const TcvaConfig& c, const std::optional<worldgen::Goal>& goal, Policy replay, Explorer& explorer, Policy plan) {
+  const auto throttle = [&c](const Observation& obs) {
+    return throttle_command(c.collect.exploration.throttle, obs.speed, c.vehicle.no_load_speed);
+  };
+  switch (c.drive.policy) {
+    case DrivePolicy::scripted: return replay;
+    case DrivePolicy::random: return [&explorer](const Observation& obs) { return explorer(obs); };
+    case DrivePolicy::straight: return [throttle](const Observation& obs) { return physics::Action{0.0, throttle(obs), false}; };
+    case DrivePolicy::goal:
+      return [throttle, g = *goal, gain = c.drive.goal_gain](const Observation& obs) {
+        return physics::Action{goal_steer(obs.pose, g, gain), throttle(obs), false};
+      };
+    case DrivePolicy::planner: return plan;
+  }
+  throw std::logic_error("policy_of: an unnamed drive.policy");
+}
+
+// drive.lock's rule over a policy's lock: as it chose, never, always, or the expert rule
+Policy with_lock_rule(DriveLock rule, Policy policy, ExpertLock& expert) {
+  if (rule == DriveLock::policy) return policy;
+  return [rule, policy = std::move(policy), &expert](const Observation& obs) {
+    physics::Action a = policy(obs);
+    a.lock = rule == DriveLock::on || (rule == DriveLock::expert && expert(obs.last));
+    return a;
+  };
+}
+
 // the episode's rows of steps.csv: one per step with the action, the outcome and the planner's time and reward
 std::string steps_rows(std::size_t episode, std::uint64_t seed, const std::vector<StepRecord>& records, const std::vector<StepInfo>& info) {
   std::string rows;
@@ -384,24 +416,13 @@ std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::W
     std::vector<cv::Mat> frames;
     ExpertLock expert(c.collect.exploration.lock.expert_hold_steps);
     // the policy's action, then drive.lock's rule over its lock
-    const Policy chosen = [&](const Observation& obs) -> physics::Action {
-      if (dc.policy == DrivePolicy::scripted) return replay(obs);
-      if (dc.policy == DrivePolicy::random) return explorer(obs);
-      const double throttle = throttle_command(c.collect.exploration.throttle, obs.speed, c.vehicle.no_load_speed);
-      if (dc.policy == DrivePolicy::straight) return physics::Action{0.0, throttle, false};
-      if (dc.policy == DrivePolicy::goal) return physics::Action{goal_steer(obs.pose, *goal, dc.goal_gain), throttle, false};
+    const Policy plan = [&](const Observation& obs) {
       plan::PlanInput in = planner_input(c, obs, lock_now, goal, planner->history(), seen);
       in.want_paths = strip && obs.step % dc.strip_every == 0;
       last = planner->plan(in, plan_rng);
       return physics::Action{last.steer, last.throttle, last.lock};
     };
-    const Policy policy = [&](const Observation& obs) {
-      physics::Action a = chosen(obs);
-      if (dc.lock == DriveLock::off) a.lock = false;
-      else if (dc.lock == DriveLock::on) a.lock = true;
-      else if (dc.lock == DriveLock::expert) a.lock = expert(obs.last);
-      return a;
-    };
+    const Policy policy = with_lock_rule(dc.lock, policy_of(c, goal, replay, explorer, plan), expert);
     std::string end = dataset::kTimeLimit;
     const int steps_allowed = dc.policy == DrivePolicy::scripted ? std::min<int>(max_steps, static_cast<int>(script.size())) : max_steps;
     auto records = run_episode(sim, planner || strip ? renderer.get() : nullptr, policy, steps_allowed,
