@@ -12,6 +12,20 @@ namespace {
 
 double sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
+// a pass over x [steps + 1, rows, inputs + h] with weights [inputs + h, 4h] and cell state c [rows, h]
+LstmPass lstm_pass(const std::vector<float>& w, std::int64_t inputs, std::int64_t h, std::int64_t steps, std::int64_t rows,
+                   std::vector<float>& x, std::vector<float>& c) {
+  LstmPass p;
+  p.weights = w.data();
+  p.inputs = inputs;
+  p.hidden = h;
+  p.steps = steps;
+  p.rows = rows;
+  p.x = x.data();
+  p.c = c.data();
+  return p;
+}
+
 // the fast-math kernel against a plain double-precision LSTM, with weights
 // large enough that gates reach +-hundreds (a saturated sigmoid once gave NaN)
 TEST(LstmKernel, MatchesADoubleReferenceWhenGatesSaturate) {
@@ -48,15 +62,7 @@ TEST(LstmKernel, MatchesADoubleReferenceWhenGatesSaturate) {
   }
   ASSERT_GT(max_gate, 100.0) << "the weights should saturate the gates";
 
-  LstmPass p;
-  p.weights = w.data();
-  p.inputs = inputs;
-  p.hidden = h;
-  p.steps = steps;
-  p.rows = rows;
-  p.x = x.data();
-  p.c = c.data();
-  run_lstm(p);
+  run_lstm(lstm_pass(w, inputs, h, steps, rows, x, c));
   double worst = 0;
   for (std::int64_t t = 0; t < steps; ++t)
     for (std::int64_t r = 0; r < rows; ++r)
@@ -178,23 +184,11 @@ TEST(LstmKernel, PooledGatesMatchThePooledFeaturesAsInputs) {
   for (std::int64_t r = 0; r < rows; ++r)
     for (std::int64_t j = 0; j < h; ++j) x_full[r * k_full + in_full + j] = x_rest[r * k_rest + Ea + j] = h0[r * h + j];
   std::vector<float> c_full = c0, c_rest = c0;
-  LstmPass full;
-  full.weights = w_full.data();
-  full.inputs = in_full;
-  full.hidden = h;
-  full.steps = steps;
-  full.rows = rows;
-  full.x = x_full.data();
-  full.c = c_full.data();
-  run_lstm(full);
+  run_lstm(lstm_pass(w_full, in_full, h, steps, rows, x_full, c_full));
   pool.features = cell_gates.data();
   pool.channels = 4 * h;
   pool.out = nullptr;
-  LstmPass rest = full;
-  rest.weights = w_rest.data();
-  rest.inputs = Ea;
-  rest.x = x_rest.data();
-  rest.c = c_rest.data();
+  LstmPass rest = lstm_pass(w_rest, Ea, h, steps, rows, x_rest, c_rest);
   rest.pooled_gates = &pool;
   run_lstm(rest);
 
