@@ -6,7 +6,7 @@ namespace tcva::schema {
 namespace {
 
 enum class Tyre { knobbly, slick, all_season };
-constexpr EnumName<Tyre> kTyreNames[] = {{Tyre::knobbly, "knobbly"}, {Tyre::slick, "slick"}, {Tyre::all_season, "all_season"}};
+inline constexpr EnumName<Tyre> kTyreNames[] = {{Tyre::knobbly, "knobbly"}, {Tyre::slick, "slick"}, {Tyre::all_season, "all_season"}};
 constexpr const auto& enum_names(Tyre) { return kTyreNames; }
 
 struct Wheel {

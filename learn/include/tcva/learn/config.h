@@ -22,6 +22,18 @@ struct EventConfig {
   }
 };
 
+// which of trajectory attention's LSTMs start from the image embedding
+enum class ImageInit { none, lower, upper, both };
+inline constexpr schema::EnumName<ImageInit> kImageInitNames[] = {
+    {ImageInit::none, "none"}, {ImageInit::lower, "lower"}, {ImageInit::upper, "upper"}, {ImageInit::both, "both"}};
+constexpr const auto& enum_names(ImageInit) { return kImageInitNames; }
+
+// a trajectory mask's sigma: predicted, the predicted one capped at the footprint's projection, or that projection
+enum class SigmaRule { predicted, footprint_cap, footprint };
+inline constexpr schema::EnumName<SigmaRule> kSigmaRuleNames[] = {
+    {SigmaRule::predicted, "predicted"}, {SigmaRule::footprint_cap, "footprint_cap"}, {SigmaRule::footprint, "footprint"}};
+constexpr const auto& enum_names(SigmaRule) { return kSigmaRuleNames; }
+
 // what only the trajectory-attention model has: how it is kept to the ground
 // along the path (docs/attention.md, measured on development worlds). By
 // default nothing but its masks reads the image: neither LSTM starts from the
@@ -31,18 +43,6 @@ struct EventConfig {
 // receptive field reaches above the horizon are never attended, since at this
 // resolution their features carry the scenery (far steps then rely on what the
 // upper LSTM carries over from the near ones).
-// which of trajectory attention's LSTMs start from the image embedding
-enum class ImageInit { none, lower, upper, both };
-constexpr schema::EnumName<ImageInit> kImageInitNames[] = {
-    {ImageInit::none, "none"}, {ImageInit::lower, "lower"}, {ImageInit::upper, "upper"}, {ImageInit::both, "both"}};
-constexpr const auto& enum_names(ImageInit) { return kImageInitNames; }
-
-// a trajectory mask's sigma: predicted, the predicted one capped at the footprint's projection, or that projection
-enum class SigmaRule { predicted, footprint_cap, footprint };
-constexpr schema::EnumName<SigmaRule> kSigmaRuleNames[] = {
-    {SigmaRule::predicted, "predicted"}, {SigmaRule::footprint_cap, "footprint_cap"}, {SigmaRule::footprint, "footprint"}};
-constexpr const auto& enum_names(SigmaRule) { return kSigmaRuleNames; }
-
 struct TrajectoryAttentionConfig {
   ImageInit image_init = ImageInit::none;
   SigmaRule sigma = SigmaRule::footprint_cap;

@@ -11,13 +11,13 @@ namespace tcva::physics {
 
 // which axles the motor drives
 enum class DrivenAxles { rwd, fwd, awd };
-constexpr schema::EnumName<DrivenAxles> kDrivenAxlesNames[] = {
+inline constexpr schema::EnumName<DrivenAxles> kDrivenAxlesNames[] = {
     {DrivenAxles::rwd, "rwd"}, {DrivenAxles::fwd, "fwd"}, {DrivenAxles::awd, "awd"}};
 constexpr const auto& enum_names(DrivenAxles) { return kDrivenAxlesNames; }
 
 // the differentials when the action does not lock them
 enum class Differential { open, locked };
-constexpr schema::EnumName<Differential> kDifferentialNames[] = {{Differential::open, "open"}, {Differential::locked, "locked"}};
+inline constexpr schema::EnumName<Differential> kDifferentialNames[] = {{Differential::open, "open"}, {Differential::locked, "locked"}};
 constexpr const auto& enum_names(Differential) { return kDifferentialNames; }
 
 struct SuspensionConfig {

@@ -42,7 +42,7 @@ struct CemConfig {
 //   lock_usage -sum_i lock_i                                  (penalises the action itself)
 // c_i is the probability that any of `hazards` happens at step i.
 enum class RewardTermKind { offroad, hill, slip, lock_usage };
-constexpr schema::EnumName<RewardTermKind> kRewardTermKindNames[] = {
+inline constexpr schema::EnumName<RewardTermKind> kRewardTermKindNames[] = {
     {RewardTermKind::offroad, "offroad"}, {RewardTermKind::hill, "hill"}, {RewardTermKind::slip, "slip"}, {RewardTermKind::lock_usage, "lock_usage"}};
 constexpr const auto& enum_names(RewardTermKind) { return kRewardTermKindNames; }
 
@@ -75,7 +75,7 @@ struct LockStageConfig {
 // the differential lock: off / on, a fixed lock; joint, a Bernoulli CEM together
 // with steering; two_stage, steering first, then the lock network (paper IV-F)
 enum class PlanLock { off, on, joint, two_stage };
-constexpr schema::EnumName<PlanLock> kPlanLockNames[] = {
+inline constexpr schema::EnumName<PlanLock> kPlanLockNames[] = {
     {PlanLock::off, "off"}, {PlanLock::on, "on"}, {PlanLock::joint, "joint"}, {PlanLock::two_stage, "two_stage"}};
 constexpr const auto& enum_names(PlanLock) { return kPlanLockNames; }
 

@@ -27,7 +27,7 @@ struct TuneParameter {
 
 // NLopt's local derivative-free BOBYQA and Subplex, and global DIRECT-L
 enum class TuneAlgorithm { LN_BOBYQA, LN_SBPLX, GN_DIRECT_L };
-constexpr schema::EnumName<TuneAlgorithm> kTuneAlgorithmNames[] = {
+inline constexpr schema::EnumName<TuneAlgorithm> kTuneAlgorithmNames[] = {
     {TuneAlgorithm::LN_BOBYQA, "LN_BOBYQA"}, {TuneAlgorithm::LN_SBPLX, "LN_SBPLX"}, {TuneAlgorithm::GN_DIRECT_L, "GN_DIRECT_L"}};
 constexpr const auto& enum_names(TuneAlgorithm) { return kTuneAlgorithmNames; }
 

@@ -3,7 +3,7 @@
 // declared once, beside it, and found by argument-dependent lookup:
 //
 //   enum class Drive { rwd, fwd, awd };
-//   constexpr schema::EnumName<Drive> kDriveNames[] = {{Drive::rwd, "rwd"}, {Drive::fwd, "fwd"}, {Drive::awd, "awd"}};
+//   inline constexpr schema::EnumName<Drive> kDriveNames[] = {{Drive::rwd, "rwd"}, {Drive::fwd, "fwd"}, {Drive::awd, "awd"}};
 //   constexpr const auto& enum_names(Drive) { return kDriveNames; }
 //
 // A visit() then declares the field like any other, `v("drive", drive, "...")`:

@@ -123,7 +123,7 @@ struct HillParams {
 };
 
 enum class Generator { trail, patches, hill };
-constexpr schema::EnumName<Generator> kGeneratorNames[] = {
+inline constexpr schema::EnumName<Generator> kGeneratorNames[] = {
     {Generator::trail, "trail"}, {Generator::patches, "patches"}, {Generator::hill, "hill"}};
 constexpr const auto& enum_names(Generator) { return kGeneratorNames; }
 

@@ -11,13 +11,13 @@ namespace tcva::worldgen {
 
 // the structure of a ground texture
 enum class Pattern { noise, speckle, stripes, cobble };
-constexpr schema::EnumName<Pattern> kPatternNames[] = {
+inline constexpr schema::EnumName<Pattern> kPatternNames[] = {
     {Pattern::noise, "noise"}, {Pattern::speckle, "speckle"}, {Pattern::stripes, "stripes"}, {Pattern::cobble, "cobble"}};
 constexpr const auto& enum_names(Pattern) { return kPatternNames; }
 
 // the scenery the correlated generators place over a class
 enum class ClassScenery { none, forest, rocky };
-constexpr schema::EnumName<ClassScenery> kClassSceneryNames[] = {
+inline constexpr schema::EnumName<ClassScenery> kClassSceneryNames[] = {
     {ClassScenery::none, "none"}, {ClassScenery::forest, "forest"}, {ClassScenery::rocky, "rocky"}};
 constexpr const auto& enum_names(ClassScenery) { return kClassSceneryNames; }
 

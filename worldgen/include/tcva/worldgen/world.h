@@ -46,7 +46,7 @@ struct Grid {
 };
 
 enum class ObstacleKind { tree, rock };
-constexpr schema::EnumName<ObstacleKind> kObstacleKindNames[] = {{ObstacleKind::tree, "tree"}, {ObstacleKind::rock, "rock"}};
+inline constexpr schema::EnumName<ObstacleKind> kObstacleKindNames[] = {{ObstacleKind::tree, "tree"}, {ObstacleKind::rock, "rock"}};
 constexpr const auto& enum_names(ObstacleKind) { return kObstacleKindNames; }
 
 // a colliding static object, standing on the ground at (x, y)
@@ -73,7 +73,7 @@ struct Obstacle {
 // non-colliding scenery: an ellipsoid (canopy, foliage, outcrop) with centre
 // z above the ground at (x, y)
 enum class SceneryKind { canopy, foliage, outcrop };
-constexpr schema::EnumName<SceneryKind> kSceneryKindNames[] = {
+inline constexpr schema::EnumName<SceneryKind> kSceneryKindNames[] = {
     {SceneryKind::canopy, "canopy"}, {SceneryKind::foliage, "foliage"}, {SceneryKind::outcrop, "outcrop"}};
 constexpr const auto& enum_names(SceneryKind) { return kSceneryKindNames; }
 
@@ -130,12 +130,12 @@ struct Pose2 {
 };
 
 enum class SpawnShape { rect, ring };
-constexpr schema::EnumName<SpawnShape> kSpawnShapeNames[] = {{SpawnShape::rect, "rect"}, {SpawnShape::ring, "ring"}};
+inline constexpr schema::EnumName<SpawnShape> kSpawnShapeNames[] = {{SpawnShape::rect, "rect"}, {SpawnShape::ring, "ring"}};
 constexpr const auto& enum_names(SpawnShape) { return kSpawnShapeNames; }
 
 // a start's heading: fixed (yaw_deg), towards the region's centre, or uniform
 enum class SpawnHeading { fixed, toward_centre, random };
-constexpr schema::EnumName<SpawnHeading> kSpawnHeadingNames[] = {
+inline constexpr schema::EnumName<SpawnHeading> kSpawnHeadingNames[] = {
     {SpawnHeading::fixed, "fixed"}, {SpawnHeading::toward_centre, "toward_centre"}, {SpawnHeading::random, "random"}};
 constexpr const auto& enum_names(SpawnHeading) { return kSpawnHeadingNames; }
 

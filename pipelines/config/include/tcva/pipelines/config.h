@@ -97,32 +97,32 @@ inline std::vector<std::string> with_empty(std::vector<std::string> choices) {
 // exploration, straight ahead or towards the world's goal at the exploration's
 // throttle, or a scripted action list
 enum class DrivePolicy { planner, random, straight, goal, scripted };
-constexpr schema::EnumName<DrivePolicy> kDrivePolicyNames[] = {{DrivePolicy::planner, "planner"}, {DrivePolicy::random, "random"},
+inline constexpr schema::EnumName<DrivePolicy> kDrivePolicyNames[] = {{DrivePolicy::planner, "planner"}, {DrivePolicy::random, "random"},
                                                                {DrivePolicy::straight, "straight"}, {DrivePolicy::goal, "goal"},
                                                                {DrivePolicy::scripted, "scripted"}};
 constexpr const auto& enum_names(DrivePolicy) { return kDrivePolicyNames; }
 
 // the lock a drive applies (drive.lock, experiment.model_locks): what the policy chose, never, always, or the expert rule
 enum class DriveLock { policy, off, on, expert };
-constexpr schema::EnumName<DriveLock> kDriveLockNames[] = {
+inline constexpr schema::EnumName<DriveLock> kDriveLockNames[] = {
     {DriveLock::policy, "policy"}, {DriveLock::off, "off"}, {DriveLock::on, "on"}, {DriveLock::expert, "expert"}};
 constexpr const auto& enum_names(DriveLock) { return kDriveLockNames; }
 
 // the reference policies of experiment.references (reference_policy: what each drives with)
 enum class Reference { random, straight, never_lock, always_lock, expert_lock };
-constexpr schema::EnumName<Reference> kReferenceNames[] = {{Reference::random, "random"}, {Reference::straight, "straight"},
+inline constexpr schema::EnumName<Reference> kReferenceNames[] = {{Reference::random, "random"}, {Reference::straight, "straight"},
                                                            {Reference::never_lock, "never_lock"}, {Reference::always_lock, "always_lock"},
                                                            {Reference::expert_lock, "expert_lock"}};
 constexpr const auto& enum_names(Reference) { return kReferenceNames; }
 
 // plan.lock two_stage: a lock network per model type, seed and share, or one per seed shared by all
 enum class LockNetworks { each, shared };
-constexpr schema::EnumName<LockNetworks> kLockNetworksNames[] = {{LockNetworks::each, "each"}, {LockNetworks::shared, "shared"}};
+inline constexpr schema::EnumName<LockNetworks> kLockNetworksNames[] = {{LockNetworks::each, "each"}, {LockNetworks::shared, "shared"}};
 constexpr const auto& enum_names(LockNetworks) { return kLockNetworksNames; }
 
 // the paper's table a report sets beside ours (none: "")
 enum class Paper { none, table_I, table_II, table_III };
-constexpr schema::EnumName<Paper> kPaperNames[] = {
+inline constexpr schema::EnumName<Paper> kPaperNames[] = {
     {Paper::none, ""}, {Paper::table_I, "table_I"}, {Paper::table_II, "table_II"}, {Paper::table_III, "table_III"}};
 constexpr const auto& enum_names(Paper) { return kPaperNames; }
 

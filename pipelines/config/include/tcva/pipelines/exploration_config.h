@@ -9,17 +9,17 @@ namespace tcva::pipelines {
 
 // hold: a uniform value held for hold_steps; ou: Ornstein-Uhlenbeck
 enum class SteeringMode { hold, ou };
-constexpr schema::EnumName<SteeringMode> kSteeringModeNames[] = {{SteeringMode::hold, "hold"}, {SteeringMode::ou, "ou"}};
+inline constexpr schema::EnumName<SteeringMode> kSteeringModeNames[] = {{SteeringMode::hold, "hold"}, {SteeringMode::ou, "ou"}};
 constexpr const auto& enum_names(SteeringMode) { return kSteeringModeNames; }
 
 enum class ThrottleMode { constant, target_speed };
-constexpr schema::EnumName<ThrottleMode> kThrottleModeNames[] = {
+inline constexpr schema::EnumName<ThrottleMode> kThrottleModeNames[] = {
     {ThrottleMode::constant, "constant"}, {ThrottleMode::target_speed, "target_speed"}};
 constexpr const auto& enum_names(ThrottleMode) { return kThrottleModeNames; }
 
 // the exploration's lock: never, always, toggled at random, or the expert rule
 enum class ExplorationLock { off, on, random, expert };
-constexpr schema::EnumName<ExplorationLock> kExplorationLockNames[] = {
+inline constexpr schema::EnumName<ExplorationLock> kExplorationLockNames[] = {
     {ExplorationLock::off, "off"}, {ExplorationLock::on, "on"}, {ExplorationLock::random, "random"}, {ExplorationLock::expert, "expert"}};
 constexpr const auto& enum_names(ExplorationLock) { return kExplorationLockNames; }
 
