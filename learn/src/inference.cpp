@@ -52,6 +52,10 @@ RolloutEngine::RolloutEngine(TcvaModel model) : model_(std::move(model)) {
   TcvaModelImpl& m = *model_;
   if (m.lower_) lower_w_ = stacked_weights(m.lower_);
   upper_w_ = stacked_weights(m.upper_);  // rows: attended features, actions, bias, hidden
+  // the rows after the features: trajectory attention pools the features' gates
+  // into the pass instead, and no-attention folds its mean feature's into the bias row
+  const std::int64_t C = upper_w_.size(0) - m.config_.action_embedding - 1 - m.config_.hidden;
+  upper_action_w_ = upper_w_.narrow(0, C, upper_w_.size(0) - C).contiguous();
   // trajectory attention's weight per cell: 1, or 0 where model.trajectory.max_sky_fraction closes it
   attendable_ = attendable_cells(m.camera_, m.config_.trajectory.max_sky_fraction).to(torch::kFloat32).contiguous();
 }
@@ -77,14 +81,12 @@ void RolloutEngine::encode(const torch::Tensor& image, const History& history) {
   const AttentionKind kind = model_type(m.config_.type).attention;
   if (kind == AttentionKind::points) {
     // the pooled feature's gates are the pool of each cell's gates: the pass adds them, x has no feature columns
-    upper_action_w_ = upper_w_.narrow(0, C, upper_w_.size(0) - C).contiguous();
     feature_gates_ = torch::matmul(features_, upper_w_.narrow(0, 0, C)).contiguous();
   }
   if (kind == AttentionKind::mean) {
     // the mean feature's gates are the same every step: fold them into the bias row
-    const std::int64_t Ea = m.config_.action_embedding;
-    no_attention_upper_w_ = upper_w_.narrow(0, C, upper_w_.size(0) - C).clone();
-    no_attention_upper_w_[Ea] += torch::matmul(mean_pool(features_, m.config_, m.camera_), upper_w_.narrow(0, 0, C));
+    no_attention_upper_w_ = upper_action_w_.clone();
+    no_attention_upper_w_[m.config_.action_embedding] += torch::matmul(mean_pool(features_, m.config_, m.camera_), upper_w_.narrow(0, 0, C));
   }
 }
 

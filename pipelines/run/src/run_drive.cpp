@@ -217,8 +217,9 @@ void add_drive_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
       }
   };
   for (const auto& world : drive_worlds)
-    for (const Driver& d : reference_drivers(ex)) {
-      const ReferencePolicy ref = reference_policy(schema::enum_value<Reference>(d.who));
+    for (Reference r : ex.references) {
+      const Driver d = reference_driver(r);
+      const ReferencePolicy ref = reference_policy(r);
       DriveJob j;
       j.stage = fmt::format("drive_{}_{}", d.who, world);
       j.who = d.who;

@@ -76,7 +76,7 @@ struct TrajectoryMasks {
 };
 TrajectoryMasks trajectory_masks(const torch::Tensor& head, const ModelConfig& config, const CameraGeometry& g);
 // the same without the masks: what the planner's fused kernel
-// (kernel::trajectory_pool) turns into pooled features directly
+// (kernel::TrajectoryPool, inside the upper LSTM's pass) pools directly
 TrajectoryMasks trajectory_points(const torch::Tensor& head, const ModelConfig& config, const CameraGeometry& g);
 
 // self-attention's masks from its logits [..., G]: a softmax over the cells

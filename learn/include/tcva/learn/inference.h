@@ -30,11 +30,11 @@ class RolloutEngine {
   TcvaModel model_;
   // [W_ih^T; b_ih + b_hh; W_hh^T] ([in + 1 + h, 4h]); the upper input is [attended features | actions]
   torch::Tensor lower_w_, upper_w_;
+  torch::Tensor upper_action_w_;           // upper_w_ without the feature rows (trajectory attention's upper pass)
+  torch::Tensor attendable_;               // [G] trajectory attention's weight per cell (0 where the sky closes it)
   // per image
   torch::Tensor features_;                 // [G, C] feature map, contiguous
-  torch::Tensor attendable_;               // [G] trajectory attention's weight per cell (0 where the sky closes it)
-  torch::Tensor no_attention_upper_w_;     // upper_w_ without the feature rows, the mean feature's gates in its bias row
-  torch::Tensor upper_action_w_;           // trajectory attention: upper_w_ without the feature rows
+  torch::Tensor no_attention_upper_w_;     // upper_action_w_ with the mean feature's gates in its bias row
   torch::Tensor feature_gates_;            // trajectory attention: [G, 4h] each cell's feature times the feature rows
   torch::Tensor lower_h0_, lower_c0_, upper_h0_, upper_c0_;  // [1, h]
 };

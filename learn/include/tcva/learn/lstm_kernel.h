@@ -45,6 +45,9 @@ void run_lstm(const LstmPass& pass);
 // feature is the mask's sum over the cells' features. Only the cells whose
 // factors reach the cutoff are visited: at the footprint's sigma that is a
 // handful of the grid's cells, where the dense product read all of them.
+// The planner pools straight into the LSTM's gates (LstmPass::pooled_gates);
+// trajectory_pool() is the same pooling alone, into `out`: what the tests hold
+// to the masks.
 struct TrajectoryPool {
   const float* grid = nullptr;        // [rows, 2]: the point's (column, row) on the feature grid
   const float* log_sigma2 = nullptr;  // [rows]: log sigma^2 of the mask [cells^2]
@@ -52,7 +55,7 @@ struct TrajectoryPool {
   const float* features = nullptr;    // [grid_h * grid_w, channels]
   std::int64_t rows = 0, grid_h = 0, grid_w = 0, channels = 0;
   float cutoff = 0;                   // cells with less mask mass than this are zero (0: none)
-  float* out = nullptr;               // [rows, ld_out]: the first `channels` columns are written
+  float* out = nullptr;               // trajectory_pool: [rows, ld_out], the first `channels` columns are written
   std::int64_t ld_out = 0;
 };
 
