@@ -9,6 +9,7 @@
 
 #include "tcva/base/error.h"
 #include "tcva/base/files.h"
+#include "tcva/base/interrupt.h"
 
 namespace fs = std::filesystem;
 
@@ -80,6 +81,9 @@ void plot(const std::vector<Panel>& panels, const std::string& out_stem, int wid
   std::size_t n;
   while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
   const int status = ::pclose(pipe);
+  // a Ctrl-C reaches gnuplot too (the whole foreground group): then the
+  // figure is unfinished because the run was stopped, not because gnuplot failed
+  if (status != 0) interrupt::check(("plotting " + out_stem).c_str());
   if (status != 0 || !fs::exists(out_stem + ".png") || !fs::exists(out_stem + ".svg"))
     throw Error(fmt::format("gnuplot failed on {}.gp (exit {}; is the Debian package gnuplot-nox installed?): {}",
                                          out_stem, WIFEXITED(status) ? WEXITSTATUS(status) : -1, out));
