@@ -39,7 +39,7 @@ target_include_directories(worldgen_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 tcva_test(pipelines_tests
   SOURCES pipelines/config_test.cpp pipelines/csv_test.cpp pipelines/episode_test.cpp pipelines/cli_test.cpp
-          pipelines/collect_test.cpp pipelines/drive_test.cpp pipelines/plot_test.cpp
+          pipelines/collect_test.cpp pipelines/drive_test.cpp pipelines/plot_test.cpp pipelines/experiment_plan_test.cpp
   LIBS tcva_pipelines)
 target_compile_definitions(pipelines_tests PRIVATE
   TCVA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TCVA_BINARY="$<TARGET_FILE:tcva>")

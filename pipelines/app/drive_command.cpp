@@ -77,6 +77,7 @@ Command add_drive(CLI::App& app, Shared& shared) {
             const std::string world_dir = world_folder(*o, run, cfg.drive.world);
             const std::string world_name = fs::path(world_dir).lexically_normal().filename().string();
             pipelines::DriveOptions d = model_options(*o);
+            d.threads = cfg.threads;
             d.actions_csv = o->actions;
             d.out_dir = !o->out.empty() ? o->out : run.drive(world_name, who(*o, cfg.drive.policy)).string();
             auto r = pipelines::drive(cfg, worldgen::load_world(world_dir), d);
@@ -101,6 +102,7 @@ Command add_tune(CLI::App& app, Shared& shared) {
             const pipelines::RunFolder run(fs::path(shared.runs_dir) / cfg.name);
             const std::string world_dir = world_folder(*o, run, cfg.tune.world);
             pipelines::DriveOptions d = model_options(*o);
+            d.threads = cfg.threads;
             d.out_dir = !o->out.empty() ? o->out : run.tune(who(*o, pipelines::DrivePolicy::planner)).string();
             auto j = pipelines::tune(cfg, worldgen::load_world(world_dir), d);
             std::cout << j.dump(2) << "\n";

@@ -8,7 +8,7 @@ add_custom_target(tcva_build_info
   BYPRODUCTS ${TCVA_BUILD_INFO_CPP}
   COMMENT "recording the git commit built")
 tcva_library(pipelines_config
-  SOURCES src/config.cpp ${TCVA_BUILD_INFO_CPP}
+  SOURCES src/config.cpp src/experiment_plan.cpp ${TCVA_BUILD_INFO_CPP}
   PUBLIC tcva_worldgen tcva_physics tcva_render tcva_dataset tcva_learn tcva_plan yaml-cpp
   PRIVATE fmt::fmt)
 add_dependencies(tcva_pipelines_config tcva_build_info)

@@ -286,7 +286,7 @@ void prepare_policy(const TcvaConfig& c, const worldgen::World& world, const Dri
     script = read_actions_csv(o.actions_csv, c.sim.control_rate);
   } else if (policy == DrivePolicy::planner) {
     if (o.checkpoint.empty()) throw Error("drive.policy planner needs --checkpoint DIR");
-    plan::set_torch_threads(c.threads);
+    plan::set_torch_threads(o.threads);
     planner.emplace(plan::load_planner(c.plan, o.checkpoint, o.lock_checkpoint));
     if (planner->needs_goal() && !world.data().goal)
       throw Error("the reward needs a goal, and world '" + world.id() + "' has none");

@@ -26,12 +26,10 @@ namespace {
 
 nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(files::read(p.string())); }
 
-// who drove, in the table's column order: the models of a seed, then the references
-// table II's drivers: the models of a training seed on the whole data, then the references
-std::vector<Driver> drivers(const TcvaConfig& c, std::uint64_t seed) {
-  std::vector<Driver> d;
-  for (const auto& t : c.experiment.models) d.push_back(model_driver(t, seed));
-  for (const auto& r : reference_drivers(c.experiment)) d.push_back(r);
+// table II's drivers, in its column order: the models of a training seed on the whole data, then the references
+std::vector<Driver> drivers(const ExperimentPlan& run_plan, std::uint64_t seed) {
+  std::vector<Driver> d = run_plan.models(seed, 1.0, DriveLock::policy);
+  for (const auto& r : run_plan.references()) d.push_back(r);
   return d;
 }
 
@@ -84,10 +82,10 @@ std::string paired(const std::map<std::uint64_t, double>& a, const std::map<std:
 
 }  // namespace
 
-void drive_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+void drive_tables(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& run_plan, const RunFolder& rf) {
   const auto& ex = c.experiment;
   if (ex.drive_worlds.empty() || ex.drive_seeds.empty()) return;
-  const std::vector<Driver> who = drivers(c, ex.drive_seeds.front());
+  const std::vector<Driver> who = drivers(run_plan, ex.drive_seeds.front());
   const nlohmann::json all = read_summaries(c, rf, who);
   const PaperDriveTable* paper = ex.paper == Paper::none ? nullptr : paper_drive_table(schema::name_of(ex.paper));
   struct Metric {
@@ -153,11 +151,11 @@ void drive_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf)
   doc.table(pair_header, pair_rows);
 }
 
-nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& run_plan, const RunFolder& rf) {
   const auto& ex = c.experiment;
   if (ex.drive_worlds.empty() || ex.drive_seeds.empty()) return nullptr;
   const std::uint64_t seed = ex.drive_seeds.front();
-  const std::vector<Driver> who = drivers(c, seed);
+  const std::vector<Driver> who = drivers(run_plan, seed);
   // everything that has been driven so far
   const nlohmann::json all = read_summaries(c, rf, who);
   if (all.is_null()) return nullptr;
@@ -180,7 +178,7 @@ nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const Run
       "the wheel straight at the same throttle. Mean ± σ over episodes (σ the sample standard deviation); best per row in bold.",
       episodes, seed, c.plan.cem.samples, c.plan.cem.iterations, reward, c.tune.world,
       shared ? "**some of them also drive here**" : "other episode seeds than these"));
-  drive_tables(doc, c, rf);
+  drive_tables(doc, c, run_plan, rf);
 
   // how the episodes ended, and what the planner cost
   doc.heading(3, "How the episodes ended; distance; planner time");
@@ -227,15 +225,16 @@ void drive_pictures(ReportDocument& doc, const TcvaConfig& c, const RunFolder& r
     }
 }
 
-nlohmann::json tune_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+nlohmann::json tune_section(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& run_plan, const RunFolder& rf) {
   const auto& ex = c.experiment;
   if (!ex.tune || ex.drive_seeds.empty()) return nullptr;
   nlohmann::json out;
   std::vector<Series> series;
   std::vector<std::vector<std::string>> rows;
-  for (const auto& type : ex.models) {
-    const std::string who = driver_name(type, ex.drive_seeds.front());
-    const fs::path dir = rf.tune(who);
+  for (const PlannedDrive& tuning : run_plan.drives) {
+    if (!tuning.tune || tuning.driver.seed != ex.drive_seeds.front()) continue;
+    const std::string who = tuning.driver.who, type = tuning.driver.type;
+    const fs::path dir = tuning.out;
     if (!fs::exists(dir / "tune.json")) continue;
     const nlohmann::json t = read_json(dir / "tune.json");
     out[who] = t;

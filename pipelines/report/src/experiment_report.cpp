@@ -703,8 +703,9 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
   // table II, the tuning, fig. 6
   // a world with a goal is driven to the goal (table III), any other for the off-road return (table II)
   const bool hill = goal_worlds(c, rf);
-  if (nlohmann::json d = hill ? hill_section(doc, c, rf) : drive_section(doc, c, rf); !d.is_null()) results["drive"] = d;
-  if (nlohmann::json t = tune_section(doc, c, rf); !t.is_null()) results["tune"] = t;
+  const ExperimentPlan run_plan = plan_experiment(c, rf);
+  if (nlohmann::json d = hill ? hill_section(doc, c, run_plan, rf) : drive_section(doc, c, run_plan, rf); !d.is_null()) results["drive"] = d;
+  if (nlohmann::json t = tune_section(doc, c, run_plan, rf); !t.is_null()) results["tune"] = t;
   if (nlohmann::json s = sweep_section(doc, c, rf); !s.is_null()) results["sweep"] = s;
   if (!results.empty()) files::write_atomic((rf.dir / "results.json").string(), results.dump(2) + "\n");
 
@@ -718,8 +719,8 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
 
   if (results.contains("drive") || (!r.seeds.empty() && c.experiment.drive_worlds.empty())) {
     if (results.contains("drive")) {
-      if (hill) hill_tables(headline, c, rf);
-      else drive_tables(headline, c, rf);
+      if (hill) hill_tables(headline, c, run_plan, rf);
+      else drive_tables(headline, c, run_plan, rf);
     }
     headline.paragraph(time_note);
     headline.table({"stage", "seconds", "minutes"}, times);

@@ -54,22 +54,11 @@ double configured_friction(const TcvaConfig& c, const std::string& world, const 
 
 std::string share_label(double share) { return fmt::format("{:g} %", 100 * share); }
 
-// the models of the first drive seed at a share and lock rule, labelled by type alone
-std::vector<Driver> model_drivers(const TcvaConfig& c, double share, DriveLock lock) {
-  std::vector<Driver> d;
-  for (const auto& t : c.experiment.models) d.push_back(model_driver(t, c.experiment.drive_seeds.front(), share, lock));
-  return d;
-}
-
 // everyone who drives (the first drive seed's models): the references, then the
 // models per share and lock rule, labelled with them
-std::vector<Driver> all_drivers(const TcvaConfig& c) {
-  std::vector<Driver> everyone = reference_drivers(c.experiment);
-  for (Driver d : model_drivers(c.experiment))
-    if (d.seed == c.experiment.drive_seeds.front()) {
-      d.label = driver_label(d);
-      everyone.push_back(d);
-    }
+std::vector<Driver> all_drivers(const TcvaConfig& c, const ExperimentPlan& run_plan) {
+  std::vector<Driver> everyone = run_plan.references();
+  for (const Driver& d : run_plan.models(c.experiment.drive_seeds.front())) everyone.push_back(d);
   return everyone;
 }
 
@@ -129,9 +118,9 @@ std::map<std::string, TerrainUse> terrain_use(const RunFolder& rf, const std::ve
 }
 
 // the lock: does it matter (the reference drivers), and what it does for everyone
-void lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes) {
+void lock_table(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& run_plan, Episodes& episodes) {
   const std::vector<Row> rows = rows_of(c);
-  const std::vector<Driver> everyone = all_drivers(c);
+  const std::vector<Driver> everyone = all_drivers(c, run_plan);
   doc.heading(3, "The differential lock: route, use and slip");
   doc.paragraph("The reference drivers steer towards the goal (steer = gain × bearing, `drive.goal_gain`) at the exploration's "
                 "throttle and lock never, always, or by the expert rule (lock while a driven axle slips and for "
@@ -150,10 +139,11 @@ void lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes) {
 }
 
 // the friction ablation: route versus mu, a curve per driver (into *out when given)
-void friction_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, Episodes& episodes, nlohmann::json* out) {
+void friction_table(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& run_plan, const RunFolder& rf, Episodes& episodes,
+                    nlohmann::json* out) {
   const auto& ex = c.experiment;
   const std::vector<Row> rows = rows_of(c);
-  const std::vector<Driver> everyone = all_drivers(c);
+  const std::vector<Driver> everyone = all_drivers(c, run_plan);
   const FrictionSweep& sweep = ex.friction_sweep;
   if (!sweep.values.empty()) {
     doc.heading(3, fmt::format("Friction of '{}' varied", sweep.terrain));
@@ -206,7 +196,7 @@ void friction_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder& r
 }
 
 // table III: route and rate to goal per row of worlds and share of the data, beside the paper's
-void table_iii(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes) {
+void table_iii(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& run_plan, Episodes& episodes) {
   const auto& ex = c.experiment;
   const std::vector<Row> rows = rows_of(c);
   const std::vector<double> shares = drive_shares(ex);
@@ -228,7 +218,7 @@ void table_iii(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes) {
         std::vector<std::string> cells{name};
         std::vector<std::vector<double>> values;
         double best = -1e300;
-        for (const auto& d : model_drivers(c, share, ex.model_locks.front())) {
+        for (const auto& d : run_plan.models(ex.drive_seeds.front(), share, ex.model_locks.front())) {
           values.push_back(episodes.pooled(row.worlds, d.who, m.key));
           if (!values.back().empty()) best = std::max(best, mean_sd(values.back()).mean);
         }
@@ -255,20 +245,20 @@ void table_iii(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes) {
 
 // what docs/results/ablations/README.md shows: an ablation's friction sweep (its configured column is
 // the worlds themselves), else table III, else the reference drivers' lock table
-void hill_tables(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+void hill_tables(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& run_plan, const RunFolder& rf) {
   if (c.experiment.drive_worlds.empty()) return;
   Episodes episodes(rf);
-  if (!c.experiment.friction_sweep.values.empty()) friction_table(doc, c, rf, episodes, nullptr);
-  else if (!c.experiment.models.empty()) table_iii(doc, c, episodes);
-  else lock_table(doc, c, episodes);
+  if (!c.experiment.friction_sweep.values.empty()) friction_table(doc, c, run_plan, rf, episodes, nullptr);
+  else if (!c.experiment.models.empty()) table_iii(doc, c, run_plan, episodes);
+  else lock_table(doc, c, run_plan, episodes);
 }
 
-nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf) {
+nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& run_plan, const RunFolder& rf) {
   const auto& ex = c.experiment;
   if (ex.drive_worlds.empty()) return nullptr;
   Episodes episodes(rf);
   const std::vector<Row> rows = rows_of(c);
-  const std::vector<Driver> everyone = all_drivers(c);
+  const std::vector<Driver> everyone = all_drivers(c, run_plan);
   nlohmann::json out;
   for (const auto& row : rows)
     for (const auto& d : everyone)
@@ -300,8 +290,8 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunF
                                       c.plan.cem.samples, c.plan.cem.iterations,
                                       c.plan.lock == plan::PlanLock::two_stage ? "planned by the lock network over H = 2 given the planned steering (two-stage)"
                                                                  : "'" + schema::name_of(c.plan.lock) + "'")));
-  if (!ex.models.empty()) table_iii(doc, c, episodes);
-  lock_table(doc, c, episodes);
+  if (!ex.models.empty()) table_iii(doc, c, run_plan, episodes);
+  lock_table(doc, c, run_plan, episodes);
   doc.heading(3, "Lock use and slip per terrain class (pooled steps)");
   std::vector<std::vector<std::string>> terrain_rows;
   for (const auto& row : rows)
@@ -318,7 +308,7 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const RunF
       terrain_rows.push_back({row.name, d.label, locked, slipped});
     }
   doc.table({"world", "driver", "share of steps locked, per class under the chassis", "share of steps slipping"}, terrain_rows);
-  friction_table(doc, c, rf, episodes, &out);
+  friction_table(doc, c, run_plan, rf, episodes, &out);
 
   // how the episodes ended
   doc.heading(3, "How the episodes ended");

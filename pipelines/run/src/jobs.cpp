@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 
 namespace tcva::pipelines {
 
-RunContext::RunContext(const LoadedConfig& lc, RunFolder rf) : loaded(lc), config(lc.config), folder(std::move(rf)) {
+RunContext::RunContext(const LoadedConfig& lc, RunFolder rf)
+    : loaded(lc), config(lc.config), folder(std::move(rf)), plan(plan_experiment(config, folder)) {
   const TcvaConfig& c = config;
   world_key = files::digest(std::string(build::version()) + c.name + schema::emit(schema::to_yaml(c.worlds)));
   std::string k = world_key;

@@ -65,26 +65,11 @@ void write_provenance(const LoadedConfig& lc, const fs::path& run) {
     files::write_atomic((run / "git.diff").string(), shell_output(std::string("git -C '") + build::source_dir() + "' diff HEAD 2>/dev/null") + "\n");
 }
 
-// one model of one seed: what trains it. Settings a type does not use are
-// left at their defaults, so that changing them retrains only the models that do
-learn::ModelConfig model_config(const TcvaConfig& c, const std::string& type, bool lock) {
-  learn::ModelConfig mc = lock ? c.lock_model : c.model;
-  mc.type = type;
-  const learn::ModelConfig defaults;
-  if (learn::model_type(type).trajectory_settings) {
-    mc.upper_init_from_image = defaults.upper_init_from_image;
-    mc.max_sky_fraction = defaults.max_sky_fraction;
-  } else {
-    mc.trajectory = defaults.trajectory;
-    mc.sigma_max = defaults.sigma_max;
-    mc.attention_weight = defaults.attention_weight;
-  }
-  return mc;
-}
-learn::TrainConfig train_config(const TcvaConfig& c, std::uint64_t seed) {
-  learn::TrainConfig tc = c.train;
-  tc.seed = seed;
-  return tc;
+// fig. 5's models as the overlays draw them
+std::vector<LabelledCheckpoint> overlay_checkpoints(const std::vector<PlannedOverlayModel>& models) {
+  std::vector<LabelledCheckpoint> out;
+  for (const auto& m : models) out.push_back({m.label, m.checkpoint.string()});
+  return out;
 }
 
 // fig. 5: the models on the same validation images and test-world images, side by side
@@ -165,116 +150,51 @@ void add_collect_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
          }});
 }
 
-// one network of one seed on a share of the training split, then one job per
-// set it is evaluated on (keyed by the best checkpoint it reads)
-void add_net_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const std::string& type, std::uint64_t seed, double fraction,
-                  bool train_sets, bool lock) {
-  const TcvaConfig& c = ctx->config;
-  const fs::path out = ctx->folder.model(type, seed, fraction, lock);
-  const std::string item = out.filename().string(), train_id = "train_" + item;
-  if (g.find(train_id)) return;  // e.g. a shared lock network of a type no planner has, added once
-  g.add({train_id, "train", {"collect"},
-         [ctx, type, seed, fraction, lock] {
-           const learn::TrainConfig tc = [&] {
-             learn::TrainConfig t = train_config(ctx->config, seed);
-             t.fraction = fraction;
-             return t;
-           }();
-           read_input(ctx->folder.data(ctx->config.train.world) / "manifest.json", "collect");
-           return files::digest(schema::to_yaml_string(model_config(ctx->config, type, lock)) + schema::to_yaml_string(tc) +
-                                ctx->collect_key);
+// a planned network's training, then one job per set it is evaluated on
+// (keyed by the best checkpoint it reads). The training's key is the digest of
+// what learn::train receives: its model and training settings, and the data
+void add_training(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const PlannedTraining& t) {
+  g.add({t.id, "train", {"collect"},
+         [ctx, &t] {
+           read_input(ctx->folder.data(t.train_world) / "manifest.json", "collect");
+           return files::digest(schema::to_yaml_string(t.model) + schema::to_yaml_string(t.train) + ctx->collect_key);
          },
-         [ctx, type, seed, fraction, lock, out, item] {
-           const TcvaConfig& c = ctx->config;
-           learn::TrainConfig tc = train_config(c, seed);
-           tc.fraction = fraction;
+         [ctx, &t] {
            learn::TrainOptions o;
-           o.train_dir = ctx->folder.data(c.train.world).string();
-           // the sweep's smaller sets are tested once, by the evaluate job, not per epoch
-           o.test_dir = c.train.test_world.empty() || fraction < 1.0 ? "" : ctx->folder.data(c.train.test_world).string();
-           o.out_dir = out.string();
-           Progress bar(0, true, "train " + item);
+           o.train_dir = ctx->folder.data(t.train_world).string();
+           o.test_dir = t.test_world.empty() ? "" : ctx->folder.data(t.test_world).string();
+           o.out_dir = t.folder.string();
+           Progress bar(0, true, "train " + t.folder.filename().string());
            o.on_batch = [&bar](long long d, long long n) { bar.update(d, n); };
-           learn::train(model_config(c, type, lock), tc, o);
+           learn::train(t.model, t.train, o);
            bar.finish();
          }});
-  struct Set {
-    const char* name;
-    learn::Subset subset;
-    std::string world;
-  };
-  for (const Set& set : {Set{"train", learn::Subset::train, c.train.world}, Set{"validation", learn::Subset::validation, c.train.world},
-                         Set{"test", learn::Subset::all, c.train.test_world}}) {
-    if (set.world.empty() || (!train_sets && std::string(set.name) == "train")) continue;
-    const std::string best = (out / "best").string();
-    g.add({fmt::format("evaluate_{}_{}", item, set.name), "evaluate", {train_id},
-           [ctx, best, train_id] { return files::digest(read_input(best + "/state.json", train_id) + ctx->collect_key); },
-           [ctx, best, out, set] { learn::evaluate(best, ctx->folder.data(set.world).string(), (out / set.name).string(), set.subset); }});
-  }
+  for (const PlannedEvaluation& e : t.evaluations)
+    g.add({e.id, "evaluate", {t.id},
+           [ctx, &t] { return files::digest(read_input(t.best() / "state.json", t.id) + ctx->collect_key); },
+           [ctx, &t, &e] { learn::evaluate(t.best().string(), ctx->folder.data(e.world).string(), e.out.string(), e.subset); }});
 }
 
-// the model of a type, seed and share, and with plan.lock two_stage and
-// experiment.lock_networks each its own lock network (paper IV-F: two networks)
-void add_model_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const std::string& type, std::uint64_t seed, double fraction,
-                    bool train_sets) {
-  add_net_jobs(ctx, g, type, seed, fraction, train_sets, false);
-  if (ctx->config.plan.lock == plan::PlanLock::two_stage && ctx->config.experiment.lock_networks == LockNetworks::each)
-    add_net_jobs(ctx, g, type, seed, fraction, train_sets, true);
-}
-
-// every model of every seed on the whole training split, each evaluated on
-// its training and validation split and on the test world; then fig. 5
+// every planned model of every seed on the whole training split; then fig. 5
 void add_training_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
-  const TcvaConfig& c = ctx->config;
-  const auto& ex = c.experiment;
-  if (ex.models.empty()) return;
-  if (ex.seeds.empty()) throw Error("experiment.models names models but experiment.seeds is empty");
-  // seed by seed, every model of a seed before the next seed, so that a serial
-  // run cut short still compares all models (over fewer seeds)
-  for (auto seed : ex.seeds) {
-    for (const auto& type : ex.models) add_model_jobs(ctx, g, type, seed, 1.0, true);
-    // experiment.lock_networks shared: the seed's one lock network, on the whole split, for all its planners
-    if (c.plan.lock == plan::PlanLock::two_stage && ex.lock_networks == LockNetworks::shared)
-      add_net_jobs(ctx, g, RunFolder::shared_lock_type(ex), seed, 1.0, true, true);
-  }
-  // fig. 5: every model on the same validation and test images, side by side (the first seed)
-  if (ex.overlays > 0) {
-    std::vector<std::string> deps;
-    for (const auto& type : ex.models) deps.push_back("train_" + ctx->folder.model(type, ex.seeds.front()).filename().string());
-    g.add({"overlays", "evaluate", deps,
-           [ctx] {
-             const auto& ex = ctx->config.experiment;
-             std::string key = ctx->collect_key + std::to_string(ex.overlays);
-             for (const auto& type : ex.models) {
-               const fs::path m = ctx->folder.model(type, ex.seeds.front());
-               key += read_input(m / "best" / "state.json", "train_" + m.filename().string());
-             }
-             return files::digest(key);
-           },
-           [ctx] {
-             const auto& ex = ctx->config.experiment;
-             std::vector<LabelledCheckpoint> models;
-             for (const auto& type : ex.models)
-               models.push_back({model_label(type), (ctx->folder.model(type, ex.seeds.front()) / "best").string()});
-             write_fig5(ctx->config, ctx->folder, models);
-           }});
-  }
+  for (const PlannedTraining& t : ctx->plan.trainings) add_training(ctx, g, t);
+  const std::vector<PlannedOverlayModel>& models = ctx->plan.overlays;
+  if (models.empty()) return;
+  std::vector<std::string> deps;
+  for (const auto& m : models) deps.push_back(m.training);
+  g.add({"overlays", "evaluate", deps,
+         [ctx, &models] {
+           std::string key = ctx->collect_key + std::to_string(ctx->config.experiment.overlays);
+           for (const auto& m : models) key += read_input(m.checkpoint / "state.json", m.training);
+           return files::digest(key);
+         },
+         [ctx, &models] { write_fig5(ctx->config, ctx->folder, overlay_checkpoints(models)); }});
 }
 
-// fig. 6: every model again on smaller shares of the training split, smallest
-// first within a seed, each evaluated on validation and the test world
+// fig. 6: every model again on smaller shares of the training split, each
+// evaluated on validation and the test world
 void add_sweep_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
-  const auto& ex = ctx->config.experiment;
-  if (ex.fractions.empty() || ex.models.empty()) return;
-  std::vector<double> fractions = ex.fractions;
-  std::sort(fractions.begin(), fractions.end());
-  for (auto seed : ex.fraction_seeds)
-    for (double f : fractions)
-      for (const auto& type : ex.models) {
-        // the whole split is the main run's model (when that seed is one of the main seeds)
-        if (f >= 1.0 && std::find(ex.seeds.begin(), ex.seeds.end(), seed) != ex.seeds.end()) continue;
-        add_model_jobs(ctx, g, type, seed, f, false);
-      }
+  for (const PlannedTraining& t : ctx->plan.sweep) add_training(ctx, g, t);
 }
 
 // the report reads everything: it needs every other job, and is keyed by their stamps
@@ -329,20 +249,18 @@ JobRunOptions job_options(const TcvaConfig& c) {
 }  // namespace
 
 JobGraph plan_jobs(const std::shared_ptr<RunContext>& ctx) {
-  const TcvaConfig& c = ctx->config;
   JobGraph g;
   add_world_jobs(ctx, g);
   // data only for models this run trains
-  const bool trains = !c.experiment.models.empty() && c.experiment.models_from.empty();
-  if (trains) {
+  const ExperimentPlan& p = ctx->plan;
+  if (!p.trainings.empty()) {
     add_collect_jobs(ctx, g);
     add_training_jobs(ctx, g);
   }
   // the smaller training sets first when some of them drive (table III), else after the drives (table II sooner)
-  const bool sweep_drives = !c.experiment.drive_fractions.empty();
-  if (trains && sweep_drives) add_sweep_jobs(ctx, g);
+  if (p.sweep_before_drives) add_sweep_jobs(ctx, g);
   add_drive_jobs(ctx, g);
-  if (trains && !sweep_drives) add_sweep_jobs(ctx, g);
+  if (!p.sweep_before_drives) add_sweep_jobs(ctx, g);
   add_report_job(ctx, g);
   return g;
 }
@@ -425,14 +343,11 @@ void report(const LoadedConfig& lc, const std::string& runs_dir) {
   if (!fs::exists(rf.worlds())) throw Error("no run folder with worlds at " + rf.dir.string() + " (tcva run first)");
   // fig. 5 as soon as the first seed's models exist (tcva run draws it after the last seed);
   // a re-drive ablation (models_from) has no data of its own to draw them on
-  const auto& ex = c.experiment;
-  if (ex.overlays > 0 && !ex.seeds.empty() && !ex.models.empty() && ex.models_from.empty() &&
-      !fs::exists(rf.overlays() / "validation.png")) {
-    std::vector<LabelledCheckpoint> models;
-    for (const auto& type : ex.models) models.push_back({model_label(type), (rf.model(type, ex.seeds.front()) / "best").string()});
-    const bool ready = std::all_of(models.begin(), models.end(),
-                                   [](const LabelledCheckpoint& m) { return fs::exists(m.checkpoint_dir + "/state.json"); });
-    if (ready) write_fig5(c, rf, models);
+  const ExperimentPlan plan = plan_experiment(c, rf);
+  if (!plan.overlays.empty() && !fs::exists(rf.overlays() / "validation.png")) {
+    const bool ready = std::all_of(plan.overlays.begin(), plan.overlays.end(),
+                                   [](const PlannedOverlayModel& m) { return fs::exists(m.checkpoint / "state.json"); });
+    if (ready) write_fig5(c, rf, overlay_checkpoints(plan.overlays));
   }
   JobFolder(rf.dir).write_timing();
   write_experiment_report(lc, rf);

@@ -1,4 +1,5 @@
-// `tcva run`'s drive and tune jobs (table II): every reference policy, and
+// `tcva run`'s drive and tune jobs, one per drive of the experiment plan
+// (experiment_plan.h; table II and III): every reference policy, and
 // every model of experiment.drive_seeds, drives drive.episodes on each of
 // experiment.drive_worlds from the shared starts; with experiment.tune, each
 // model's CEM is tuned on tune.world and every model drives again, tuned.
@@ -26,43 +27,18 @@ namespace tcva::pipelines {
 
 namespace {
 
-// one stage of the drive phase: who drives where, and how much simulated time it is
-struct DriveJob {
-  std::string stage, who, world;  // world: empty for a tune job
-  DrivePolicy policy = DrivePolicy::planner;
-  DriveLock lock = DriveLock::policy;  // drive.lock of the job
-  std::string checkpoint;         // planner: best/ of the model
-  std::string lock_checkpoint;    // planner with plan.lock two_stage: best/ of its lock network
-  bool tuned = false;             // with the CEM parameters tune found for `who`
-  bool tune = false;              // a tune job (on tune.world)
-  std::vector<std::string> deps;  // the jobs that make its models (and its tuning)
-};
-
-// what a drive or tune stage depends on: the vehicle, the loop, the camera,
-// the exploration (the references' policy, and the planner's throttle), the
-// planner and model (for the planner), the world, and the episodes: drive's
-// (who drives is the job's, not drive.policy) or, for a tune job, tune's alone
-std::string drive_key(const TcvaConfig& c, const DriveJob& j, const std::string& world_key) {
-  std::string k = schema::to_yaml_string(c.vehicle) + schema::to_yaml_string(c.sim) + schema::to_yaml_string(c.camera) +
-                  schema::to_yaml_string(c.render) + schema::to_yaml_string(c.collect.exploration) + schema::name_of(j.policy) + j.world + world_key;
-  auto input = [&](const std::string& checkpoint) {
+// a drive's or tuning's key: the digest of what its work receives, the run's
+// config narrowed to the drive's inputs (drive_inputs), the world, and the
+// checkpoints it reads
+std::string drive_key(const TcvaConfig& c, const PlannedDrive& d, const std::string& world_key, const std::string& models_from) {
+  std::string k = dump(drive_inputs(c, d)) + d.world + world_key;
+  for (const std::string& checkpoint : {d.checkpoint, d.lock_checkpoint}) {
+    if (checkpoint.empty()) continue;
     const fs::path p = fs::path(checkpoint) / "state.json";
     if (!fs::exists(p))
-      throw NotReady(fmt::format("job {}: no trained model at {} yet{}", j.stage, checkpoint,
-                                 c.experiment.models_from.empty() ? "" : " (run '" + c.experiment.models_from + "' trains it)"));
-    return files::read(p.string());
-  };
-  if (j.policy == DrivePolicy::planner) k += schema::to_yaml_string(c.plan) + input(j.checkpoint);
-  if (!j.lock_checkpoint.empty()) k += input(j.lock_checkpoint);
-  if (j.tune) {
-    k += schema::to_yaml_string(c.tune);
-  } else {
-    // who drives is the job's: drive.policy keyed as empty, as the key has always had it
-    DriveConfig d = c.drive;
-    d.lock = j.lock;
-    YAML::Node n = schema::to_yaml(d);
-    n["policy"] = "";
-    k += schema::emit(n);
+      throw NotReady(fmt::format("job {}: no trained model at {} yet{}", d.id, checkpoint,
+                                 models_from.empty() ? "" : " (run '" + models_from + "' trains it)"));
+    k += files::read(p.string());
   }
   return files::digest(k);
 }
@@ -73,25 +49,22 @@ const worldgen::World& find_world(const std::vector<NamedWorld>& worlds, const s
   throw Error(fmt::format("{} names world '{}', which the run does not define", key, name));
 }
 
-// the config a job drives with: the run's, or the run's with tune's best.yaml merged in
-TcvaConfig job_config(const LoadedConfig& lc, const RunFolder& rf, const DriveJob& j) {
-  TcvaConfig c = lc.config;
-  if (j.tuned) {
-    const fs::path best = rf.tune(j.who) / "best.yaml";
-    if (!fs::exists(best)) throw NotReady(fmt::format("job {}: no {} yet (job tune_{} makes it)", j.stage, best.string(), j.who));
-    c = load_config(lc.file, lc.overrides, {best.string()}).config;
-  }
-  c.drive.policy = j.policy;
-  c.drive.lock = j.lock;
-  return c;
+// the config a drive receives: the run's (with its tuning's best.yaml merged
+// in for a tuned drive), narrowed to the drive's inputs
+TcvaConfig job_config(const LoadedConfig& lc, const RunFolder& rf, const PlannedDrive& d) {
+  if (!d.tuned) return drive_inputs(lc.config, d);
+  const fs::path best = rf.tune(d.driver.who) / "best.yaml";
+  if (!fs::exists(best)) throw NotReady(fmt::format("job {}: no {} yet (job tune_{} makes it)", d.id, best.string(), d.driver.who));
+  return drive_inputs(load_config(lc.file, lc.overrides, {best.string()}).config, d);
 }
 
-DriveOptions drive_options(const RunFolder& rf, const DriveJob& j) {
+DriveOptions drive_options(const TcvaConfig& run, const PlannedDrive& d) {
   DriveOptions o;
-  o.checkpoint = j.checkpoint;
-  o.lock_checkpoint = j.lock_checkpoint;
+  o.checkpoint = d.checkpoint;
+  o.lock_checkpoint = d.lock_checkpoint;
   o.progress = false;
-  o.out_dir = j.tune ? rf.tune(j.who).string() : rf.drive(j.world, j.who, j.tuned).string();
+  o.threads = run.threads;
+  o.out_dir = d.out.string();
   return o;
 }
 
@@ -137,18 +110,19 @@ void merge_blocks(const TcvaConfig& c, const worldgen::World& world, const Drive
 
 // the jobs of one drive: one, or a block job per cluster.drive_episodes
 // episodes and the merge (which keeps the drive's own ID)
-void add_drive(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const DriveJob& j) {
+void add_drive(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const PlannedDrive& d, const std::vector<std::string>& deps) {
   const int n = static_cast<int>(episode_seeds(ctx->config.drive).size());
   const int per = ctx->config.cluster.drive_episodes;
-  auto key = [ctx, j] { return drive_key(job_config(ctx->loaded, ctx->folder, j), j, ctx->world_key); };
-  auto world = [ctx, j]() -> const worldgen::World& { return find_world(ctx->worlds(), j.world, "experiment.drive_worlds"); };
-  const std::string phase = j.tuned ? "tuned_drive" : "drive";
+  auto config = [ctx, &d] { return job_config(ctx->loaded, ctx->folder, d); };
+  auto key = [ctx, &d, config] { return drive_key(config(), d, ctx->world_key, ctx->config.experiment.models_from); };
+  auto world = [ctx, &d]() -> const worldgen::World& { return find_world(ctx->worlds(), d.world, "experiment.drive_worlds"); };
+  const std::string phase = d.tuned ? "tuned_drive" : "drive";
   if (per <= 0 || per >= n) {
-    g.add({j.stage, phase, j.deps, key, [ctx, j, world] {
-             DriveOptions o = drive_options(ctx->folder, j);
-             o.on_episode = episode_log(j.stage);
+    g.add({d.id, phase, deps, key, [ctx, &d, config, world] {
+             DriveOptions o = drive_options(ctx->config, d);
+             o.on_episode = episode_log(d.id);
              fs::remove_all(o.out_dir);  // a redone drive leaves no episodes of the last one
-             drive(job_config(ctx->loaded, ctx->folder, j), world(), o);
+             drive(config(), world(), o);
            }});
     return;
   }
@@ -157,94 +131,41 @@ void add_drive(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const DriveJ
   for (int a = 0; a < n; a += per) {
     const int b = std::min(n, a + per) - 1;
     blocks.push_back({a, b});
-    block_ids.push_back(fmt::format("{}_ep{}-{}", j.stage, a, b));
-    Job& added = g.add({block_ids.back(), phase, j.deps, [key, a, b] { return files::digest(key() + fmt::format(" {}-{}", a, b)); },
-           [ctx, j, world, a, b, id = block_ids.back()] {
-             DriveOptions o = drive_options(ctx->folder, j);
+    block_ids.push_back(fmt::format("{}_ep{}-{}", d.id, a, b));
+    Job& added = g.add({block_ids.back(), phase, deps, [key, a, b] { return files::digest(key() + fmt::format(" {}-{}", a, b)); },
+           [ctx, &d, config, world, a, b, id = block_ids.back()] {
+             DriveOptions o = drive_options(ctx->config, d);
              o.on_episode = episode_log(id);
              nlohmann::json block = nlohmann::json::array();
-             for (const auto& e : drive_episodes(job_config(ctx->loaded, ctx->folder, j), world(), o, a, b - a + 1))
-               block.push_back(to_json(e));
+             for (const auto& e : drive_episodes(config(), world(), o, a, b - a + 1)) block.push_back(to_json(e));
              files::write_atomic((fs::path(o.out_dir) / "blocks" / block_file(a, b)).string(), block.dump() + "\n");
            }});
-    added.covered_by = j.stage;  // a drive done in one piece before it was cut needs no blocks
+    added.covered_by = d.id;  // a drive done in one piece before it was cut needs no blocks
   }
-  g.add({j.stage, phase + "_merge", block_ids, key, [ctx, j, world, blocks] {
-           merge_blocks(job_config(ctx->loaded, ctx->folder, j), world(), drive_options(ctx->folder, j), blocks);
-         }});
+  g.add({d.id, phase + "_merge", block_ids, key,
+         [ctx, &d, config, world, blocks] { merge_blocks(config(), world(), drive_options(ctx->config, d), blocks); }});
 }
 
 }  // namespace
 
+// the plan's drives and tunings, in its order: references and models per
+// world, then the tunings, then the tuned models per world
 void add_drive_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
-  const TcvaConfig& c = ctx->config;
-  const RunFolder& rf = ctx->folder;
-  const auto& ex = c.experiment;
-  if (ex.drive_worlds.empty()) return;
-  // every job, in order: references and models per world, then tune, then the tuned models per world
-  const bool two_stage = c.plan.lock == plan::PlanLock::two_stage;
-  const std::vector<std::string> drive_worlds = drive_world_names(c);
-  // the job that trains a checkpoint of this run (none for another run's models)
-  auto trainer = [&](const std::string& checkpoint) {
-    const std::string id = "train_" + fs::path(checkpoint).parent_path().filename().string();
-    return g.find(id) ? std::vector<std::string>{id} : std::vector<std::string>{};
-  };
-  auto model_job = [&](const Driver& d) {
-    DriveJob j;
-    j.who = d.who;
-    j.policy = DrivePolicy::planner;
-    j.lock = d.lock;
-    j.checkpoint = (rf.model(d.type, d.seed, d.share) / "best").string();
-    if (two_stage) j.lock_checkpoint = (rf.lock_model(ex, d.type, d.seed, d.share) / "best").string();
-    j.deps = {"worldgen"};
-    for (const auto& ckpt : {j.checkpoint, j.lock_checkpoint})
-      if (!ckpt.empty())
-        for (const auto& dep : trainer(ckpt)) j.deps.push_back(dep);
-    return j;
-  };
-  // tuning: the main models only (the whole data, the first lock rule)
-  auto tuned_too = [&](const Driver& d) { return d.share >= 1.0 && d.lock == ex.model_locks.front(); };
-  auto add_models = [&](bool tuned) {
-    for (const auto& world : drive_worlds)
-      for (const Driver& d : model_drivers(ex)) {
-        if (tuned && !tuned_too(d)) continue;
-        DriveJob j = model_job(d);
-        j.stage = fmt::format("drive_{}_{}{}", j.who, world, tuned ? "_tuned" : "");
-        j.world = world;
-        j.tuned = tuned;
-        if (tuned) j.deps.push_back("tune_" + j.who);
-        add_drive(ctx, g, j);
-      }
-  };
-  for (const auto& world : drive_worlds)
-    for (Reference r : ex.references) {
-      const Driver d = reference_driver(r);
-      const ReferencePolicy ref = reference_policy(r);
-      DriveJob j;
-      j.stage = fmt::format("drive_{}_{}", d.who, world);
-      j.who = d.who;
-      j.world = world;
-      j.policy = ref.policy;
-      j.lock = ref.lock;
-      j.deps = {"worldgen"};
-      add_drive(ctx, g, j);
+  for (const PlannedDrive& d : ctx->plan.drives) {
+    std::vector<std::string> deps{"worldgen"};
+    deps.insert(deps.end(), d.trainings.begin(), d.trainings.end());
+    if (d.tuned) deps.push_back("tune_" + d.driver.who);
+    if (!d.tune) {
+      add_drive(ctx, g, d, deps);
+      continue;
     }
-  add_models(false);
-  if (ex.tune) {
-    for (const Driver& d : model_drivers(ex)) {
-      if (!tuned_too(d)) continue;
-      DriveJob j = model_job(d);
-      j.stage = "tune_" + j.who;
-      j.tune = true;
-      g.add({j.stage, "tune", j.deps, [ctx, j] { return drive_key(job_config(ctx->loaded, ctx->folder, j), j, ctx->world_key); },
-             [ctx, j] {
-               const TcvaConfig c = job_config(ctx->loaded, ctx->folder, j);
-               DriveOptions o = drive_options(ctx->folder, j);
-               o.on_episode = episode_log(j.stage, true);
-               tune(c, find_world(ctx->worlds(), c.tune.world, "tune.world"), o);
-             }});
-    }
-    add_models(true);
+    g.add({d.id, "tune", deps, [ctx, &d] { return drive_key(job_config(ctx->loaded, ctx->folder, d), d, ctx->world_key, ctx->config.experiment.models_from); },
+           [ctx, &d] {
+             const TcvaConfig c = job_config(ctx->loaded, ctx->folder, d);
+             DriveOptions o = drive_options(ctx->config, d);
+             o.on_episode = episode_log(d.id, true);
+             tune(c, find_world(ctx->worlds(), c.tune.world, "tune.world"), o);
+           }});
   }
 }
 

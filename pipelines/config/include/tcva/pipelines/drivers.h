@@ -1,7 +1,7 @@
 #pragma once
-// who drives in an experiment, in one place: the drive jobs run them, the
-// drive and hill tables show them. A driver is a reference policy of
-// experiment.references, or a model of a type and training seed, trained on a
+// who drives in an experiment: the experiment plan (experiment_plan.h) makes
+// a drive of each, which the drive jobs run and the drive and hill tables
+// show. A driver is a reference policy of experiment.references, or a model of a type and training seed, trained on a
 // share of the data (experiment.drive_fractions), driving under a lock rule
 // (experiment.model_locks); its drive folder is drive/<world>/<who>/.
 #include <cstdint>
@@ -54,12 +54,6 @@ inline std::vector<Driver> model_drivers(const ExperimentConfig& ex) {
     for (double share : drive_shares(ex))
       for (DriveLock lock : ex.model_locks)
         for (const auto& type : ex.models) d.push_back(model_driver(type, seed, share, lock));
-  return d;
-}
-
-inline std::vector<Driver> reference_drivers(const ExperimentConfig& ex) {
-  std::vector<Driver> d;
-  for (Reference r : ex.references) d.push_back(reference_driver(r));
   return d;
 }
 

@@ -42,6 +42,7 @@ struct DriveOptions {
   std::string out_dir;                      // empty: nothing written
   bool pictures = true;                     // paths.png and frame strips (with out_dir)
   bool progress = true;
+  int threads = 0;                          // the planner's threads, 0 = all cores (config.threads: how fast, not what is driven)
   std::function<void(int done, int total)> on_episode;  // after each episode (tune: of every evaluation)
 };
 

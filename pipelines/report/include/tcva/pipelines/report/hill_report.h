@@ -6,14 +6,15 @@
 #include <nlohmann/json.hpp>
 
 #include "tcva/pipelines/report/document.h"
+#include "tcva/pipelines/experiment_plan.h"
 #include "tcva/pipelines/run_folder.h"
 
 namespace tcva::pipelines {
 
 // the whole section; returns what it showed, for results.json (null: nothing driven yet)
-nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run);
+nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& config, const ExperimentPlan& run_plan, const RunFolder& run);
 
 // table III alone (also the run's headline.md)
-void hill_tables(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run);
+void hill_tables(ReportDocument& doc, const TcvaConfig& config, const ExperimentPlan& run_plan, const RunFolder& run);
 
 }  // namespace tcva::pipelines

@@ -21,6 +21,7 @@
 
 #include "tcva/base/error.h"
 #include "tcva/pipelines/config.h"
+#include "tcva/pipelines/experiment_plan.h"
 #include "tcva/pipelines/loop/worlds.h"
 #include "tcva/pipelines/run_folder.h"
 
@@ -42,14 +43,16 @@ struct Job {
   std::string covered_by = {};  // a job whose being done makes this one done too (a drive's merge, for its blocks)
 };
 
-// what every job of a run shares: the config, the folder, the worlds (loaded
-// from the folder on first use, with the friction sweep's copies made in memory)
+// what every job of a run shares: the config, the folder, the experiment's
+// plan, the worlds (loaded from the folder on first use, with the friction
+// sweep's copies made in memory)
 class RunContext {
  public:
   RunContext(const LoadedConfig& lc, RunFolder rf);
   const LoadedConfig& loaded;
   const TcvaConfig& config;
   const RunFolder folder;
+  const ExperimentPlan plan;  // the jobs' entries: each job's lambdas hold references into it
   std::string world_key;    // the worlds' settings
   std::string collect_key;  // ... and every collected world's
   const std::vector<NamedWorld>& worlds();
