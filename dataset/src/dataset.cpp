@@ -210,7 +210,21 @@ void write_manifest(const std::string& dir, const Manifest& m) {
 Manifest read_manifest(const std::string& dir) {
   fs::path p = fs::path(dir) / "manifest.json";
   std::ifstream f(p);
-  if (!f) throw DatasetError(p.string(), "missing: not a complete dataset (run `tcva collect` again to complete it)");
+  if (!f) {
+    // collect's output folder holds one dataset per world: name them rather than ask for a collect
+    std::vector<std::string> worlds;
+    if (fs::is_directory(dir))
+      for (const auto& e : fs::directory_iterator(dir))
+        if (fs::exists(e.path() / "manifest.json")) worlds.push_back(e.path().filename().string());
+    std::sort(worlds.begin(), worlds.end());
+    if (!worlds.empty()) {
+      std::string list;
+      for (const auto& w : worlds) list += (list.empty() ? "" : ", ") + w;
+      throw DatasetError(dir, "a folder of world datasets (" + list + "), not one dataset: give one of them, e.g. " +
+                                  (fs::path(dir) / worlds.front()).string());
+    }
+    throw DatasetError(p.string(), "missing: not a complete dataset (run `tcva collect` again to complete it)");
+  }
   try {
     nlohmann::json j = nlohmann::json::parse(f);
     Manifest m;

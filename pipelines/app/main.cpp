@@ -61,8 +61,13 @@ int main(int argc, char** argv) {
       if (c.cli->parsed()) return c.run();
   } catch (const Interrupted& e) {
     // what is complete stays; the same command goes on from it (run, collect and
-    // train resume where they stopped, a drive or tune starts again)
-    spdlog::warn("{}; what was complete is kept. To go on: {}", e.what(), app::resume_command(argc, argv));
+    // train resume where they stopped); a drive or tune keeps nothing and starts again
+    const bool restarts = cli.got_subcommand("drive") || cli.got_subcommand("tune");
+    if (restarts)
+      spdlog::warn("{}; a {} keeps nothing of an unfinished attempt and starts again from its first episode. To start again: {}",
+                   e.what(), cli.got_subcommand("drive") ? "drive" : "tuning", app::resume_command(argc, argv));
+    else
+      spdlog::warn("{}; what was complete is kept. To go on: {}", e.what(), app::resume_command(argc, argv));
     return e.exit_code();
   } catch (const Error& e) {
     // config, dataset, checkpoint, divergence: each carries its exit code

@@ -142,6 +142,20 @@ TEST_F(DatasetTest, AnUnfinishedWriterLeavesNoFile) {
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
+// collect's output folder (one dataset per world) given for one dataset: the
+// error names the world datasets inside instead of asking for a collect
+TEST_F(DatasetTest, AFolderOfWorldDatasetsNamesTheWorldsInside) {
+  fs::create_directories(dir_ / "train");
+  write_dataset(dir_ / "train");
+  fs::create_directories(dir_ / "test");
+  fs::copy_file(dir_ / "train" / "manifest.json", dir_ / "test" / "manifest.json");
+  const std::string e = open_error(dir_);
+  EXPECT_NE(e.find("a folder of world datasets (test, train), not one dataset: give one of them, e.g. " + (dir_ / "test").string()),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(e.find("tcva collect"), std::string::npos) << e;
+}
+
 TEST_F(DatasetTest, EachMalformedInputIsRejectedNamingTheShard) {
   write_dataset(dir_);
   const std::string s1 = (dir_ / "shard_00001.h5").string();

@@ -195,8 +195,10 @@ class Suite:
             outcome = f"exit {rc}, expected {expected}"
         else:
             outcome = "stopped as expected"
-            if fault in ("sigint", "sigterm") and "To go on:" not in text:
-                message_ok, outcome = False, "no resume hint"
+            # run, collect and train go on where they stopped; a drive or tuning starts again, and says so
+            hint = "To start again:" if kind in ("drive", "tune") else "To go on:"
+            if fault in ("sigint", "sigterm") and hint not in text:
+                message_ok, outcome = False, f"no '{hint}' hint"
             if fault == "disk_full" and "No space left on device" not in text:
                 message_ok, outcome = False, "no disk-full message"
         left = leftovers(self.result_dir(kind, out)) if self.result_dir(kind, out).exists() else []

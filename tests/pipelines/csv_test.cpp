@@ -34,6 +34,14 @@ TEST(ActionsCsv, ReadsColumnsInAnyOrder) {
   EXPECT_TRUE(a[1].lock);
 }
 
+// binary data (a picture given by mistake) is named as such, with where it starts
+TEST(ActionsCsv, ABinaryFileIsNamedAsNotText) {
+  EXPECT_EQ(error_of(std::string("\x00\x01\xff\xfe\x89PNG\r\n", 10)),
+            ":1:1: not a text file: byte 1 is 0x00 (expected a CSV with columns t,steer,throttle,lock)");
+  EXPECT_EQ(error_of("t,steer,throttle,lock\n0,0,1,0\x01\n"),
+            ":2:8: not a text file: byte 30 is 0x01 (expected a CSV with columns t,steer,throttle,lock)");
+}
+
 TEST(ActionsCsv, EachMalformedInputIsRejectedWithItsLine) {
   EXPECT_EQ(error_of("t,steer,throttle\n0,0,1\n"), ":1: lock: missing column (expected t,steer,throttle,lock)");
   EXPECT_EQ(error_of("t,steer,throttle,lock,brake\n"), ":1:5: brake: unknown column (expected t,steer,throttle,lock)");

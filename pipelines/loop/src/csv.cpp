@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -47,8 +48,24 @@ CsvTable read_csv_table(const std::string& path) {
 }
 
 std::vector<physics::Action> read_actions_csv(const std::string& path, double control_rate) {
-  std::ifstream in(path);
-  if (!in) throw schema::ConfigError(path, 0, 0, "", "cannot open file");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw schema::ConfigError(path, 0, 0, "", "cannot open file");
+  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  // a binary file (a picture, an HDF5 shard given by mistake) is named as such,
+  // not read as a header of garbage
+  int text_line = 1, text_column = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    ++text_column;
+    if (b == '\n') {
+      ++text_line;
+      text_column = 0;
+    } else if (b == 0 || (b < 0x20 && b != '\t' && b != '\r') || b == 0x7f) {
+      throw schema::ConfigError(path, text_line, text_column, "",
+                                fmt::format("not a text file: byte {} is 0x{:02x} (expected a CSV with columns t,steer,throttle,lock)", i + 1, b));
+    }
+  }
+  std::istringstream in(text);
   std::string line;
   int lineno = 0;
   // header
