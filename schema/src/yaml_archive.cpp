@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace tcva::schema {
@@ -92,9 +93,39 @@ void check_spec(const YAML::Node& n, const std::string& v, const Spec& spec, con
           "'" + v + "' is not " + spec.describe() + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
 }
 
+// a key written twice in one mapping: yaml-cpp keeps both and a lookup finds
+// the first, so the second would be ignored without a word
+void refuse_duplicate_keys(const YAML::Node& n, const std::string& source, const std::string& where) {
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) refuse_duplicate_keys(n[i], source, where + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!n.IsMap()) return;
+  std::map<std::string, YAML::Node> seen;
+  for (const auto& kv : n) {
+    if (!kv.first.IsScalar()) continue;
+    const std::string key = kv.first.Scalar(), path = where.empty() ? key : where + "." + key;
+    if (key == "<<") continue;  // YAML merge keys may repeat
+    if (const auto it = seen.find(key); it != seen.end()) {
+      const int a = line_of(it->second), b = line_of(kv.first);
+      throw ConfigError(source, b, column_of(kv.first), path,
+                        a != b ? "given twice, at line " + std::to_string(a) + " and line " + std::to_string(b)
+                               : "given twice on line " + std::to_string(a) + ", at columns " + std::to_string(column_of(it->second)) +
+                                     " and " + std::to_string(column_of(kv.first)));
+    }
+    seen.emplace(key, kv.first);
+    refuse_duplicate_keys(kv.second, source, path);
+  }
+}
+
+YAML::Node checked(YAML::Node root, const std::string& source) {
+  refuse_duplicate_keys(root, source, "");
+  return root;
+}
+
 YAML::Node parse_string(const std::string& text, const std::string& source) {
   try {
-    return YAML::Load(text);
+    return checked(YAML::Load(text), source);
   } catch (const YAML::Exception& e) {
     throw ConfigError(source, e.mark.is_null() ? 0 : e.mark.line + 1,
                       e.mark.is_null() ? 0 : e.mark.column + 1, "", "YAML syntax error: " + e.msg);
@@ -103,7 +134,7 @@ YAML::Node parse_string(const std::string& text, const std::string& source) {
 
 YAML::Node parse_file(const std::string& path) {
   try {
-    return YAML::LoadFile(path);
+    return checked(YAML::LoadFile(path), path);
   } catch (const YAML::BadFile&) {
     throw ConfigError(path, 0, 0, "", "cannot open file");
   } catch (const YAML::Exception& e) {

@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+
+#include "tcva/base/files.h"
 
 namespace fs = std::filesystem;
 
@@ -201,10 +204,17 @@ TEST_F(Cli, RunWritesARunFolderAndResumesBySkippingFinishedStages) {
   EXPECT_NE(r.output.find("job worldgen: up to date, skipped"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("job collect: up to date, skipped"), std::string::npos) << r.output;
   // a changed setting redoes the stages that depend on it, and only those
+  const std::vector<std::string> metadata{"config.yaml", "provenance.yaml", "git.diff", "stages/provenance.done", "report.md"};
+  std::map<std::string, std::string> before;
+  for (const auto& f : metadata)
+    if (fs::exists(dir_ / "tiny" / f)) before[f] = tcva::files::read((dir_ / "tiny" / f).string());
   r = tcva("run " + kTiny + " --runs " + dir_.string() + " --set collect.episode_seconds=3");
   EXPECT_EQ(r.code, 2) << "a changed collect config must not mix with the existing shards: " << r.output;
   EXPECT_NE(r.output.find("belongs to another config"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "tiny" / "data" / "train" / "manifest.json")) << "the old data is kept";
+  // ... and nothing of the run folder was rewritten before the refusal
+  for (const auto& [f, text] : before) EXPECT_EQ(tcva::files::read((dir_ / "tiny" / f).string()), text) << f << " was rewritten by a refused run";
+  EXPECT_GE(before.size(), 3u);
   r = tcva("run " + kTiny + " --runs " + dir_.string() + " --set collect.episode_seconds=3 --force");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("replacing"), std::string::npos) << r.output;

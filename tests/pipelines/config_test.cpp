@@ -113,6 +113,19 @@ TEST(Config, SemanticErrorsNameTheFileLineAndKey) {
                    "experiment.lock_networks is 'each'"), std::string::npos) << e;
 }
 
+// a --set is named as the source of what it set, a key it made up included;
+// the worlds the stages read are checked at load (tcva config), not by the stage
+TEST(Config, ASetIsNamedForTheKeysItMadeAndTheWorldsItNames) {
+  const std::string base = kSource + "/tests/pipelines/data/tiny.yaml";
+  EXPECT_EQ(error_of(base, {"nosuch.key=1"}), "--set nosuch.key=1: nosuch: unknown key");
+  EXPECT_EQ(error_of(base, {"vehicle.nosuch=1"}), "--set vehicle.nosuch=1: vehicle.nosuch: unknown key");
+  EXPECT_EQ(error_of(base, {"train.world=nope"}), "--set train.world=nope: train.world: 'nope' is not a world of the run");
+  EXPECT_EQ(error_of(base, {"train.test_world=nope"}), "--set train.test_world=nope: train.test_world: 'nope' is not a world of the run");
+  EXPECT_EQ(error_of(base, {"collect.worlds=[train, nope]"}),
+            "--set collect.worlds=[train, nope]: collect.worlds[1]: 'nope' is not a world of the run");
+  EXPECT_EQ(error_of(base, {"drive.world=nope"}), "--set drive.world=nope: drive.world: 'nope' is not a world of the run");
+}
+
 // the off-road test world: the train world's settings, another seed and its own colours and trees
 TEST(Config, OffroadTestWorldIsAVisuallyDistinctTwin) {
   TcvaConfig c = load_config(kSource + "/configs/offroad_tiny.yaml").config;

@@ -86,6 +86,14 @@ TEST(YamlArchive, UnknownKeyNamesFileLineAndNearestKey) {
   EXPECT_NE(e.find("did you mean 'kind'"), std::string::npos) << e;
 }
 
+// a key written twice would be half ignored (a lookup finds the first): both lines are named
+TEST(YamlArchive, AKeyGivenTwiceIsAnErrorNamingBothLines) {
+  EXPECT_EQ(error_of("name: a\nmass: 3\nname: b\n"), "car.yaml:3:1: name: given twice, at line 1 and line 3");
+  EXPECT_EQ(error_of("name: a\nspares:\n  - {kind: slick, radius: 0.2, kind: slick}\n"),
+            "car.yaml:3:32: spares[0].kind: given twice on line 3, at columns 6 and 32");
+  EXPECT_EQ(error_of("name: a\nfront:\n  radius: 0.2\n  radius: 0.3\n"), "car.yaml:4:3: front.radius: given twice, at line 3 and line 4");
+}
+
 TEST(YamlArchive, WrongTypeOutOfRangeChoicesAndRequiredAreErrors) {
   EXPECT_NE(error_of("name: a\nmass: heavy\n").find("car.yaml:2:7: mass: expected a finite number, got 'heavy'"),
             std::string::npos);

@@ -60,13 +60,21 @@ Location locate(const LoadedConfig& lc, std::string path) {
   return {lc.file, n.Mark().is_null() ? 0 : n.Mark().line + 1, n.Mark().is_null() ? 0 : n.Mark().column + 1};
 }
 
+// whether a --set KEY=VALUE made the dotted path: it sets the path, a part
+// of it (a value under a key the file does not have), or a mapping holding it
+bool sets(const std::string& assignment, const std::string& path) {
+  const std::string key = assignment.substr(0, assignment.find('='));
+  auto under = [](const std::string& a, const std::string& b) { return a.size() > b.size() && a.compare(0, b.size() + 1, b + ".") == 0; };
+  return key == path || under(key, path) || under(path, key);
+}
+
 [[noreturn]] void fail(const LoadedConfig& lc, const std::string& path, const std::string& what) {
   Location where = locate(lc, path);
   std::string file = where.file;
   int line = where.line, col = where.col;
   // a value that came from the command line has no line in the file
   for (std::size_t k = 0; k < lc.overrides.size(); ++k)
-    if (lc.overrides[k].compare(0, path.size() + 1, path + "=") == 0) {
+    if (sets(lc.overrides[k], path)) {
       file = lc.sources[k];
       line = col = 0;
     }
@@ -117,6 +125,15 @@ void validate(const LoadedConfig& lc) {
   auto world_named = [&](const std::string& n) {
     return std::any_of(c.worlds.begin(), c.worlds.end(), [&](const WorldSpec& w) { return w.name == n; });
   };
+  // the worlds the stages read, named now rather than when a stage looks for their data
+  if (!c.worlds.empty()) {
+    if (!world_named(c.train.world)) fail(lc, "train.world", "'" + c.train.world + "' is not a world of the run");
+    if (!c.train.test_world.empty() && !world_named(c.train.test_world))
+      fail(lc, "train.test_world", "'" + c.train.test_world + "' is not a world of the run");
+    for (std::size_t k = 0; k < c.collect.worlds.size(); ++k)
+      if (!world_named(c.collect.worlds[k])) fail(lc, "collect.worlds." + std::to_string(k), "'" + c.collect.worlds[k] + "' is not a world of the run");
+    if (!world_named(c.drive.world)) fail(lc, "drive.world", "'" + c.drive.world + "' is not a world of the run");
+  }
   for (std::size_t k = 0; k < ex.drive_worlds.size(); ++k)
     if (!world_named(ex.drive_worlds[k]))
       fail(lc, "experiment.drive_worlds." + std::to_string(k), "'" + ex.drive_worlds[k] + "' is not a world of the run");
@@ -196,9 +213,8 @@ void resolve(LoadedConfig& lc, const std::vector<std::string>& overrides) {
     std::string dotted;
     for (char ch : e.key()) dotted += ch == '[' ? '.' : ch == ']' ? '\0' : ch;
     dotted.erase(std::remove(dotted.begin(), dotted.end(), '\0'), dotted.end());
-    for (std::size_t k = 0; k < lc.overrides.size(); ++k)
-      if (lc.overrides[k].compare(0, dotted.size() + 1, dotted + "=") == 0)
-        throw schema::ConfigError(lc.sources[k], 0, 0, e.key(), e.reason());
+    for (std::size_t k = lc.overrides.size(); k-- > 0;)
+      if (sets(lc.overrides[k], dotted)) throw schema::ConfigError(lc.sources[k], 0, 0, e.key(), e.reason());
     if (!dotted.empty()) {
       const Location where = locate(lc, dotted);
       throw schema::ConfigError(where.file, where.line, where.col, e.key(), e.reason());

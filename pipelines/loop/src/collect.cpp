@@ -231,6 +231,30 @@ void collect_manifests(const TcvaConfig& c, const std::vector<NamedWorld>& world
 
 namespace {
 
+Error another_config(const std::string& sidecar, const std::string& hash, const std::string& ours) {
+  return Error(fmt::format("{} belongs to another config (config_hash {}, this config {}): collect into a "
+                           "new folder or remove it (`tcva run --force` replaces a run's data)",
+                           sidecar, hash, ours));
+}
+
+}  // namespace
+
+void refuse_shards_of_another_config(const TcvaConfig& c, const std::string& world, const std::string& dir) {
+  if (!fs::is_directory(dir)) return;
+  const std::string ours = collect_config_hash(c, world);
+  std::vector<fs::path> sidecars;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().rfind("shard_", 0) == 0 && e.path().extension() == ".json") sidecars.push_back(e.path());
+  std::sort(sidecars.begin(), sidecars.end());
+  for (const auto& p : sidecars) {
+    dataset::ShardRecord rec;
+    std::string hash;
+    if (dataset::read_sidecar(p.string(), rec, hash) && hash != ours) throw another_config(p.string(), hash, ours);
+  }
+}
+
+namespace {
+
 // every shard of every selected world in a fixed order, this job's part of
 // them, without the finished ones (counted in result); shards of another config refused
 std::vector<Job> shards_to_make(const TcvaConfig& c, const std::vector<NamedWorld>& worlds, const CollectOptions& o,
@@ -251,10 +275,7 @@ std::vector<Job> shards_to_make(const TcvaConfig& c, const std::vector<NamedWorl
     dataset::ShardRecord rec;
     std::string hash;
     if (dataset::read_sidecar(sidecar.string(), rec, hash) && fs::exists(job.path)) {
-      if (hash != hashes.at(job.world))
-        throw Error(fmt::format("{} belongs to another config (config_hash {}, this config {}): collect into a "
-                                "new folder or remove it (`tcva run --force` replaces a run's data)",
-                                sidecar.string(), hash, hashes.at(job.world)));
+      if (hash != hashes.at(job.world)) throw another_config(sidecar.string(), hash, hashes.at(job.world));
       ++result.shards_skipped;
       continue;
     }

@@ -239,6 +239,16 @@ JobOutcome run_until_done(const JobGraph& g, const Job& job, const JobFolder& fo
   }
 }
 
+// the collect jobs' shards (made with collect.worlds set to their one world)
+// of another config, refused before a run writes anything
+void refuse_data_of_another_config(const TcvaConfig& c, const RunFolder& rf) {
+  for (const auto& w : c.worlds) {
+    TcvaConfig one = c;
+    one.collect.worlds = {w.name};
+    refuse_shards_of_another_config(one, w.name, rf.data(w.name).string());
+  }
+}
+
 JobRunOptions job_options(const TcvaConfig& c) {
   JobRunOptions o;
   o.stale_after = std::chrono::duration<double>(c.cluster.stale_after);
@@ -268,6 +278,8 @@ JobGraph plan_jobs(const std::shared_ptr<RunContext>& ctx) {
 void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
   const TcvaConfig& c = lc.config;
   const RunFolder rf = RunFolder::of(c, runs_dir);
+  // a run refused for its data is refused before it writes anything
+  if (!force) refuse_data_of_another_config(c, rf);
   fs::create_directories(rf.dir);
   log_to(rf.dir / "run.log");
   spdlog::info("run '{}' from {} -> {}", c.name, lc.file, rf.dir.string());
@@ -290,6 +302,7 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
 
 void run_one_job(const LoadedConfig& lc, const std::string& runs_dir, const std::string& id, bool wait) {
   const RunFolder rf = RunFolder::of(lc.config, runs_dir);
+  refuse_data_of_another_config(lc.config, rf);
   auto ctx = std::make_shared<RunContext>(lc, rf);
   const JobGraph g = plan_jobs(ctx);
   const Job& job = g.at(id);

@@ -35,6 +35,11 @@ std::string collect_config_hash(const TcvaConfig& config, const std::string& wor
 
 CollectResult collect(const TcvaConfig& config, const std::vector<NamedWorld>& worlds, const CollectOptions& options);
 
+// throws, naming the shard, when a world's dataset folder holds a shard of
+// another config: `tcva run` checks before it writes anything, so that a
+// refused run leaves its folder as it was
+void refuse_shards_of_another_config(const TcvaConfig& config, const std::string& world, const std::string& dir);
+
 // the shards a world's dataset has: ceil(collect.samples / collect.shard_samples)
 int shard_count(const CollectConfig& config);
 
