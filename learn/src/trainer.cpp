@@ -239,11 +239,19 @@ int resume(const TrainConfig& tc, const fs::path& out, const fs::path& ckpts, co
   }
   if (last == 0) return 0;
   const fs::path dir = epoch_dir(ckpts, last);
-  nlohmann::json st = nlohmann::json::parse(files::read((dir / "state.json").string()));
+  nlohmann::json st;
+  try {
+    st = nlohmann::json::parse(files::read((dir / "state.json").string()));
+    st.at("config_hash").get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw CheckpointError((dir / "state.json").string(), std::string("malformed (") + e.what() +
+                                                             "): the checkpoint is damaged; remove its folder to resume from the epoch before");
+  }
   if (st.at("config_hash").get<std::string>() != hash)
     throw Error(dir.string() + " was trained with another config or data; train into a new folder");
-  torch::load(model, (dir / "model.pt").string());
-  torch::load(opt, (dir / "optimizer.pt").string());
+  verify_checksums(dir.string(), kCheckpointFiles);
+  load_weights(model, (dir / "model.pt").string());
+  load_weights(opt, (dir / "optimizer.pt").string());
   TrainResult& r = p.r;
   r.epochs_done = last;
   r.best_epoch = st.at("best_epoch").get<int>();
@@ -349,6 +357,7 @@ void write_checkpoint(const fs::path& dir, TcvaModel& model, torch::optim::Adam&
   st["priors"] = prior;
   st["metrics"] = p.metrics;
   files::write_atomic((tmp / "state.json").string(), st.dump(2) + "\n");
+  write_checksums(tmp.string(), kCheckpointFiles);
   fs::remove_all(dir);
   fs::rename(tmp, dir);
 }

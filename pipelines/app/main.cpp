@@ -4,6 +4,7 @@
 // own <name>_command.cpp; this file builds the line, parses it and runs the
 // parsed command under the one error policy (base/error.h).
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
@@ -54,6 +55,8 @@ int main(int argc, char** argv) {
     const int code = cli.exit(e);
     return code == 0 ? 0 : kExitBadInput;
   }
+  // logs and errors on stderr, results on stdout (`tcva config X > resolved.yaml` holds YAML only)
+  spdlog::set_default_logger(spdlog::stderr_color_mt("tcva"));
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_pattern("[%H:%M:%S.%e] %^%l%$ %v");
   try {

@@ -313,6 +313,54 @@ TEST_F(Train, ATrajectoryCheckpointFromBeforeModelTrajectoryIsRefused) {
   }
 }
 
+// a damaged checkpoint is named and refused (exit 2) before LibTorch reads a
+// byte: truncated, overwritten, or (one from before checksums.json) unreadable
+TEST_F(Train, ADamagedCheckpointIsNamedAndRefusedBeforeLibTorchReadsIt) {
+  config_.epochs = 2;
+  train(model_, config_, options("damaged", false));
+  const fs::path best = root_ / "damaged" / "best", model_pt = best / "model.pt";
+  ASSERT_TRUE(fs::exists(best / "checksums.json"));
+  const std::string good = read(model_pt);
+  auto refusal = [&](const fs::path& dir) -> std::string {
+    try {
+      load_checkpoint(dir.string());
+    } catch (const CheckpointError& e) {
+      EXPECT_EQ(e.exit_code(), kExitBadInput);
+      return e.what();
+    }
+    return "loaded";
+  };
+  EXPECT_EQ(refusal(best), "loaded");
+  // truncated
+  std::ofstream(model_pt, std::ios::binary) << good.substr(0, good.size() / 2);
+  std::string e = refusal(best);
+  EXPECT_NE(e.find(model_pt.string() + ": is " + std::to_string(good.size() / 2) + " bytes, checksums.json says " +
+                   std::to_string(good.size()) + " (truncated or replaced)"), std::string::npos) << e;
+  EXPECT_NE(e.find("train again"), std::string::npos) << e;
+  // the same size, other bytes
+  std::string flipped = good;
+  flipped[flipped.size() / 2] ^= 0x5a;
+  std::ofstream(model_pt, std::ios::binary) << flipped;
+  e = refusal(best);
+  EXPECT_NE(e.find(model_pt.string() + ": SHA-256 does not match checksums.json"), std::string::npos) << e;
+  // a checkpoint from before checksums.json: LibTorch's error, named, not a crash
+  fs::remove(best / "checksums.json");
+  std::ofstream(model_pt, std::ios::binary) << good.substr(0, good.size() / 2);
+  e = refusal(best);
+  EXPECT_NE(e.find(model_pt.string() + ": unreadable by LibTorch"), std::string::npos) << e;
+  // met when a training resumes: the epoch checkpoint is named
+  const fs::path last = root_ / "damaged" / "checkpoints" / "epoch_0002" / "model.pt";
+  ASSERT_TRUE(fs::exists(last));
+  std::ofstream(last, std::ios::binary) << "not a model";
+  config_.epochs = 3;
+  try {
+    train(model_, config_, options("damaged", false));
+    FAIL() << "resumed from a damaged checkpoint";
+  } catch (const CheckpointError& err) {
+    EXPECT_NE(std::string(err.what()).find(last.string() + ": is 11 bytes"), std::string::npos) << err.what();
+  }
+}
+
 // a checkpoint from before model.cells_at_receptive_fields was trained with the
 // grid half a cell off: it loads with that grid, a new one with the centred grid
 TEST_F(Train, ACheckpointFromBeforeCentredCellsKeepsItsGrid) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 
 #include "tcva/base/files.h"
@@ -16,19 +17,25 @@ namespace {
 
 struct Result {
   int code;
-  std::string output;
+  std::string output;    // stdout then stderr
+  std::string out, err;  // each alone: results on stdout, logs and errors on stderr
 };
 
 // `env`: VAR=value settings for this command only
 Result tcva(const std::string& args, const std::string& env = "") {
-  std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(TCVA_BINARY) + " " + args + " 2>&1";
-  Result r{0, ""};
+  const fs::path err_file = fs::temp_directory_path() / ("tcva_cli_stderr_" + std::to_string(::getpid()));
+  std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(TCVA_BINARY) + " " + args + " 2>'" + err_file.string() + "'";
+  Result r{0, "", "", ""};
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;
   std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
   int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err_file, std::ios::binary);
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  fs::remove(err_file);
+  r.output = r.out + r.err;
   return r;
 }
 
@@ -119,7 +126,64 @@ TEST_F(Cli, EverySubcommandGivenAMissingInputExitsTwoNamingIt) {
   for (const auto& c : cases) {
     const Result r = tcva(c.args);
     EXPECT_EQ(r.code, 2) << c.what << ": " << r.output;
-    EXPECT_NE(r.output.find("no_such_input"), std::string::npos) << c.what << " does not name the missing path: " << r.output;
+    EXPECT_NE(r.err.find("no_such_input"), std::string::npos) << c.what << " does not name the missing path on stderr: " << r.output;
+    EXPECT_EQ(r.out, "") << c.what << " wrote to stdout";
+  }
+}
+
+// every kind of input a subcommand reads (config, world, shard, manifest,
+// checkpoint, actions CSV), truncated or corrupted: exit 2, the damaged path
+// named on stderr, nothing on stdout, and the input left as it was
+TEST_F(Cli, EverySubcommandGivenADamagedInputExitsTwoNamingIt) {
+  ASSERT_EQ(tcva("run " + kTiny + " --runs " + dir_.string() + " --set train.epochs=1 --set experiment.seeds=[1] "
+                 "--set experiment.models=[trajectory_attention]").code, 0);
+  const fs::path run = dir_ / "tiny";
+  const std::string runs = " --runs " + dir_.string();
+  fs::create_directories(dir_ / "csv");
+  std::ofstream(dir_ / "csv" / "ok.csv") << "t,steer,throttle,lock\n0,0,1,0\n";
+  // a damaged copy of a file or folder of the run: `damage` turns a good file into a bad one
+  auto damaged = [&](const std::string& name, const fs::path& from, const std::string& file, const std::function<std::string(std::string)>& damage) {
+    const fs::path to = dir_ / name;
+    fs::copy(from, to, fs::copy_options::recursive);
+    const fs::path f = to / file;
+    const std::string good = tcva::files::read(f.string());
+    std::ofstream(f, std::ios::binary | std::ios::trunc) << damage(good);
+    return std::pair<fs::path, fs::path>{to, f};
+  };
+  auto truncate = [](std::string s) { return s.substr(0, s.size() / 2); };
+  const auto [config_dir, config] = damaged("config", kTiny.substr(0, kTiny.rfind('/')), "tiny.yaml", truncate);
+  const auto [world, world_yaml] = damaged("world", run / "worlds" / "train", "world.yaml", [](std::string) { return std::string("size: [[\n"); });
+  const auto [shards, shard] = damaged("shards", run / "data" / "train", "shard_00000.h5", truncate);
+  const auto [listed, manifest] = damaged("listed", run / "data" / "train", "manifest.json", truncate);
+  const fs::path best = run / "models" / "trajectory_attention_seed1" / "best";
+  const auto [model, model_pt] = damaged("model", best, "model.pt", truncate);
+  const auto [csvs, actions] = damaged("csvs", dir_ / "csv", "ok.csv", [](std::string) { return std::string("\x89PNG\r\n\x1a\n\0\0", 10); });
+  struct Case {
+    std::string what, args;
+    fs::path damaged;
+  };
+  const std::vector<Case> cases{
+      {"config: truncated", "config " + config.string(), config},
+      {"run: truncated config", "run " + config.string() + runs, config},
+      {"sim: corrupted world", "sim " + world.string() + " --actions " + (dir_ / "csv" / "ok.csv").string() + " --out " + (dir_ / "t.csv").string(), world_yaml},
+      {"drive: corrupted world", "drive " + kTiny + " --policy straight --world " + world.string() + runs, world_yaml},
+      {"dataset inspect: corrupted shard", "dataset inspect " + shards.string(), shard},
+      {"train: corrupted shard", "train " + kTiny + " --data " + shards.string() + " --out " + (dir_ / "t").string(), shard},
+      {"dataset inspect: truncated manifest", "dataset inspect " + listed.string(), manifest},
+      {"evaluate: truncated manifest", "evaluate " + kTiny + " --checkpoint " + best.string() + " --data " + listed.string() + runs, manifest},
+      {"evaluate: truncated checkpoint", "evaluate " + kTiny + " --checkpoint " + model.string() + runs, model_pt},
+      {"drive: truncated checkpoint", "drive " + kTiny + " --checkpoint " + model.string() + runs, model_pt},
+      {"tune: truncated checkpoint", "tune " + kTiny + " --checkpoint " + model.string() + runs, model_pt},
+      {"sim: binary actions", "sim " + (run / "worlds" / "train").string() + " --actions " + actions.string() + " --out " + (dir_ / "t.csv").string(), actions},
+      {"drive: binary actions", "drive " + kTiny + " --policy scripted --actions " + actions.string() + runs, actions},
+  };
+  for (const auto& c : cases) {
+    const std::string before = tcva::files::read(c.damaged.string());
+    const Result r = tcva(c.args);
+    EXPECT_EQ(r.code, 2) << c.what << ": " << r.output;
+    EXPECT_NE(r.err.find(c.damaged.filename().string()), std::string::npos) << c.what << " does not name " << c.damaged << " on stderr: " << r.err;
+    EXPECT_EQ(r.out, "") << c.what << " wrote to stdout";
+    EXPECT_EQ(tcva::files::read(c.damaged.string()), before) << c.what << " changed its input";
   }
 }
 

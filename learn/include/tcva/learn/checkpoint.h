@@ -1,37 +1,26 @@
 #pragma once
 // a trained model read back from its checkpoint folder (model.pt + state.json,
-// as train() writes them), with everything needed to use it without its dataset:
-// the model config, the events it predicts, the camera it was trained for.
-#include <nlohmann/json.hpp>
-
+// as train() writes them, with checksums.json beside them), with everything
+// needed to use it without its dataset: the model config, the events it
+// predicts, the camera it was trained for.
 #include <string>
-#include <vector>
 
-#include "tcva/base/error.h"
+#include "tcva/learn/checkpoint_files.h"
 #include "tcva/learn/model.h"
 
 namespace tcva::learn {
 
-// a folder that is not a checkpoint, or one this version must not load (exit code 2)
-class CheckpointError : public Error {
- public:
-  CheckpointError(const std::string& where, const std::string& what) : Error(where + ": " + what) {}
-};
-
-struct Checkpoint {
-  ModelConfig config;
-  std::vector<EventInfo> events;
-  std::vector<double> camera_K, camera_T_robot_camera;
-  int image_height = 0, image_width = 0;
-  std::vector<std::string> class_names;
-  nlohmann::json state;  // state.json as written
+struct Checkpoint : CheckpointState {
   TcvaModel model{nullptr};
 };
 
-// throws CheckpointError naming the folder or file when it is not a checkpoint
+// throws CheckpointError naming the folder or file when it is not a checkpoint,
+// or a damaged one (checksums.json is checked before LibTorch reads model.pt)
 Checkpoint load_checkpoint(const std::string& dir);
 
-// state.json's description of the events (name, discrete, classes, dims)
-nlohmann::json events_json(const std::vector<EventInfo>& events);
+// torch::load of a checkpoint's file, its errors as CheckpointError naming the file
+// (a checkpoint from before checksums.json can still hold a truncated file)
+void load_weights(TcvaModel& model, const std::string& file);
+void load_weights(torch::optim::Adam& optimizer, const std::string& file);
 
 }  // namespace tcva::learn
