@@ -90,12 +90,14 @@ ShardInfo inspect_shard(const fs::path& dir, const ShardRecord& rec, bool verify
   info.path = (dir / rec.file).string();
   info.record = rec;
   const std::string& where = info.path;
-  if (!fs::exists(info.path)) throw DatasetError(where, "missing (listed in manifest.json)");
+  // the same collect again re-makes a missing or damaged shard (tcva collect; in a run folder, its collect job)
+  const std::string repair = "; run the same `tcva collect` or `tcva run` again: it makes a damaged shard again";
+  if (!fs::exists(info.path)) throw DatasetError(where, "missing (listed in manifest.json)" + repair);
   auto size = static_cast<std::int64_t>(fs::file_size(info.path));
   if (size != rec.bytes)
     throw DatasetError(where, "is " + std::to_string(size) + " bytes, manifest.json says " + std::to_string(rec.bytes) +
-                                  " (truncated or replaced)");
-  if (verify && sha256_file(info.path) != rec.sha256) throw DatasetError(where, "SHA-256 does not match manifest.json");
+                                  " (truncated or replaced)" + repair);
+  if (verify && sha256_file(info.path) != rec.sha256) throw DatasetError(where, "SHA-256 does not match manifest.json" + repair);
   hid_t fid = H5Fopen(info.path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (fid < 0) throw DatasetError(where, "not a readable HDF5 file");
   h5::Handle file(fid, H5Fclose);

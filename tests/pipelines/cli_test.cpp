@@ -279,6 +279,16 @@ TEST_F(Cli, RunWritesARunFolderAndResumesBySkippingFinishedStages) {
   // ... and nothing of the run folder was rewritten before the refusal
   for (const auto& [f, text] : before) EXPECT_EQ(tcva::files::read((dir_ / "tiny" / f).string()), text) << f << " was rewritten by a refused run";
   EXPECT_GE(before.size(), 3u);
+  // a shard damaged since: the rerun makes it again (its collect job is not done) and says so
+  const fs::path shard = dir_ / "tiny" / "data" / "train" / "shard_00000.h5";
+  const std::string good = tcva::files::read(shard.string());
+  std::ofstream(shard, std::ios::binary | std::ios::trunc) << good.substr(0, 100);
+  r = tcva("run " + kTiny + " --runs " + dir_.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.err.find(shard.string() + " is 100 bytes, its sidecar says " + std::to_string(good.size()) + ": making it again"),
+            std::string::npos) << r.err;
+  EXPECT_EQ(tcva::files::read(shard.string()), good);
+  EXPECT_NE(r.err.find("job train_trajectory_attention_seed1: up to date, skipped"), std::string::npos) << "the same shard: no retraining";
   r = tcva("run " + kTiny + " --runs " + dir_.string() + " --set collect.episode_seconds=3 --force");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("replacing"), std::string::npos) << r.output;

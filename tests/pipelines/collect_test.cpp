@@ -150,6 +150,38 @@ TEST_F(Collect, RefusesToMixShardsOfAnotherConfig) {
   }
 }
 
+// a complete shard damaged since it was made is made again by the same
+// collect, byte for byte, and counted: truncated (its size is always checked),
+// missing, or with a byte changed (its SHA-256, with verify)
+TEST_F(Collect, ADamagedShardIsMadeAgainByRerunningCollect) {
+  run(dir_ / "a");
+  const auto made = files(dir_ / "a");
+  const fs::path shard = dir_ / "a" / "train" / "shard_00000.h5";
+  const std::string good = read(shard);
+  std::ofstream(shard, std::ios::binary | std::ios::trunc) << good.substr(0, good.size() / 2);
+  EXPECT_TRUE(damaged_shards((dir_ / "a" / "train").string(), 0, 0));
+  CollectResult r = run(dir_ / "a");
+  EXPECT_EQ(r.shards_repaired, 1);
+  EXPECT_EQ(r.shards_written, 1);
+  EXPECT_FALSE(damaged_shards((dir_ / "a" / "train").string(), 0, 0));
+  EXPECT_EQ(files(dir_ / "a"), made);
+  fs::remove(shard);
+  EXPECT_EQ(run(dir_ / "a").shards_repaired, 1);
+  EXPECT_EQ(files(dir_ / "a"), made);
+  // the same size, one byte changed: found by --verify only
+  std::string flipped = good;
+  flipped[flipped.size() / 2] = static_cast<char>(flipped[flipped.size() / 2] ^ 0x5a);
+  std::ofstream(shard, std::ios::binary | std::ios::trunc) << flipped;
+  EXPECT_EQ(run(dir_ / "a").shards_repaired, 0);
+  CollectOptions o;
+  o.out_dir = (dir_ / "a").string();
+  o.workers = 1;
+  o.progress = false;
+  o.verify = true;
+  EXPECT_EQ(collect(config_, worlds_, o).shards_repaired, 1);
+  EXPECT_EQ(files(dir_ / "a"), made);
+}
+
 TEST(CollectCli, ShardSpecsAreChecked) {
   EXPECT_EQ(parse_shard_spec("1/4"), std::make_pair(1, 4));
   EXPECT_THROW(parse_shard_spec("4/4"), schema::ConfigError);

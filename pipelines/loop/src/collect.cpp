@@ -231,6 +231,15 @@ void collect_manifests(const TcvaConfig& c, const std::vector<NamedWorld>& world
 
 namespace {
 
+// how a complete shard differs from its sidecar ("" when it does not): its size, and with verify its SHA-256
+std::string shard_damage(const std::string& path, const dataset::ShardRecord& rec, bool verify) {
+  if (!fs::exists(path)) return "is missing";
+  const auto bytes = static_cast<std::int64_t>(fs::file_size(path));
+  if (bytes != rec.bytes) return fmt::format("is {} bytes, its sidecar says {}", bytes, rec.bytes);
+  if (verify && dataset::sha256_file(path) != rec.sha256) return "has another SHA-256 than its sidecar says";
+  return "";
+}
+
 Error another_config(const std::string& sidecar, const std::string& hash, const std::string& ours) {
   return Error(fmt::format("{} belongs to another config (config_hash {}, this config {}): collect into a "
                            "new folder or remove it (`tcva run --force` replaces a run's data)",
@@ -238,6 +247,17 @@ Error another_config(const std::string& sidecar, const std::string& hash, const 
 }
 
 }  // namespace
+
+bool damaged_shards(const std::string& dir, int first, int last) {
+  for (int k = first; k <= last; ++k) {
+    const fs::path shard = fs::path(dir) / (shard_name(k) + ".h5");
+    dataset::ShardRecord rec;
+    std::string hash;
+    if (dataset::read_sidecar(fs::path(shard).replace_extension(".json").string(), rec, hash) && !shard_damage(shard.string(), rec, false).empty())
+      return true;
+  }
+  return false;
+}
 
 void refuse_shards_of_another_config(const TcvaConfig& c, const std::string& world, const std::string& dir) {
   if (!fs::is_directory(dir)) return;
@@ -274,10 +294,18 @@ std::vector<Job> shards_to_make(const TcvaConfig& c, const std::vector<NamedWorl
     fs::path sidecar = fs::path(job.path).replace_extension(".json");
     dataset::ShardRecord rec;
     std::string hash;
-    if (dataset::read_sidecar(sidecar.string(), rec, hash) && fs::exists(job.path)) {
+    if (dataset::read_sidecar(sidecar.string(), rec, hash)) {
       if (hash != hashes.at(job.world)) throw another_config(sidecar.string(), hash, hashes.at(job.world));
-      ++result.shards_skipped;
-      continue;
+      // a complete shard damaged since (missing, truncated, replaced, corrupted): made again, and said so
+      const std::string damage = shard_damage(job.path, rec, o.verify);
+      if (damage.empty()) {
+        ++result.shards_skipped;
+        continue;
+      }
+      spdlog::warn("collect: {} {}: making it again", job.path, damage);
+      fs::remove(job.path);  // (a missing one too: remove is a no-op)
+      fs::remove(sidecar);
+      ++result.shards_repaired;
     }
     // leftovers of an interrupted attempt at this shard
     fs::create_directories(fs::path(job.path).parent_path());

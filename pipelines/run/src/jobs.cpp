@@ -87,7 +87,7 @@ bool JobFolder::done(const Job& job) const {
   const std::string s = stamp(job.id);
   if (s.empty()) return false;
   try {
-    return s == job.key() + "\n";
+    return s == job.key() + "\n" && (!job.intact || job.intact());
   } catch (const NotReady&) {
     return false;
   }
@@ -213,7 +213,7 @@ JobOutcome run_job(const JobGraph& graph, const Job& job, const JobFolder& folde
   wait_for_deps(graph, job, folder, o);
   const std::string key = job.key();
   // another process may have finished it between the look and the claim
-  if (!o.force && folder.stamp(job.id) == key + "\n") return JobOutcome::up_to_date;
+  if (!o.force && folder.stamp(job.id) == key + "\n" && (!job.intact || job.intact())) return JobOutcome::up_to_date;
   interrupt::check(("job " + job.id).c_str());
   const auto t0 = std::chrono::steady_clock::now();
   try {

@@ -123,7 +123,7 @@ void add_collect_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
       const int b = std::min(n, a + per) - 1;
       const std::string world = w.name;
       shard_jobs.push_back(fmt::format("collect_{}_{}-{}", world, a, b));
-      g.add({shard_jobs.back(), "collect", {"worldgen"},
+      Job& job = g.add({shard_jobs.back(), "collect", {"worldgen"},
              [ctx, world, a, b] { return files::digest(collect_config_hash(ctx->config, world) + fmt::format(" {}-{}", a, b)); },
              [ctx, world, a, b] {
                TcvaConfig one = ctx->config;
@@ -138,6 +138,8 @@ void add_collect_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
                spdlog::info("collect {} shards {}-{}: {} samples in {} new shards ({} already complete), {:.1f} s", world, a, b,
                             r.samples_written, r.shards_written, r.shards_skipped, r.seconds);
              }});
+      // a shard damaged since it was made (missing, or of another size): the job is not done, and its rerun makes it again
+      job.intact = [ctx, world, a, b] { return !damaged_shards(ctx->folder.data(world).string(), a, b); };
     }
   }
   g.add({"collect", "dataset", shard_jobs, [ctx] { return ctx->collect_key; },

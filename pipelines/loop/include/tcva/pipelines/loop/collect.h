@@ -23,10 +23,14 @@ struct CollectOptions {
   int first_shard = 0, last_shard = -1;  // only shards first..last of each world (-1: to the last)
   bool manifests = true;                 // write each world's manifest.json at the end (collect_manifests)
   bool progress = true;                  // a progress bar on a terminal, plain lines otherwise
+  // a complete shard whose size differs from its sidecar's is made again;
+  // with verify, one whose SHA-256 differs too (reads every shard)
+  bool verify = false;
 };
 
 struct CollectResult {
   long long samples_written = 0, shards_written = 0, shards_skipped = 0;
+  long long shards_repaired = 0;  // complete shards found damaged and made again
   double seconds = 0;
 };
 
@@ -39,6 +43,12 @@ CollectResult collect(const TcvaConfig& config, const std::vector<NamedWorld>& w
 // another config: `tcva run` checks before it writes anything, so that a
 // refused run leaves its folder as it was
 void refuse_shards_of_another_config(const TcvaConfig& config, const std::string& world, const std::string& dir);
+
+// whether a complete shard among shards first..last of a world's dataset
+// folder (its sidecar written) is damaged: missing, or of another size than its
+// sidecar says. A `tcva run` collect job with one is not done, so a rerun
+// makes the shard again
+bool damaged_shards(const std::string& dir, int first, int last);
 
 // the shards a world's dataset has: ceil(collect.samples / collect.shard_samples)
 int shard_count(const CollectConfig& config);

@@ -41,6 +41,9 @@ struct Job {
   std::function<std::string()> key;
   std::function<void()> work;
   std::string covered_by = {};  // a job whose being done makes this one done too (a drive's merge, for its blocks)
+  // whether what the job made is still whole (empty: always); a job whose
+  // outputs were damaged since (a truncated shard) is not done, and is run again
+  std::function<bool()> intact = {};
 };
 
 // what every job of a run shares: the config, the folder, the experiment's
