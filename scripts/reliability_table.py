@@ -26,6 +26,7 @@ INPUTS = {
     "world_folder": "world folder (world.yaml, PNG maps)",
     "shard": "dataset folder (manifest, sidecar, HDF5 shard)",
     "actions_csv": "actions CSV of `tcva sim`",
+    "checkpoint": "checkpoint folder (state.json, checksums.json, model.pt)",
 }
 
 FAULTS = {

@@ -42,3 +42,7 @@ tcva_fuzzer(world_folder
   LIBS tcva_worldgen)
 tcva_fuzzer(shard
   LIBS tcva_dataset)
+tcva_fuzzer(checkpoint
+  SOURCES ${CMAKE_SOURCE_DIR}/learn/src/checkpoint_files.cpp
+  INCLUDES ${CMAKE_SOURCE_DIR}/learn/include ${CMAKE_SOURCE_DIR}/tests/fuzz
+  LIBS tcva_dataset tcva_schema fmt::fmt)

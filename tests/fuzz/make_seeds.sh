@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Makes what the fuzz targets start from, in OUT (the fuzz_seeds test writes
-# build-asan/fuzz/start/): seeds/ (config_base.yaml, a world folder and a
-# dataset folder made from it by a Release tcva), corpus/<target>/ (every
+# build-asan/fuzz/start/): seeds/ (config_base.yaml, a world folder, a
+# dataset folder and a checkpoint made from it by a Release tcva), corpus/<target>/ (every
 # seed file as a starting input) and <target>.dict (the key names). Nothing of
 # it is committed: the shard and maps are generated, the same bytes each time.
 #   tests/fuzz/make_seeds.sh TCVA OUT
@@ -18,14 +18,16 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$tcva" worldgen "$here/seeds/config_base.yaml" --out "$tmp/worlds" > /dev/null
 "$tcva" collect "$here/seeds/config_base.yaml" --out "$tmp/data" > /dev/null
-rm -rf "$here/seeds/world" "$here/seeds/dataset"
-mkdir -p "$here/seeds/world" "$here/seeds/dataset"
+"$tcva" train "$here/seeds/config_base.yaml" --data "$tmp/data/train" --out "$tmp/model" > /dev/null 2>&1
+rm -rf "$here/seeds/world" "$here/seeds/dataset" "$here/seeds/checkpoint"
+mkdir -p "$here/seeds/world" "$here/seeds/dataset" "$here/seeds/checkpoint"
+cp "$tmp/model/best/"{state.json,checksums.json,model.pt} "$here/seeds/checkpoint/"
 cp "$tmp/worlds/train/"{world.yaml,heightmap.png,classes.png} "$here/seeds/world/"
 cp "$tmp/data/train/"{manifest.json,shard_00000.json,shard_00000.h5} "$here/seeds/dataset/"
 # corpora: every seed file as a starting input
 c=$here/corpus
 rm -rf "$c"
-mkdir -p "$c/world_folder" "$c/shard" "$c/config" "$c/actions_csv"
+mkdir -p "$c/world_folder" "$c/shard" "$c/config" "$c/actions_csv" "$c/checkpoint"
 k=0
 for f in world.yaml heightmap.png classes.png; do
   { printf "\\x$(printf %02x $k)"; cat "$here/seeds/world/$f"; } > "$c/world_folder/$f"
@@ -34,6 +36,11 @@ done
 k=0
 for f in manifest.json shard_00000.json shard_00000.h5; do
   { printf "\\x$(printf %02x $k)"; cat "$here/seeds/dataset/$f"; } > "$c/shard/$f"
+  k=$((k + 1))
+done
+k=0
+for f in state.json checksums.json model.pt; do
+  { printf "\\x$(printf %02x $k)"; cat "$here/seeds/checkpoint/$f"; } > "$c/checkpoint/$f"
   k=$((k + 1))
 done
 printf 'include: base.yaml\nname: x\n' > "$c/config/include"
