@@ -9,6 +9,7 @@
 
 #include "command.h"
 #include "tcva/learn/train.h"
+#include "tcva/pipelines/build_info.h"
 #include "tcva/pipelines/config.h"
 #include "tcva/pipelines/loop/drive.h"
 #include "tcva/pipelines/run/commands.h"
@@ -31,7 +32,7 @@ void print_sim(const nlohmann::json& r) {
 
 Command add_bench(CLI::App& app, Shared& shared) {
   struct Options {
-    std::string target, world, config = "configs/quickstart.yaml", data;
+    std::string target, world, config, data;
     bool json = false;
     int blocks = 5, steps = 300, samples = 600, threads = 2;
     std::vector<int> hidden{64, 128};
@@ -39,7 +40,7 @@ Command add_bench(CLI::App& app, Shared& shared) {
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("bench", "measure speed; prints medians over repeated blocks");
   cmd->add_option("TARGET", o->target, "what to measure")->required()->check(CLI::IsMember({"sim", "collect", "train", "plan"}));
-  cmd->add_option("--config", o->config, "config whose world, vehicle and camera are used")->default_val("configs/quickstart.yaml");
+  cmd->add_option("--config", o->config, "config whose world, vehicle and camera are used (default: the source tree's configs/quickstart.yaml)");
   cmd->add_option("--world", o->world, "world of the config (default: the first)");
   cmd->add_option("--blocks", o->blocks, "timed blocks")->check(CLI::Range(1, 1000));
   cmd->add_option("--steps", o->steps, "control steps per block")->check(CLI::Range(10, 1000000));
@@ -52,6 +53,8 @@ Command add_bench(CLI::App& app, Shared& shared) {
   add_set(cmd, shared);
   return {cmd, [o, &shared] {
             if (o->json) spdlog::set_level(spdlog::level::warn);
+            // the default config from any folder: the source tree's the binary was built from
+            if (o->config.empty()) o->config = (std::filesystem::path(pipelines::build::source_dir()) / "configs" / "quickstart.yaml").string();
             auto cfg = pipelines::load_config(o->config, shared.overrides).config;
             nlohmann::json result;
             if (o->target == "train") {

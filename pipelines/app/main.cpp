@@ -11,11 +11,15 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <iostream>
 #include <stdexcept>
+#include <vector>
 
 #include "command.h"
 #include "tcva/base/error.h"
 #include "tcva/base/interrupt.h"
+#include "tcva/pipelines/build_info.h"
+#include "tcva/schema/errors.h"
 
 namespace tcva::app {
 
@@ -32,6 +36,41 @@ std::string resume_command(int argc, char** argv, const std::vector<std::string>
 
 }  // namespace tcva::app
 
+namespace {
+
+// the options before (or, falling through, after) the subcommand
+void top_options(CLI::App& cli, std::string& log_level) {
+  cli.require_subcommand(1);
+  cli.fallthrough();  // subcommands inherit it: `tcva run X --log-level warn` reaches --log-level
+  cli.set_version_flag("--version", std::string("tcva ") + tcva::pipelines::build::version() + " (commit " +
+                                        tcva::pipelines::build::git_commit() + ")");
+  cli.add_option("--log-level", log_level, "trace, debug, info, warn, error")->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+}
+
+// parses the line: -1 to go on, else the exit code (0 for --help and --version, 2 for a bad line)
+int parse(CLI::App& cli, int argc, char** argv) {
+  // a misspelt subcommand is named, with the nearest one
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const CLI::App* sub : cli.get_subcommands({})) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      const std::string hint = tcva::schema::nearest(argv[1], names);
+      std::cerr << "tcva: '" << argv[1] << "' is not a subcommand" << (hint.empty() ? "" : " (did you mean '" + hint + "'?)")
+                << "; tcva --help lists them\n";
+      return tcva::kExitBadInput;
+    }
+  }
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = cli.exit(e);
+    return code == 0 ? 0 : tcva::kExitBadInput;
+  }
+  return -1;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace tcva;
   // Ctrl-C and SIGTERM stop long work at its next safe point (base/interrupt.h)
@@ -41,20 +80,14 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App cli{"tcva: trajectory-constrained visual attention, from simulated worlds to planning"};
-  cli.require_subcommand(1);
   std::string log_level = "info";
-  cli.add_option("--log-level", log_level, "trace, debug, info, warn, error")->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+  top_options(cli, log_level);
   app::Shared shared{{}, "runs", argc, argv};
   const std::vector<app::Command> commands{
       app::add_config(cli, shared), app::add_worldgen(cli, shared), app::add_sim(cli, shared),   app::add_collect(cli, shared),
       app::add_dataset(cli, shared), app::add_train(cli, shared),   app::add_evaluate(cli, shared), app::add_drive(cli, shared),
       app::add_tune(cli, shared),    app::add_run(cli, shared),     app::add_report(cli, shared), app::add_bench(cli, shared)};
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = cli.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
-  }
+  if (const int code = parse(cli, argc, argv); code >= 0) return code;
   // logs and errors on stderr, results on stdout (`tcva config X > resolved.yaml` holds YAML only)
   spdlog::set_default_logger(spdlog::stderr_color_mt("tcva"));
   spdlog::set_level(spdlog::level::from_str(log_level));

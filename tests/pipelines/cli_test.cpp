@@ -21,10 +21,11 @@ struct Result {
   std::string out, err;  // each alone: results on stdout, logs and errors on stderr
 };
 
-// `env`: VAR=value settings for this command only
-Result tcva(const std::string& args, const std::string& env = "") {
+// `env`: VAR=value settings for this command only; `cwd`: the folder it runs in
+Result tcva(const std::string& args, const std::string& env = "", const std::string& cwd = "") {
   const fs::path err_file = fs::temp_directory_path() / ("tcva_cli_stderr_" + std::to_string(::getpid()));
-  std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(TCVA_BINARY) + " " + args + " 2>'" + err_file.string() + "'";
+  std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + (env.empty() ? "" : "env " + env + " ") + std::string(TCVA_BINARY) + " " +
+                    args + " 2>'" + err_file.string() + "'";
   Result r{0, "", "", ""};
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;
@@ -92,6 +93,26 @@ TEST_F(Cli, AnUnknownEnumValueNamesFileLineKeyAndTheAcceptedNames) {
   EXPECT_NE(r.output.find("one of off|on|joint|two_stage"), std::string::npos);
   r = tcva("drive --help");
   EXPECT_NE(r.output.find("{planner,random,straight,goal,scripted}"), std::string::npos) << r.output;
+}
+
+// the command line's papercuts: a misspelt subcommand is named with the
+// nearest one, --version, --log-level after the subcommand, and bench's default
+// config found from any folder
+TEST_F(Cli, AMisspeltSubcommandIsNamedAndTopOptionsWorkAfterTheSubcommand) {
+  Result r = tcva("colect " + kTiny);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("'colect' is not a subcommand (did you mean 'collect'?)"), std::string::npos) << r.err;
+  r = tcva("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out.rfind("tcva 0.", 0), 0u) << r.out;
+  r = tcva("run " + kTiny + " --runs " + dir_.string() + " --list-jobs --log-level warn");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.out.find("provenance\tworlds"), std::string::npos) << r.out;
+  r = tcva("config " + kTiny + " --log-level nonsense");
+  EXPECT_EQ(r.code, 2) << r.output;
+  r = tcva("bench sim --blocks 1 --steps 10 --json", "", fs::temp_directory_path().string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.out.find("\"world\":\"quickstart/train\""), std::string::npos) << r.out;
 }
 
 // one error policy: every subcommand given a missing input file or folder exits
