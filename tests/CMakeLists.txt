@@ -100,6 +100,13 @@ add_test(NAME slurm
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs/slurm)
 set_tests_properties(slurm PROPERTIES TIMEOUT 1200 LABELS cluster SKIP_RETURN_CODE 77)
 
+# python/tcva_dataset.py: the same samples, first window and split as tcva train (Debian's /usr/bin/python3)
+add_executable(window_dump python/window_dump.cpp)
+target_link_libraries(window_dump PRIVATE tcva_learn)
+add_test(NAME python_loader
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/python_loader_test.sh $<TARGET_FILE:tcva> $<TARGET_FILE:window_dump> ${CMAKE_SOURCE_DIR})
+set_tests_properties(python_loader PROPERTIES TIMEOUT 300)
+
 add_test(NAME dataset_opens_in_h5py
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dataset/h5py_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR})
 

@@ -38,9 +38,7 @@ std::vector<std::int64_t> shuffled(std::vector<std::int64_t> v, std::uint64_t se
   return v;
 }
 
-struct Split {
-  std::vector<std::int64_t> train, validation;
-};
+}  // namespace
 
 Split split(std::size_t n, const TrainConfig& c) {
   std::vector<std::int64_t> all(n);
@@ -53,6 +51,8 @@ Split split(std::size_t n, const TrainConfig& c) {
   s.train.resize(std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(c.fraction * s.train.size()))));
   return s;
 }
+
+namespace {
 
 // the samples of a subset, for a checkpoint's own training config
 std::vector<std::int64_t> subset_indices(const SampleSet& s, const nlohmann::json& state, const std::string& where, Subset subset) {

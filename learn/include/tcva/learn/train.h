@@ -81,6 +81,14 @@ struct TrainResult {
 // config.epochs, best/ and metrics.csv restored to what they were then
 TrainResult train(const ModelConfig& model, const TrainConfig& config, const TrainOptions& options);
 
+// the training and validation samples of n: a seeded shuffle (train.seed), the
+// first train.validation_fraction for validation, train.fraction of the rest
+// for training (python/tcva_dataset.py's split() is the same rule)
+struct Split {
+  std::vector<std::int64_t> train, validation;
+};
+Split split(std::size_t n, const TrainConfig& config);
+
 // the paper's metric and more for a checkpoint on a dataset: per-event accuracy
 // averaged over the horizon and the dataset, per-step accuracy, confusion
 // matrices, MSE of continuous events, and the majority-class and
