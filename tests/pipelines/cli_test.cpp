@@ -356,6 +356,10 @@ TEST_F(Cli, ConfigPrintsTheResolvedConfigAndExplainsEveryKey) {
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("sim.sensors.slip_skid_threshold"), std::string::npos);
   EXPECT_NE(r.output.find("camera.mount.pitch_deg"), std::string::npos);
+  // the world generators' keys too (an optional section per world)
+  for (const char* key : {"worlds[].generate.generator", "worlds[].generate.trail.length", "worlds[].generate.classes[].friction",
+                          "worlds[].generate.hills.amplitude", "worlds[].palette.canopy"})
+    EXPECT_NE(r.out.find(std::string("\n  ") + key + " "), std::string::npos) << key << " is not explained";
 }
 
 }  // namespace

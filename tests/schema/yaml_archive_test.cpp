@@ -28,6 +28,7 @@ struct Car {
   Wheel front;
   std::vector<Wheel> spares;
   std::optional<double> top_speed;
+  std::optional<Wheel> roof_rack;    // an optional section: absent unless given
   std::string colour = "red";        // an open set would stay a string with its choices
   std::vector<Tyre> allowed{Tyre::knobbly};
   template <class V>
@@ -40,6 +41,7 @@ struct Car {
     v("front", front, "front wheels");
     v("spares", spares, "spare wheels");
     v("top_speed", top_speed, "optional [m/s]", Spec().above(0));
+    v("roof_rack", roof_rack, "a wheel on the roof");
     v("colour", colour, "paint", Spec().one_of({"red", "blue"}));
     v("allowed", allowed, "tyres it may wear");
   }
@@ -177,6 +179,11 @@ TEST(YamlArchive, ExplainListsEveryKeyWithTypeDefaultAndRange) {
   EXPECT_EQ(find("colour")->accepts, "one of red|blue");
   ASSERT_TRUE(find("spares[].radius"));
   EXPECT_EQ(find("mass")->doc, "[kg]");
+  // an optional section's keys, with the defaults they take when it is given
+  ASSERT_TRUE(find("roof_rack"));
+  EXPECT_EQ(find("roof_rack")->type, "optional section");
+  ASSERT_TRUE(find("roof_rack.kind"));
+  EXPECT_EQ(find("roof_rack.kind")->accepts, "one of knobbly|slick|all_season");
 }
 
 }  // namespace

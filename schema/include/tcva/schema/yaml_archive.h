@@ -213,6 +213,10 @@ struct FieldDoc {
   std::string doc;
 };
 
+// std::optional of a section (worlds[].generate)
+template <class T> struct is_optional_section : std::false_type {};
+template <class T> struct is_optional_section<std::optional<T>> : is_visitable<T> {};
+
 class Explainer {
  public:
   template <class T>
@@ -228,6 +232,14 @@ class Explainer {
       rows.push_back({key, "list", "", "", doc});
       Explainer sub;
       sub.prefix_ = key + "[]";
+      typename T::value_type item{};
+      item.visit(sub);
+      rows.insert(rows.end(), sub.rows.begin(), sub.rows.end());
+    } else if constexpr (is_optional_section<T>::value) {
+      // an optional section (worlds[].generate): absent by default, its keys with their defaults when given
+      rows.push_back({key, "optional section", "~", "", doc});
+      Explainer sub;
+      sub.prefix_ = key;
       typename T::value_type item{};
       item.visit(sub);
       rows.insert(rows.end(), sub.rows.begin(), sub.rows.end());
