@@ -16,7 +16,7 @@ add_library(tcva_pipelines INTERFACE)
 target_link_libraries(tcva_pipelines INTERFACE tcva_pipelines_config tcva_loop tcva_report tcva_run)
 
 add_executable(tcva app/main.cpp app/config_command.cpp app/worldgen_command.cpp app/collect_command.cpp
-  app/train_command.cpp app/drive_command.cpp app/run_command.cpp app/bench_command.cpp)
+  app/train_command.cpp app/drive_command.cpp app/run_command.cpp app/bench_command.cpp app/summary_tables.cpp)
 target_link_libraries(tcva PRIVATE tcva_run CLI11::CLI11 spdlog::spdlog fmt::fmt)
 # the command sits at build/tcva
 set_target_properties(tcva PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

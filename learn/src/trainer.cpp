@@ -437,10 +437,17 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     files::write_atomic((out / "metrics.csv").string(), p.metrics);
     if (better) replace_best(out, dir);
     epoch_seconds += seconds;
-    if (o.progress)
-      spdlog::info("train {} epoch {}/{}: train loss {:.4f}, validation loss {:.4f}{}, {:.1f} s, ETA {:.0f} s", mc.type, epoch,
-                   tc.epochs, train_loss, val.loss, better ? " (best)" : "", seconds,
+    if (o.progress) {
+      // each event's validation accuracy (MSE for a continuous one) beside the losses
+      std::string scores;
+      for (std::size_t k = 0; k < model->events().size(); ++k) {
+        const EventInfo& ev = model->events()[k];
+        scores += ev.discrete ? fmt::format(", {} {:.1f} %", ev.name, 100 * val.metric[k]) : fmt::format(", {} MSE {:.4g}", ev.name, val.metric[k]);
+      }
+      spdlog::info("train {} epoch {}/{}: train loss {:.4f}, validation loss {:.4f}{}{}, {:.1f} s, ETA {:.0f} s", mc.type, epoch,
+                   tc.epochs, train_loss, val.loss, better ? " (best)" : "", scores, seconds,
                    epoch_seconds / (epoch - (r.resumed ? last : 0)) * (tc.epochs - epoch));
+    }
   }
   return r;
 }

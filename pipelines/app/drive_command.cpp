@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "command.h"
+#include "summary_tables.h"
 #include "tcva/pipelines/config.h"
 #include "tcva/pipelines/loop/drive.h"
 #include "tcva/pipelines/run_folder.h"
@@ -25,6 +26,7 @@ struct Options {
   std::vector<std::string> includes;
   std::optional<int> episodes;
   std::optional<double> seconds;
+  bool json = false;  // drive: print summary.json instead of the table
 };
 
 // who drives, as the run folder names it: a model's folder (models/<type>_seed<s>/best -> <type>_seed<s>), else the policy
@@ -66,6 +68,7 @@ Command add_drive(CLI::App& app, Shared& shared) {
       ->check(CLI::IsMember(schema::enum_choices<pipelines::DrivePolicy>()));
   cmd->add_option("--actions", o->actions, "policy scripted: CSV with columns t,steer,throttle,lock");
   cmd->add_option("--out", o->out, "output folder (default: runs/<name>/drive/<world>/<who>, who the policy or the checkpoint's model)");
+  cmd->add_flag("--json", o->json, "print summary.json instead of the table");
   add_set(cmd, shared);
   add_runs(cmd, shared, "for the default world and output");
   return {cmd, [o, &shared] {
@@ -81,7 +84,8 @@ Command add_drive(CLI::App& app, Shared& shared) {
             d.actions_csv = o->actions;
             d.out_dir = !o->out.empty() ? o->out : run.drive(world_name, who(*o, cfg.drive.policy)).string();
             auto r = pipelines::drive(cfg, worldgen::load_world(world_dir), d);
-            std::cout << r.summary.dump(2) << "\n";
+            if (o->json) std::cout << r.summary.dump(2) << "\n";
+            else std::cout << drive_table(r.summary);
             spdlog::info("drive: {} episodes -> {}", r.episodes.size(), d.out_dir);
             return 0;
           }};

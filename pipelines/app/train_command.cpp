@@ -9,6 +9,8 @@
 #include <optional>
 
 #include "command.h"
+#include "summary_tables.h"
+#include "tcva/learn/checkpoint_files.h"
 #include "tcva/learn/train.h"
 #include "tcva/pipelines/config.h"
 #include "tcva/pipelines/loop/progress.h"
@@ -62,6 +64,7 @@ Command add_evaluate(CLI::App& app, Shared& shared) {
   struct Options {
     std::string config, checkpoint, data, out, subset = "all";
     int overlays = 8;
+    bool json = false;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("evaluate", "the paper's metrics and baselines for a checkpoint on a dataset");
@@ -72,6 +75,7 @@ Command add_evaluate(CLI::App& app, Shared& shared) {
   cmd->add_option("--subset", o->subset, "samples: all, or the checkpoint's own train or validation split")
       ->check(CLI::IsMember({"all", "train", "validation"}));
   cmd->add_option("--overlays", o->overlays, "attention overlays to draw (attention models)")->check(CLI::Range(0, 10000));
+  cmd->add_flag("--json", o->json, "print evaluation.json instead of the table");
   add_set(cmd, shared);
   add_runs(cmd, shared, "for the default dataset");
   return {cmd, [o, &shared] {
@@ -89,7 +93,8 @@ Command add_evaluate(CLI::App& app, Shared& shared) {
             if (o->overlays > 0)
               pipelines::write_attention_overlays(o->checkpoint, data, (std::filesystem::path(out) / "overlays").string(),
                                                   o->overlays, subset);
-            std::cout << j.dump(2) << "\n";
+            if (o->json) std::cout << j.dump(2) << "\n";
+            else std::cout << evaluation_table(j, learn::read_checkpoint_state(o->checkpoint).class_names);
             return 0;
           }};
 }

@@ -271,19 +271,33 @@ TEST_F(Cli, NoEglDriverExitsTwoNamingThePackagesToInstall) {
 TEST_F(Cli, RunWritesARunFolderAndResumesBySkippingFinishedStages) {
   Result r = tcva("run " + kTiny + " --runs " + dir_.string());
   ASSERT_EQ(r.code, 0) << r.output;
+  // the train log gives each event's validation accuracy beside the losses
+  EXPECT_NE(r.err.find("(best), terrain "), std::string::npos) << r.err;
   for (const char* f : {"config.yaml", "provenance.yaml", "run.log", "report.md", "worlds/train/world.yaml",
                         "worlds/test/preview.png", "data/train/manifest.json", "data/test/shard_00000.h5",
                         "data/test/contact_sheet.png", "data/train/inspect.json"})
     EXPECT_TRUE(fs::exists(dir_ / "tiny" / f)) << f;
   // tcva evaluate takes its default dataset from the config, and --set changes it
   const std::string ckpt = (dir_ / "tiny" / "models" / "trajectory_attention_seed1" / "best").string();
-  r = tcva("evaluate " + kTiny + " --runs " + dir_.string() + " --checkpoint " + ckpt + " --overlays 0 --out " + (dir_ / "eval_test").string());
+  r = tcva("evaluate " + kTiny + " --runs " + dir_.string() + " --checkpoint " + ckpt + " --overlays 0 --json --out " + (dir_ / "eval_test").string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("\"data\": \"" + (dir_ / "tiny" / "data" / "test").string() + "\""), std::string::npos) << r.output;
-  r = tcva("evaluate " + kTiny + " --runs " + dir_.string() + " --checkpoint " + ckpt + " --overlays 0 --set train.test_world=train --out " +
+  r = tcva("evaluate " + kTiny + " --runs " + dir_.string() + " --checkpoint " + ckpt + " --overlays 0 --json --set train.test_world=train --out " +
            (dir_ / "eval_train").string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("\"data\": \"" + (dir_ / "tiny" / "data" / "train").string() + "\""), std::string::npos) << r.output;
+  // outputs a person reads: evaluate's and drive's tables (--json for machines), the confusion
+  // matrix with the classes named, inspect's turbulence classes by their range
+  r = tcva("evaluate " + kTiny + " --runs " + dir_.string() + " --checkpoint " + ckpt + " --overlays 0 --out " + (dir_ / "eval_table").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* line : {"accuracy  majority  constant class", "terrain confusion", "label \\ predicted   smooth    rough"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << " not in: " << r.out;
+  r = tcva("drive " + kTiny + " --runs " + dir_.string() + " --policy straight --episodes 1 --seconds 1 --out " + (dir_ / "drive_table").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.out.find("offroad_return"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ended by: time_limit 1"), std::string::npos) << r.out;
+  r = tcva("dataset inspect " + (dir_ / "tiny" / "data" / "train").string() + " --out " + (dir_ / "inspect").string());
+  EXPECT_NE(r.out.find("turbulence classes (by turbulence): < "), std::string::npos) << r.out;
   r = tcva("run " + kTiny + " --runs " + dir_.string());
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("job worldgen: up to date, skipped"), std::string::npos) << r.output;

@@ -6,7 +6,7 @@ ckpt=$runs/quickstart/models/trajectory_attention_seed1/best
 out=$runs/quickstart-drive
 rm -rf "$out"
 "$tcva" drive "$src/configs/quickstart.yaml" --runs "$runs" --checkpoint "$ckpt" --episodes 2 --seconds 3 \
-  --set plan.cem.samples=256 --out "$out/drive" > "$out.summary.json"
+  --set plan.cem.samples=256 --out "$out/drive" --json > "$out.summary.json"
 for f in summary.json episodes.csv steps.csv paths.png frames_000.png frames_001.png episodes/000_seed1.csv; do
   test -s "$out/drive/$f" || { echo "drive wrote no $f"; exit 1; }
 done

@@ -108,6 +108,7 @@ nlohmann::json inspect_dataset(const std::string& dir, const InspectOptions& o) 
   std::vector<double> tshare;
   for (auto v : turb) tshare.push_back(samples ? static_cast<double>(v) / samples : 0.0);
   j["turbulence_class_share"] = tshare;
+  j["turbulence_bins"] = attrs.turbulence_bins;  // the classes' edges
   // does turbulence separate the terrain classes? quantiles of its value, and the turbulence-class shares, per class
   nlohmann::json per_class = nlohmann::json::object();
   for (std::size_t k = 0; k < K; ++k) {
@@ -135,6 +136,18 @@ nlohmann::json inspect_dataset(const std::string& dir, const InspectOptions& o) 
   return j;
 }
 
+namespace {
+
+// a turbulence class by its range of turbulence (the bins' edges): "< 1.5", "1.5-4", ">= 4"
+std::string turbulence_class_name(const nlohmann::json& bins, std::size_t k) {
+  if (!bins.is_array() || bins.empty()) return fmt::format("class {}", k);
+  if (k == 0) return fmt::format("< {:g}", bins[0].get<double>());
+  if (k >= bins.size()) return fmt::format(">= {:g}", bins.back().get<double>());
+  return fmt::format("{:g}-{:g}", bins[k - 1].get<double>(), bins[k].get<double>());
+}
+
+}  // namespace
+
 std::string inspect_summary(const nlohmann::json& j) {
   std::string s = fmt::format("{}: {} shards, {} episodes, {} samples, {:.0f} m driven\n", j["dataset"].get<std::string>(),
                               j["shards"].get<int>(), j["episodes"].get<long long>(), j["samples"].get<long long>(),
@@ -142,17 +155,22 @@ std::string inspect_summary(const nlohmann::json& j) {
   for (auto& [world, n] : j["samples_per_world"].items()) s += fmt::format("  world {}: {} samples\n", world, n.get<long long>());
   s += "  terrain:";
   for (auto& [name, v] : j["terrain_share"].items()) s += fmt::format(" {} {:.1f}%", name, 100 * v.get<double>());
-  s += "\n  turbulence classes:";
-  for (auto& v : j["turbulence_class_share"]) s += fmt::format(" {:.1f}%", 100 * v.get<double>());
+  const nlohmann::json bins = j.contains("turbulence_bins") ? j["turbulence_bins"] : nlohmann::json();
+  s += "\n  turbulence classes (by turbulence):";
+  for (std::size_t k = 0; k < j["turbulence_class_share"].size(); ++k)
+    s += fmt::format(" {} {:.1f}%", turbulence_class_name(bins, k), 100 * j["turbulence_class_share"][k].get<double>());
   for (auto& [name, v] : j["turbulence_by_terrain"].items()) {
     s += fmt::format("\n    on {}: turbulence p10 {:.2f} p50 {:.2f} p90 {:.2f}, classes", name, v["p10"].get<double>(),
                      v["p50"].get<double>(), v["p90"].get<double>());
-    for (auto& x : v["class_share"]) s += fmt::format(" {:.1f}%", 100 * x.get<double>());
+    for (std::size_t k = 0; k < v["class_share"].size(); ++k)
+      s += fmt::format(" {} {:.1f}%", turbulence_class_name(bins, k), 100 * v["class_share"][k].get<double>());
   }
   s += "\n  event rates per sample:";
   for (auto& [name, v] : j["event_rates"].items()) s += fmt::format(" {} {:.3f}", name, v.get<double>());
   s += "\n  episodes ended by:";
-  for (auto& [name, v] : j["end_reasons"].items()) s += fmt::format(" {} {}", name, v.get<long long>());
+  // budget is not a time limit: the episode was cut where the shard's samples ran out (dataset/episode_end.h)
+  for (auto& [name, v] : j["end_reasons"].items())
+    s += fmt::format(" {} {}{}", name, v.get<long long>(), name == "budget" ? " (cut where the shard's samples ran out)" : "");
   s += "\n  steer histogram (10 bins over [-1, 1]):";
   for (auto& v : j["action_histograms"]["steer"]) s += fmt::format(" {}", v.get<long long>());
   return s + "\n";
