@@ -138,12 +138,13 @@ nlohmann::json inspect_dataset(const std::string& dir, const InspectOptions& o) 
 
 namespace {
 
-// a turbulence class by its range of turbulence (the bins' edges): "< 1.5", "1.5-4", ">= 4"
+// a turbulence class by its range of turbulence (the bins' edges) and a space:
+// "< 1.5 ", "1.5-4 ", ">= 4 "; nothing for an inspect.json from before the edges were recorded
 std::string turbulence_class_name(const nlohmann::json& bins, std::size_t k) {
-  if (!bins.is_array() || bins.empty()) return fmt::format("class {}", k);
-  if (k == 0) return fmt::format("< {:g}", bins[0].get<double>());
-  if (k >= bins.size()) return fmt::format(">= {:g}", bins.back().get<double>());
-  return fmt::format("{:g}-{:g}", bins[k - 1].get<double>(), bins[k].get<double>());
+  if (!bins.is_array() || bins.empty()) return "";
+  if (k == 0) return fmt::format("< {:g} ", bins[0].get<double>());
+  if (k >= bins.size()) return fmt::format(">= {:g} ", bins.back().get<double>());
+  return fmt::format("{:g}-{:g} ", bins[k - 1].get<double>(), bins[k].get<double>());
 }
 
 }  // namespace
@@ -156,21 +157,19 @@ std::string inspect_summary(const nlohmann::json& j) {
   s += "  terrain:";
   for (auto& [name, v] : j["terrain_share"].items()) s += fmt::format(" {} {:.1f}%", name, 100 * v.get<double>());
   const nlohmann::json bins = j.contains("turbulence_bins") ? j["turbulence_bins"] : nlohmann::json();
-  s += "\n  turbulence classes (by turbulence):";
+  s += bins.is_array() ? "\n  turbulence classes (by turbulence):" : "\n  turbulence classes:";
   for (std::size_t k = 0; k < j["turbulence_class_share"].size(); ++k)
-    s += fmt::format(" {} {:.1f}%", turbulence_class_name(bins, k), 100 * j["turbulence_class_share"][k].get<double>());
+    s += fmt::format(" {}{:.1f}%", turbulence_class_name(bins, k), 100 * j["turbulence_class_share"][k].get<double>());
   for (auto& [name, v] : j["turbulence_by_terrain"].items()) {
     s += fmt::format("\n    on {}: turbulence p10 {:.2f} p50 {:.2f} p90 {:.2f}, classes", name, v["p10"].get<double>(),
                      v["p50"].get<double>(), v["p90"].get<double>());
     for (std::size_t k = 0; k < v["class_share"].size(); ++k)
-      s += fmt::format(" {} {:.1f}%", turbulence_class_name(bins, k), 100 * v["class_share"][k].get<double>());
+      s += fmt::format(" {}{:.1f}%", turbulence_class_name(bins, k), 100 * v["class_share"][k].get<double>());
   }
   s += "\n  event rates per sample:";
   for (auto& [name, v] : j["event_rates"].items()) s += fmt::format(" {} {:.3f}", name, v.get<double>());
   s += "\n  episodes ended by:";
-  // budget is not a time limit: the episode was cut where the shard's samples ran out (dataset/episode_end.h)
-  for (auto& [name, v] : j["end_reasons"].items())
-    s += fmt::format(" {} {}{}", name, v.get<long long>(), name == "budget" ? " (cut where the shard's samples ran out)" : "");
+  for (auto& [name, v] : j["end_reasons"].items()) s += fmt::format(" {} {}", name, v.get<long long>());
   s += "\n  steer histogram (10 bins over [-1, 1]):";
   for (auto& v : j["action_histograms"]["steer"]) s += fmt::format(" {}", v.get<long long>());
   return s + "\n";
