@@ -17,6 +17,20 @@ grep -q '^| set | no-attention | self-attention | trajectory attention | majorit
 for row in '| train |' '| validation |' '| test |' '| validation, paper | 93.40 ± 0.91 |' '| test, paper | 46.16 ± 4.44 |'; do
   grep -qF "$row" "$run/report.md" || fail "report.md has no row starting '$row'"
 done
+# the report opens with its result: the summary (the headline tables) before the worlds and the data,
+# each table headed with the run's own seeds and epochs (the paper's caption names only its rows)
+summary=$(grep -n '^## Summary$' "$run/report.md" | cut -d: -f1); worlds=$(grep -n '^## Worlds$' "$run/report.md" | cut -d: -f1)
+[ -n "$summary" ] && [ -n "$worlds" ] && [ "$summary" -lt "$worlds" ] || fail "report.md does not open with its summary"
+seeds=$(/usr/bin/python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['seeds']))" "$run/results.json")
+grep -q "^### terrain — this run: $seeds seeds\?, 3 epochs; the paper's rows: Table I" "$run/report.md" \
+  || fail "table I's heading does not state the run's own seeds and epochs"
+# every model still improving at its last epoch: said beside the paper's rows, and only then
+if /usr/bin/python3 -c "import json,sys; r = json.load(open(sys.argv[1])); sys.exit(0 if all(e == 3 for m in r['models'].values() for e in m['best_epoch']) else 1)" "$run/results.json"; then
+  grep -q '^\*\*Under-trained\*\*' "$run/report.md" || fail "an under-trained run does not say so"
+else
+  if grep -q '^\*\*Under-trained\*\*' "$run/report.md"; then fail "a run with an earlier best epoch is called under-trained"; fi
+fi
+grep -q '^set xtics 1$' "$run/plots/terrain_accuracy_per_epoch.gp" || fail "the epoch axis has no whole-epoch tics"
 grep -q '<svg' "$run/plots/terrain_accuracy_per_epoch.svg" || fail "the epoch plot is not an SVG"
 # the plots carry a curve per model
 for m in no-attention self-attention 'trajectory attention'; do

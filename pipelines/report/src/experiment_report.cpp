@@ -469,6 +469,7 @@ Panel per_epoch_panel(const TcvaConfig& c, const Results& r, const RunFolder& rf
   // train.test_samples: the per-epoch test pass read a fixed subsample, say so
   const std::string on = set == "test" && c.train.test_samples > 0 ? fmt::format("test, {} samples", c.train.test_samples) : set;
   Panel p{fmt::format("{} accuracy per epoch ({})", event, on), "epoch", "accuracy [%]", {}, 0, 100};
+  p.xtics = std::max(1.0, std::ceil(c.train.epochs / 10.0));  // whole epochs
   for (const auto& type : c.experiment.models) {
     std::vector<std::vector<double>> by_epoch;  // [epoch] -> values over seeds
     for (auto seed : r.seeds)
@@ -492,6 +493,7 @@ Panel per_epoch_panel(const TcvaConfig& c, const Results& r, const RunFolder& rf
 
 Panel per_step_panel(const TcvaConfig& c, const Results& r, const std::string& set, const std::string& event) {
   Panel p{fmt::format("{} accuracy per horizon step ({})", event, set), "horizon step", "accuracy [%]", {}, 0, 100};
+  p.xtics = std::max(1.0, std::ceil(c.model.horizon / 12.0));  // whole steps
   const SetResult* any = nullptr;
   for (const auto& type : c.experiment.models) {
     const SetResult* found = find_result(r, type, set, event);
@@ -573,18 +575,41 @@ void datasets_section(ReportDocument& doc, const TcvaConfig& c, const RunFolder&
   }
 }
 
+// an event's table heading: the run's own seeds and epochs, and the paper's caption for its rows
+std::string event_heading(const TcvaConfig& c, const Results& r, const std::string& event, const PaperTable* paper) {
+  std::string h = fmt::format("{} — this run: {} seed{}, {} epoch{}", event, r.seeds.size(), r.seeds.size() == 1 ? "" : "s", c.train.epochs,
+                              c.train.epochs == 1 ? "" : "s");
+  if (paper && paper->event == event) h += "; the paper's rows: " + paper->caption;
+  return h;
+}
+
+// a run whose every model was still improving at its last epoch says so beside the table
+void scale_caveat(ReportDocument& doc, const TcvaConfig& c, const Results& r, bool paper_rows) {
+  bool all_last = !r.best_epoch.empty();
+  for (const auto& [type, epochs] : r.best_epoch)
+    for (int e : epochs) all_last = all_last && e == c.train.epochs;
+  if (!all_last) return;
+  doc.paragraph(fmt::format("**Under-trained**: every model's best validation epoch is its last of {} (still improving){}.", c.train.epochs,
+                            paper_rows ? ", so these numbers are not comparable with the paper's rows, which come from fully trained models"
+                                       : ""));
+}
+
 // table I and its figures per event (in the report), and the headline tables
 // (table I, the changed steps, the paired differences) of a prediction experiment
 void accuracy_sections(ReportDocument& doc, ReportDocument& headline, const TcvaConfig& c, const RunFolder& rf,
                        const Results& r, const nlohmann::json& results) {
   const PaperTable* paper = c.experiment.paper == Paper::none ? nullptr : paper_table(schema::name_of(c.experiment.paper));
   for (const auto& event : r.events) {
-    doc.heading(3, event + (paper && paper->event == event ? " — " + paper->caption : ""));
+    // the run's own scale in the heading; the paper's caption names only its rows
+    const std::string heading = event_heading(c, r, event, paper);
+    doc.heading(3, heading);
     accuracy_table(doc, c, r, event);
+    scale_caveat(doc, c, r, paper && paper->event == event);
     // a prediction experiment's headline is table I (a closed-loop one's is its drive table)
     if (c.experiment.drive_worlds.empty()) {
-      headline.heading(3, event + (paper && paper->event == event ? " — " + paper->caption : ""));
+      headline.heading(3, heading);
       accuracy_table(headline, c, r, event);
+      scale_caveat(headline, c, r, paper && paper->event == event);
       changed_table(headline, c, r, event);
       paired_table(headline, c, r, event);
       comparison_table(headline, c, rf, results, event);
@@ -668,12 +693,13 @@ std::vector<std::vector<std::string>> time_rows(const RunFolder& rf) {
 
 void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
   const TcvaConfig& c = lc.config;
-  ReportDocument doc;
-  doc.heading(1, c.name);
-  doc.paragraph(fmt::format("Config `{}`, tcva {} (commit `{}`); resolved config in `config.yaml`, provenance in "
+  // the report opens with its result: the title, then the headline tables (the summary), then every section
+  ReportDocument top, doc;
+  top.heading(1, c.name);
+  top.paragraph(fmt::format("Config `{}`, tcva {} (commit `{}`); resolved config in `config.yaml`, provenance in "
                             "`provenance.yaml`.",
                             lc.file, build::version(), build::git_commit()));
-  if (!c.experiment.about.empty()) doc.paragraph(c.experiment.about);
+  if (!c.experiment.about.empty()) top.paragraph(c.experiment.about);
   worlds_section(doc, c, rf);
   datasets_section(doc, c, rf);
 
@@ -683,8 +709,8 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
   nlohmann::json results = r.seeds.empty() ? nlohmann::json::object() : results_json(c, r);
   if (!r.seeds.empty()) {
     fs::create_directories(rf.plots());
-    doc.heading(2, fmt::format("Predictive accuracy ({} seed{}, {} epochs, horizon {})", r.seeds.size(),
-                               r.seeds.size() == 1 ? "" : "s", c.train.epochs, c.model.horizon));
+    doc.heading(2, fmt::format("Predictive accuracy ({} seed{}, {} epoch{}, horizon {})", r.seeds.size(),
+                               r.seeds.size() == 1 ? "" : "s", c.train.epochs, c.train.epochs == 1 ? "" : "s", c.model.horizon));
     if (r.seeds.size() < c.experiment.seeds.size())
       doc.paragraph(fmt::format("**Partial**: {} of the {} configured seeds have finished for every model; the numbers below are "
                                 "over those seeds only.",
@@ -722,13 +748,18 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
       if (hill) hill_tables(headline, c, run_plan, rf);
       else drive_tables(headline, c, run_plan, rf);
     }
+    top.heading(2, "Summary");
+    top.paragraph("The headline tables (the experiment page's); the sections below give every table and figure, with the "
+                  "worlds, the data and the wall time.");
+    top.append(headline);
     headline.paragraph(time_note);
     headline.table({"stage", "seconds", "minutes"}, times);
     files::write_atomic((rf.dir / "headline.md").string(), headline.markdown());
   }
 
-  files::write_atomic((rf.dir / "report.md").string(), doc.markdown());
-  files::write_atomic((rf.dir / "report.html").string(), doc.html(rf.dir.string(), c.name));
+  top.append(doc);
+  files::write_atomic((rf.dir / "report.md").string(), top.markdown());
+  files::write_atomic((rf.dir / "report.html").string(), top.html(rf.dir.string(), c.name));
   spdlog::info("report: {} and report.html", (rf.dir / "report.md").string());
 }
 

@@ -15,6 +15,9 @@ class ReportDocument {
   void table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
   // an image file, path relative to the report's folder
   void image(const std::string& path, const std::string& caption);
+  // another document's blocks after this one's
+  void append(const ReportDocument& other) { blocks_.insert(blocks_.end(), other.blocks_.begin(), other.blocks_.end()); }
+  bool empty() const { return blocks_.empty(); }
 
   std::string markdown() const;
   // every image read from `dir` and embedded (data: URIs); a missing image is an error naming it
