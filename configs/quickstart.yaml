@@ -75,6 +75,13 @@ experiment:
   seeds: [1]
   overlays: 8
   paper: table_I         # the paper's figures beside ours (a toy-size run does not reproduce them)
+  # the closed loop too, at toy size: every model and the random reference drive
+  # drive.episodes short episodes in each world, then CEM is tuned (tune.evaluations)
+  # and the models drive again with the tuned CEM
+  drive_worlds: [train, test]
+  drive_seeds: [1]
+  references: [random]
+  tune: true
 
 # `tcva drive configs/quickstart.yaml --checkpoint runs/quickstart/models/<model>/best`
 plan:
@@ -84,12 +91,12 @@ plan:
 
 drive:
   world: test
-  episodes: 4
-  seconds: 10
+  episodes: 2
+  seconds: 5
 
 tune:
   world: train
-  seeds: [1, 2]
-  seconds: 5
-  evaluations: 8
+  seeds: [1]
+  seconds: 3
+  evaluations: 2
   parameters: [{name: samples, lo: 64, hi: 2048}, {name: init_std, lo: 0.1, hi: 1.5}]

@@ -31,6 +31,13 @@ else
   if grep -q '^\*\*Under-trained\*\*' "$run/report.md"; then fail "a run with an earlier best epoch is called under-trained"; fi
 fi
 grep -q '^set xtics 1$' "$run/plots/terrain_accuracy_per_epoch.gp" || fail "the epoch axis has no whole-epoch tics"
+# the quickstart runs every stage: its report has the closed loop (drives, then the tuning, then the tuned drives)
+grep -q '^## Closed loop' "$run/report.md" || fail "report.md has no closed-loop section"
+grep -q '^## Tuning CEM (NLopt)' "$run/report.md" || fail "report.md has no tuning section"
+for f in drive/test/random/summary.json drive/test/trajectory_attention_seed1/summary.json tune/trajectory_attention_seed1/best.yaml \
+         drive/test/trajectory_attention_seed1_tuned/summary.json; do
+  test -s "$run/$f" || fail "the run wrote no $f"
+done
 grep -q '<svg' "$run/plots/terrain_accuracy_per_epoch.svg" || fail "the epoch plot is not an SVG"
 # the plots carry a curve per model
 for m in no-attention self-attention 'trajectory attention'; do
@@ -44,7 +51,8 @@ cp "$run/report.md" "$run.report-before.md"
 "$tcva" run "$src/configs/quickstart.yaml" --runs "$runs" > "$run.second.log" 2>&1
 if grep -q 'done in' "$run.second.log"; then grep 'done in' "$run.second.log"; fail "a second run redid a stage"; fi
 for stage in worldgen collect inspect train_no_attention_seed1 train_self_attention_seed1 train_trajectory_attention_seed1 \
-             evaluate_trajectory_attention_seed1_test evaluate_no_attention_seed1_validation overlays report; do
+             evaluate_trajectory_attention_seed1_test evaluate_no_attention_seed1_validation overlays drive_random_test \
+             drive_trajectory_attention_seed1_test tune_trajectory_attention_seed1 drive_trajectory_attention_seed1_test_tuned report; do
   grep -q "job $stage: up to date, skipped" "$run.second.log" || fail "the second run did not skip $stage"
 done
 cmp -s "$run/report.md" "$run.report-before.md" || fail "the second run changed report.md"
