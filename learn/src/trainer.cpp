@@ -520,6 +520,14 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
       ej["accuracy"] = m.metric[k];
       ej["accuracy_per_step"] = m.per_step[k];
       ej["confusion"] = m.confusion[k];
+      // its rows (the label) and columns (the prediction) by name
+      ej["confusion_classes"] = e.name == "terrain" && static_cast<int>(s.class_names.size()) == e.classes ? s.class_names
+                                : e.classes == 2 ? std::vector<std::string>{"no", "yes"}
+                                                 : [&] {
+                                                     std::vector<std::string> v;
+                                                     for (int c = 0; c < e.classes; ++c) v.push_back(fmt::format("class {}", c));
+                                                     return v;
+                                                   }();
       // baselines on the same real steps
       const auto& pr = st.at("priors").at(e.name);
       const auto majority = static_cast<float>(std::max_element(pr.begin(), pr.end()) - pr.begin());

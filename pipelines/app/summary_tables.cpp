@@ -57,7 +57,9 @@ std::string evaluation_table(const nlohmann::json& e, const std::vector<std::str
     std::size_t n = 1;
     while (n * n < m.size()) ++n;
     if (n * n != m.size()) continue;
-    out += fmt::format("  {} confusion (samples x steps):\n", name) + confusion(m, classes_of(name, n, class_names));
+    const std::vector<std::string> names =
+        ev.contains("confusion_classes") ? ev["confusion_classes"].get<std::vector<std::string>>() : classes_of(name, n, class_names);
+    out += fmt::format("  {} confusion (samples x steps):\n", name) + confusion(m, names.size() == n ? names : classes_of(name, n, class_names));
   }
   return out;
 }

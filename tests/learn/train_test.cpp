@@ -124,6 +124,8 @@ TEST_F(Train, MetricsCarryTestAccuracyPerEpochAndEvaluationReportsBaselines) {
   }
   EXPECT_EQ(t["accuracy_per_step"].size(), 4u);
   EXPECT_EQ(t["confusion"].size(), 4u);  // 2 x 2
+  // its rows and columns by name: the terrain classes
+  EXPECT_EQ(t["confusion_classes"], (std::vector<std::string>{"smooth", "rough"}));
   EXPECT_TRUE(fs::exists(root_ / "eval" / "evaluation.csv"));
 }
 

@@ -129,6 +129,15 @@ TEST_F(DriveFixture, TheStraightAheadReferenceHoldsTheWheelOnTheSharedStarts) {
   EXPECT_GT(rows, 0);
 }
 
+// a frame strip warns when the planner's best rollouts all score the same (a
+// model that predicts nothing to choose by), and only then
+TEST(FrameStrip, WarnsWhenEveryRolloutScoresTheSame) {
+  EXPECT_NE(strip_warning({36.0f, 36.0f, 36.0f}).find("every rollout scores the same"), std::string::npos);
+  EXPECT_EQ(strip_warning({36.0f, 36.0f, 35.5f}), "");
+  EXPECT_EQ(strip_warning({36.0f}), "") << "one rollout is no tie";
+  EXPECT_EQ(strip_warning({}), "") << "the references' strips have no rollouts";
+}
+
 TEST(EpisodeSeeds, MoreEpisodesThanSeedsAddUnusedSeedsAndNeverRepeatOne) {
   DriveConfig d;
   d.seeds = {3};

@@ -109,6 +109,11 @@ cv::Mat strip_frame(const render::Image& img, const std::vector<plan::Rollout>& 
   std::string label = fmt::format("step {}", step);
   if (!top.empty()) label += fmt::format("  R {:.1f}", top[0].reward);
   cv::putText(big, label, cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  // a warning rather than rollouts that show nothing
+  std::vector<float> rewards;
+  for (const auto& r : top) rewards.push_back(r.reward);
+  if (const std::string w = strip_warning(rewards); !w.empty())
+    cv::putText(big, w, cv::Point(6, big.rows - 8), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(60, 60, 255), 1, cv::LINE_AA);
   return big;
 }
 
@@ -502,6 +507,12 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
 }
 
 std::string episode_file(int index, std::uint64_t seed) { return fmt::format("{:03d}_seed{}.csv", index, seed); }
+
+std::string strip_warning(const std::vector<float>& rewards) {
+  if (rewards.size() < 2) return "";
+  const auto [lo, hi] = std::minmax_element(rewards.begin(), rewards.end());
+  return *hi - *lo <= 1e-6f * std::max(1.f, std::abs(*hi)) ? "every rollout scores the same: the model predicts nothing to plan by" : "";
+}
 
 nlohmann::json to_json(const DrivenEpisode& d) {
   const EpisodeMetrics& m = d.metrics;

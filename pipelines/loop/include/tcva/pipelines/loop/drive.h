@@ -86,6 +86,10 @@ DrivenEpisode driven_episode_from_json(const nlohmann::json& j);
 // episodes/<file> of an episode
 std::string episode_file(int index, std::uint64_t seed);
 
+// what a frame strip says when the planner's best rollouts (their predicted
+// rewards) all score the same, a model that predicts nothing to choose by; "" otherwise
+std::string strip_warning(const std::vector<float>& rewards);
+
 // `tcva tune`: NLopt over config.tune.parameters of plan.cem, scoring each
 // candidate by the mean offroad return (or route percent on a world with a
 // goal) of config.tune's episodes; writes trace.csv, best.yaml, tune.json
