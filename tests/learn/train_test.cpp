@@ -272,6 +272,8 @@ TEST_F(Train, ANonFiniteLossStopsTrainingNamingTheEpochStepAndTerms) {
     for (auto& p : m->parameters()) p.fill_(std::numeric_limits<float>::quiet_NaN());
   }
   torch::save(m, ckpt.string());
+  // as a training that diverged would have written it: its checksums match
+  write_checksums(ckpt.parent_path().string(), kCheckpointFiles);
   const std::string metrics = read(root_ / "nan" / "metrics.csv");
   config_.epochs = 2;
   try {

@@ -6,8 +6,8 @@ wall-clock time rather than results.
     --only DIR: compare only these top-level folders; --skip NAME: leave out folders of this name wherever they are
 
 Left out: the logs (run.log, logs/), the per-job seconds and timing.json, the
-claims' traces; optimizer.pt, whose bytes name LibTorch's tensor addresses
-(the weights, model.pt, are compared). Compared without their timing fields:
+claims' traces; optimizer.pt, whose bytes name LibTorch's tensor addresses,
+and checksums.json, which holds its SHA-256 (the weights, model.pt, are compared). Compared without their timing fields:
 the CSV columns and JSON keys of TIMING (plan and tuning milliseconds, wall
 seconds; a drive block's steps rows without their plan_ms), report.md without
 its wall-time lines and its tables' "ms" columns. report.html is report.md
@@ -28,7 +28,7 @@ from pathlib import Path
 
 # wall-clock measurements, not results
 TIMING = {"mean_plan_ms", "plan_ms", "ms_per_plan", "seconds"}
-SKIP_NAMES = {"run.log", "timing.json", "optimizer.pt"}
+SKIP_NAMES = {"run.log", "timing.json", "optimizer.pt", "checksums.json"}
 NAMES_ONLY = ("report.html", "git.diff")  # git.diff: the source tree when the run began
 PATH_DIGESTS = {"config_hash"}  # a checkpoint's: digests the config with the data folders' paths
 STEPS_PLAN_MS = 14  # the column of plan_ms in steps.csv (a block's steps_rows have no header)

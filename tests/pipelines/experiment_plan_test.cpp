@@ -119,9 +119,14 @@ TEST(ExperimentPlan, ADrivesInputsHoldWhatItReadsAndNothingElse) {
     for (const std::string& s : {"vehicle.mass=300", "sim.control_rate=5", "camera.width=64", "model.ground_z=-0.3"})
       EXPECT_NE(inputs(d, {s}), same) << d.id << " with " << s;
   }
-  // the episodes by the drives (a tuning drives tune's)
-  EXPECT_NE(inputs(planner, {"drive.seconds=4"}), inputs(planner, {}));
-  EXPECT_NE(inputs(reference, {"drive.seconds=4"}), inputs(reference, {}));
+  // the episodes and the pictures by the drives; a tuning drives tune's episodes, without pictures
+  for (const std::string& s : {"drive.seconds=4", "drive.frame_strips=0"}) {
+    EXPECT_NE(inputs(planner, {s}), inputs(planner, {})) << s;
+    EXPECT_NE(inputs(reference, {s}), inputs(reference, {})) << s;
+    EXPECT_EQ(inputs(tuning, {s}), inputs(tuning, {})) << s;
+  }
+  // the goal policy's gain by no drive of these policies
+  EXPECT_EQ(inputs(planner, {"drive.goal_gain=2.5"}), inputs(planner, {}));
   // the planner only by the planner's drives, tune's settings only by the tunings
   EXPECT_NE(inputs(planner, {"plan.cem.samples=64"}), inputs(planner, {}));
   EXPECT_EQ(inputs(reference, {"plan.cem.samples=64"}), inputs(reference, {}));

@@ -215,7 +215,14 @@ TcvaConfig drive_inputs(const TcvaConfig& c, const PlannedDrive& d) {
   in.drive = c.drive;
   in.drive.policy = d.policy;
   in.drive.lock = d.lock;
-  if (d.tune) in.tune = c.tune;
+  if (d.policy != DrivePolicy::goal) in.drive.goal_gain = DriveConfig{}.goal_gain;  // only the goal policy steers by it
+  if (d.tune) {
+    // a tuning drives tune.seeds for tune.seconds, without pictures: of the drive settings it reads the lock rule alone
+    in.drive = DriveConfig{};
+    in.drive.policy = d.policy;
+    in.drive.lock = d.lock;
+    in.tune = c.tune;
+  }
   return in;
 }
 

@@ -94,7 +94,9 @@ ExperimentPlan plan_experiment(const TcvaConfig& config, const RunFolder& run);
 // the camera and the renderer, the exploration (the references' policy and
 // the planner's throttle), the model's ground height (rollouts drawn in the
 // frames), the planner (the planner's drives), the drive settings with the
-// drive's policy and lock rule, and tune's (a tuning). Everything else is left
+// drive's policy and lock rule (goal_gain for the goal policy only; for a
+// tuning, which drives tune's episodes without pictures, the lock rule alone),
+// and tune's (a tuning). Everything else is left
 // at its default, so that a drive's key, the digest of this config, holds
 // every input of the drive and no other.
 TcvaConfig drive_inputs(const TcvaConfig& config, const PlannedDrive& drive);
