@@ -473,6 +473,16 @@ HorizonLabels horizon_labels(const SampleSet& s, std::size_t k, const std::vecto
 nlohmann::json optional_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
 // each rule's accuracy on the changed steps and by boundary distance (null where nothing was scored)
+// a discrete event's classes by name, as its confusion matrix's rows (the
+// label) and columns (the prediction): the terrain classes, no/yes, else "class k"
+std::vector<std::string> class_labels(const EventInfo& e, const std::vector<std::string>& terrain_classes) {
+  if (e.name == "terrain" && static_cast<int>(terrain_classes.size()) == e.classes) return terrain_classes;
+  if (e.classes == 2) return {"no", "yes"};
+  std::vector<std::string> v;
+  for (int c = 0; c < e.classes; ++c) v.push_back(fmt::format("class {}", c));
+  return v;
+}
+
 nlohmann::json terrain_change_json(const HorizonLabels& truth, const std::vector<std::pair<std::string, std::vector<std::int32_t>>>& rules) {
   nlohmann::json j;
   j["about"] = "changed steps: (sample, step) pairs whose label differs from the class under the vehicle at t; "
@@ -520,14 +530,7 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
       ej["accuracy"] = m.metric[k];
       ej["accuracy_per_step"] = m.per_step[k];
       ej["confusion"] = m.confusion[k];
-      // its rows (the label) and columns (the prediction) by name
-      ej["confusion_classes"] = e.name == "terrain" && static_cast<int>(s.class_names.size()) == e.classes ? s.class_names
-                                : e.classes == 2 ? std::vector<std::string>{"no", "yes"}
-                                                 : [&] {
-                                                     std::vector<std::string> v;
-                                                     for (int c = 0; c < e.classes; ++c) v.push_back(fmt::format("class {}", c));
-                                                     return v;
-                                                   }();
+      ej["confusion_classes"] = class_labels(e, s.class_names);
       // baselines on the same real steps
       const auto& pr = st.at("priors").at(e.name);
       const auto majority = static_cast<float>(std::max_element(pr.begin(), pr.end()) - pr.begin());

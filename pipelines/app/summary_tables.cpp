@@ -12,15 +12,6 @@ std::string percent(const nlohmann::json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? fmt::format("{:.1f} %", 100 * j[key].get<double>()) : "–";
 }
 
-// the names of a discrete event's classes
-std::vector<std::string> classes_of(const std::string& event, std::size_t n, const std::vector<std::string>& class_names) {
-  if (event == "terrain" && class_names.size() == n) return class_names;
-  if (n == 2 && event != "terrain") return {"no", "yes"};
-  std::vector<std::string> out;
-  for (std::size_t k = 0; k < n; ++k) out.push_back(fmt::format("class {}", k));
-  return out;
-}
-
 // a row-major n x n confusion matrix (rows: the label, columns: the prediction)
 std::string confusion(const std::vector<long long>& m, const std::vector<std::string>& names) {
   const std::size_t n = names.size();
@@ -39,7 +30,7 @@ std::string confusion(const std::vector<long long>& m, const std::vector<std::st
 
 }  // namespace
 
-std::string evaluation_table(const nlohmann::json& e, const std::vector<std::string>& class_names) {
+std::string evaluation_table(const nlohmann::json& e) {
   std::string out = fmt::format("{} on {}\n", e.value("checkpoint", ""), e.value("data", ""));
   out += fmt::format("  {:<18}{:>10}{:>10}{:>16}{:>15}{:>16}\n", "event", "accuracy", "majority", "constant class", "scenery only",
                      "changed steps");
@@ -54,12 +45,9 @@ std::string evaluation_table(const nlohmann::json& e, const std::vector<std::str
     if (ev.contains("mse")) out += fmt::format("  {}: MSE {:.4g}\n", name, ev["mse"].get<double>());
     if (!ev.contains("confusion")) continue;
     const auto m = ev["confusion"].get<std::vector<long long>>();
-    std::size_t n = 1;
-    while (n * n < m.size()) ++n;
-    if (n * n != m.size()) continue;
-    const std::vector<std::string> names =
-        ev.contains("confusion_classes") ? ev["confusion_classes"].get<std::vector<std::string>>() : classes_of(name, n, class_names);
-    out += fmt::format("  {} confusion (samples x steps):\n", name) + confusion(m, names.size() == n ? names : classes_of(name, n, class_names));
+    const auto names = ev.at("confusion_classes").get<std::vector<std::string>>();
+    if (m.size() != names.size() * names.size()) continue;
+    out += fmt::format("  {} confusion (samples x steps):\n", name) + confusion(m, names);
   }
   return out;
 }

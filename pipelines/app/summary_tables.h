@@ -9,9 +9,9 @@
 namespace tcva::app {
 
 // per event: accuracy beside its baselines (changed steps when scored), each
-// discrete event's confusion matrix with its classes named (`class_names`:
-// the terrain classes), continuous events' MSE
-std::string evaluation_table(const nlohmann::json& evaluation, const std::vector<std::string>& class_names);
+// discrete event's confusion matrix with its classes named (confusion_classes),
+// continuous events' MSE
+std::string evaluation_table(const nlohmann::json& evaluation);
 
 // the drive's metrics as mean ± sd [min, max] over its episodes, and how they ended
 std::string drive_table(const nlohmann::json& summary);

@@ -10,7 +10,6 @@
 
 #include "command.h"
 #include "summary_tables.h"
-#include "tcva/learn/checkpoint_files.h"
 #include "tcva/learn/train.h"
 #include "tcva/pipelines/config.h"
 #include "tcva/pipelines/loop/progress.h"
@@ -94,7 +93,7 @@ Command add_evaluate(CLI::App& app, Shared& shared) {
               pipelines::write_attention_overlays(o->checkpoint, data, (std::filesystem::path(out) / "overlays").string(),
                                                   o->overlays, subset);
             if (o->json) std::cout << j.dump(2) << "\n";
-            else std::cout << evaluation_table(j, learn::read_checkpoint_state(o->checkpoint).class_names);
+            else std::cout << evaluation_table(j);
             return 0;
           }};
 }

@@ -109,6 +109,14 @@ void add_world_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
          }});
 }
 
+// what a world's collect jobs collect with: the run's config with
+// collect.worlds set to that world (the config hash of its shards)
+TcvaConfig collect_job_config(const TcvaConfig& c, const std::string& world) {
+  TcvaConfig one = c;
+  one.collect.worlds = {world};
+  return one;
+}
+
 // labelled trajectories in every collected world: a job per set of
 // cluster.collect_shards shards (collect resumes shard by shard by itself),
 // then `collect` writes the manifests once every shard is there
@@ -126,8 +134,7 @@ void add_collect_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
       Job& job = g.add({shard_jobs.back(), "collect", {"worldgen"},
              [ctx, world, a, b] { return files::digest(collect_config_hash(ctx->config, world) + fmt::format(" {}-{}", a, b)); },
              [ctx, world, a, b] {
-               TcvaConfig one = ctx->config;
-               one.collect.worlds = {world};
+               const TcvaConfig one = collect_job_config(ctx->config, world);
                CollectOptions o;
                o.out_dir = ctx->folder.data().string();
                o.workers = one.threads;
@@ -244,11 +251,7 @@ JobOutcome run_until_done(const JobGraph& g, const Job& job, const JobFolder& fo
 // the collect jobs' shards (made with collect.worlds set to their one world)
 // of another config, refused before a run writes anything
 void refuse_data_of_another_config(const TcvaConfig& c, const RunFolder& rf) {
-  for (const auto& w : c.worlds) {
-    TcvaConfig one = c;
-    one.collect.worlds = {w.name};
-    refuse_shards_of_another_config(one, w.name, rf.data(w.name).string());
-  }
+  for (const auto& w : c.worlds) refuse_shards_of_another_config(collect_job_config(c, w.name), w.name, rf.data(w.name).string());
 }
 
 JobRunOptions job_options(const TcvaConfig& c) {

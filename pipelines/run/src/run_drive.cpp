@@ -27,22 +27,6 @@ namespace tcva::pipelines {
 
 namespace {
 
-// a drive's or tuning's key: the digest of what its work receives, the run's
-// config narrowed to the drive's inputs (drive_inputs), the world, and the
-// checkpoints it reads
-std::string drive_key(const TcvaConfig& c, const PlannedDrive& d, const std::string& world_key, const std::string& models_from) {
-  std::string k = dump(drive_inputs(c, d)) + d.world + world_key;
-  for (const std::string& checkpoint : {d.checkpoint, d.lock_checkpoint}) {
-    if (checkpoint.empty()) continue;
-    const fs::path p = fs::path(checkpoint) / "state.json";
-    if (!fs::exists(p))
-      throw NotReady(fmt::format("job {}: no trained model at {} yet{}", d.id, checkpoint,
-                                 models_from.empty() ? "" : " (run '" + models_from + "' trains it)"));
-    k += files::read(p.string());
-  }
-  return files::digest(k);
-}
-
 const worldgen::World& find_world(const std::vector<NamedWorld>& worlds, const std::string& name, const char* key) {
   for (const auto& w : worlds)
     if (w.name == name) return w.world;
@@ -56,6 +40,23 @@ TcvaConfig job_config(const LoadedConfig& lc, const RunFolder& rf, const Planned
   const fs::path best = rf.tune(d.driver.who) / "best.yaml";
   if (!fs::exists(best)) throw NotReady(fmt::format("job {}: no {} yet (job tune_{} makes it)", d.id, best.string(), d.driver.who));
   return drive_inputs(load_config(lc.file, lc.overrides, {best.string()}).config, d);
+}
+
+// a drive's or tuning's key: the digest of what its work receives (job_config:
+// the run's config narrowed to the drive's inputs), the world, and the
+// checkpoints it reads
+std::string drive_key(const RunContext& ctx, const PlannedDrive& d) {
+  std::string k = dump(job_config(ctx.loaded, ctx.folder, d)) + d.world + ctx.world_key;
+  const std::string& models_from = ctx.config.experiment.models_from;
+  for (const std::string& checkpoint : {d.checkpoint, d.lock_checkpoint}) {
+    if (checkpoint.empty()) continue;
+    const fs::path p = fs::path(checkpoint) / "state.json";
+    if (!fs::exists(p))
+      throw NotReady(fmt::format("job {}: no trained model at {} yet{}", d.id, checkpoint,
+                                 models_from.empty() ? "" : " (run '" + models_from + "' trains it)"));
+    k += files::read(p.string());
+  }
+  return files::digest(k);
 }
 
 DriveOptions drive_options(const TcvaConfig& run, const PlannedDrive& d) {
@@ -114,7 +115,7 @@ void add_drive(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const Planne
   const int n = static_cast<int>(episode_seeds(ctx->config.drive).size());
   const int per = ctx->config.cluster.drive_episodes;
   auto config = [ctx, &d] { return job_config(ctx->loaded, ctx->folder, d); };
-  auto key = [ctx, &d, config] { return drive_key(config(), d, ctx->world_key, ctx->config.experiment.models_from); };
+  auto key = [ctx, &d] { return drive_key(*ctx, d); };
   auto world = [ctx, &d]() -> const worldgen::World& { return find_world(ctx->worlds(), d.world, "experiment.drive_worlds"); };
   const std::string phase = d.tuned ? "tuned_drive" : "drive";
   if (per <= 0 || per >= n) {
@@ -159,7 +160,7 @@ void add_drive_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
       add_drive(ctx, g, d, deps);
       continue;
     }
-    g.add({d.id, "tune", deps, [ctx, &d] { return drive_key(job_config(ctx->loaded, ctx->folder, d), d, ctx->world_key, ctx->config.experiment.models_from); },
+    g.add({d.id, "tune", deps, [ctx, &d] { return drive_key(*ctx, d); },
            [ctx, &d] {
              const TcvaConfig c = job_config(ctx->loaded, ctx->folder, d);
              DriveOptions o = drive_options(ctx->config, d);
