@@ -93,12 +93,18 @@ class Model(nn.Module):
         self.upper = nn.LSTM(64 + 16, hidden, batch_first=True)
         self.heads = nn.ModuleList([nn.Linear(hidden, c) for c in classes])
 
+    bf16 = False  # tcva's train.precision bf16: the encoder's convolutions autocast to bfloat16, channels-last
+
     def encode(self, images):
         x = images.permute(0, 3, 1, 2).float().div(255.0).sub(0.5)
-        x = F.relu(self.conv2(F.relu(self.conv1(x))))
-        f = F.relu(self.conv3(x))
-        e = F.relu(self.conv4(f)).mean((2, 3))
-        return f.flatten(2).transpose(1, 2).contiguous(), F.relu(self.embed(e))
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.bf16):
+            if self.bf16:
+                x = x.contiguous(memory_format=torch.channels_last)
+            x = F.relu(self.conv2(F.relu(self.conv1(x))))
+            f = F.relu(self.conv3(x))
+            e = F.relu(self.conv4(f)).mean((2, 3))
+            e = F.relu(self.embed(e))
+        return f.flatten(2).transpose(1, 2).contiguous().float(), e.float()
 
     def masks(self, o):
         cam = self.cam
@@ -159,6 +165,7 @@ def bench_train(args):
 
     torch.manual_seed(1)
     model = Model(Camera(K, T, h, w), args.hidden, [classes])
+    model.bf16 = args.precision == "bf16"
     opt = torch.optim.Adam(model.parameters(), lr=1e-3, weight_decay=1e-4)
     order = torch.randperm(n, generator=torch.Generator().manual_seed(7))
     cursor = [0]
@@ -183,7 +190,7 @@ def bench_train(args):
             step()
         rates.append(args.steps * args.batch / (time.perf_counter() - t0))
     return {"samples_per_s": median(rates), "per_block": sorted(rates), "batch": args.batch, "hidden": args.hidden,
-            "threads": torch.get_num_threads(), "dataset_samples": n, "statistic": f"median over {args.blocks} blocks"}
+            "threads": torch.get_num_threads(), "precision": args.precision, "dataset_samples": n, "statistic": f"median over {args.blocks} blocks"}
 
 
 def bench_plan(args):
@@ -234,6 +241,7 @@ def main():
     p.add_argument("--blocks", type=int, default=5, help="train: timed blocks")
     p.add_argument("--samples", type=int, default=None, help="train: samples loaded (default 6000); plan: CEM rollouts (2048)")
     p.add_argument("--hidden", type=int, default=64)
+    p.add_argument("--precision", choices=["fp32", "bf16"], default="fp32", help="train: the encoder's convolutions")
     p.add_argument("--iterations", type=int, default=2)
     p.add_argument("--repeats", type=int, default=20)
     args = p.parse_args()

@@ -1,6 +1,8 @@
 #include "tcva/base/error.h"
 #include "tcva/learn/model.h"
 
+#include <ATen/autocast_mode.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -21,6 +23,32 @@ std::tuple<torch::Tensor, torch::Tensor> split_state(const torch::Tensor& hc_row
 torch::Tensor to_pixels(const torch::Tensor& images_nhwc) {
   return images_nhwc.permute({0, 3, 1, 2}).contiguous().to(torch::kFloat32).div(255.0).sub(0.5);
 }
+
+// CPU autocast to bfloat16 for one scope, restoring what was set before; the
+// weight casts it caches are dropped at the end, so the next step casts the updated weights
+class Bf16Autocast {
+ public:
+  explicit Bf16Autocast(bool on) : on_(on) {
+    if (!on_) return;
+    was_enabled_ = at::autocast::is_cpu_enabled();
+    was_dtype_ = at::autocast::get_autocast_cpu_dtype();
+    at::autocast::set_cpu_enabled(true);
+    at::autocast::set_autocast_cpu_dtype(at::kBFloat16);
+    at::autocast::increment_nesting();
+  }
+  ~Bf16Autocast() {
+    if (!on_) return;
+    if (at::autocast::decrement_nesting() == 0) at::autocast::clear_cache();
+    at::autocast::set_cpu_enabled(was_enabled_);
+    at::autocast::set_autocast_cpu_dtype(was_dtype_);
+  }
+  Bf16Autocast(const Bf16Autocast&) = delete;
+  Bf16Autocast& operator=(const Bf16Autocast&) = delete;
+
+ private:
+  bool on_, was_enabled_ = false;
+  at::ScalarType was_dtype_ = at::kBFloat16;
+};
 
 }  // namespace
 
@@ -103,7 +131,10 @@ torch::Tensor TcvaModelImpl::encode_history(const History& h) {
 }
 
 Encoding TcvaModelImpl::encode_pixels(const torch::Tensor& pixels, bool with_embedding) {
-  torch::Tensor x = torch::relu(conv1_(pixels));
+  // bf16: oneDNN's bfloat16 convolutions are fastest on channels-last input (tcva bench train:
+  // docs/speed.md measures it on an AVX512_BF16 EPYC)
+  Bf16Autocast bf16(bf16_encoder_);
+  torch::Tensor x = torch::relu(conv1_(bf16_encoder_ ? pixels.contiguous(torch::MemoryFormat::ChannelsLast) : pixels));
   x = torch::relu(conv2_(x));                 // stride 4
   const torch::Tensor x3 = torch::relu(conv3_(x));  // stride 8
   const torch::Tensor& f = config_.feature_stride == 4 ? x : x3;  // [B, C, gh, gw]
@@ -112,8 +143,8 @@ Encoding TcvaModelImpl::encode_pixels(const torch::Tensor& pixels, bool with_emb
                                 " but the camera geometry expects " + std::to_string(camera_.grid_h) + "x" +
                                 std::to_string(camera_.grid_w));
   Encoding enc;
-  enc.features = f.flatten(2).transpose(1, 2).contiguous();  // [B, G, C]
-  if (with_embedding) enc.embedding = torch::relu(embed_(torch::relu(conv4_(x3)).mean({2, 3})));
+  enc.features = f.flatten(2).transpose(1, 2).contiguous().to(torch::kFloat32);  // [B, G, C]
+  if (with_embedding) enc.embedding = torch::relu(embed_(torch::relu(conv4_(x3)).mean({2, 3}))).to(torch::kFloat32);
   return enc;
 }
 

@@ -40,6 +40,13 @@ std::vector<std::int64_t> shuffled(std::vector<std::int64_t> v, std::uint64_t se
 
 }  // namespace
 
+std::string resolved_precision(const std::string& setting) {
+  if (setting == "fp32" || setting == "bf16") return setting;
+  if (setting != "auto") throw Error(fmt::format("train.precision '{}' is none of auto, fp32, bf16", setting));
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512bf16") ? "bf16" : "fp32";
+}
+
 Split split(std::size_t n, const TrainConfig& c) {
   std::vector<std::int64_t> all(n);
   for (std::size_t k = 0; k < n; ++k) all[k] = static_cast<std::int64_t>(k);
@@ -349,6 +356,7 @@ void write_checkpoint(const fs::path& dir, TcvaModel& model, torch::optim::Adam&
   st["config_hash"] = hash;
   st["model_config"] = schema::to_yaml_string(mc);
   st["train_config"] = schema::to_yaml_string(tc);
+  st["precision"] = model->bf16_encoder() ? "bf16" : "fp32";
   st["camera_K"] = s.camera_K;
   st["camera_T_robot_camera"] = s.camera_T_robot_camera;
   st["image"] = {s.height, s.width};
@@ -376,6 +384,8 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
   }
   Split sp = split(s.size(), tc);
   TcvaModel model = make_model(mc, s, tc.seed);
+  const std::string precision = resolved_precision(tc.precision);
+  model->set_bf16_encoder(precision == "bf16");
   const double decay = model_type(mc.type).own_weight_decay ? tc.weight_decay_no_attention : tc.weight_decay;
   torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(tc.learning_rate).weight_decay(decay));
 
@@ -387,6 +397,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
   hashed.patience = 0;
   hashed.test_every = 0;
   hashed.test_samples = 0;
+  hashed.precision = precision;  // auto's meaning on this CPU: a bf16 run does not resume an fp32 one
   const std::string config_text = schema::to_yaml_string(mc) + schema::to_yaml_string(hashed);
   const std::string hash = files::digest(config_text + o.train_dir + "|" + o.test_dir);
   Progress p;
@@ -394,6 +405,7 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
   r.best_validation_loss = std::numeric_limits<double>::infinity();
   p.metrics = metrics_header(model->events(), test.has_value());
   const int last = resume(tc, out, ckpts, hash, model, opt, p);
+  if (o.progress && precision == "bf16") spdlog::info("train: the encoder's convolutions in bf16 (train.precision {})", tc.precision);
   const nlohmann::json prior = priors(s, sp.train);
   const std::vector<std::int64_t> test_idx = test_subsample(test, tc);
 
@@ -630,13 +642,16 @@ std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, cons
   return out;
 }
 
-nlohmann::json bench_train(const ModelConfig& mc, const std::string& data_dir, int batch, int threads, int steps) {
+nlohmann::json bench_train(const ModelConfig& mc, const std::string& data_dir, int batch, int threads, int steps,
+                           const std::string& precision) {
   set_threads(threads);
   Rng rng(1);
   auto t_load = std::chrono::steady_clock::now();
   SampleSet s = build_samples(dataset::Dataset::open(data_dir), mc, rng);
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
   TcvaModel model = make_model(mc, s, 1);
+  const std::string resolved = resolved_precision(precision);
+  model->set_bf16_encoder(resolved == "bf16");
   torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(1e-3).weight_decay(1e-4));
   std::vector<std::int64_t> all(s.size());
   for (std::size_t k = 0; k < s.size(); ++k) all[k] = static_cast<std::int64_t>(k);
@@ -671,6 +686,7 @@ nlohmann::json bench_train(const ModelConfig& mc, const std::string& data_dir, i
   j["hidden"] = mc.hidden;
   j["batch"] = batch;
   j["threads"] = torch::get_num_threads();
+  j["precision"] = resolved;
   j["dataset_samples"] = s.size();
   j["dataset_load_s"] = load_s;
   j["image_bytes"] = s.images.size();

@@ -45,7 +45,8 @@ Command add_bench(CLI::App& app, Shared& shared) {
   cmd->add_option("--blocks", o->blocks, "timed blocks")->check(CLI::Range(1, 1000));
   cmd->add_option("--steps", o->steps, "control steps per block")->check(CLI::Range(10, 1000000));
   cmd->add_option("--samples", o->samples, "collect: samples per worker")->check(CLI::Range(10, 10000000));
-  cmd->add_option("--data", o->data, "train: dataset folder (default: runs/<name>/data/<train.world>)");
+  cmd->add_option("--data", o->data, "train: dataset folder (default: runs/<name>/data/<train.world>); "
+                  "the config's train.precision applies (--set train.precision=fp32 for fp32)");
   cmd->add_flag("--json", o->json, "print one JSON object");
   add_runs(cmd, shared, "train: for the default data");
   cmd->add_option("--hidden", o->hidden, "plan: LSTM widths to measure")->delimiter(',');
@@ -60,7 +61,8 @@ Command add_bench(CLI::App& app, Shared& shared) {
             if (o->target == "train") {
               const pipelines::RunFolder run(std::filesystem::path(shared.runs_dir) / cfg.name);
               const std::string data = !o->data.empty() ? o->data : run.data(cfg.train.world).string();
-              result = learn::bench_train(cfg.model, data, cfg.train.batch, cfg.train.threads > 0 ? cfg.train.threads : 2, o->steps / 10);
+              result = learn::bench_train(cfg.model, data, cfg.train.batch, cfg.train.threads > 0 ? cfg.train.threads : 2, o->steps / 10,
+                                          cfg.train.precision);
             } else if (o->target == "plan") {
               result = pipelines::bench_plan(cfg, o->hidden, o->threads, o->blocks * 4);
             } else if (o->target == "collect") {

@@ -127,6 +127,41 @@ TEST(Model, OneEncodingServesManyRollouts) {
   EXPECT_TRUE(torch::allclose(many.masks, one.masks, 1e-6, 1e-6));
 }
 
+// train.precision bf16: the encoder's convolutions in bfloat16 (8 bits of mantissa) predict what
+// fp32 does on a fixed batch: event probabilities within 1e-3 of fp32's (seen: 2e-6 to 7e-6 on
+// these freshly initialised networks), but not bit for bit, which would mean the bf16 path never ran
+class Bf16Encoder : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Bf16Encoder, PredictsWhatFp32PredictsWithinTolerance) {
+  ModelConfig c;
+  c.type = GetParam();
+  c.horizon = 6;
+  torch::manual_seed(3);
+  TcvaModel model(c, terrain_event(), default_geometry());
+  Batch b = synthetic(8, c.horizon, 4);
+  torch::NoGradGuard g;
+  if (c.type == "trajectory_attention") {
+    // points ~2 m ahead, on the ground in view (an untrained head puts them under the camera, reading no cell)
+    auto p = model->named_parameters();
+    p["attention_head.weight"].mul_(0.3);
+    p["attention_head.bias"].copy_(torch::tensor({2.0, 0.3, 0.0}));
+  }
+  const torch::Tensor fp32 = torch::softmax(model->forward(b.images, b.actions).events[0], -1);
+  model->set_bf16_encoder(true);
+  const Encoding enc = model->encode(b.images);
+  EXPECT_EQ(enc.features.scalar_type(), torch::kFloat32);  // what leaves the encoder is float
+  const torch::Tensor bf16 = torch::softmax(model->forward(b.images, b.actions).events[0], -1);
+  model->set_bf16_encoder(false);
+  const torch::Tensor again = torch::softmax(model->forward(b.images, b.actions).events[0], -1);
+  const double diff = (bf16 - fp32).abs().max().item<double>();
+  RecordProperty("max_probability_difference", std::to_string(diff));
+  EXPECT_LT(diff, 1e-3) << c.type;
+  EXPECT_GT(diff, 0.0) << c.type << ": bf16 predicted fp32's exact bits";
+  EXPECT_TRUE(torch::equal(again, fp32)) << "switching back to fp32 left autocast or a cast weight behind";
+}
+
+INSTANTIATE_TEST_SUITE_P(Model, Bf16Encoder, ::testing::Values("no_attention", "self_attention", "trajectory_attention"));
+
 
 // which pixels an image's event predictions depend on: d(sum of weighted
 // predictions)/d(pixel), absolute and summed over the colour channels [72, 96],

@@ -107,6 +107,48 @@ TEST_F(Train, ResumingAfterAStopGivesTheSameWeightsAsAnUninterruptedRun) {
   EXPECT_EQ(without_seconds(read(root_ / "straight" / "metrics.csv")), without_seconds(read(root_ / "resumed" / "metrics.csv")));
 }
 
+// train.precision bf16 (emulated by oneDNN where the CPU lacks AVX512_BF16: slower, the same rule):
+// the same config and seed give the same weights, a resumed run the uninterrupted run's, and the
+// weights are not fp32's (the bf16 path ran); an fp32 run's checkpoints are not resumed by it
+TEST_F(Train, Bf16TrainingRepeatsItsWeightsAndResumesToThem) {
+  // no-attention pools every cell: its encoder has a gradient from the first step (an untrained
+  // trajectory attention reads no cell until its points reach the ground in view)
+  model_.type = "no_attention";
+  config_.precision = "bf16";
+  train(model_, config_, options("bf16_a"));
+  train(model_, config_, options("bf16_b"));
+  TrainConfig first = config_;
+  first.epochs = 1;
+  train(model_, first, options("bf16_resumed"));
+  EXPECT_TRUE(train(model_, config_, options("bf16_resumed")).resumed);
+  TrainConfig fp32 = config_;
+  fp32.precision = "fp32";
+  train(model_, fp32, options("fp32"));
+  auto load = [&](const std::string& dir) { return load_net(root_ / dir / "checkpoints" / "epoch_0003" / "model.pt"); };
+  auto a = load("bf16_a"), b = load("bf16_b"), resumed = load("bf16_resumed"), f = load("fp32");
+  auto pb = b->named_parameters(), pr = resumed->named_parameters(), pf = f->named_parameters();
+  bool differs_from_fp32 = false;
+  for (const auto& item : a->named_parameters()) {
+    EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
+    EXPECT_TRUE(torch::equal(item.value(), pr[item.key()])) << item.key();
+    differs_from_fp32 = differs_from_fp32 || !torch::equal(item.value(), pf[item.key()]);
+  }
+  EXPECT_TRUE(differs_from_fp32) << "bf16 training gave fp32's weights: the bf16 path never ran";
+  EXPECT_EQ(without_seconds(read(root_ / "bf16_a" / "metrics.csv")), without_seconds(read(root_ / "bf16_resumed" / "metrics.csv")));
+  EXPECT_EQ(nlohmann::json::parse(read(root_ / "bf16_a" / "checkpoints" / "epoch_0003" / "state.json"))["precision"], "bf16");
+  EXPECT_EQ(nlohmann::json::parse(read(root_ / "fp32" / "checkpoints" / "epoch_0003" / "state.json"))["precision"], "fp32");
+  // fp32's checkpoints are another function's: bf16 does not resume them
+  EXPECT_THROW(train(model_, config_, options("fp32")), tcva::Error);
+}
+
+TEST(TrainPrecision, AutoIsBf16ExactlyWhereTheCpuMultipliesBfloat16) {
+  __builtin_cpu_init();
+  EXPECT_EQ(resolved_precision("auto"), __builtin_cpu_supports("avx512bf16") ? "bf16" : "fp32");
+  EXPECT_EQ(resolved_precision("fp32"), "fp32");
+  EXPECT_EQ(resolved_precision("bf16"), "bf16");
+  EXPECT_THROW(resolved_precision("fp16"), tcva::Error);
+}
+
 TEST_F(Train, MetricsCarryTestAccuracyPerEpochAndEvaluationReportsBaselines) {
   config_.epochs = 2;
   model_.type = "no_attention";

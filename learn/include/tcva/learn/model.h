@@ -63,6 +63,10 @@ class TcvaModelImpl : public torch::nn::Module {
   // float pixels NCHW in [-0.5, 0.5] (what encode feeds the encoder; gradient tests take derivatives here)
   // with_embedding false skips conv4 and the dense embedding (12 % of the encoder's multiply-adds)
   Encoding encode_pixels(const torch::Tensor& pixels, bool with_embedding = true);
+  // the encoder's convolutions in bfloat16 (train.precision bf16): channels-last pixels, fp32 master
+  // weights cast per step, features and embedding returned as float; off (fp32) unless training sets it
+  void set_bf16_encoder(bool on) { bf16_encoder_ = on; }
+  bool bf16_encoder() const { return bf16_encoder_; }
   // actions [N, H, 3]; N a multiple of the encoding's batch (N rollouts per image when it is 1)
   Prediction rollout(const Encoding& encoding, const torch::Tensor& actions);
   Prediction forward(const torch::Tensor& images, const torch::Tensor& actions, const History& history = {}) {
@@ -89,6 +93,7 @@ class TcvaModelImpl : public torch::nn::Module {
   torch::nn::Linear history_attention_{nullptr}, history_lower_{nullptr}, history_upper_{nullptr};
   torch::nn::LSTM history_lstm_{nullptr};
   std::vector<torch::nn::Linear> heads_;
+  bool bf16_encoder_ = false;
 };
 TORCH_MODULE(TcvaModel);
 

@@ -36,6 +36,10 @@ struct TrainConfig {
   // the per-epoch test pass (the test curves of metrics.csv; the evaluation stage always reads the whole test set)
   int test_every = 1;                // every this many epochs and at train.epochs (0: never)
   int test_samples = 0;              // a fixed seeded subsample of this many test samples (0: all)
+  // the encoder's convolutions: fp32, bf16 (bfloat16 products, fp32 master weights), or auto
+  // (bf16 where the CPU multiplies bfloat16 natively, AVX512_BF16; fp32 elsewhere, where oneDNN
+  // emulates bf16 at a twentieth of fp32's speed)
+  std::string precision = "auto";
   std::uint64_t seed = 1;
   template <class V>
   void visit(V& v) {
@@ -56,9 +60,17 @@ struct TrainConfig {
       schema::Spec().range(0, 100000));
     v("test_samples", test_samples, "the per-epoch test pass reads a fixed seeded subsample of this many test samples; 0 = all",
       schema::Spec().range(0, 100000000));
+    v("precision", precision,
+      "the encoder's convolutions during training: fp32, bf16 (bfloat16 on channels-last pixels, fp32 master weights "
+      "and everything after the encoder in fp32), or auto (bf16 where the CPU has AVX512_BF16, else fp32). "
+      "Evaluation, overlays and planning always run in fp32 (docs/speed.md)",
+      schema::Spec().one_of({"auto", "fp32", "bf16"}));
     v("seed", seed, "seed of initialisation, split and shuffling");
   }
 };
+
+// what train.precision means on this CPU: "fp32" or "bf16"
+std::string resolved_precision(const std::string& setting);
 
 struct TrainOptions {
   std::string train_dir, test_dir;  // dataset folders
@@ -115,6 +127,7 @@ std::vector<AttentionMap> attention_maps(const std::string& checkpoint_dir, cons
                                          Subset subset = Subset::all);
 
 // `tcva bench train`: training samples per second through the real batching code
-nlohmann::json bench_train(const ModelConfig& model, const std::string& data_dir, int batch, int threads, int steps);
+nlohmann::json bench_train(const ModelConfig& model, const std::string& data_dir, int batch, int threads, int steps,
+                           const std::string& precision = "auto");
 
 }  // namespace tcva::learn
