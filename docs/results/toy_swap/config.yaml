@@ -29,7 +29,7 @@ worlds:
           appearance:
             color: [0.42, 0.36, 0.27]
             pattern: cobble
-            scale: 0.35
+            scale: 0.8
             contrast: 0.45
       hills:
         amplitude: 0.3
@@ -41,6 +41,7 @@ worlds:
         margin: 25.0
         end_margin: 20.0
         sections: [smooth, rough, smooth]
+        section_length: [0.0, 0.0]
         tree_spacing: 4.0
         canopy_spacing: 5.0
         canopy_height: 5.5
@@ -55,23 +56,38 @@ worlds:
         foliage_density: 30.0
         outcrop_density: 4.0
         scenery_correlation: 0.0
+        border: 0.0
+        border_spacing: 1.6
       hill:
         size: 190.0
         height: 14.0
         radius: 55.0
         patch_wavelength: 18.0
         fractions: []
+        fractions_top: []
         tree_density: 6.0
         rock_density: 5.0
         rock_radius_min: 0.6
         rock_radius_max: 1.6
         spawn_r_min: 72.0
         spawn_r_max: 82.0
+      palette:
+        trunk: [0.24, 0.16, 0.09]
+        canopy: [0.09, 0.25, 0.07]
+        canopy_shape: 0.85
+        rock: [0.33, 0.32, 0.3]
+        scenery_canopy: [0.08, 0.24, 0.06]
+        foliage: [0.14, 0.34, 0.1]
+        outcrop: [0.36, 0.31, 0.26]
+        sky_zenith: [0.33, 0.52, 0.82]
+        sky_horizon: [0.74, 0.8, 0.86]
+    palette: ~
   - name: test
     from: train
     swap_classes: [1, 0]
     reseed: ~
     generate: ~
+    palette: ~
 vehicle:
   mass: 10.0
   length: 0.8
@@ -123,15 +139,13 @@ camera:
   mount:
     x: 0.2
     y: 0.0
-    z: 0.25
-    pitch_deg: 10.0
+    z: 0.8
+    pitch_deg: 14.0
     yaw_deg: 0.0
     roll_deg: 0.0
 render:
   fog_start: 30.0
   fog_end: 80.0
-  sky_zenith: [0.33, 0.52, 0.82]
-  sky_horizon: [0.74, 0.8, 0.86]
   sun_direction: [0.45, 0.3, 0.84]
   ambient: 0.5
   diffuse: 0.6
@@ -160,6 +174,7 @@ collect:
       mode: off
       switch_prob: 0.1
       expert_hold_steps: 4
+      random_share: 0.0
 model:
   type: trajectory_attention
   horizon: 12
@@ -172,6 +187,9 @@ model:
   sigma_max: 3.0
   ground_z: -0.19
   upper_init_from_image: true
+  max_sky_fraction: 1.0
+  feature_stride: 8
+  cells_at_receptive_fields: true
   attention_weight: 1.0
   trajectory:
     image_init: none
@@ -179,6 +197,32 @@ model:
     footprint: 0.45
     mask_cutoff: 0.005
     max_sky_fraction: 0.0
+  history: 0
+  history_hidden: 256
+lock_model:
+  type: trajectory_attention
+  horizon: 2
+  hidden: 64
+  action_embedding: 16
+  image_embedding: 128
+  events:
+    - name: slip
+      weight: 1.0
+  sigma_max: 3.0
+  ground_z: -0.19
+  upper_init_from_image: true
+  max_sky_fraction: 1.0
+  feature_stride: 8
+  cells_at_receptive_fields: true
+  attention_weight: 1.0
+  trajectory:
+    image_init: none
+    sigma: footprint_cap
+    footprint: 0.45
+    mask_cutoff: 0.005
+    max_sky_fraction: 0.0
+  history: 0
+  history_hidden: 256
 train:
   world: train
   test_world: test
@@ -191,6 +235,8 @@ train:
   fraction: 1.0
   patience: 0
   threads: 0
+  test_every: 1
+  test_samples: 2000
   seed: 1
 experiment:
   models: [no_attention, self_attention, trajectory_attention]
@@ -198,6 +244,23 @@ experiment:
   overlays: 8
   paper: table_I
   about: ""
+  fractions: []
+  fraction_seeds: [1]
+  drive_worlds: []
+  drive_seeds: [1]
+  references: []
+  tune: false
+  drive_fractions: []
+  model_locks: [policy]
+  lock_networks: each
+  lock_network_type: ""
+  world_groups:
+    []
+  friction_sweep:
+    terrain: ""
+    values: []
+  models_from: ""
+  compare_with: ""
 plan:
   cem:
     samples: 2048
@@ -244,6 +307,8 @@ drive:
   seeds: []
   seconds: 30.0
   policy: planner
+  lock: policy
+  goal_gain: 1.5
   frame_strips: 2
   strip_frames: 8
   strip_every: 6
@@ -265,3 +330,32 @@ tune:
   seconds: 15.0
   budget_ms: 0.0
   penalty_per_ms: 0.0
+cluster:
+  collect_shards: 8
+  drive_episodes: 0
+  stale_after: 120.0
+  partition: ""
+  small:
+    cpus: 1
+    memory_mb: 4000
+    minutes: 60
+  collect:
+    cpus: 2
+    memory_mb: 8000
+    minutes: 240
+  train:
+    cpus: 2
+    memory_mb: 8000
+    minutes: 480
+  evaluate:
+    cpus: 2
+    memory_mb: 8000
+    minutes: 60
+  drive:
+    cpus: 2
+    memory_mb: 8000
+    minutes: 240
+  tune:
+    cpus: 2
+    memory_mb: 8000
+    minutes: 480

@@ -1,5 +1,5 @@
 tcva_version: 0.1.0
-build_commit: 068023cb5f34
-source_commit: 068023cb5f34
+build_commit: c598c85679d2
+source_commit: c598c85679d2
 config_file: configs/toy_swap.yaml
-config_digest: be946331832cf934
+config_digest: 60bb5ff7af689fa5
