@@ -30,6 +30,15 @@ Batch synthetic(int n, int H, int seed) {
 
 std::vector<EventInfo> terrain_event() { return {EventInfo{"terrain", true, 2, 1}}; }
 
+// trajectory attention's points ~2 m ahead, on the ground in view, as after training (an
+// untrained head puts them under the camera, off the image, where they read no cell)
+void aim_points_ahead(TcvaModel& model) {
+  torch::NoGradGuard g;
+  auto p = model->named_parameters();
+  p["attention_head.weight"].mul_(0.3);
+  p["attention_head.bias"].copy_(torch::tensor({2.0, 0.3, 0.0}));
+}
+
 class Overfit : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Overfit, EachModelOverfitsOneFixedBatch) {
@@ -140,12 +149,7 @@ TEST_P(Bf16Encoder, PredictsWhatFp32PredictsWithinTolerance) {
   TcvaModel model(c, terrain_event(), default_geometry());
   Batch b = synthetic(8, c.horizon, 4);
   torch::NoGradGuard g;
-  if (c.type == "trajectory_attention") {
-    // points ~2 m ahead, on the ground in view (an untrained head puts them under the camera, reading no cell)
-    auto p = model->named_parameters();
-    p["attention_head.weight"].mul_(0.3);
-    p["attention_head.bias"].copy_(torch::tensor({2.0, 0.3, 0.0}));
-  }
+  if (c.type == "trajectory_attention") aim_points_ahead(model);
   const torch::Tensor fp32 = torch::softmax(model->forward(b.images, b.actions).events[0], -1);
   model->set_bf16_encoder(true);
   const Encoding enc = model->encode(b.images);
@@ -172,13 +176,7 @@ struct PixelDependence {
 PixelDependence pixel_dependence(const ModelConfig& c, std::uint64_t seed) {
   torch::manual_seed(seed);
   TcvaModel model(c, terrain_event(), default_geometry());
-  if (c.type == "trajectory_attention") {
-    // points ~2 m ahead, as after training (an untrained head puts them under the camera, off the image)
-    torch::NoGradGuard g;
-    auto p = model->named_parameters();
-    p["attention_head.weight"].mul_(0.3);
-    p["attention_head.bias"].copy_(torch::tensor({2.0, 0.3, 0.0}));
-  }
+  if (c.type == "trajectory_attention") aim_points_ahead(model);
   torch::Tensor pixels = (torch::rand({1, 3, 72, 96}) - 0.5).requires_grad_(true);
   torch::Tensor actions = torch::rand({1, c.horizon, 3}) * 2 - 1;
   Prediction p = model->rollout(model->encode_pixels(pixels), actions);
