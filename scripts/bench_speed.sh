@@ -28,10 +28,14 @@ fi
 record() { echo "{\"what\": \"$1\", \"round\": $2, \"result\": $3}" >> "$out/runs.jsonl"; }
 for r in $(seq 1 "$rounds"); do
   echo "bench_speed: round $r of $rounds"
-  record tcva_train "$r" "$("$tcva" bench train --json --data "$data")"
-  record tcva_train_fp32 "$r" "$("$tcva" bench train --json --data "$data" --set train.precision=fp32)"
+  train=$("$tcva" bench train --json --data "$data")
+  record tcva_train "$r" "$train"
   record reference_train "$r" "$(/usr/bin/python3 bench/reference/reference.py train --data "$data")"
-  record reference_train_bf16 "$r" "$(/usr/bin/python3 bench/reference/reference.py train --data "$data" --precision bf16)"
+  # where the default trains in bf16, both sides in both precisions (elsewhere bf16 is emulated, 20x slower)
+  if [[ $train == *'"precision":"bf16"'* ]]; then
+    record tcva_train_fp32 "$r" "$("$tcva" bench train --json --data "$data" --set train.precision=fp32)"
+    record reference_train_bf16 "$r" "$(/usr/bin/python3 bench/reference/reference.py train --data "$data" --precision bf16)"
+  fi
   record tcva_plan "$r" "$(taskset -c 0,1 "$tcva" bench plan --json --hidden 64,128)"
   record reference_plan_64 "$r" "$(taskset -c 0,1 /usr/bin/python3 bench/reference/reference.py plan --data "$data" --hidden 64)"
   record tcva_sim "$r" "$(taskset -c 1 "$tcva" bench sim --json)"

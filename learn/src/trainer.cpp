@@ -177,9 +177,12 @@ nlohmann::json priors(const SampleSet& s, const std::vector<std::int64_t>& idx) 
   return j;
 }
 
-TcvaModel make_model(const ModelConfig& mc, const SampleSet& s, std::uint64_t seed) {
+// a fresh network for training, its encoder in the resolved train.precision ("fp32" or "bf16")
+TcvaModel make_model(const ModelConfig& mc, const SampleSet& s, std::uint64_t seed, const std::string& precision) {
   torch::manual_seed(seed);
-  return TcvaModel(mc, s.events, CameraGeometry::from(s.camera_K, s.camera_T_robot_camera, s.height, s.width, mc));
+  TcvaModel model(mc, s.events, CameraGeometry::from(s.camera_K, s.camera_T_robot_camera, s.height, s.width, mc));
+  model->set_bf16_encoder(precision == "bf16");
+  return model;
 }
 
 // checkpoints/epoch_NNNN/ of an epoch
@@ -383,9 +386,8 @@ TrainResult train(const ModelConfig& mc, const TrainConfig& tc, const TrainOptio
     check_compatible(*test, s.camera_K, s.camera_T_robot_camera, s.class_names);
   }
   Split sp = split(s.size(), tc);
-  TcvaModel model = make_model(mc, s, tc.seed);
   const std::string precision = resolved_precision(tc.precision);
-  model->set_bf16_encoder(precision == "bf16");
+  TcvaModel model = make_model(mc, s, tc.seed, precision);
   const double decay = model_type(mc.type).own_weight_decay ? tc.weight_decay_no_attention : tc.weight_decay;
   torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(tc.learning_rate).weight_decay(decay));
 
@@ -649,9 +651,8 @@ nlohmann::json bench_train(const ModelConfig& mc, const std::string& data_dir, i
   auto t_load = std::chrono::steady_clock::now();
   SampleSet s = build_samples(dataset::Dataset::open(data_dir), mc, rng);
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
-  TcvaModel model = make_model(mc, s, 1);
   const std::string resolved = resolved_precision(precision);
-  model->set_bf16_encoder(resolved == "bf16");
+  TcvaModel model = make_model(mc, s, 1, resolved);
   torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(1e-3).weight_decay(1e-4));
   std::vector<std::int64_t> all(s.size());
   for (std::size_t k = 0; k < s.size(); ++k) all[k] = static_cast<std::int64_t>(k);
