@@ -161,6 +161,7 @@ struct Renderer::Impl {
   // per-frame scratch
   std::vector<const GLvoid*> draw_offsets;
   std::vector<GLsizei> draw_counts;
+  std::vector<std::pair<double, const Chunk*>> visible;  // chunks in view and their distances
 
   Impl(const worldgen::World& w, const CameraConfig& cam, const RenderConfig& cfg)
       : world(w), camera(cam), config(cfg), egl(cfg.threads) {
@@ -573,21 +574,13 @@ struct Renderer::Impl {
       glUniform2f(glGetUniformLocation(prog, "fog_range"), static_cast<float>(config.fog_start), static_cast<float>(config.fog_end));
     };
 
-    // sky behind everything
-    glDisable(GL_DEPTH_TEST);
-    glUseProgram(sky_program);
-    glUniformMatrix4fv(glGetUniformLocation(sky_program, "inv_view_proj"), 1, GL_FALSE, inv_view_proj.data());
-    glUniform3fv(glGetUniformLocation(sky_program, "zenith"), 1, zenith.data());
-    glUniform3fv(glGetUniformLocation(sky_program, "horizon"), 1, horizon.data());
-    glBindVertexArray(sky_vao);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
 
-    // terrain chunks in view, coarser with distance
+    const auto& lod = config.lod_distances;
+    // terrain chunks in view, coarser with distance, nearest first
     common(terrain_program);
     terrain_uniforms();
-    const auto& lod = config.lod_distances;
     // terrain detail steps at every LOD distance
     draw_chunks(fr, terrain_vao, chunks, [&](double d) {
       std::size_t level = 0;
@@ -595,14 +588,31 @@ struct Renderer::Impl {
       return level;
     }, stats.chunks_drawn);
 
-    // obstacles and scenery: baked groups in view, coarser with distance
+    // obstacles and scenery: baked groups in view, coarser with distance. From
+    // outside every object no back face can show, so they are culled (the
+    // back half of each mesh is never shaded); from inside one (the camera in a
+    // bush) its inside is what the camera sees, so nothing is culled
     common(static_program);
     glUniform1i(glGetUniformLocation(static_program, "unlit"), 0);
     // objects have three levels: up to the first LOD distance, up to the third, beyond
     const double near_objects = lod.empty() ? 1e9 : lod[0], mid_objects = lod.size() < 3 ? 1e9 : lod[2];
+    const bool cull = !eye_inside_an_object(fr.eye);
+    if (cull) glEnable(GL_CULL_FACE);
+    stats.back_faces_culled = cull;
     draw_chunks(fr, objects_vao, object_groups, [&](double d) -> std::size_t {
       return d < near_objects ? 0 : d < mid_objects ? 1 : 2;
     }, stats.object_groups);
+    if (cull) glDisable(GL_CULL_FACE);
+
+    // the sky last, at the far plane, where nothing else was drawn: shaded only there
+    glDepthMask(GL_FALSE);
+    glUseProgram(sky_program);
+    glUniformMatrix4fv(glGetUniformLocation(sky_program, "inv_view_proj"), 1, GL_FALSE, inv_view_proj.data());
+    glUniform3fv(glGetUniformLocation(sky_program, "zenith"), 1, zenith.data());
+    glUniform3fv(glGetUniformLocation(sky_program, "horizon"), 1, horizon.data());
+    glBindVertexArray(sky_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthMask(GL_TRUE);
 
     // markers on top of everything, unlit
     if (!markers.empty()) {
@@ -615,6 +625,19 @@ struct Renderer::Impl {
     }
 
     read_pixels(out);
+  }
+
+  // whether the eye is inside an object's shape, or closer to it than the near
+  // plane's corners reach; the meshes lie inside the shapes, so this errs on the inside
+  bool eye_inside_an_object(const Eigen::Vector3d& eye) const {
+    const double margin = 0.25 + 2 * camera.config().near;
+    for (const auto& in : instances) {
+      const Eigen::Vector3d d = eye - in.centre;
+      const double sx = in.model[0] + margin, sy = in.model[5] + margin, sz = in.model[10] + margin;
+      const double radial = (d.x() / sx) * (d.x() / sx) + (d.y() / sy) * (d.y() / sy);
+      if (in.sphere ? radial + (d.z() / sz) * (d.z() / sz) < 1 : radial < 1 && std::abs(d.z()) < sz) return true;
+    }
+    return false;
   }
 
   // the view volume of the camera at T_world_cam, cut at the fog's end
@@ -694,15 +717,21 @@ struct Renderer::Impl {
   void draw_chunks(const Frustum& fr, GLuint vao, const std::vector<Chunk>& list, const LevelOf& level_of, int& drawn) {
     draw_offsets.clear();
     draw_counts.clear();
+    visible.clear();
     for (const auto& ch : list) {
       if (!fr.box_visible(ch.lo, ch.hi)) continue;
       Eigen::Vector3d nearest = fr.eye.cwiseMax(ch.lo).cwiseMin(ch.hi);
       double d = (nearest - fr.eye).norm();
       if (d > config.fog_end) continue;
+      visible.push_back({d, &ch});
+    }
+    // nearest first: what is hidden fails the depth test before it is shaded
+    std::stable_sort(visible.begin(), visible.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [d, ch] : visible) {
       std::size_t level = level_of(d);
-      draw_offsets.push_back(reinterpret_cast<const GLvoid*>(static_cast<std::uintptr_t>(ch.offsets[level])));
-      draw_counts.push_back(ch.counts[level]);
-      stats.triangles += ch.counts[level] / 3;
+      draw_offsets.push_back(reinterpret_cast<const GLvoid*>(static_cast<std::uintptr_t>(ch->offsets[level])));
+      draw_counts.push_back(ch->counts[level]);
+      stats.triangles += ch->counts[level] / 3;
       ++drawn;
     }
     glBindVertexArray(vao);

@@ -209,5 +209,69 @@ TEST(Renderer, ObstaclesAppearWhereTheyStand) {
   EXPECT_FALSE(differs(93, 70));
 }
 
+// the renderer draws near things first, culls back faces and draws the sky last;
+// what shows must be what a painter's order would show
+TEST(Renderer, SkyFillsOnlyWhatNothingCovers) {
+  TestWorld tw;
+  tw.classes = {grey_class("a", worldgen::Pattern::noise, 1.0, 0.1)};
+  worldgen::Obstacle tree;
+  tree.x = 6;
+  tree.y = 0;
+  tree.radius = 0.3;
+  tree.height = 1.5;
+  tree.canopy_radius = 1.5;
+  tw.obstacles = {tree};
+  worldgen::World with_tree = tw.build();
+  tw.obstacles.clear();
+  worldgen::World without = tw.build();
+  CameraConfig cam;
+  Renderer a(with_tree, cam), b(without, cam);
+  Image ia = a.render(robot_pose(0, 0, 0.3, 0)), ib = b.render(robot_pose(0, 0, 0.3, 0));
+  // the sky's top corners: blue, not the black of the cleared frame, alike in both
+  for (int u : {0, 95}) {
+    const auto* p = ib.pixel(u, 0);
+    EXPECT_GT(p[2], p[0] + 20) << "the sky must be drawn where nothing is";
+    EXPECT_EQ(ia.pixel(u, 0)[2], p[2]);
+  }
+  // the crown stands against the sky: its pixel is the crown's green, not the sky's blue
+  Camera camera(cam);
+  auto uv = camera.project(Eigen::Vector3d(6, 0, 2.1));
+  ASSERT_TRUE(uv);
+  const auto* crown = ia.pixel(static_cast<int>(uv->x()), static_cast<int>(uv->y()));
+  const auto* sky = ib.pixel(static_cast<int>(uv->x()), static_cast<int>(uv->y()));
+  EXPECT_GT(sky[2], sky[1]) << "without the tree this pixel is sky";
+  EXPECT_GT(crown[1], crown[2]) << "the crown must hide the sky behind it";
+  EXPECT_TRUE(a.last_frame().back_faces_culled);
+}
+
+TEST(Renderer, FromInsideABushTheCameraSeesTheBush) {
+  TestWorld tw;
+  tw.classes = {grey_class("a", worldgen::Pattern::noise, 1.0, 0.1)};
+  worldgen::SceneryObject bush;
+  bush.kind = worldgen::SceneryKind::foliage;
+  bush.x = 0.5;
+  bush.rx = bush.ry = 1.5;
+  bush.rz = 1.2;
+  tw.scenery = {bush};
+  worldgen::World world = tw.build();
+  Renderer renderer(world, CameraConfig{});
+  Image inside = renderer.render(robot_pose(0, 0, 0.3, 0));
+  EXPECT_FALSE(renderer.last_frame().back_faces_culled);
+  // above the horizon every pixel is the bush's inside (foliage green), below
+  // it the ground the bush stands on shows; nowhere is there sky
+  int green_above = 0, sky = 0;
+  for (int v = 0; v < inside.height; ++v)
+    for (int u = 0; u < inside.width; ++u) {
+      const auto* p = inside.pixel(u, v);
+      green_above += v < inside.height / 4 && p[1] > p[0] + 10 && p[1] > p[2] + 10;
+      sky += p[2] > p[0] + 20;
+    }
+  EXPECT_EQ(green_above, inside.width * (inside.height / 4));
+  EXPECT_EQ(sky, 0);
+  Image outside = renderer.render(robot_pose(-6, 0, 0.3, 0));
+  EXPECT_TRUE(renderer.last_frame().back_faces_culled);
+  EXPECT_NE(outside.rgb, inside.rgb);
+}
+
 }  // namespace
 }  // namespace tcva::render

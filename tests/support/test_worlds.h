@@ -25,6 +25,7 @@ struct TestWorld {
   std::vector<worldgen::TerrainClass> classes{make_class("dirt", 0.9)};
   std::function<int(double, double)> class_of = [](double, double) { return 0; };
   std::vector<worldgen::Obstacle> obstacles;
+  std::vector<worldgen::SceneryObject> scenery;
 
   worldgen::World build(const std::string& id = "test") const {
     worldgen::WorldData d;
@@ -46,6 +47,7 @@ struct TestWorld {
     d.base_heights.resize(d.grid.size());
     d.classes = classes;
     d.obstacles = obstacles;
+    d.scenery = scenery;
     d.roughness_seed = 7;
     d.spawn.cx = 0;
     d.spawn.cy = 0;

@@ -6,6 +6,9 @@
 // camera can see: terrain is cut into chunks, chunks outside the view frustum
 // or beyond the fog are skipped, far chunks use coarser meshes (with skirts
 // hiding the seams), and obstacles and scenery are instanced and culled.
+// It also shades every fragment that passes the depth test, so it draws
+// terrain chunks nearest first, then the objects with their back faces culled
+// (unless the camera is inside one), then the sky, only where nothing else is.
 //
 // Nothing on the ground depends on the scenery: no shadows, no ambient
 // occlusion, and fog of one constant colour (docs/design.md: a scenery cue
@@ -63,6 +66,7 @@ struct FrameStats {
   int chunks_drawn = 0;
   long triangles = 0;
   int object_groups = 0;  // chunks of baked obstacles and scenery drawn
+  bool back_faces_culled = false;  // objects' back faces (off when the camera is inside one)
 };
 
 class Renderer {
