@@ -27,11 +27,20 @@ torch::Tensor pass_input(const torch::Tensor& a, std::int64_t features, const to
   return x;
 }
 
-// runs one LSTM over x, returns the hidden states [H, N, h] (a view into x)
+// [W^T; b] of linear heads side by side, [in + 1, sum of outputs] contiguous
+torch::Tensor stacked_heads(const std::vector<torch::nn::Linear>& heads) {
+  std::vector<torch::Tensor> columns;
+  for (const auto& head : heads) columns.push_back(torch::cat({head->weight.t(), head->bias.unsqueeze(0)}, 0));
+  return torch::cat(columns, 1).contiguous();
+}
+
+// runs one LSTM over x and the stacked heads on every step's h (stacked_heads),
+// returns the heads' outputs [H, N, outputs]
 torch::Tensor run_pass(torch::Tensor& x, const torch::Tensor& weights, const torch::Tensor& c0, std::int64_t hidden,
-                       const kernel::TrajectoryPool* pooled_gates = nullptr) {
+                       const torch::Tensor& heads, const kernel::TrajectoryPool* pooled_gates = nullptr) {
   const std::int64_t H = x.size(0) - 1, N = x.size(1), in = x.size(2) - hidden;
   torch::Tensor c = c0.expand({N, hidden}).contiguous();
+  torch::Tensor out = torch::empty({H, N, heads.size(1)});
   kernel::LstmPass p;
   p.weights = weights.data_ptr<float>();
   p.inputs = in;
@@ -41,8 +50,11 @@ torch::Tensor run_pass(torch::Tensor& x, const torch::Tensor& weights, const tor
   p.x = x.data_ptr<float>();
   p.c = c.data_ptr<float>();
   p.pooled_gates = pooled_gates;
+  p.head_weights = heads.data_ptr<float>();
+  p.head_outputs = heads.size(1);
+  p.head_out = out.data_ptr<float>();
   kernel::run_lstm(p);
-  return x.narrow(0, 1, H).narrow(-1, in, hidden);
+  return out;
 }
 
 }  // namespace
@@ -50,7 +62,11 @@ torch::Tensor run_pass(torch::Tensor& x, const torch::Tensor& weights, const tor
 RolloutEngine::RolloutEngine(TcvaModel model) : model_(std::move(model)) {
   torch::NoGradGuard no_grad;
   TcvaModelImpl& m = *model_;
-  if (m.lower_) lower_w_ = stacked_weights(m.lower_);
+  if (m.lower_) {
+    lower_w_ = stacked_weights(m.lower_);
+    attention_head_w_ = stacked_heads({m.attention_head_});
+  }
+  event_heads_w_ = stacked_heads(m.heads_);
   upper_w_ = stacked_weights(m.upper_);  // rows: attended features, actions, bias, hidden
   // the rows after the features: trajectory attention pools the features' gates
   // into the pass instead, and no-attention folds its mean feature's into the bias row
@@ -110,8 +126,7 @@ Prediction RolloutEngine::rollout(const torch::Tensor& actions) {
   if (trajectory || self) {
     // lower LSTM over the whole horizon, then every step's attention at once
     torch::Tensor lower_x = pass_input(a, 0, lower_h0_, h);
-    const torch::Tensor hs = run_pass(lower_x, lower_w_, lower_c0_, h);
-    const torch::Tensor o = m.attention_head_(hs);  // [H, N, 3 or G]
+    const torch::Tensor o = run_pass(lower_x, lower_w_, lower_c0_, h, attention_head_w_);  // [H, N, 3 or G]
     if (trajectory) {
       // every step's pooled gates straight from the points, inside the upper pass: no [H N, G] masks
       TrajectoryMasks t = trajectory_points(o, c, m.camera_);
@@ -136,8 +151,13 @@ Prediction RolloutEngine::rollout(const torch::Tensor& actions) {
     }
   }
 
-  const torch::Tensor hs = run_pass(upper_x, *upper_w, upper_c0_, h, trajectory ? &pool : nullptr);
-  for (auto& head : m.heads_) out.events.push_back(head(hs).transpose(0, 1));
+  const torch::Tensor events = run_pass(upper_x, *upper_w, upper_c0_, h, event_heads_w_, trajectory ? &pool : nullptr);
+  std::int64_t column = 0;
+  for (auto& head : m.heads_) {
+    const std::int64_t n = head->weight.size(0);
+    out.events.push_back(events.narrow(-1, column, n).transpose(0, 1));
+    column += n;
+  }
   return out;
 }
 

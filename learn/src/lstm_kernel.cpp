@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -20,9 +21,32 @@ void check(dnnl_status_t s, const char* what) {
   if (s != dnnl_success) throw std::runtime_error(std::string("oneDNN ") + what + " failed with status " + std::to_string(static_cast<int>(s)));
 }
 
-// under -ffast-math exp(-x) must stay finite: exp(90) overflows, and the
-// vectorised 1 / (1 + inf) came out NaN (measured); sigmoid(-80) is 2e-35
-inline float sigmoid(float x) { return 1.0f / (1.0f + std::exp(-std::clamp(x, -80.0f, 80.0f))); }
+// exp(x) for |x| <= 80 as 2^n e^f: n = round(x log2 e), f = x - n ln 2 in two
+// parts (Cody and Waite: ln 2's high part has few bits, so n times it is exact),
+// e^f on |f| <= 0.347 by its degree-6 Taylor polynomial, 2^n through the
+// exponent bits; relative error 2.5e-7 over [-80, 80] (checked in float32).
+// Inlined, it vectorises with the cell's loop, where libmvec's expf was a call
+// per 16 lanes (perf: a tenth of a plan)
+inline float exp_bounded(float x) {
+  const float n = std::nearbyint(x * 1.44269504f);
+  float f = x - n * 0.693145751953125f;
+  f = f - n * 1.428606765330187e-6f;
+  float p = 1.0f / 720;
+  p = p * f + 1.0f / 120;
+  p = p * f + 1.0f / 24;
+  p = p * f + 1.0f / 6;
+  p = p * f + 0.5f;
+  p = p * f + 1.0f;
+  p = p * f + 1.0f;
+  const std::int32_t bits = (static_cast<std::int32_t>(n) + 127) << 23;
+  float scale;
+  std::memcpy(&scale, &bits, sizeof scale);
+  return p * scale;
+}
+
+// exp(-x) must stay finite: exp(90) overflows, and the vectorised
+// 1 / (1 + inf) came out NaN under -ffast-math (measured); sigmoid(-80) is 2e-35
+inline float sigmoid(float x) { return 1.0f / (1.0f + exp_bounded(-std::clamp(x, -80.0f, 80.0f))); }
 // tanh through the same exp: libmvec's AVX2 tanhf cost 3.6x its expf here (perf, 9.6 % of a plan);
 // the cancellation near 0 costs an absolute 1e-7
 inline float fast_tanh(float x) { return 2.0f * sigmoid(2.0f * x) - 1.0f; }
@@ -38,6 +62,24 @@ void cell(const float* __restrict gates, float* __restrict c, float* __restrict 
       const float c_next = sigmoid(g[h + j]) * cr[j] + sigmoid(g[j]) * fast_tanh(g[2 * h + j]);
       cr[j] = c_next;
       hr[j] = sigmoid(g[3 * h + j]) * fast_tanh(c_next);
+    }
+  }
+}
+
+// heads with at most this many outputs are dot products, wider ones an sgemm
+constexpr std::int64_t kDotHeads = 16;
+
+// out[r, j] = w_j . h_r + b_j for a block of rows; w [outputs, h + 1] holds each output's weights, then its bias
+void heads_by_dot(const float* __restrict w, const float* __restrict hs, std::int64_t ld_h, std::int64_t rows, std::int64_t h,
+                  std::int64_t outputs, float* __restrict out) {
+  for (std::int64_t r = 0; r < rows; ++r) {
+    const float* hr = hs + r * ld_h;
+    for (std::int64_t j = 0; j < outputs; ++j) {
+      const float* wj = w + j * (h + 1);
+      float sum = 0;
+#pragma omp simd reduction(+ : sum)
+      for (std::int64_t i = 0; i < h; ++i) sum += wj[i] * hr[i];
+      out[r * outputs + j] = sum + wj[h];
     }
   }
 }
@@ -90,11 +132,21 @@ void run_lstm(const LstmPass& p) {
   dnnl_status_t status = dnnl_success;
   if (p.pooled_gates && (p.pooled_gates->channels != 4 * h || p.pooled_gates->rows != p.steps * p.rows))
     throw std::logic_error("run_lstm: the pooled gates must have 4 hidden channels and steps x rows rows");
+  if (p.head_weights && (p.head_outputs <= 0 || !p.head_out))
+    throw std::logic_error("run_lstm: heads need their outputs and an output buffer");
 #pragma omp parallel
   {
     std::vector<float> gates(static_cast<std::size_t>(kBlock * 4 * h));
     std::optional<PoolScratch> scratch;
     if (p.pooled_gates) scratch.emplace(*p.pooled_gates);
+    // a few heads (trajectory attention's 3 outputs, the events') as dot products on
+    // their transposed weights: a product that narrow costs more through sgemm's calls
+    std::vector<float> head_t;
+    if (p.head_weights && p.head_outputs <= kDotHeads) {
+      head_t.resize(static_cast<std::size_t>(p.head_outputs * (h + 1)));
+      for (std::int64_t j = 0; j < p.head_outputs; ++j)
+        for (std::int64_t i = 0; i <= h; ++i) head_t[j * (h + 1) + i] = p.head_weights[i * p.head_outputs + j];
+    }
 #pragma omp for schedule(static)
     for (std::int64_t b = 0; b < blocks; ++b) {
       const std::int64_t r0 = b * kBlock, rows = std::min(kBlock, p.rows - r0);
@@ -109,7 +161,26 @@ void run_lstm(const LstmPass& p) {
         }
         if (p.pooled_gates)
           for (std::int64_t r = 0; r < rows; ++r) pool_row(*p.pooled_gates, t * p.rows + r0 + r, gates.data() + r * 4 * h, *scratch);
-        cell(gates.data(), p.c + r0 * h, x + step_stride + p.inputs, rows, h, k);
+        float* h_next = x + step_stride + p.inputs;
+        cell(gates.data(), p.c + r0 * h, h_next, rows, h, k);
+        if (p.head_weights) {
+          float* out = p.head_out + (t * p.rows + r0) * p.head_outputs;
+          if (!head_t.empty()) {
+            heads_by_dot(head_t.data(), h_next, k, rows, h, p.head_outputs, out);
+          } else {
+            const dnnl_status_t s2 = dnnl_sgemm('N', 'N', rows, p.head_outputs, h, 1.0f, h_next, k, p.head_weights,
+                                                p.head_outputs, 0.0f, out, p.head_outputs);
+            if (s2 != dnnl_success) {
+#pragma omp critical
+              status = s2;
+              break;
+            }
+            const float* bias = p.head_weights + h * p.head_outputs;
+            for (std::int64_t r = 0; r < rows; ++r)
+#pragma omp simd
+              for (std::int64_t j = 0; j < p.head_outputs; ++j) out[r * p.head_outputs + j] += bias[j];
+          }
+        }
       }
     }
   }

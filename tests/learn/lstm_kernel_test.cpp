@@ -26,55 +26,118 @@ LstmPass lstm_pass(const std::vector<float>& w, std::int64_t inputs, std::int64_
   return p;
 }
 
+// a pass's inputs: weights of standard deviation `scale`, inputs, h_0 and c_0 of unit scale
+struct PassData {
+  std::int64_t rows, inputs, h, steps, k;
+  std::vector<float> w, x, c;
+  PassData(std::int64_t rows_, std::int64_t inputs_, std::int64_t h_, std::int64_t steps_, float scale, unsigned seed)
+      : rows(rows_), inputs(inputs_), h(h_), steps(steps_), k(inputs_ + h_) {
+    std::mt19937 gen(seed);
+    std::normal_distribution<float> wide(0.0f, scale), unit(0.0f, 1.0f);
+    w.resize(k * 4 * h);
+    x.assign((steps + 1) * rows * k, 0.0f);
+    c.resize(rows * h);
+    for (auto& v : w) v = wide(gen);
+    for (std::int64_t t = 0; t < steps; ++t)
+      for (std::int64_t r = 0; r < rows; ++r)
+        for (std::int64_t j = 0; j < inputs; ++j) x[(t * rows + r) * k + j] = unit(gen);
+    for (std::int64_t r = 0; r < rows; ++r)
+      for (std::int64_t j = 0; j < h; ++j) x[r * k + inputs + j] = 0.5f * unit(gen), c[r * h + j] = unit(gen);
+  }
+};
+
+// the same pass in double: every step's h [steps][rows h], the last c, the largest |gate| of i and f
+struct Reference {
+  std::vector<std::vector<double>> h;
+  std::vector<double> c;
+  double max_gate = 0;
+};
+
+Reference reference_lstm(const PassData& d) {
+  const std::int64_t rows = d.rows, inputs = d.inputs, h = d.h, k = d.k;
+  Reference ref;
+  std::vector<double> hd(rows * h);
+  ref.c.assign(d.c.begin(), d.c.end());
+  for (std::int64_t r = 0; r < rows; ++r)
+    for (std::int64_t j = 0; j < h; ++j) hd[r * h + j] = d.x[r * k + inputs + j];
+  ref.h.assign(d.steps, std::vector<double>(rows * h));
+  for (std::int64_t t = 0; t < d.steps; ++t) {
+    for (std::int64_t r = 0; r < rows; ++r) {
+      std::vector<double> in(k), g(4 * h, 0.0);
+      for (std::int64_t j = 0; j < inputs; ++j) in[j] = d.x[(t * rows + r) * k + j];
+      for (std::int64_t j = 0; j < h; ++j) in[inputs + j] = hd[r * h + j];
+      for (std::int64_t i = 0; i < k; ++i)
+        for (std::int64_t j = 0; j < 4 * h; ++j) g[j] += in[i] * d.w[i * 4 * h + j];
+      for (std::int64_t j = 0; j < h; ++j) {
+        ref.max_gate = std::max({ref.max_gate, std::abs(g[j]), std::abs(g[h + j])});
+        ref.c[r * h + j] = sigmoid(g[h + j]) * ref.c[r * h + j] + sigmoid(g[j]) * std::tanh(g[2 * h + j]);
+        ref.h[t][r * h + j] = sigmoid(g[3 * h + j]) * std::tanh(ref.c[r * h + j]);
+      }
+    }
+    for (std::int64_t r = 0; r < rows; ++r)
+      for (std::int64_t j = 0; j < h; ++j) hd[r * h + j] = ref.h[t][r * h + j];
+  }
+  return ref;
+}
+
+// the largest difference between the pass's h of every step and the reference's
+double worst_h(const PassData& d, const std::vector<float>& x, const Reference& ref) {
+  double worst = 0;
+  for (std::int64_t t = 0; t < d.steps; ++t)
+    for (std::int64_t r = 0; r < d.rows; ++r)
+      for (std::int64_t j = 0; j < d.h; ++j) {
+        const float got = x[((t + 1) * d.rows + r) * d.k + d.inputs + j];
+        if (!std::isfinite(got)) return INFINITY;
+        worst = std::max(worst, std::abs(got - ref.h[t][r * d.h + j]));
+      }
+  return worst;
+}
+
 // the fast-math kernel against a plain double-precision LSTM, with weights
 // large enough that gates reach +-hundreds (a saturated sigmoid once gave NaN)
 TEST(LstmKernel, MatchesADoubleReferenceWhenGatesSaturate) {
-  const std::int64_t rows = 300, inputs = 5, h = 20, steps = 4, k = inputs + h;  // 300 rows: blocks of 128, the last partial
-  std::mt19937 gen(5);
-  std::normal_distribution<float> wide(0.0f, 40.0f), unit(0.0f, 1.0f);
-  std::vector<float> w(k * 4 * h), x((steps + 1) * rows * k, 0.0f), c(rows * h);
-  for (auto& v : w) v = wide(gen);
-  for (std::int64_t t = 0; t < steps; ++t)
-    for (std::int64_t r = 0; r < rows; ++r)
-      for (std::int64_t j = 0; j < inputs; ++j) x[(t * rows + r) * k + j] = unit(gen);
-  for (std::int64_t r = 0; r < rows; ++r)
-    for (std::int64_t j = 0; j < h; ++j) x[r * k + inputs + j] = 0.5f * unit(gen), c[r * h + j] = unit(gen);
-
-  // reference, in double
-  std::vector<double> hd(rows * h), cd(c.begin(), c.end());
-  double max_gate = 0;
-  for (std::int64_t r = 0; r < rows; ++r)
-    for (std::int64_t j = 0; j < h; ++j) hd[r * h + j] = x[r * k + inputs + j];
-  std::vector<std::vector<double>> ref(steps, std::vector<double>(rows * h));
-  for (std::int64_t t = 0; t < steps; ++t) {
-    for (std::int64_t r = 0; r < rows; ++r) {
-      std::vector<double> in(k), g(4 * h, 0.0);
-      for (std::int64_t j = 0; j < inputs; ++j) in[j] = x[(t * rows + r) * k + j];
-      for (std::int64_t j = 0; j < h; ++j) in[inputs + j] = hd[r * h + j];
-      for (std::int64_t i = 0; i < k; ++i)
-        for (std::int64_t j = 0; j < 4 * h; ++j) g[j] += in[i] * w[i * 4 * h + j];
-      for (std::int64_t j = 0; j < h; ++j) {
-        max_gate = std::max({max_gate, std::abs(g[j]), std::abs(g[h + j])});
-        cd[r * h + j] = sigmoid(g[h + j]) * cd[r * h + j] + sigmoid(g[j]) * std::tanh(g[2 * h + j]);
-        hd[r * h + j] = ref[t][r * h + j] = sigmoid(g[3 * h + j]) * std::tanh(cd[r * h + j]);
-      }
-    }
-  }
-  ASSERT_GT(max_gate, 100.0) << "the weights should saturate the gates";
-
-  run_lstm(lstm_pass(w, inputs, h, steps, rows, x, c));
-  double worst = 0;
-  for (std::int64_t t = 0; t < steps; ++t)
-    for (std::int64_t r = 0; r < rows; ++r)
-      for (std::int64_t j = 0; j < h; ++j) {
-        const float got = x[((t + 1) * rows + r) * k + inputs + j];
-        ASSERT_TRUE(std::isfinite(got)) << "step " << t << " row " << r;
-        worst = std::max(worst, std::abs(got - ref[t][r * h + j]));
-      }
+  PassData d(300, 5, 20, 4, 40.0f, 5);  // 300 rows: blocks of 128, the last partial
+  const Reference ref = reference_lstm(d);
+  ASSERT_GT(ref.max_gate, 100.0) << "the weights should saturate the gates";
+  std::vector<float> x = d.x, c = d.c;
+  run_lstm(lstm_pass(d.w, d.inputs, d.h, d.steps, d.rows, x, c));
   // saturated gates make the recurrence sensitive to float rounding of the products
-  EXPECT_LT(worst, 1e-3);
-  for (std::int64_t r = 0; r < rows; ++r)
-    for (std::int64_t j = 0; j < h; ++j) EXPECT_NEAR(c[r * h + j], cd[r * h + j], 1e-2 * std::max(1.0, std::abs(cd[r * h + j])));
+  EXPECT_LT(worst_h(d, x, ref), 1e-3);
+  for (std::int64_t r = 0; r < d.rows; ++r)
+    for (std::int64_t j = 0; j < d.h; ++j)
+      EXPECT_NEAR(c[r * d.h + j], ref.c[r * d.h + j], 1e-2 * std::max(1.0, std::abs(ref.c[r * d.h + j])));
+}
+
+// at the gates a trained network has, the fast-math cell (its own exp) stays
+// within float rounding of the exact LSTM, and the heads read every step's h:
+// a narrow head (dot products) and a wide one (an sgemm)
+TEST(LstmKernel, CellAndHeadsMatchADoubleReference) {
+  PassData d(300, 5, 64, 12, 0.3f, 9);
+  const Reference ref = reference_lstm(d);
+  ASSERT_GT(ref.max_gate, 3.0) << "the gates should leave sigmoid's linear range";
+  for (const std::int64_t outputs : {3, 40}) {
+    std::mt19937 gen(11);
+    std::normal_distribution<float> unit(0.0f, 1.0f);
+    std::vector<float> heads((d.h + 1) * outputs), out(d.steps * d.rows * outputs, NAN);
+    for (auto& v : heads) v = unit(gen);
+    std::vector<float> x = d.x, c = d.c;
+    LstmPass p = lstm_pass(d.w, d.inputs, d.h, d.steps, d.rows, x, c);
+    p.head_weights = heads.data();
+    p.head_outputs = outputs;
+    p.head_out = out.data();
+    run_lstm(p);
+    EXPECT_LT(worst_h(d, x, ref), 2e-6) << outputs << " outputs";
+    double worst = 0;
+    for (std::int64_t t = 0; t < d.steps; ++t)
+      for (std::int64_t r = 0; r < d.rows; ++r)
+        for (std::int64_t o = 0; o < outputs; ++o) {
+          double want = heads[d.h * outputs + o];
+          for (std::int64_t j = 0; j < d.h; ++j) want += ref.h[t][r * d.h + j] * heads[j * outputs + o];
+          const float got = out[(t * d.rows + r) * outputs + o];
+          worst = std::isfinite(got) ? std::max(worst, std::abs(got - want)) : INFINITY;
+        }
+    EXPECT_LT(worst, 2e-5) << outputs << " outputs";
+  }
 }
 
 TEST(LstmKernel, GemmIsRowMajorWithLeadingDimensions) {

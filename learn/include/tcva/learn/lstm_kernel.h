@@ -1,6 +1,6 @@
 #pragma once
 // the planner's hot loops on raw float buffers (no torch). The LSTM: oneDNN's
-// sgemm for the gate products and one fused loop for the cell, with rows
+// sgemm for the gate products, one fused loop for the cell and the heads' product, with rows
 // (rollouts) processed in independent blocks, one OpenMP thread per block,
 // through every step. A block's gates stay in cache between the product and
 // the cell, and no thread waits for another until the pass ends.
@@ -34,6 +34,13 @@ struct LstmPass {
   // x: a handful of cells of 4 hidden each, where the product read every
   // channel. Its out and ld_out are not used.
   const TrajectoryPool* pooled_gates = nullptr;
+  // optional: linear heads read each step's h while it is in cache, instead of
+  // a pass over all the hidden states afterwards. head_weights is
+  // [hidden + 1, head_outputs] row-major (W^T, then the bias row); head_out is
+  // [steps, rows, head_outputs]
+  const float* head_weights = nullptr;
+  std::int64_t head_outputs = 0;
+  float* head_out = nullptr;
 };
 
 void run_lstm(const LstmPass& pass);
