@@ -83,7 +83,7 @@ model:
   hidden: 64
   events:
     - {name: turbulence_class}
-    - {name: collision}
+    - {name: collision, positive_weight: 10}   # rebalanced: collisions are rare (issue 26)
     - {name: delta_position, weight: 0.5}
 
 train:
@@ -94,7 +94,7 @@ train:
 
 experiment:
   models: [no_attention, self_attention, trajectory_attention]
-  seeds: [1]
+  seeds: [1, 2]
   overlays: 2
   paper: table_II
   # fig. 6: every model retrained on these shares of the training split
@@ -102,7 +102,7 @@ experiment:
   fraction_seeds: [1]
   # table II: every model of these seeds drives on these worlds, beside two reference policies
   drive_worlds: [train, test]
-  drive_seeds: [1]
+  drive_seeds: [1, 2]     # the paired intervals resample seeds and starts
   references: [random, straight]
   tune: true             # NLopt on tune.world, then drive again with the tuned CEM
 

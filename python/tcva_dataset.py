@@ -34,7 +34,7 @@ FORMAT_VERSION = 1
 # per-step arrays and the events tcva train can predict from them (learn/src/samples.cpp)
 DISCRETE_EVENTS = ("terrain", "turbulence_class", "collision", "stuck", "slip")
 CONTINUOUS_EVENTS = ("turbulence", "delta_position")
-CRASH_ENDS = ("collision", "out_of_bounds", "flipped")
+CRASH_ENDS = ("collision", "out_of_bounds")  # dataset/episode_end.h is_crash()
 
 
 class DatasetError(Exception):
@@ -126,6 +126,9 @@ def open_dataset(folder, verify=True):
 
 
 def _label(episode, event, k, t):
+    if event == "collision":
+        # leaving the world is a crash too, on the step that left it
+        return np.float32(1.0 if episode["collision"][k] or episode["out_of_bounds"][k] else 0.0)
     if event in DISCRETE_EVENTS or event == "turbulence":
         return np.float32(episode[event][k])
     # delta_position: the change of position during step k, in the robot frame at t

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "tcva/base/rng.h"
 
@@ -29,6 +30,40 @@ PairedInterval paired_bootstrap(const std::vector<double>& d, std::uint64_t seed
     double sum = 0;
     for (std::size_t k = 0; k < d.size(); ++k) sum += d[rng.below(d.size())];
     m = sum / static_cast<double>(d.size());
+  }
+  std::sort(means.begin(), means.end());
+  const double tail = (1 - level) / 2;
+  auto at = [&](double q) { return means[std::min(means.size() - 1, static_cast<std::size_t>(q * static_cast<double>(means.size())))]; };
+  out.lo = at(tail);
+  out.hi = at(1 - tail);
+  return out;
+}
+
+PairedInterval seed_start_bootstrap(const std::vector<std::vector<double>>& d, std::uint64_t seed, double level, int resamples) {
+  PairedInterval out;
+  const std::size_t S = d.size(), E = S ? d.front().size() : 0;
+  for (const auto& row : d)
+    if (row.size() != E) throw std::logic_error("seed_start_bootstrap: every seed needs the same starts");
+  out.n = S * E;
+  if (S == 0 || E == 0) return out;
+  if (S == 1) return paired_bootstrap(d.front(), seed, level, resamples);
+  for (const auto& row : d)
+    for (double x : row) out.mean += x;
+  out.mean /= static_cast<double>(S * E);
+  if (E < 2) {
+    out.lo = out.hi = std::nan("");
+    return out;
+  }
+  Rng rng(seed);
+  std::vector<double> means(static_cast<std::size_t>(resamples));
+  std::vector<std::size_t> seeds(S), starts(E);
+  for (auto& m : means) {
+    for (auto& s : seeds) s = rng.below(S);
+    for (auto& e : starts) e = rng.below(E);
+    double sum = 0;
+    for (std::size_t s : seeds)
+      for (std::size_t e : starts) sum += d[s][e];
+    m = sum / static_cast<double>(S * E);
   }
   std::sort(means.begin(), means.end());
   const double tail = (1 - level) / 2;

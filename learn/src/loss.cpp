@@ -11,9 +11,11 @@ Loss compute_loss(const Prediction& p, const Batch& b, const ModelConfig& config
   for (std::size_t k = 0; k < events.size(); ++k) {
     torch::Tensor term;
     if (events[k].discrete) {
-      torch::Tensor ce = torch::nn::functional::cross_entropy(
-          p.events[k].flatten(0, 1), b.labels[k].flatten(),
-          torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone));
+      auto options = torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone);
+      // rebalanced binary events: a positive's term weighs positive_weight
+      if (config.events[k].positive_weight != 1.0)
+        options = options.weight(torch::tensor({1.0f, static_cast<float>(config.events[k].positive_weight)}));
+      torch::Tensor ce = torch::nn::functional::cross_entropy(p.events[k].flatten(0, 1), b.labels[k].flatten(), options);
       // a crashed vehicle stays crashed: the collision term also counts the padded steps after a crash
       const torch::Tensor& mask = events[k].name == "collision" ? b.crash_mask : b.mask;
       term = (ce.view_as(mask) * mask).sum() / B;

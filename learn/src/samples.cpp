@@ -24,7 +24,8 @@ void label_at(const dataset::Episode& e, const EventInfo& ev, int k, int t, floa
   const std::string& n = ev.name;
   if (n == "terrain") out[0] = static_cast<float>(e.terrain[k]);
   else if (n == "turbulence_class") out[0] = static_cast<float>(e.turbulence_class[k]);
-  else if (n == "collision") out[0] = e.collision[k];
+  // leaving the world is a crash too, on the step that left it (the border's wall of trees and rocks)
+  else if (n == "collision") out[0] = e.collision[k] || (k < static_cast<int>(e.out_of_bounds.size()) && e.out_of_bounds[k]);
   else if (n == "stuck") out[0] = e.stuck[k];
   else if (n == "slip") out[0] = e.slip[k];
   else if (n == "turbulence") out[0] = e.turbulence[k];
@@ -62,10 +63,12 @@ SampleSet build_samples(const dataset::Dataset& data, const ModelConfig& model, 
       const auto first_frame = static_cast<std::int64_t>(s.images.size() / frame_bytes);
       s.images.insert(s.images.end(), e.image.begin(), e.image.end());
       const bool crashed = dataset::is_crash(e.end_reason);
+      const std::uint8_t kind = !crashed ? 0 : e.end_reason == "out_of_bounds" ? 2 : 1;
       for (int t = 0; t < T; ++t) {
         s.frame.push_back(first_frame + t);
         s.terrain_now.push_back(e.terrain_now[t]);
         s.scenery_now.push_back(e.scenery_class[t]);
+        s.crash_kind.push_back(kind);
         const double yaw = e.pose[t * 6 + 5], x0 = e.pose[t * 6], y0 = e.pose[t * 6 + 1];
         // the history network's frames before t and where the vehicle is now in each
         for (int j = 0; j < P; ++j) {

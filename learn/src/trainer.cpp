@@ -15,6 +15,7 @@
 #include "tcva/base/interrupt.h"
 #include "tcva/dataset/dataset.h"
 #include "tcva/learn/checkpoint.h"
+#include "tcva/learn/event_metrics.h"
 #include "tcva/learn/loss.h"
 #include "tcva/learn/model.h"
 #include "tcva/learn/samples.h"
@@ -85,6 +86,7 @@ struct Metrics {
   std::vector<std::vector<double>> per_step;     // per event, per horizon step: accuracy or MSE
   std::vector<std::vector<std::int64_t>> confusion;  // per discrete event, K x K (true row, predicted column)
   std::vector<std::vector<std::int32_t>> predicted;  // per discrete event, [n, H] predicted classes in idx order (keep_predictions)
+  std::vector<std::vector<float>> positive_probability;  // per binary event, [n, H] P(class 1) in idx order (keep_predictions)
   std::vector<double> ground_mass;                 // per horizon step: mean mask mass on ground-only cells over real steps (attention models)
 };
 
@@ -103,7 +105,10 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
     if (ev[k].discrete) m.confusion[k].assign(static_cast<std::size_t>(ev[k].classes * ev[k].classes), 0);
   std::vector<double> count_step(H, 0.0);
   double count = 0, loss_sum = 0, att_sum = 0;
-  if (keep_predictions) m.predicted.assign(ev.size(), {});
+  if (keep_predictions) {
+    m.predicted.assign(ev.size(), {});
+    m.positive_probability.assign(ev.size(), {});
+  }
   std::vector<double> mass(H, 0.0);
   // the cells whose receptive field lies wholly below the horizon
   const torch::Tensor ground_cells = (model->camera().sky_fraction == 0).to(torch::kFloat32);
@@ -136,6 +141,10 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
         if (keep_predictions) {
           const torch::Tensor flat = pred.to(torch::kInt32).contiguous().flatten();
           m.predicted[k].insert(m.predicted[k].end(), flat.data_ptr<std::int32_t>(), flat.data_ptr<std::int32_t>() + flat.numel());
+          if (ev[k].classes == 2) {
+            const torch::Tensor pos = torch::softmax(p.events[k], -1).select(-1, 1).contiguous().flatten();
+            m.positive_probability[k].insert(m.positive_probability[k].end(), pos.data_ptr<float>(), pos.data_ptr<float>() + pos.numel());
+          }
         }
       } else {
         score = (p.events[k] - b.labels[k]).pow(2).sum(-1) * mask;
@@ -579,6 +588,28 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
         rules.emplace_back("baseline_constant_class", const_rule);
         if (scenery) rules.emplace_back("baseline_scenery_only", scenery_rule);
         ej["terrain_change"] = terrain_change_json(truth, rules);
+      }
+      if (e.classes == 2) {
+        // a rare event's precision, recall, AUROC and calibration, over the steps its loss counts
+        // (for collision: the real steps and the padded steps after a crash)
+        const std::vector<float>& mask = e.name == "collision" ? s.crash_mask : s.mask;
+        BinaryScores all, by_kind[3];
+        for (std::size_t n = 0; n < idx.size(); ++n)
+          for (int t = 0; t < s.horizon; ++t) {
+            const std::size_t at = static_cast<std::size_t>(idx[n]) * s.horizon + t;
+            if (mask[at] <= 0) continue;
+            const float prob = m.positive_probability[k][n * s.horizon + t];
+            const bool positive = s.labels[k][at] > 0.5f;
+            all.add(prob, positive);
+            // collision against obstacles and against the world's border, each with every negative
+            for (std::uint8_t kind : {1, 2})
+              if (!positive || s.crash_kind[idx[n]] == kind) by_kind[kind].add(prob, positive);
+          }
+        ej["binary"] = to_json(binary_metrics(all));
+        if (e.name == "collision") {
+          ej["binary_obstacle"] = to_json(binary_metrics(by_kind[1]));
+          ej["binary_border"] = to_json(binary_metrics(by_kind[2]));
+        }
       }
     } else {
       ej["mse"] = m.metric[k];

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace tcva {
@@ -53,6 +54,31 @@ TEST(PairedBySeed, PairsTheSharedSeedsAndLeavesOutUndefinedOnes) {
   EXPECT_NEAR(p.mean, (6.0 + 12.0 + 10.0) / 3, 1e-12);
   EXPECT_TRUE(p.excludes_zero());
   EXPECT_EQ(paired_by_seed(a, {{7, 1.0}}, 3).n, 0u);
+}
+
+// over seeds and starts: a gain every seed shows is measured; one seed's large
+// gain that the others do not share widens the interval until it holds 0, which
+// resampling the pooled episodes alone would not show
+TEST(SeedStartBootstrap, TheIntervalHoldsTheSeedToSeedVariation) {
+  const std::vector<std::vector<double>> consistent{{4, 6, 5, 3, 7, 5}, {5, 4, 6, 5, 4, 6}, {6, 5, 4, 6, 5, 4}};
+  const PairedInterval c = seed_start_bootstrap(consistent, 3);
+  EXPECT_EQ(c.n, 18u);
+  EXPECT_NEAR(c.mean, 90.0 / 18, 1e-12);
+  EXPECT_TRUE(c.excludes_zero());
+  // one seed gains about 20 per start, two lose 2 to 4
+  const std::vector<std::vector<double>> one_seed{{20, 22, 19, 21, 20, 18}, {-3, -2, -4, -3, -2, -4}, {-2, -4, -3, -3, -4, -2}};
+  std::vector<double> pooled;
+  for (const auto& row : one_seed) pooled.insert(pooled.end(), row.begin(), row.end());
+  const PairedInterval p = paired_bootstrap(pooled, 3), o = seed_start_bootstrap(one_seed, 3);
+  EXPECT_NEAR(o.mean, p.mean, 1e-12);
+  EXPECT_FALSE(o.excludes_zero()) << "[" << o.lo << ", " << o.hi << "]";
+  EXPECT_GT(o.hi - o.lo, 1.5 * (p.hi - p.lo)) << "the seeds' spread must widen the interval";
+  EXPECT_LT(o.hi - o.lo, 30.0);
+  // replayable, and one seed is the starts' bootstrap
+  EXPECT_EQ(seed_start_bootstrap(one_seed, 3).lo, o.lo);
+  EXPECT_EQ(seed_start_bootstrap({consistent[0]}, 3).lo, paired_bootstrap(consistent[0], 3).lo);
+  EXPECT_THROW(seed_start_bootstrap({{1, 2}, {1}}, 3), std::logic_error);
+  EXPECT_TRUE(std::isnan(seed_start_bootstrap({{1}, {2}}, 3).lo));
 }
 
 }  // namespace

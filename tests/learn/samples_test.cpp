@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "tcva/dataset/episode_end.h"
 #include "tcva/dataset/shard.h"
 #include "tcva/learn/loss.h"
 
@@ -56,9 +57,9 @@ fs::path straight_dataset(const std::string& name, int T = 5, int episodes = 1, 
     e.stuck.push_back(0);
     e.slip.push_back(0);
     e.slip_fraction.push_back(0);
-    e.out_of_bounds.push_back(0);
+    e.out_of_bounds.push_back(end == "out_of_bounds" && t == T - 1);
     e.flipped.push_back(0);
-    e.done.push_back(end == "collision" && t == T - 1);
+    e.done.push_back(dataset::is_crash(end) && t == T - 1);
   }
   e.end_reason = end;
   w.add(e);
@@ -122,6 +123,33 @@ TEST(Samples, AfterATimeLimitThePaddedStepsTeachNothing) {
   fs::remove_all(dir);
 }
 
+// leaving the world is a crash on the step that left it, as a collision is on
+// the step that hit: its collision label is 1 there, not from the next step on
+TEST(Samples, LeavingTheWorldIsACollisionFromTheStepThatLeft) {
+  for (const std::string end : {"collision", "out_of_bounds"}) {
+    fs::path dir = straight_dataset("leave_" + end, 5, 1, end);
+    dataset::Dataset d = dataset::Dataset::open(dir.string());
+    ModelConfig mc;
+    mc.horizon = 3;
+    mc.events = {EventConfig{"collision", 1}};
+    Rng rng(1);
+    SampleSet s = build_samples(d, mc, rng);
+    // sample t = 3: steps 3 and 4 (the last, where it crashed) are real, step 5 padded
+    EXPECT_EQ(s.labels[0][3 * 3 + 0], 0.f) << end;
+    EXPECT_EQ(s.labels[0][3 * 3 + 1], 1.f) << end;
+    EXPECT_EQ(s.labels[0][3 * 3 + 2], 1.f) << end;
+    EXPECT_EQ(s.crash_kind[3], end == "collision" ? 1 : 2);
+    fs::remove_all(dir);
+  }
+  fs::path dir = straight_dataset("leave_time", 5, 1, "time_limit");
+  ModelConfig mc;
+  mc.horizon = 3;
+  mc.events = {EventConfig{"collision", 1}};
+  Rng rng(1);
+  EXPECT_EQ(build_samples(dataset::Dataset::open(dir.string()), mc, rng).crash_kind[3], 0);
+  fs::remove_all(dir);
+}
+
 // the effect of the crash padding on learning: the collision loss pulls the
 // prediction towards "collision" on the padded steps after a crash (a model
 // trained on crashes learns the vehicle stays crashed), and leaves the padded
@@ -154,6 +182,33 @@ TEST(Samples, TheCollisionLossTeachesThatACrashedVehicleStaysCrashed) {
   }
   fs::remove_all(crash);
   fs::remove_all(timeout);
+}
+
+// rebalancing (model.events[].positive_weight): a positive step's gradient is
+// that many times an unweighted one's, a negative step's is unchanged
+TEST(Samples, APositiveWeightScalesThePositiveStepsOfItsEvent) {
+  const int T = 3, H = 4;
+  fs::path crash = straight_dataset("loss_weight", T, 1, "collision");
+  dataset::Dataset d = dataset::Dataset::open(crash.string());
+  auto gradient = [&](double w, int sample) {
+    ModelConfig mc;
+    mc.type = "no_attention";
+    mc.horizon = H;
+    mc.events = {EventConfig{"collision", 1, w}};
+    Rng rng(1);
+    SampleSet s = build_samples(d, mc, rng);
+    Batch b = make_batch(s, {sample});
+    Prediction p;
+    p.events.push_back(torch::zeros({1, H, 2}, torch::requires_grad()));
+    compute_loss(p, b, mc, s.events).total.backward();
+    return p.events[0].grad()[0].clone();
+  };
+  // sample 0: steps 0, 1 negative, step 2 the crash, step 3 padded after it
+  const torch::Tensor plain = gradient(1, 0), weighted = gradient(10, 0);
+  for (int k : {0, 1}) EXPECT_TRUE(torch::allclose(weighted[k], plain[k])) << "step " << k;
+  for (int k : {2, 3}) EXPECT_TRUE(torch::allclose(weighted[k], 10 * plain[k])) << "step " << k;
+  EXPECT_LT(plain[2][1].item<double>(), 0);
+  fs::remove_all(crash);
 }
 
 TEST(Samples, ADatasetThatDoesNotMatchTheModelIsRejected) {

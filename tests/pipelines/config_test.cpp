@@ -105,8 +105,12 @@ TEST(Config, SemanticErrorsNameTheFileLineAndKey) {
   const std::string offroad = kSource + "/configs/offroad_tiny.yaml";
   e = error_of(offroad, {"experiment.drive_worlds=[train, moon]"});
   EXPECT_NE(e.find("experiment.drive_worlds[1]: 'moon' is not a world of the run"), std::string::npos) << e;
-  e = error_of(offroad, {"experiment.drive_seeds=[2]"});
-  EXPECT_NE(e.find("experiment.drive_seeds: seed 2 is not one of experiment.seeds"), std::string::npos) << e;
+  e = error_of(offroad, {"experiment.drive_seeds=[3]"});
+  EXPECT_NE(e.find("experiment.drive_seeds[0]: seed 3 is not one of experiment.seeds"), std::string::npos) << e;
+  e = error_of(offroad, {"experiment.seeds=[1, 2]", "experiment.drive_seeds=[1, 2, 1]"});
+  EXPECT_NE(e.find("experiment.drive_seeds[2]: seed 1 appears twice"), std::string::npos) << e;
+  e = error_of(offroad, {"model.events=[{name: turbulence_class, positive_weight: 5}]"});
+  EXPECT_NE(e.find("model.events[0].positive_weight: 5 is set on 'turbulence_class', which is not a binary event"), std::string::npos) << e;
   EXPECT_NE(error_of(offroad, {"tune.world=moon"}).find("tune.world: 'moon' is not a world of the run"), std::string::npos);
   e = error_of(offroad, {"experiment.lock_network_type=no_attention"});
   EXPECT_NE(e.find("experiment.lock_network_type: 'no_attention' names a shared lock network's type, but "

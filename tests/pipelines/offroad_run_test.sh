@@ -14,7 +14,8 @@ rm -rf "$run"
 
 # every stage ran, and the drive stages printed progress lines with the run's ETA
 for stage in worldgen collect train_trajectory_attention_seed1 evaluate_no_attention_seed1_test \
-             drive_random_train drive_straight_test drive_trajectory_attention_seed1_test tune_self_attention_seed1 \
+             drive_random_train drive_straight_test drive_trajectory_attention_seed1_test drive_trajectory_attention_seed2_test \
+             tune_self_attention_seed1 tune_self_attention_seed2 \
              drive_no_attention_seed1_train_tuned train_self_attention_seed1_frac50 evaluate_self_attention_seed1_frac50_test report; do
   grep -q "job $stage: done in" "$run.log" || fail "stage $stage did not run"
 done
@@ -30,10 +31,19 @@ for row in '| train |' '| test |' '| train, tuned CEM |' '| test, tuned CEM |' '
            '| train, paper (90 episodes) | 96.9 ± 12.4 |'; do
   grep -qF "$row" "$md" || fail "report.md has no row starting '$row'"
 done
-grep -q '^| trajectory attention − no-attention | [+-][0-9.]* ± [0-9.]* | [+-][0-9.]* ± [0-9.]* |$' "$md" \
-  || fail "report.md has no paired differences by start"
+cell='[+-][0-9.]* \[[+-][0-9.]*, [+-][0-9.]*\]( \(within noise\))?'
+grep -Eq "^\| trajectory attention − no-attention \| $cell \| $cell \| $cell \| $cell \|\$" "$md" \
+  || fail "report.md has no paired differences by start and seed (default and tuned CEM per world)"
+grep -q '^### Return per training seed' "$md" || fail "report.md has no per-seed table II rows"
+grep -q '^| test | 2 | ' "$md" || fail "report.md has no row of seed 2 on the test world"
+grep -q '^### Distance driven per episode' "$md" || fail "report.md has no distance table"
+# the rare events: precision, recall, AUROC, collision by what was hit, the reliability diagram
+grep -q '^### collision: precision, recall, AUROC' "$md" || fail "report.md has no collision precision/recall table"
+grep -q '| recall, leaving the world \[%\] |' "$md" || fail "report.md does not split collision recall by obstacle and border"
+/usr/bin/python3 -c 'import json, sys; sys.exit(len(json.load(open(sys.argv[1]))["models"]["trajectory_attention"]["test"]["collision"]["binary"]["auroc"]) != 2)' \
+  "$run/results.json" || fail "results.json has no collision AUROC per seed"
 grep -q '^### Paired differences in return' "$run/headline.md" || fail "headline.md lacks the paired differences"
-for f in plots/turbulence_class_data_efficiency.svg plots/collision_data_efficiency.svg plots/tune_trace.svg \
+for f in plots/turbulence_class_data_efficiency.svg plots/collision_data_efficiency.svg plots/tune_trace.svg plots/collision_calibration.svg \
          drive/test/trajectory_attention_seed1/paths.png drive/train/straight/paths.png drive/test/no_attention_seed1/frames_000.png; do
   test -s "$run/$f" || fail "the run wrote no $f"
   grep -qF "($f)" "$md" || fail "report.md does not show $f"

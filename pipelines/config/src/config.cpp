@@ -120,6 +120,13 @@ void validate(const LoadedConfig& lc) {
   for (const auto& [section, mc] : {std::pair<const char*, const learn::ModelConfig&>{"model", c.model}, {"lock_model", c.lock_model}})
     if (mc.feature_stride != 4 && mc.feature_stride != 8)
       fail(lc, std::string(section) + ".feature_stride", fmt::format("{} is not 4 or 8 (the encoder's feature maps)", mc.feature_stride));
+  for (const auto& [section, mc] : {std::pair<const char*, const learn::ModelConfig&>{"model", c.model}, {"lock_model", c.lock_model}})
+    for (std::size_t k = 0; k < mc.events.size(); ++k) {
+      const std::string& n = mc.events[k].name;
+      if (mc.events[k].positive_weight != 1.0 && n != "collision" && n != "stuck" && n != "slip")
+        fail(lc, fmt::format("{}.events.{}.positive_weight", section, k),
+             fmt::format("{} is set on '{}', which is not a binary event (collision, stuck, slip)", mc.events[k].positive_weight, n));
+    }
   // what tcva run drives and tunes, checked now rather than after hours of training
   const auto& ex = c.experiment;
   auto world_named = [&](const std::string& n) {
@@ -138,11 +145,14 @@ void validate(const LoadedConfig& lc) {
     if (!world_named(ex.drive_worlds[k]))
       fail(lc, "experiment.drive_worlds." + std::to_string(k), "'" + ex.drive_worlds[k] + "' is not a world of the run");
   if (!ex.drive_worlds.empty()) {
-    if (ex.drive_seeds.size() != 1)
-      fail(lc, "experiment.drive_seeds", fmt::format("give one training seed (the report's table II shows one seed's models), not {}",
-                                                     ex.drive_seeds.size()));
-    if (std::find(ex.seeds.begin(), ex.seeds.end(), ex.drive_seeds.front()) == ex.seeds.end())
-      fail(lc, "experiment.drive_seeds", fmt::format("seed {} is not one of experiment.seeds", ex.drive_seeds.front()));
+    if (ex.drive_seeds.empty()) fail(lc, "experiment.drive_seeds", "give at least one training seed whose models drive");
+    for (std::size_t k = 0; k < ex.drive_seeds.size(); ++k) {
+      if (std::find(ex.seeds.begin(), ex.seeds.end(), ex.drive_seeds[k]) == ex.seeds.end())
+        fail(lc, "experiment.drive_seeds." + std::to_string(k), fmt::format("seed {} is not one of experiment.seeds", ex.drive_seeds[k]));
+      if (std::find(ex.drive_seeds.begin(), ex.drive_seeds.begin() + static_cast<std::ptrdiff_t>(k), ex.drive_seeds[k]) !=
+          ex.drive_seeds.begin() + static_cast<std::ptrdiff_t>(k))
+        fail(lc, "experiment.drive_seeds." + std::to_string(k), fmt::format("seed {} appears twice", ex.drive_seeds[k]));
+    }
     if (ex.tune && !world_named(c.tune.world)) fail(lc, "tune.world", "'" + c.tune.world + "' is not a world of the run");
   }
   for (std::size_t k = 0; k < ex.drive_fractions.size(); ++k)

@@ -33,6 +33,35 @@ std::vector<Driver> drivers(const ExperimentPlan& run_plan, std::uint64_t seed) 
   return d;
 }
 
+// a column of table II: a model type, one driver per training seed of
+// experiment.drive_seeds, or a reference policy, one driver for every seed
+struct Column {
+  std::string label;
+  std::vector<Driver> drivers;
+  bool model = false;
+  // the driver that pairs with seed k's models
+  const Driver& at(std::size_t k) const { return drivers[model ? k : 0]; }
+};
+
+std::vector<Column> columns(const ExperimentPlan& run_plan, const std::vector<std::uint64_t>& seeds) {
+  std::vector<Column> out;
+  const std::vector<Driver> first = run_plan.models(seeds.front(), 1.0, DriveLock::policy);
+  for (std::size_t k = 0; k < first.size(); ++k) {
+    Column col{first[k].label, {}, true};
+    for (auto seed : seeds) col.drivers.push_back(run_plan.models(seed, 1.0, DriveLock::policy).at(k));
+    out.push_back(col);
+  }
+  for (const auto& r : run_plan.references()) out.push_back({r.label, {r}, false});
+  return out;
+}
+
+// every driver of the columns
+std::vector<Driver> everyone(const std::vector<Column>& cols) {
+  std::vector<Driver> d;
+  for (const auto& c : cols) d.insert(d.end(), c.drivers.begin(), c.drivers.end());
+  return d;
+}
+
 std::string mean_pm(const nlohmann::json& stat, int digits = 1) {
   return format_mean_sd({stat.at("mean").get<double>(), stat.at("std").get<double>(), stat.at("n").get<std::size_t>()}, digits);
 }
@@ -70,14 +99,57 @@ std::map<std::uint64_t, double> returns_by_seed(const fs::path& csv) {
 }
 
 // the starts are shared, so policies compare episode by episode: a minus b per
-// start, "mean ± standard error" (σ/√n of the differences)
-std::string paired(const std::map<std::uint64_t, double>& a, const std::map<std::uint64_t, double>& b) {
-  std::vector<double> d;
-  for (const auto& [seed, v] : a)
-    if (b.count(seed)) d.push_back(v - b.at(seed));
-  if (d.size() < 2) return "–";
-  const MeanSd m = mean_sd(d);
-  return fmt::format("{:+.1f} ± {:.1f}", m.mean, m.sd / std::sqrt(static_cast<double>(d.size())));
+// start and training seed (a reference's episodes pair with every seed's), the
+// mean with its 95 % bootstrap interval over seeds and starts
+// (seed_start_bootstrap); "–" with fewer than 2 shared starts
+PairedInterval paired(const RunFolder& rf, const std::string& world, const Column& a, const Column& b, std::size_t seeds,
+                      bool tuned = false) {
+  std::vector<std::map<std::uint64_t, double>> ra, rb;
+  for (std::size_t k = 0; k < seeds; ++k) {
+    ra.push_back(returns_by_seed(rf.drive(world, a.at(k).who, tuned && a.model) / "episodes.csv"));
+    rb.push_back(returns_by_seed(rf.drive(world, b.at(k).who, tuned && b.model) / "episodes.csv"));
+  }
+  // the starts every seed's pair has
+  std::vector<std::uint64_t> starts;
+  for (const auto& [start, v] : ra.front()) {
+    bool all = true;
+    for (std::size_t k = 0; k < seeds; ++k) all = all && ra[k].count(start) && rb[k].count(start);
+    if (all) starts.push_back(start);
+  }
+  std::vector<std::vector<double>> d(seeds);
+  for (std::size_t k = 0; k < seeds; ++k)
+    for (auto start : starts) d[k].push_back(ra[k].at(start) - rb[k].at(start));
+  return seed_start_bootstrap(d, 0xd21e);
+}
+
+std::string interval_cell(const PairedInterval& p) {
+  if (p.n < 2 || std::isnan(p.lo)) return "–";
+  return fmt::format("{:+.1f} [{:+.1f}, {:+.1f}]{}", p.mean, p.lo, p.hi, p.excludes_zero() ? "" : " (within noise)");
+}
+
+// a table II cell: one seed's mean ± σ over episodes, or several seeds' mean of
+// their episode means ± σ over seeds; NaN mean when nothing has been driven
+struct Cell {
+  double mean = std::nan("");
+  std::string text = "–";
+};
+Cell table_cell(const nlohmann::json& all, const std::string& world, const Column& col, std::size_t seeds, bool tuned, const char* key) {
+  std::vector<double> means;
+  nlohmann::json one;
+  const std::size_t n = col.model ? seeds : 1;
+  for (std::size_t k = 0; k < n; ++k) {
+    const nlohmann::json s = summary(all, world, col.at(k), tuned);
+    if (s.is_null()) continue;
+    means.push_back(s.at(key).at("mean").get<double>());
+    one = s;
+  }
+  Cell c;
+  if (means.empty()) return c;
+  if (means.size() == 1) return {means.front(), mean_pm(one.at(key))};
+  const MeanSd m = mean_sd(means);
+  c.mean = m.mean;
+  c.text = format_mean_sd(m, 1) + (means.size() < n ? fmt::format(" ({} of {} seeds)", means.size(), n) : "");
+  return c;
 }
 
 }  // namespace
@@ -85,67 +157,101 @@ std::string paired(const std::map<std::uint64_t, double>& a, const std::map<std:
 void drive_tables(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& run_plan, const RunFolder& rf) {
   const auto& ex = c.experiment;
   if (ex.drive_worlds.empty() || ex.drive_seeds.empty()) return;
-  const std::vector<Driver> who = drivers(run_plan, ex.drive_seeds.front());
-  const nlohmann::json all = read_summaries(c, rf, who);
+  const std::vector<Column> cols = columns(run_plan, ex.drive_seeds);
+  const std::size_t seeds = ex.drive_seeds.size();
+  const nlohmann::json all = read_summaries(c, rf, everyone(cols));
   const PaperDriveTable* paper = ex.paper == Paper::none ? nullptr : paper_drive_table(schema::name_of(ex.paper));
   struct Metric {
     const char* key;
     const char* title;
   };
-  for (const Metric m : {Metric{"offroad_return", "Episodic return (+3 smooth … +1 roughest per step driven before an ending event)"},
-                         Metric{"percent_completed", "Percent of the episode completed before an ending event (a collision, leaving the world, "
-                                                     "flipping or getting stuck)"}}) {
+  const std::vector<Metric> metrics{
+      {"offroad_return", "Episodic return (+3 smooth … +1 roughest per step driven before an ending event)"},
+      {"percent_completed", "Percent of the episode completed before an ending event (a collision, leaving the world, "
+                            "flipping or getting stuck)"},
+      {"distance_driven", "Distance driven per episode [m] (the paper: ≈ 210 m in 30 s at ≈ 6.9 m/s)"}};
+  for (const Metric& m : metrics) {
     doc.heading(3, m.title);
     std::vector<std::string> header{"world"};
-    for (const auto& d : who) header.push_back(d.label);
+    for (const auto& col : cols) header.push_back(col.label);
     std::vector<std::vector<std::string>> rows;
     for (const auto& world : ex.drive_worlds)
       for (bool tuned : {false, true}) {
         std::vector<std::string> row{world + (tuned ? ", tuned CEM" : "")};
+        std::vector<Cell> cells;
         double best = -1e300;
-        bool any = false;
-        for (const auto& d : who) {
-          const nlohmann::json s = summary(all, world, d, tuned);
-          if (!s.is_null()) best = std::max(best, s.at(m.key).at("mean").get<double>());
+        for (const auto& col : cols) {
+          cells.push_back(tuned && !col.model ? Cell{std::nan(""), ""} : table_cell(all, world, col, seeds, tuned, m.key));
+          if (!std::isnan(cells.back().mean)) best = std::max(best, cells.back().mean);
         }
-        for (const auto& d : who) {
-          const nlohmann::json s = summary(all, world, d, tuned);
-          if (s.is_null()) {
-            row.push_back(tuned && !d.model ? "" : "–");
-            continue;
-          }
-          any = true;
-          const std::string cell = mean_pm(s.at(m.key));
-          row.push_back(s.at(m.key).at("mean").get<double>() == best ? "**" + cell + "**" : cell);
+        bool any = false;
+        for (const Cell& cell : cells) {
+          any = any || !std::isnan(cell.mean);
+          // distance is context, not a score: no bold
+          const bool bold = !std::isnan(cell.mean) && cell.mean == best && std::string(m.key) != "distance_driven";
+          row.push_back(bold ? "**" + cell.text + "**" : cell.text);
         }
         if (any) rows.push_back(row);
         if (!tuned && paper && paper->cells.count(m.key) && paper->cells.at(m.key).count(world)) {
           std::vector<std::string> prow{world + ", paper (90 episodes)"};
-          for (const auto& d : who) prow.push_back(paper->cells.at(m.key).at(world).count(d.type) ? paper->cells.at(m.key).at(world).at(d.type) : "");
+          for (const auto& col : cols)
+            prow.push_back(paper->cells.at(m.key).at(world).count(col.drivers.front().type) ? paper->cells.at(m.key).at(world).at(col.drivers.front().type) : "");
           rows.push_back(prow);
         }
       }
     doc.table(header, rows);
   }
+  if (seeds > 1) {
+    doc.paragraph(fmt::format("With {} training seeds, a model's cell is the mean over seeds of each seed's mean over its episodes, "
+                              "± σ over the seeds; a reference policy's is ± σ over its episodes.", seeds));
+    // every seed's own row
+    doc.heading(3, "Return per training seed (default CEM)");
+    std::vector<std::string> header{"world", "seed"};
+    for (const auto& col : cols)
+      if (col.model) header.push_back(col.label);
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& world : ex.drive_worlds)
+      for (std::size_t k = 0; k < seeds; ++k) {
+        std::vector<std::string> row{world, std::to_string(ex.drive_seeds[k])};
+        for (const auto& col : cols) {
+          if (!col.model) continue;
+          const nlohmann::json s = summary(all, world, col.at(k), false);
+          row.push_back(s.is_null() ? "–" : mean_pm(s.at("offroad_return")) + ", " + mean_pm(s.at("percent_completed")) + " %");
+        }
+        rows.push_back(row);
+      }
+    doc.table(header, rows);
+  }
 
-  // paired by start: the differences the table's means hide in the spread between starts
+  // paired by start (and seed): the differences the table's means hide in the spread between starts
   doc.heading(3, "Paired differences in return (same starts)");
-  doc.paragraph("Episode by episode on the same starts, a minus b: mean ± standard error of the differences (σ/√n), default CEM. "
-                "A difference within about two standard errors of zero is not a measured difference.");
-  std::vector<std::pair<Driver, Driver>> pairs;
-  std::vector<Driver> models, references;
-  for (const auto& d : who) (d.model ? models : references).push_back(d);
+  doc.paragraph(seeds > 1 ? fmt::format("Episode by episode on the same starts, a minus b, for each of the {} training seeds (a reference "
+                                        "policy's episodes pair with every seed's): the mean over seeds and starts with its 95 % "
+                                        "bootstrap interval, resampling the seeds and then the starts, so that it holds the "
+                                        "seed-to-seed variation too. A difference is measured only where the interval excludes 0.",
+                                        seeds)
+                          : std::string("Episode by episode on the same starts, a minus b: the mean with its 95 % bootstrap interval "
+                                        "over the starts (one training seed: the interval does not hold seed-to-seed variation). "
+                                        "A difference is measured only where the interval excludes 0."));
+  std::vector<std::pair<const Column*, const Column*>> pairs;
+  std::vector<const Column*> models, references;
+  for (const auto& col : cols) (col.model ? models : references).push_back(&col);
   for (std::size_t i = models.size(); i-- > 0;)
     for (std::size_t j = 0; j < i; ++j) pairs.push_back({models[i], models[j]});
-  if (!references.empty())
-    for (const auto& m : models) pairs.push_back({m, references.front()});
+  for (const Column* r : references)
+    for (const Column* m : models) pairs.push_back({m, r});
   std::vector<std::string> pair_header{"a − b"};
-  for (const auto& world : ex.drive_worlds) pair_header.push_back(world);
+  for (const auto& world : ex.drive_worlds) {
+    pair_header.push_back(world);
+    if (ex.tune) pair_header.push_back(world + ", tuned CEM");
+  }
   std::vector<std::vector<std::string>> pair_rows;
   for (const auto& [a, b] : pairs) {
-    std::vector<std::string> row{a.label + " − " + b.label};
-    for (const auto& world : ex.drive_worlds)
-      row.push_back(paired(returns_by_seed(rf.drive(world, a.who) / "episodes.csv"), returns_by_seed(rf.drive(world, b.who) / "episodes.csv")));
+    std::vector<std::string> row{a->label + " − " + b->label};
+    for (const auto& world : ex.drive_worlds) {
+      row.push_back(interval_cell(paired(rf, world, *a, *b, seeds)));
+      if (ex.tune) row.push_back(interval_cell(paired(rf, world, *a, *b, seeds, true)));
+    }
     pair_rows.push_back(row);
   }
   doc.table(pair_header, pair_rows);
@@ -156,8 +262,9 @@ nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const Exp
   if (ex.drive_worlds.empty() || ex.drive_seeds.empty()) return nullptr;
   const std::uint64_t seed = ex.drive_seeds.front();
   const std::vector<Driver> who = drivers(run_plan, seed);
+  const std::vector<Column> cols = columns(run_plan, ex.drive_seeds);
   // everything that has been driven so far
-  const nlohmann::json all = read_summaries(c, rf, who);
+  const nlohmann::json all = read_summaries(c, rf, everyone(cols));
   if (all.is_null()) return nullptr;
 
   const int episodes = static_cast<int>(episode_seeds(c.drive).size());
@@ -171,12 +278,16 @@ nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const Exp
   for (auto k : c.tune.seeds) shared = shared || std::find(drive_seeds.begin(), drive_seeds.end(), k) != drive_seeds.end();
   doc.paragraph(fmt::format(
       "Every policy drives the same {} episodes per world: start poses and all randomness come from the episode seed "
-      "alone, so each model and reference policy meets the same starts. Models of training seed {}. The planner is CEM "
+      "alone, so each model and reference policy meets the same starts. Models of training seed{} {}. The planner is CEM "
       "with N = {} rollouts and {} iterations over {} (eq. 11: the predicted turbulence class weighted by no-collision, a "
       "collision counted as the worst class); *tuned* rows use the CEM parameters NLopt found on the `{}` world's "
       "episodes ({}). The reference policies: *random exploration* is the collection's policy, *straight ahead* holds "
       "the wheel straight at the same throttle. Mean ± σ over episodes (σ the sample standard deviation); best per row in bold.",
-      episodes, seed, c.plan.cem.samples, c.plan.cem.iterations, reward, c.tune.world,
+      episodes, ex.drive_seeds.size() > 1 ? "s" : "", [&] {
+        std::string t;
+        for (auto k : ex.drive_seeds) t += (t.empty() ? "" : ", ") + std::to_string(k);
+        return t;
+      }(), c.plan.cem.samples, c.plan.cem.iterations, reward, c.tune.world,
       shared ? "**some of them also drive here**" : "other episode seeds than these"));
   drive_tables(doc, c, run_plan, rf);
 
@@ -185,15 +296,18 @@ nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const Exp
   std::vector<std::vector<std::string>> end_rows;
   for (const auto& world : ex.drive_worlds)
     for (bool tuned : {false, true})
-      for (const auto& d : who) {
+      for (const auto& d : everyone(cols)) {
         const nlohmann::json s = summary(all, world, d, tuned);
         if (s.is_null()) continue;
         std::string ends;
         for (auto& [name, n] : s.at("ends").items()) ends += fmt::format("{}{} {}", ends.empty() ? "" : ", ", name, n.get<int>());
-        end_rows.push_back({world + (tuned ? ", tuned" : ""), d.label, ends, mean_pm(s.at("distance_driven"), 0),
+        const std::string label = d.model && ex.drive_seeds.size() > 1 ? fmt::format("{}, seed {}", d.label, d.seed) : d.label;
+        end_rows.push_back({world + (tuned ? ", tuned" : ""), label, ends, mean_pm(s.at("distance_driven"), 0),
                             s.contains("plan_ms") ? mean_pm(s.at("plan_ms")) : ""});
       }
-  doc.table({"world", "policy", "episodes ended by", "distance [m]", "planner ms per step"}, end_rows);
+  doc.table({"world", "policy", "episodes ended by (collision: an obstacle; out_of_bounds: the world's border)", "distance [m]",
+             "planner ms per step"},
+            end_rows);
 
   // top-down maps and first-person frame strips (the paper's fig. 7)
   drive_pictures(doc, c, rf, who,
@@ -232,7 +346,7 @@ nlohmann::json tune_section(ReportDocument& doc, const TcvaConfig& c, const Expe
   std::vector<Series> series;
   std::vector<std::vector<std::string>> rows;
   for (const PlannedDrive& tuning : run_plan.drives) {
-    if (!tuning.tune || tuning.driver.seed != ex.drive_seeds.front()) continue;
+    if (!tuning.tune || std::find(ex.drive_seeds.begin(), ex.drive_seeds.end(), tuning.driver.seed) == ex.drive_seeds.end()) continue;
     const std::string who = tuning.driver.who, type = tuning.driver.type;
     const fs::path dir = tuning.out;
     if (!fs::exists(dir / "tune.json")) continue;
@@ -242,7 +356,8 @@ nlohmann::json tune_section(ReportDocument& doc, const TcvaConfig& c, const Expe
     const CsvTable trace = read_csv_table((dir / "trace.csv").string());
     const int evaluation = trace.column("evaluation"), objective = trace.column("objective");
     if (evaluation < 0 || objective < 0) throw Error((dir / "trace.csv").string() + " has no evaluation or objective column");
-    Series s{model_label(type), {}, {}, {}, false}, best{model_label(type) + ", best so far", {}, {}, {}, true};
+    const std::string label = model_label(type) + (ex.drive_seeds.size() > 1 ? fmt::format(", seed {}", tuning.driver.seed) : "");
+    Series s{label, {}, {}, {}, false}, best{label + ", best so far", {}, {}, {}, true};
     for (const auto& cells : trace.rows) {
       const double x = std::stod(cells.at(evaluation)), y = std::stod(cells.at(objective));
       s.x.push_back(x);
@@ -257,7 +372,7 @@ nlohmann::json tune_section(ReportDocument& doc, const TcvaConfig& c, const Expe
       initial += fmt::format("{}{} {:.3g}", k ? ", " : "", c.tune.parameters[k].name, t["initial"]["parameters"][k].get<double>());
       chosen += fmt::format("{}{} {:.3g}", k ? ", " : "", c.tune.parameters[k].name, t["best"]["parameters"][k].get<double>());
     }
-    rows.push_back({model_label(type), initial, fmt::format("{:.1f}", t["initial"]["objective"].get<double>()), chosen,
+    rows.push_back({label, initial, fmt::format("{:.1f}", t["initial"]["objective"].get<double>()), chosen,
                     fmt::format("{:.1f}", t["best"]["objective"].get<double>()), std::to_string(t["evaluations"].get<int>())});
   }
   if (out.is_null()) return nullptr;

@@ -58,6 +58,13 @@ struct SetResult {
   std::vector<double> mask_mass;                                        // per seed: steps whose masks hold >= half their mass on ground-only cells
 };
 
+// a rare binary event's figures of one model and set (evaluation.json's "binary"), per seed; NaN where undefined
+struct BinaryResult {
+  std::map<std::string, std::vector<double>> figure;  // "precision", "recall", "auroc", "brier", "positive_rate", and per crash kind
+  // calibration pooled over seeds, per bin: steps, the sum of their predictions, their positives
+  std::vector<double> steps, predicted, positives;
+};
+
 // a value or NaN for JSON null (undefined: nothing was scored)
 double value_or_nan(const nlohmann::json& v) { return v.is_null() ? std::nan("") : v.get<double>(); }
 
@@ -112,6 +119,9 @@ struct Results {
   // type -> set -> event -> numbers over seeds
   std::map<std::string, std::map<std::string, std::map<std::string, SetResult>>> sets;
   std::map<std::string, std::vector<int>> best_epoch;
+  std::vector<std::string> binary_events;  // binary events with precision, recall and AUROC
+  // type -> set -> event -> figures over seeds
+  std::map<std::string, std::map<std::string, std::map<std::string, BinaryResult>>> binary;
 };
 
 // a model's numbers for one set and event, or null when it has none
@@ -132,6 +142,33 @@ std::vector<std::string> model_cells(const std::vector<MeanSd>& stats) {
   std::vector<std::string> cells;
   for (const auto& st : stats) cells.push_back(st.n && st.mean == best && stats.size() > 1 ? "**" + percent(st) + "**" : percent(st));
   return cells;
+}
+
+// one evaluation's rare-event figures into r.binary
+void gather_binary(Results& r, const std::string& type, const std::string& set, const std::string& event, const nlohmann::json& ej) {
+  if (std::find(r.binary_events.begin(), r.binary_events.end(), event) == r.binary_events.end()) r.binary_events.push_back(event);
+  BinaryResult& b = r.binary[type][set][event];
+  const nlohmann::json& bj = ej.at("binary");
+  for (const char* key : {"precision", "recall", "auroc", "brier"}) b.figure[key].push_back(value_or_nan(bj.at(key)));
+  const double n = bj.at("positives").get<double>() + bj.at("negatives").get<double>();
+  b.figure["positive_rate"].push_back(n > 0 ? bj.at("positives").get<double>() / n : std::nan(""));
+  for (const char* kind : {"obstacle", "border"}) {
+    const std::string key = std::string("binary_") + kind;
+    if (!ej.contains(key)) continue;
+    b.figure[std::string("recall_") + kind].push_back(value_or_nan(ej[key].at("recall")));
+    b.figure[std::string("auroc_") + kind].push_back(value_or_nan(ej[key].at("auroc")));
+    b.figure[std::string("positives_") + kind].push_back(ej[key].at("positives").get<double>());
+  }
+  const nlohmann::json& cal = bj.at("calibration");
+  b.steps.resize(cal.size(), 0.0);
+  b.predicted.resize(cal.size(), 0.0);
+  b.positives.resize(cal.size(), 0.0);
+  for (std::size_t k = 0; k < cal.size(); ++k) {
+    const double steps = cal[k].at("steps").get<double>();
+    b.steps[k] += steps;
+    b.predicted[k] += steps * cal[k].at("mean_predicted").get<double>();
+    b.positives[k] += steps * cal[k].at("observed").get<double>();
+  }
 }
 
 Results gather(const TcvaConfig& c, const RunFolder& rf) {
@@ -176,6 +213,7 @@ Results gather(const TcvaConfig& c, const RunFolder& rf) {
             }
           }
           if (j.contains("steps_reading_ground")) s.mask_mass.push_back(j["steps_reading_ground"].get<double>());
+          if (ej.contains("binary")) gather_binary(r, type, set, name, ej);
         }
       }
     }
@@ -219,7 +257,86 @@ nlohmann::json results_json(const TcvaConfig& c, const Results& r) {
         if (!s.mask_mass.empty()) e["steps_reading_ground"] = s.mask_mass;
       }
   }
+  // rare events: per seed, null where undefined; calibration pooled over seeds
+  for (const auto& [type, sets] : r.binary)
+    for (const auto& [set, events] : sets)
+      for (const auto& [event, b] : events) {
+        nlohmann::json& e = j["models"][type][set][event]["binary"];
+        for (const auto& [key, v] : b.figure) {
+          nlohmann::json a = nlohmann::json::array();
+          for (double x : v) a.push_back(std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x));
+          e[key] = a;
+        }
+        e["calibration_pooled"] = {{"steps", b.steps}, {"predicted_sum", b.predicted}, {"positives", b.positives}};
+      }
   return j;
+}
+
+// a share as a percentage with its seed spread, "–" where no seed defines it
+std::string share_cell(const std::vector<double>& v) {
+  const MeanSd m = mean_sd_defined(v);
+  if (m.n == 0) return "–";
+  return m.n > 1 ? fmt::format("{:.1f} ± {:.1f}", 100 * m.mean, 100 * m.sd) : fmt::format("{:.1f}", 100 * m.mean);
+}
+
+// precision, recall and AUROC of each rare event per set and model, and collision's
+// by what was hit (an obstacle, or the world's border); accuracy cannot show them
+void rare_event_tables(ReportDocument& doc, const TcvaConfig& c, const Results& r) {
+  for (const auto& event : r.binary_events) {
+    doc.heading(3, event + ": precision, recall, AUROC");
+    std::vector<std::string> header{"set", "figure"};
+    for (const auto& m : c.experiment.models) header.push_back(model_label(m));
+    std::vector<std::vector<std::string>> rows;
+    std::vector<std::pair<std::string, std::string>> figures{{"positive_rate", "positives [% of scored steps]"},
+                                                             {"precision", "precision at 0.5 [%]"},
+                                                             {"recall", "recall at 0.5 [%]"},
+                                                             {"auroc", "AUROC [%]"}};
+    if (event == "collision")
+      figures.insert(figures.end(), {{"recall_obstacle", "recall, obstacle crashes [%]"}, {"recall_border", "recall, leaving the world [%]"},
+                                     {"auroc_obstacle", "AUROC, obstacle crashes [%]"}, {"auroc_border", "AUROC, leaving the world [%]"}});
+    for (const char* set : kSets)
+      for (const auto& [key, label] : figures) {
+        std::vector<std::string> row{set, label};
+        bool any = false;
+        for (const auto& m : c.experiment.models) {
+          const auto t = r.binary.find(m);
+          const BinaryResult* b = nullptr;
+          if (t != r.binary.end() && t->second.count(set) && t->second.at(set).count(event)) b = &t->second.at(set).at(event);
+          const bool has = b && b->figure.count(key);
+          row.push_back(has ? share_cell(b->figure.at(key)) : "–");
+          any = any || has;
+        }
+        if (any) rows.push_back(row);
+      }
+    doc.table(header, rows);
+  }
+  if (!r.binary_events.empty())
+    doc.paragraph("Over the steps each event's loss counts (for collision: the real steps and the padded steps after a crash, "
+                  "so that a crash is a positive from the step it happens to the horizon's end), at each seed's best-validation "
+                  "epoch, mean ± σ over seeds. Precision and recall at a predicted probability of 0.5; AUROC is the chance that "
+                  "a positive step outranks a negative one (50 % is chance), which is what the planner's ranking of rollouts "
+                  "needs. Collision is split by what ended the episode: an obstacle, or the world's border (its wall of trees "
+                  "and rocks), each against every negative step. A figure is \"–\" where no seed defines it (no positives, "
+                  "or nothing predicted positive).");
+}
+
+// the reliability diagram of a binary event: observed rate against predicted probability, per model, pooled over seeds
+Panel calibration_panel(const TcvaConfig& c, const Results& r, const std::string& set, const std::string& event) {
+  Panel p{fmt::format("{} calibration ({})", event, set), "predicted probability", "observed rate", {}, 0, 1};
+  for (const auto& type : c.experiment.models) {
+    const auto t = r.binary.find(type);
+    if (t == r.binary.end() || !t->second.count(set) || !t->second.at(set).count(event)) continue;
+    const BinaryResult& b = t->second.at(set).at(event);
+    Series se{model_label(type), {}, {}, {}, false};
+    for (std::size_t k = 0; k < b.steps.size(); ++k)
+      if (b.steps[k] > 0) {
+        se.x.push_back(b.predicted[k] / b.steps[k]);
+        se.mean.push_back(b.positives[k] / b.steps[k]);
+      }
+    p.series.push_back(se);
+  }
+  if (!p.series.empty()) p.series.push_back(Series{"perfectly calibrated", {0, 1}, {0, 1}, {}, true});
+  return p;
 }
 
 // table I's layout: rows train / validation / test (and the paper's rows), columns the models, then the baselines
@@ -722,6 +839,14 @@ void write_experiment_report(const LoadedConfig& lc, const RunFolder& rf) {
         "same samples: the training split's majority class; the constant class (the class under the vehicle now, "
         "for the whole horizon: an oracle, since it reads the label under the vehicle, which no model is given); the scenery-only rule (the class the nearest scenery announces now). Best model per row in bold.");
     accuracy_sections(doc, headline, c, rf, r, results);
+    rare_event_tables(doc, c, r);
+    for (const auto& event : r.binary_events) {
+      std::vector<Panel> panels{calibration_panel(c, r, "validation", event)};
+      if (!c.train.test_world.empty()) panels.push_back(calibration_panel(c, r, "test", event));
+      figure(doc, rf, panels, event + "_calibration",
+             "reliability diagram: the observed rate of " + event + " in each 0.1 bin of predicted probability, pooled over "
+             "seeds (bins without steps left out); on the dashed diagonal a predicted probability means what it says");
+    }
     per_seed_section(doc, c, r);
     attention_section(doc, c, rf);
   }

@@ -27,6 +27,15 @@ struct PairedInterval {
   bool excludes_zero() const { return n >= 2 && (lo > 0 || hi < 0); }
 };
 PairedInterval paired_bootstrap(const std::vector<double>& differences, std::uint64_t seed, double level = 0.95, int resamples = 10000);
+// the same for differences of two levels: d[s][e], training seed s and episode
+// start e, the starts shared by every seed. Each resample draws the seeds with
+// replacement, then the starts with replacement (one draw of starts for all the
+// seeds: a start that is hard is hard for every seed's model), so the interval
+// holds both the seed-to-seed and the start-to-start variation; its mean is the
+// mean over every (s, e). One seed is paired_bootstrap over the starts; no
+// interval (NaN) with fewer than 2 starts
+PairedInterval seed_start_bootstrap(const std::vector<std::vector<double>>& d, std::uint64_t seed, double level = 0.95,
+                                    int resamples = 10000);
 // a - b over the seeds both have, NaN (undefined) on either side left out: two
 // runs' numbers by training seed, e.g. a matched ablation beside its base run
 PairedInterval paired_by_seed(const std::map<std::uint64_t, double>& a, const std::map<std::uint64_t, double>& b,

@@ -14,11 +14,18 @@ namespace tcva::learn {
 struct EventConfig {
   std::string name = "terrain";  // terrain | turbulence_class | collision | stuck | slip | turbulence | delta_position
   double weight = 1.0;
+  // a binary event's positives weigh this much in its cross-entropy (BADGR rebalances
+  // its rare collisions); 1 = unweighted
+  double positive_weight = 1.0;
   template <class V>
   void visit(V& v) {
     v("name", name, "event to predict",
       schema::Spec().one_of({"terrain", "turbulence_class", "collision", "stuck", "slip", "turbulence", "delta_position"}));
     v("weight", weight, "weight of its loss term", schema::Spec().min(0));
+    v("positive_weight", positive_weight,
+      "binary events (collision, stuck, slip): weight of a positive step in the cross-entropy against a negative's 1 "
+      "(rebalances rare events; the probabilities then overstate them, evaluation.json's calibration shows by how much)",
+      schema::Spec().above(0).max(100000));
   }
 };
 

@@ -44,6 +44,9 @@ struct SampleSet {
   std::vector<std::vector<float>> labels;  // per event: [N, H] class ids or [N, H, dims] values
   std::vector<std::int32_t> terrain_now;   // [N] class under the vehicle at t (constant-class baseline)
   std::vector<std::int32_t> scenery_now;   // [N] class the scenery at t announces, -1 if none (scenery-only baseline)
+  // [N] how the sample's episode ended: 0 not in a crash, 1 against an obstacle,
+  // 2 out of the world (its border); the evaluation splits collision recall by it
+  std::vector<std::uint8_t> crash_kind;
   // the camera and class names, from the dataset's attributes
   std::vector<double> camera_K, camera_T_robot_camera;
   std::vector<std::string> class_names;
