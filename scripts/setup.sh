@@ -23,7 +23,7 @@ packages=(
   libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libtorch-dev libopenblas0-openmp libdnnl-dev libhdf5-dev libnlopt-cxx-dev
-  libssl-dev python3-h5py
+  libssl-dev python3-h5py python3-yaml
   gnuplot-nox fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
 )
