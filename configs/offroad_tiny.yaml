@@ -89,7 +89,8 @@ model:
 train:
   world: train
   test_world: test
-  epochs: 2
+  epochs: 3
+  patience: 1            # early stopping after an epoch without a better validation loss
   batch: 32
 
 experiment:

@@ -81,5 +81,24 @@ TEST(SeedStartBootstrap, TheIntervalHoldsTheSeedToSeedVariation) {
   EXPECT_TRUE(std::isnan(seed_start_bootstrap({{1}, {2}}, 3).lo));
 }
 
+// two hand-made tables whose bootstrap distributions are known exactly: with
+// no start-to-start variation only the seeds' draw matters (means 0, 2, 4 with
+// chances 1/4, 1/2, 1/4), with identical seeds only the starts' (1, 2, 3 alike),
+// so the 95 % interval is the extremes and the mean the middle
+TEST(SeedStartBootstrap, HandMadeTablesGiveTheIntervalWorkedOutByHand) {
+  const PairedInterval seeds_only = seed_start_bootstrap({{0, 0}, {4, 4}}, 5);
+  EXPECT_DOUBLE_EQ(seeds_only.mean, 2.0);
+  EXPECT_DOUBLE_EQ(seeds_only.lo, 0.0);
+  EXPECT_DOUBLE_EQ(seeds_only.hi, 4.0);
+  const PairedInterval starts_only = seed_start_bootstrap({{1, 3}, {1, 3}}, 5);
+  EXPECT_DOUBLE_EQ(starts_only.mean, 2.0);
+  EXPECT_DOUBLE_EQ(starts_only.lo, 1.0);
+  EXPECT_DOUBLE_EQ(starts_only.hi, 3.0);
+  // a 40 % interval of the first: the chance mass of 2 covers it
+  const PairedInterval narrow = seed_start_bootstrap({{0, 0}, {4, 4}}, 5, 0.40);
+  EXPECT_DOUBLE_EQ(narrow.lo, 2.0);
+  EXPECT_DOUBLE_EQ(narrow.hi, 2.0);
+}
+
 }  // namespace
 }  // namespace tcva

@@ -211,6 +211,46 @@ TEST(Samples, APositiveWeightScalesThePositiveStepsOfItsEvent) {
   fs::remove_all(crash);
 }
 
+// rebalancing's effect on what is learned: a stand-in collision head (a free
+// pair of logits per horizon step, for every sample) fit to a dataset with a
+// few crash windows predicts a higher collision probability on the crash steps
+// with positive_weight 10 than without
+TEST(Samples, RebalancingRaisesThePredictedProbabilityOfRareCrashes) {
+  const int T = 20, H = 4;
+  fs::path crash = straight_dataset("rebalance", T, 1, "collision");
+  dataset::Dataset d = dataset::Dataset::open(crash.string());
+  auto fitted_probability = [&](double w) {
+    ModelConfig mc;
+    mc.type = "no_attention";
+    mc.horizon = H;
+    mc.events = {EventConfig{"collision", 1, w}};
+    Rng rng(1);
+    SampleSet s = build_samples(d, mc, rng);
+    std::vector<std::int64_t> all(s.size());
+    for (std::size_t k = 0; k < s.size(); ++k) all[k] = static_cast<std::int64_t>(k);
+    Batch b = make_batch(s, all);
+    torch::Tensor logits = torch::zeros({1, H, 2}, torch::requires_grad());
+    torch::optim::Adam opt({logits}, torch::optim::AdamOptions(0.1));
+    for (int step = 0; step < 300; ++step) {
+      Prediction p;
+      p.events.push_back(logits.expand({b.mask.size(0), H, 2}));
+      Loss l = compute_loss(p, b, mc, s.events);
+      opt.zero_grad();
+      l.total.backward();
+      opt.step();
+    }
+    // the mean probability of a collision on the steps labelled one
+    const torch::Tensor prob = torch::softmax(logits.detach().expand({b.mask.size(0), H, 2}), -1).select(-1, 1);
+    const torch::Tensor positive = (b.labels[0] > 0.5).to(torch::kFloat32) * b.crash_mask;
+    return (prob * positive).sum().item<double>() / positive.sum().item<double>();
+  };
+  const double plain = fitted_probability(1), rebalanced = fitted_probability(10);
+  // a crash is 1 to 4 of the 20 samples' steps: unweighted, the head learns a low rate
+  EXPECT_LT(plain, 0.5);
+  EXPECT_GT(rebalanced, plain + 0.2) << "plain " << plain << ", rebalanced " << rebalanced;
+  fs::remove_all(crash);
+}
+
 TEST(Samples, ADatasetThatDoesNotMatchTheModelIsRejected) {
   fs::path dir = straight_dataset("mismatch");
   dataset::Dataset d = dataset::Dataset::open(dir.string());

@@ -39,6 +39,7 @@ grep -q '^| test | 2 | ' "$md" || fail "report.md has no row of seed 2 on the te
 grep -q '^### Distance driven per episode' "$md" || fail "report.md has no distance table"
 # the rare events: precision, recall, AUROC, collision by what was hit, the reliability diagram
 grep -q '^### collision: precision, recall, AUROC' "$md" || fail "report.md has no collision precision/recall table"
+grep -q '| model | seed | best epoch | epochs trained (of 3) |' "$md" || fail "report.md has no early-stopping record per seed"
 grep -q '| recall, leaving the world \[%\] |' "$md" || fail "report.md does not split collision recall by obstacle and border"
 /usr/bin/python3 -c 'import json, sys; sys.exit(len(json.load(open(sys.argv[1]))["models"]["trajectory_attention"]["test"]["collision"]["binary"]["auroc"]) != 2)' \
   "$run/results.json" || fail "results.json has no collision AUROC per seed"

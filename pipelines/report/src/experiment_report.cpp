@@ -119,6 +119,7 @@ struct Results {
   // type -> set -> event -> numbers over seeds
   std::map<std::string, std::map<std::string, std::map<std::string, SetResult>>> sets;
   std::map<std::string, std::vector<int>> best_epoch;
+  std::map<std::string, std::vector<int>> epochs_trained;  // metrics.csv's rows: fewer than train.epochs when patience stopped it
   std::vector<std::string> binary_events;  // binary events with precision, recall and AUROC
   // type -> set -> event -> figures over seeds
   std::map<std::string, std::map<std::string, std::map<std::string, BinaryResult>>> binary;
@@ -187,6 +188,12 @@ Results gather(const TcvaConfig& c, const RunFolder& rf) {
       const fs::path dir = rf.model(type, seed);
       const nlohmann::json best = nlohmann::json::parse(files::read((dir / "best" / "state.json").string()));
       r.best_epoch[type].push_back(best.at("epoch").get<int>());
+      int rows = -1;  // metrics.csv: a header, then a row per epoch trained
+      if (fs::exists(dir / "metrics.csv")) {
+        std::istringstream lines(files::read((dir / "metrics.csv").string()));
+        for (std::string l; std::getline(lines, l);) rows += !l.empty();
+      }
+      r.epochs_trained[type].push_back(std::max(rows, best.at("epoch").get<int>()));
       for (const char* set : kSets) {
         const fs::path f = dir / set / "evaluation.json";
         if (!fs::exists(f)) continue;  // no test world
@@ -758,7 +765,11 @@ void per_seed_section(ReportDocument& doc, const TcvaConfig& c, const Results& r
   std::vector<std::vector<std::string>> seed_rows;
   for (const auto& type : c.experiment.models)
     for (std::size_t k = 0; k < r.seeds.size(); ++k) {
-      std::vector<std::string> row{model_label(type), std::to_string(r.seeds[k]), std::to_string(r.best_epoch.at(type)[k])};
+      const int trained = r.epochs_trained.at(type)[k];
+      std::vector<std::string> row{model_label(type), std::to_string(r.seeds[k]), std::to_string(r.best_epoch.at(type)[k]),
+                                   trained < c.train.epochs ? fmt::format("{} (stopped: {} without a better validation loss)", trained,
+                                                                          c.train.patience)
+                                                            : std::to_string(trained)};
       for (const char* set : {"validation", "test"})
         for (const auto& event : r.events) {
           const auto& m = r.sets.at(type);
@@ -766,7 +777,7 @@ void per_seed_section(ReportDocument& doc, const TcvaConfig& c, const Results& r
         }
       seed_rows.push_back(row);
     }
-  std::vector<std::string> header{"model", "seed", "best epoch"};
+  std::vector<std::string> header{"model", "seed", "best epoch", fmt::format("epochs trained (of {})", c.train.epochs)};
   for (const char* set : {"validation", "test"})
     for (const auto& event : r.events) header.push_back(std::string(set) + " " + event);
   doc.heading(3, "Per seed");
