@@ -235,7 +235,40 @@ def drive_headline(name):
         elif table:
             break
     rows = [l for l in table[2:] if l.split("|")[1].strip().startswith("test")]
-    return [f"{title}, test world{'s' if name == 'icy_hill' else ''}:", ""] + table[:2] + rows
+    return [f"{title}, test world{'s' if name == 'icy_hill' else ''}:", ""] + table[:2] + rows + paired_verdicts(text)
+
+
+def paired_verdicts(text):
+    """the headline's paired differences on the test world (default CEM), each with its verdict as the report's
+    numbers give it: a difference is measured only where its 95 % interval excludes 0 (older reports: where the mean
+    is more than 1.96 standard errors from 0), so that no sentence about table II is typed beside the table"""
+    heading = next((k for k, l in enumerate(text) if l.startswith("### Paired differences in return")), None)
+    if heading is None:
+        return []
+    table = []
+    for l in text[heading + 1:]:
+        if l.startswith("|"):
+            table.append(l)
+        elif table:
+            break
+    header = [c.strip() for c in table[0].strip("|").split("|")]
+    if "test" not in header:
+        return []
+    col = header.index("test")
+    out = ["", "Paired differences in return on the test world (a − b on the same starts, default CEM), as the report gives them:", ""]
+    for row in table[2:]:
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        value = cells[col]
+        if "[" in value:
+            verdict = "within noise" if "within noise" in value else "a measured difference"
+            value = value.replace(" (within noise)", "")
+        elif "±" in value:
+            mean, se = (float(x) for x in value.split("±"))
+            verdict = "a measured difference" if abs(mean) > 1.96 * se else "within noise (within 1.96 standard errors of 0)"
+        else:
+            continue
+        out.append(f"- {cells[0]}: {value}, {verdict}")
+    return out
 
 
 def ablations_headline():
