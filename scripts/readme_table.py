@@ -223,17 +223,22 @@ def toy_headline(name):
     return lines
 
 
-def drive_headline(name):
-    """the front page's rows of a closed-loop experiment: the test rows of the first table of the report's headline.md"""
-    text = (results_dir / name / "headline.md").read_text().splitlines()
-    title = next(l[4:] for l in text if l.startswith("### "))
-    first = text.index("### " + title)
+def table_after(text, heading):
+    """the lines of the first markdown table after line `heading`"""
     table = []
-    for l in text[first + 1:]:
+    for l in text[heading + 1:]:
         if l.startswith("|"):
             table.append(l)
         elif table:
             break
+    return table
+
+
+def drive_headline(name):
+    """the front page's rows of a closed-loop experiment: the test rows of the first table of the report's headline.md"""
+    text = (results_dir / name / "headline.md").read_text().splitlines()
+    title = next(l[4:] for l in text if l.startswith("### "))
+    table = table_after(text, text.index("### " + title))
     rows = [l for l in table[2:] if l.split("|")[1].strip().startswith("test")]
     return [f"{title}, test world{'s' if name == 'icy_hill' else ''}:", ""] + table[:2] + rows + paired_verdicts(text)
 
@@ -245,12 +250,7 @@ def paired_verdicts(text):
     heading = next((k for k, l in enumerate(text) if l.startswith("### Paired differences in return")), None)
     if heading is None:
         return []
-    table = []
-    for l in text[heading + 1:]:
-        if l.startswith("|"):
-            table.append(l)
-        elif table:
-            break
+    table = table_after(text, heading)
     header = [c.strip() for c in table[0].strip("|").split("|")]
     if "test" not in header:
         return []

@@ -71,6 +71,22 @@ fs::path straight_dataset(const std::string& name, int T = 5, int episodes = 1, 
   return dir;
 }
 
+// a no-attention model's config predicting collision alone, and its samples of a dataset folder
+struct CollisionSet {
+  ModelConfig mc;
+  SampleSet s;
+};
+CollisionSet collision_set(const fs::path& dir, int horizon = 3, double positive_weight = 1) {
+  CollisionSet c;
+  c.mc.type = "no_attention";
+  c.mc.horizon = horizon;
+  c.mc.events = {EventConfig{"collision", 1, positive_weight}};
+  Rng rng(1);
+  c.s = build_samples(dataset::Dataset::open(dir.string()), c.mc, rng);
+  return c;
+}
+SampleSet collision_samples(const fs::path& dir) { return collision_set(dir).s; }
+
 TEST(Samples, FuturePositionsLabelsAndBadgrPadding) {
   fs::path dir = straight_dataset("pad");
   dataset::Dataset d = dataset::Dataset::open(dir.string());
@@ -110,12 +126,7 @@ TEST(Samples, FuturePositionsLabelsAndBadgrPadding) {
 
 TEST(Samples, AfterATimeLimitThePaddedStepsTeachNothing) {
   fs::path dir = straight_dataset("time", 5, 1, "time_limit");
-  dataset::Dataset d = dataset::Dataset::open(dir.string());
-  ModelConfig mc;
-  mc.horizon = 3;
-  mc.events = {EventConfig{"collision", 1}};
-  Rng rng(1);
-  SampleSet s = build_samples(d, mc, rng);
+  SampleSet s = collision_samples(dir);
   // sample t = 3: steps 3, 4 real, step 5 padded and unknown
   EXPECT_EQ(s.crash_mask[3 * 3 + 1], 1.f);
   EXPECT_EQ(s.crash_mask[3 * 3 + 2], 0.f);
@@ -128,12 +139,7 @@ TEST(Samples, AfterATimeLimitThePaddedStepsTeachNothing) {
 TEST(Samples, LeavingTheWorldIsACollisionFromTheStepThatLeft) {
   for (const std::string end : {"collision", "out_of_bounds"}) {
     fs::path dir = straight_dataset("leave_" + end, 5, 1, end);
-    dataset::Dataset d = dataset::Dataset::open(dir.string());
-    ModelConfig mc;
-    mc.horizon = 3;
-    mc.events = {EventConfig{"collision", 1}};
-    Rng rng(1);
-    SampleSet s = build_samples(d, mc, rng);
+    SampleSet s = collision_samples(dir);
     // sample t = 3: steps 3 and 4 (the last, where it crashed) are real, step 5 padded
     EXPECT_EQ(s.labels[0][3 * 3 + 0], 0.f) << end;
     EXPECT_EQ(s.labels[0][3 * 3 + 1], 1.f) << end;
@@ -142,11 +148,7 @@ TEST(Samples, LeavingTheWorldIsACollisionFromTheStepThatLeft) {
     fs::remove_all(dir);
   }
   fs::path dir = straight_dataset("leave_time", 5, 1, "time_limit");
-  ModelConfig mc;
-  mc.horizon = 3;
-  mc.events = {EventConfig{"collision", 1}};
-  Rng rng(1);
-  EXPECT_EQ(build_samples(dataset::Dataset::open(dir.string()), mc, rng).crash_kind[3], 0);
+  EXPECT_EQ(collision_samples(dir).crash_kind[3], 0);
   fs::remove_all(dir);
 }
 
@@ -189,18 +191,12 @@ TEST(Samples, TheCollisionLossTeachesThatACrashedVehicleStaysCrashed) {
 TEST(Samples, APositiveWeightScalesThePositiveStepsOfItsEvent) {
   const int T = 3, H = 4;
   fs::path crash = straight_dataset("loss_weight", T, 1, "collision");
-  dataset::Dataset d = dataset::Dataset::open(crash.string());
   auto gradient = [&](double w, int sample) {
-    ModelConfig mc;
-    mc.type = "no_attention";
-    mc.horizon = H;
-    mc.events = {EventConfig{"collision", 1, w}};
-    Rng rng(1);
-    SampleSet s = build_samples(d, mc, rng);
-    Batch b = make_batch(s, {sample});
+    const CollisionSet c = collision_set(crash, H, w);
+    Batch b = make_batch(c.s, {sample});
     Prediction p;
     p.events.push_back(torch::zeros({1, H, 2}, torch::requires_grad()));
-    compute_loss(p, b, mc, s.events).total.backward();
+    compute_loss(p, b, c.mc, c.s.events).total.backward();
     return p.events[0].grad()[0].clone();
   };
   // sample 0: steps 0, 1 negative, step 2 the crash, step 3 padded after it
@@ -218,14 +214,10 @@ TEST(Samples, APositiveWeightScalesThePositiveStepsOfItsEvent) {
 TEST(Samples, RebalancingRaisesThePredictedProbabilityOfRareCrashes) {
   const int T = 20, H = 4;
   fs::path crash = straight_dataset("rebalance", T, 1, "collision");
-  dataset::Dataset d = dataset::Dataset::open(crash.string());
   auto fitted_probability = [&](double w) {
-    ModelConfig mc;
-    mc.type = "no_attention";
-    mc.horizon = H;
-    mc.events = {EventConfig{"collision", 1, w}};
-    Rng rng(1);
-    SampleSet s = build_samples(d, mc, rng);
+    const CollisionSet c = collision_set(crash, H, w);
+    const SampleSet& s = c.s;
+    const ModelConfig& mc = c.mc;
     std::vector<std::int64_t> all(s.size());
     for (std::size_t k = 0; k < s.size(); ++k) all[k] = static_cast<std::int64_t>(k);
     Batch b = make_batch(s, all);

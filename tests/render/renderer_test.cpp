@@ -180,22 +180,41 @@ TEST(Renderer, SamePoseGivesIdenticalBytes) {
   EXPECT_NE(a.rgb, b.rgb);
 }
 
-TEST(Renderer, ObstaclesAppearWhereTheyStand) {
+// the view from (0, 0, 0.3) along +x of a plain world with an obstacle, and without it
+struct Views {
+  Image with, without;
+  bool culled = false;  // the obstacle's back faces were culled (FrameStats)
+};
+Views with_and_without(const worldgen::Obstacle& obstacle, const CameraConfig& cam) {
   TestWorld tw;
   tw.classes = {grey_class("a", worldgen::Pattern::noise, 1.0, 0.1)};
-  worldgen::Obstacle rock;
-  rock.kind = worldgen::ObstacleKind::rock;
-  rock.x = 5;
-  rock.y = 0;
-  rock.radius = 0.6;
-  rock.height = 0.5;
-  tw.obstacles = {rock};
-  worldgen::World with_rock = tw.build();
+  tw.obstacles = {obstacle};
+  const worldgen::World with = tw.build();
   tw.obstacles.clear();
-  worldgen::World without = tw.build();
+  const worldgen::World without = tw.build();
+  Renderer a(with, cam), b(without, cam);
+  Views v{a.render(robot_pose(0, 0, 0.3, 0)), b.render(robot_pose(0, 0, 0.3, 0))};
+  v.culled = a.last_frame().back_faces_culled;
+  return v;
+}
+
+// an obstacle at (x, 0)
+worldgen::Obstacle obstacle(worldgen::ObstacleKind kind, double x, double radius, double height, double canopy_radius = 0) {
+  worldgen::Obstacle o;
+  o.kind = kind;
+  o.x = x;
+  o.y = 0;
+  o.radius = radius;
+  o.height = height;
+  o.canopy_radius = canopy_radius;
+  return o;
+}
+
+TEST(Renderer, ObstaclesAppearWhereTheyStand) {
+  const worldgen::Obstacle rock = obstacle(worldgen::ObstacleKind::rock, 5, 0.6, 0.5);
   CameraConfig cam;
-  Renderer a(with_rock, cam), b(without, cam);
-  Image ia = a.render(robot_pose(0, 0, 0.3, 0)), ib = b.render(robot_pose(0, 0, 0.3, 0));
+  const Views views = with_and_without(rock, cam);
+  const Image &ia = views.with, &ib = views.without;
   // the rock covers the centre column of the image around the horizon, not the corners
   auto differs = [&](int u, int v) {
     const auto *p = ia.pixel(u, v), *q = ib.pixel(u, v);
@@ -212,21 +231,10 @@ TEST(Renderer, ObstaclesAppearWhereTheyStand) {
 // the renderer draws near things first, culls back faces and draws the sky last;
 // what shows must be what a painter's order would show
 TEST(Renderer, SkyFillsOnlyWhatNothingCovers) {
-  TestWorld tw;
-  tw.classes = {grey_class("a", worldgen::Pattern::noise, 1.0, 0.1)};
-  worldgen::Obstacle tree;
-  tree.x = 6;
-  tree.y = 0;
-  tree.radius = 0.3;
-  tree.height = 1.5;
-  tree.canopy_radius = 1.5;
-  tw.obstacles = {tree};
-  worldgen::World with_tree = tw.build();
-  tw.obstacles.clear();
-  worldgen::World without = tw.build();
+  const worldgen::Obstacle tree = obstacle(worldgen::ObstacleKind::tree, 6, 0.3, 1.5, 1.5);
   CameraConfig cam;
-  Renderer a(with_tree, cam), b(without, cam);
-  Image ia = a.render(robot_pose(0, 0, 0.3, 0)), ib = b.render(robot_pose(0, 0, 0.3, 0));
+  const Views views = with_and_without(tree, cam);
+  const Image &ia = views.with, &ib = views.without;
   // the sky's top corners: blue, not the black of the cleared frame, alike in both
   for (int u : {0, 95}) {
     const auto* p = ib.pixel(u, 0);
@@ -241,7 +249,7 @@ TEST(Renderer, SkyFillsOnlyWhatNothingCovers) {
   const auto* sky = ib.pixel(static_cast<int>(uv->x()), static_cast<int>(uv->y()));
   EXPECT_GT(sky[2], sky[1]) << "without the tree this pixel is sky";
   EXPECT_GT(crown[1], crown[2]) << "the crown must hide the sky behind it";
-  EXPECT_TRUE(a.last_frame().back_faces_culled);
+  EXPECT_TRUE(views.culled);
 }
 
 TEST(Renderer, FromInsideABushTheCameraSeesTheBush) {
