@@ -139,6 +139,27 @@ TEST_F(Collect, RunsAreByteIdenticalAndShardJobsMergeIntoTheSameDataset) {
   EXPECT_EQ(files(dir_ / "one"), one);
 }
 
+// a matched ablation is another run of the same worlds: under another run name
+// it draws the same samples (the world ids differ, the images and labels do not)
+TEST_F(Collect, AnotherRunOfTheSameWorldsDrawsTheSameSamples) {
+  run(dir_ / "base");
+  TcvaConfig renamed = config_;
+  renamed.name = config_.name + "_ablation";
+  const std::vector<NamedWorld> worlds = build_worlds(renamed);
+  ASSERT_NE(worlds.front().world.id(), worlds_.front().world.id());
+  CollectOptions o;
+  o.out_dir = (dir_ / "ablation").string();
+  o.progress = false;
+  collect(renamed, worlds, o);
+  const dataset::Dataset a = dataset::Dataset::open((dir_ / "base" / "train").string());
+  const dataset::Dataset b = dataset::Dataset::open((dir_ / "ablation" / "train").string());
+  ASSERT_EQ(a.samples(), b.samples());
+  const dataset::Episode ea = a.read_episode(0, 0), eb = b.read_episode(0, 0);
+  EXPECT_EQ(ea.image, eb.image);
+  EXPECT_EQ(ea.action, eb.action);
+  EXPECT_EQ(ea.pose, eb.pose);
+}
+
 TEST_F(Collect, RefusesToMixShardsOfAnotherConfig) {
   run(dir_);
   config_.collect.exploration.throttle.value = 0.5;

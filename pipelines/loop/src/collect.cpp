@@ -48,7 +48,12 @@ struct Job {
 
 std::string shard_name(int k) { return fmt::format("shard_{:05d}", k); }
 
-std::uint64_t job_seed(std::uint64_t seed, const std::string& world, int shard) {
+// a shard's random stream: the run's seed, the world's name and the shard.
+// The name is the world's own (world.id() less its "<run>/" prefix), so that a
+// run and its matched ablations, which define the same worlds under other run
+// names, explore them with the same streams: the same samples
+std::uint64_t job_seed(std::uint64_t seed, const std::string& world_id, int shard) {
+  const std::string world = world_id.substr(world_id.rfind('/') + 1);
   std::uint64_t h = 1469598103934665603ULL;
   for (unsigned char c : world) h = (h ^ c) * 1099511628211ULL;
   return derive_seed(derive_seed(seed, h), static_cast<std::uint64_t>(shard));
