@@ -1,7 +1,7 @@
 # the paper's off-road experiment (IV-D, table II, fig. 6): plan low-turbulence,
 # collision-free paths in closed loop on a train world and a visually distinct
 # test world, tune CEM with NLopt on the train world, and sweep the training-set size.
-#   build/tcva run configs/offroad.yaml        (resumes; see docs/results/offroad/README.md for its wall time)
+#   build/tcva run configs/offroad.yaml        (resumes; about 7 hours of both cores here, docs/results/offroad/README.md)
 # `build/tcva config --explain` documents every key and its range.
 name: offroad
 seed: 1
@@ -83,35 +83,37 @@ model:
   hidden: 64
   events:
     - {name: turbulence_class}
-    - {name: collision}
+    - {name: collision, positive_weight: 10}   # rebalanced: crashes are ~3 % of the scored steps; chosen on the train world's validation split (docs/results/offroad/README.md, scripts/collision_weight_check.sh)
     - {name: delta_position, weight: 0.5}
 
 train:
   world: train
   test_world: test
-  epochs: 8
+  epochs: 30             # at most: each seed trains until its validation loss stops improving
+  patience: 3
   batch: 32
   test_samples: 4000     # the per-epoch test curve on a fixed seeded subsample (issue 24); the evaluation reads every test sample
 
 experiment:
   models: [no_attention, self_attention, trajectory_attention]
-  seeds: [1]
+  seeds: [1, 2, 3]
   overlays: 8
   paper: table_II
   about: >-
-    The paper's off-road experiment (IV-D) on this project's 2-core machine. Paper scale: the 190 m worlds,
-    60,000 + 60,000 samples, H = 12, CEM N = 2048 x 2 iterations. Reduced to fit the machine, and marked so
-    wherever it matters: one training seed (the paper: several trials), 8 epochs (every model's best
-    validation epoch was its last, so all three are under-trained alike), 30 closed-loop episodes of 30 s
-    per world (the paper: 90), tuning with 6 NLopt evaluations of 3 episodes of 15 s, and a fig. 6 sweep
-    over 10 %, 25 % and 100 % with one seed (the paper: 10 seeds). The train world trains the models,
-    chooses every epoch and tunes CEM; the visually distinct test world is only ever measured.
+    The paper's off-road experiment (IV-D) at the paper's power on this project's 2-core machine: the 190 m
+    worlds, 60,000 + 60,000 samples, H = 12, CEM N = 2048 x 2 iterations; three training seeds, each trained
+    until its validation loss has not improved for 3 epochs (at most 30); 90 closed-loop episodes of 30 s per
+    world from shared starts for every seed's models and both reference policies, default and tuned CEM;
+    fig. 6 with three seeds at 10 %, 25 % and 100 %. The collision loss weighs a crash step 10 times (chosen
+    on the train world's validation split). The train world trains the models, chooses every epoch and tunes
+    CEM; the visually distinct test world is only ever measured. Table II's intervals are 95 % bootstrap
+    intervals over seeds and starts.
   # fig. 6: every model retrained on these shares of the training split
   fractions: [0.1, 0.25]   # and 100 %, the main run (the 2-core machine's budget; the issue suggests 50 % too)
-  fraction_seeds: [1]
+  fraction_seeds: [1, 2, 3]
   # table II: every model of these seeds drives on these worlds, beside two reference policies
   drive_worlds: [train, test]
-  drive_seeds: [1]
+  drive_seeds: [1, 2, 3]  # table II's intervals resample these seeds and the shared starts
   references: [random, straight]
   tune: true             # NLopt on tune.world, then drive again with the tuned CEM
 
@@ -121,7 +123,7 @@ plan:
   rewards: [{term: offroad, event: turbulence_class, hazards: [collision]}]
 
 drive:
-  episodes: 30           # the paper: 90 (the 2-core machine's budget)
+  episodes: 90           # the paper's
   seconds: 30
   frame_strips: 2
 
