@@ -7,8 +7,8 @@ tcva_library(learn
 target_include_directories(tcva_learn PUBLIC ${TORCH_INCLUDE_DIRS})
 # <torch/torch.h> costs ~20 s and 1.1 GB per file: compile it once
 target_precompile_headers(tcva_learn PRIVATE <torch/torch.h>)
-# the planner's LSTM kernel (torch-free): exp and tanh vectorise through
-# libmvec only under -ffast-math, which stays a compile option of this one
+# the planner's LSTM kernel (torch-free): the pool's erf vectorises through
+# libmvec, and the cell's inlined exp at all, only under -ffast-math, which stays a compile option of this one
 # file (never a link option, so no flush-to-zero elsewhere); so does
 # -fopenmp, which would otherwise change the flags of the shared PCH
 set(kernel_options -O3 -ffast-math ${OpenMP_CXX_FLAGS})

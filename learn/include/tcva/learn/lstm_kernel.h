@@ -5,8 +5,9 @@
 // through every step. A block's gates stay in cache between the product and
 // the cell, and no thread waits for another until the pass ends.
 // Its source is compiled apart with -O3 -ffast-math -march=<TCVA_KERNEL_ARCH>
-// (CMake), so that exp and tanh vectorise through glibc's libmvec; it holds
-// nothing else, and -ffast-math never reaches the link (no FTZ/DAZ elsewhere).
+// (CMake), so that the cell's own exp (inlined) and the pool's erf (glibc's
+// libmvec) vectorise; it holds nothing else, and -ffast-math never reaches the
+// link (no FTZ/DAZ elsewhere).
 #include <cstdint>
 
 namespace tcva::learn::kernel {
