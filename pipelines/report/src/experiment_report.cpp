@@ -343,6 +343,7 @@ Panel calibration_panel(const TcvaConfig& c, const Results& r, const std::string
     p.series.push_back(se);
   }
   if (!p.series.empty()) p.series.push_back(Series{"perfectly calibrated", {0, 1}, {0, 1}, {}, true});
+  p.key = "top left";  // the curves run along the bottom, then up the right
   return p;
 }
 

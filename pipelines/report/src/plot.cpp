@@ -48,7 +48,7 @@ void plot(const std::vector<Panel>& panels, const std::string& out_stem, int wid
       b += "set title " + quoted(pa.title) + " noenhanced" + "\nset xlabel " + quoted(pa.xlabel) + "\nset ylabel " + quoted(pa.ylabel) + "\n";
       if (pa.xtics > 0) b += fmt::format("set xtics {:g}\n", pa.xtics);
       b += pa.ymax > pa.ymin ? fmt::format("set yrange [{}:{}]\n", pa.ymin, pa.ymax) : "set autoscale y\n";
-      b += "set key bottom left box opaque noenhanced\nset grid\nplot ";
+      b += "set key " + pa.key + " box opaque noenhanced\nset grid\nplot ";
       std::vector<std::string> items;
       for (std::size_t s = 0; s < pa.series.size(); ++s) {
         const Series& se = pa.series[s];

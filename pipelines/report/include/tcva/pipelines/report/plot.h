@@ -17,6 +17,7 @@ struct Panel {
   std::vector<Series> series;
   double ymin = 0, ymax = 0;  // equal: autoscale
   double xtics = 0;           // a tic every xtics (whole epochs, steps), 0: gnuplot's choice
+  std::string key = "bottom left";  // where the legend sits (gnuplot's `set key` position)
 };
 // draws panels side by side with gnuplot into out_stem.svg and out_stem.png,
 // keeping the script as out_stem.gp (data inline) so that a figure can be restyled
