@@ -14,6 +14,11 @@ std::string format_mean_sd(const MeanSd& m, int digits) {
   return m.n > 1 ? fmt::format("{:.{}f} ± {:.{}f}", m.mean, digits, m.sd, digits) : fmt::format("{:.{}f}", m.mean, digits);
 }
 
+std::string format_interval(const PairedInterval& p) {
+  if (p.n < 2 || std::isnan(p.lo)) return "–";
+  return fmt::format("{:+.1f} [{:+.1f}, {:+.1f}]{}", p.mean, p.lo, p.hi, p.excludes_zero() ? "" : " (within noise)");
+}
+
 PairedInterval paired_bootstrap(const std::vector<double>& d, std::uint64_t seed, double level, int resamples) {
   PairedInterval out;
   out.n = d.size();

@@ -27,11 +27,11 @@ torch::Tensor pass_input(const torch::Tensor& a, std::int64_t features, const to
   return x;
 }
 
-// [W^T; b] of linear heads side by side, [in + 1, sum of outputs] contiguous
+// [W | b] of linear heads one above the other, [sum of outputs, in + 1] contiguous (kernel::LstmPass::head_weights)
 torch::Tensor stacked_heads(const std::vector<torch::nn::Linear>& heads) {
-  std::vector<torch::Tensor> columns;
-  for (const auto& head : heads) columns.push_back(torch::cat({head->weight.t(), head->bias.unsqueeze(0)}, 0));
-  return torch::cat(columns, 1).contiguous();
+  std::vector<torch::Tensor> rows;
+  for (const auto& head : heads) rows.push_back(torch::cat({head->weight, head->bias.unsqueeze(1)}, 1));
+  return torch::cat(rows, 0).contiguous();
 }
 
 // runs one LSTM over x and the stacked heads on every step's h (stacked_heads),
@@ -40,7 +40,7 @@ torch::Tensor run_pass(torch::Tensor& x, const torch::Tensor& weights, const tor
                        const torch::Tensor& heads, const kernel::TrajectoryPool* pooled_gates = nullptr) {
   const std::int64_t H = x.size(0) - 1, N = x.size(1), in = x.size(2) - hidden;
   torch::Tensor c = c0.expand({N, hidden}).contiguous();
-  torch::Tensor out = torch::empty({H, N, heads.size(1)});
+  torch::Tensor out = torch::empty({H, N, heads.size(0)});
   kernel::LstmPass p;
   p.weights = weights.data_ptr<float>();
   p.inputs = in;
@@ -51,7 +51,7 @@ torch::Tensor run_pass(torch::Tensor& x, const torch::Tensor& weights, const tor
   p.c = c.data_ptr<float>();
   p.pooled_gates = pooled_gates;
   p.head_weights = heads.data_ptr<float>();
-  p.head_outputs = heads.size(1);
+  p.head_outputs = heads.size(0);
   p.head_out = out.data_ptr<float>();
   kernel::run_lstm(p);
   return out;

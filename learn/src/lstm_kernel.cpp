@@ -139,14 +139,6 @@ void run_lstm(const LstmPass& p) {
     std::vector<float> gates(static_cast<std::size_t>(kBlock * 4 * h));
     std::optional<PoolScratch> scratch;
     if (p.pooled_gates) scratch.emplace(*p.pooled_gates);
-    // a few heads (trajectory attention's 3 outputs, the events') as dot products on
-    // their transposed weights: a product that narrow costs more through sgemm's calls
-    std::vector<float> head_t;
-    if (p.head_weights && p.head_outputs <= kDotHeads) {
-      head_t.resize(static_cast<std::size_t>(p.head_outputs * (h + 1)));
-      for (std::int64_t j = 0; j < p.head_outputs; ++j)
-        for (std::int64_t i = 0; i <= h; ++i) head_t[j * (h + 1) + i] = p.head_weights[i * p.head_outputs + j];
-    }
 #pragma omp for schedule(static)
     for (std::int64_t b = 0; b < blocks; ++b) {
       const std::int64_t r0 = b * kBlock, rows = std::min(kBlock, p.rows - r0);
@@ -164,21 +156,21 @@ void run_lstm(const LstmPass& p) {
         float* h_next = x + step_stride + p.inputs;
         cell(gates.data(), p.c + r0 * h, h_next, rows, h, k);
         if (p.head_weights) {
-          float* out = p.head_out + (t * p.rows + r0) * p.head_outputs;
-          if (!head_t.empty()) {
-            heads_by_dot(head_t.data(), h_next, k, rows, h, p.head_outputs, out);
+          // a few heads (trajectory attention's 3 outputs, the events') as dot products:
+          // a product that narrow costs more through sgemm's calls
+          const std::int64_t n = p.head_outputs, ld_w = h + 1;
+          float* out = p.head_out + (t * p.rows + r0) * n;
+          if (n <= kDotHeads) {
+            heads_by_dot(p.head_weights, h_next, k, rows, h, n, out);
           } else {
-            const dnnl_status_t s2 = dnnl_sgemm('N', 'N', rows, p.head_outputs, h, 1.0f, h_next, k, p.head_weights,
-                                                p.head_outputs, 0.0f, out, p.head_outputs);
+            const dnnl_status_t s2 = dnnl_sgemm('N', 'T', rows, n, h, 1.0f, h_next, k, p.head_weights, ld_w, 0.0f, out, n);
             if (s2 != dnnl_success) {
 #pragma omp critical
               status = s2;
               break;
             }
-            const float* bias = p.head_weights + h * p.head_outputs;
             for (std::int64_t r = 0; r < rows; ++r)
-#pragma omp simd
-              for (std::int64_t j = 0; j < p.head_outputs; ++j) out[r * p.head_outputs + j] += bias[j];
+              for (std::int64_t j = 0; j < n; ++j) out[r * n + j] += p.head_weights[j * ld_w + h];
           }
         }
       }

@@ -25,7 +25,7 @@ void label_at(const dataset::Episode& e, const EventInfo& ev, int k, int t, floa
   if (n == "terrain") out[0] = static_cast<float>(e.terrain[k]);
   else if (n == "turbulence_class") out[0] = static_cast<float>(e.turbulence_class[k]);
   // leaving the world is a crash too, on the step that left it (the border's wall of trees and rocks)
-  else if (n == "collision") out[0] = e.collision[k] || (k < static_cast<int>(e.out_of_bounds.size()) && e.out_of_bounds[k]);
+  else if (n == "collision") out[0] = e.collision[k] || e.out_of_bounds[k];
   else if (n == "stuck") out[0] = e.stuck[k];
   else if (n == "slip") out[0] = e.slip[k];
   else if (n == "turbulence") out[0] = e.turbulence[k];

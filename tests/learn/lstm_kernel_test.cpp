@@ -118,7 +118,7 @@ TEST(LstmKernel, CellAndHeadsMatchADoubleReference) {
   for (const std::int64_t outputs : {3, 40}) {
     std::mt19937 gen(11);
     std::normal_distribution<float> unit(0.0f, 1.0f);
-    std::vector<float> heads((d.h + 1) * outputs), out(d.steps * d.rows * outputs, NAN);
+    std::vector<float> heads(outputs * (d.h + 1)), out(d.steps * d.rows * outputs, NAN);
     for (auto& v : heads) v = unit(gen);
     std::vector<float> x = d.x, c = d.c;
     LstmPass p = lstm_pass(d.w, d.inputs, d.h, d.steps, d.rows, x, c);
@@ -131,8 +131,9 @@ TEST(LstmKernel, CellAndHeadsMatchADoubleReference) {
     for (std::int64_t t = 0; t < d.steps; ++t)
       for (std::int64_t r = 0; r < d.rows; ++r)
         for (std::int64_t o = 0; o < outputs; ++o) {
-          double want = heads[d.h * outputs + o];
-          for (std::int64_t j = 0; j < d.h; ++j) want += ref.h[t][r * d.h + j] * heads[j * outputs + o];
+          // head_weights: each output's weights, then its bias
+          double want = heads[o * (d.h + 1) + d.h];
+          for (std::int64_t j = 0; j < d.h; ++j) want += ref.h[t][r * d.h + j] * heads[o * (d.h + 1) + j];
           const float got = out[(t * d.rows + r) * outputs + o];
           worst = std::isfinite(got) ? std::max(worst, std::abs(got - want)) : INFINITY;
         }

@@ -68,6 +68,11 @@ bool sets(const std::string& assignment, const std::string& path) {
   return key == path || under(key, path) || under(path, key);
 }
 
+// whether seeds[k] is one of seeds[0, k)
+bool seen_before(const std::vector<std::uint64_t>& seeds, std::size_t k) {
+  return std::find(seeds.begin(), seeds.begin() + static_cast<std::ptrdiff_t>(k), seeds[k]) != seeds.begin() + static_cast<std::ptrdiff_t>(k);
+}
+
 [[noreturn]] void fail(const LoadedConfig& lc, const std::string& path, const std::string& what) {
   Location where = locate(lc, path);
   std::string file = where.file;
@@ -149,8 +154,7 @@ void validate(const LoadedConfig& lc) {
     for (std::size_t k = 0; k < ex.drive_seeds.size(); ++k) {
       if (std::find(ex.seeds.begin(), ex.seeds.end(), ex.drive_seeds[k]) == ex.seeds.end())
         fail(lc, "experiment.drive_seeds." + std::to_string(k), fmt::format("seed {} is not one of experiment.seeds", ex.drive_seeds[k]));
-      if (std::find(ex.drive_seeds.begin(), ex.drive_seeds.begin() + static_cast<std::ptrdiff_t>(k), ex.drive_seeds[k]) !=
-          ex.drive_seeds.begin() + static_cast<std::ptrdiff_t>(k))
+      if (seen_before(ex.drive_seeds, k))
         fail(lc, "experiment.drive_seeds." + std::to_string(k), fmt::format("seed {} appears twice", ex.drive_seeds[k]));
     }
     if (ex.tune && !world_named(c.tune.world)) fail(lc, "tune.world", "'" + c.tune.world + "' is not a world of the run");
@@ -182,8 +186,7 @@ void validate(const LoadedConfig& lc) {
   // an episode seed twice would count one episode twice
   for (const auto& [key, seeds] : {std::pair{"drive.seeds", &c.drive.seeds}, std::pair{"tune.seeds", &c.tune.seeds}})
     for (std::size_t k = 0; k < seeds->size(); ++k)
-      if (std::find(seeds->begin(), seeds->begin() + static_cast<std::ptrdiff_t>(k), (*seeds)[k]) != seeds->begin() + static_cast<std::ptrdiff_t>(k))
-        fail(lc, key, fmt::format("episode seed {} appears twice", (*seeds)[k]));
+      if (seen_before(*seeds, k)) fail(lc, key, fmt::format("episode seed {} appears twice", (*seeds)[k]));
   double ratio = c.sim.physics_rate / c.sim.control_rate;
   if (std::abs(ratio - std::round(ratio)) > 1e-9)
     fail(lc, "sim.physics_rate",

@@ -26,13 +26,6 @@ namespace {
 
 nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(files::read(p.string())); }
 
-// table II's drivers, in its column order: the models of a training seed on the whole data, then the references
-std::vector<Driver> drivers(const ExperimentPlan& run_plan, std::uint64_t seed) {
-  std::vector<Driver> d = run_plan.models(seed, 1.0, DriveLock::policy);
-  for (const auto& r : run_plan.references()) d.push_back(r);
-  return d;
-}
-
 // a column of table II: a model type, one driver per training seed of
 // experiment.drive_seeds, or a reference policy, one driver for every seed
 struct Column {
@@ -53,6 +46,13 @@ std::vector<Column> columns(const ExperimentPlan& run_plan, const std::vector<st
   }
   for (const auto& r : run_plan.references()) out.push_back({r.label, {r}, false});
   return out;
+}
+
+// the columns' drivers of the first training seed, in table II's order (the maps and frame strips show them)
+std::vector<Driver> first_seed(const std::vector<Column>& cols) {
+  std::vector<Driver> d;
+  for (const auto& c : cols) d.push_back(c.drivers.front());
+  return d;
 }
 
 // every driver of the columns
@@ -120,11 +120,6 @@ PairedInterval paired(const RunFolder& rf, const std::string& world, const Colum
   for (std::size_t k = 0; k < seeds; ++k)
     for (auto start : starts) d[k].push_back(ra[k].at(start) - rb[k].at(start));
   return seed_start_bootstrap(d, 0xd21e);
-}
-
-std::string interval_cell(const PairedInterval& p) {
-  if (p.n < 2 || std::isnan(p.lo)) return "–";
-  return fmt::format("{:+.1f} [{:+.1f}, {:+.1f}]{}", p.mean, p.lo, p.hi, p.excludes_zero() ? "" : " (within noise)");
 }
 
 // a table II cell: one seed's mean ± σ over episodes, or several seeds' mean of
@@ -249,8 +244,8 @@ void drive_tables(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan
   for (const auto& [a, b] : pairs) {
     std::vector<std::string> row{a->label + " − " + b->label};
     for (const auto& world : ex.drive_worlds) {
-      row.push_back(interval_cell(paired(rf, world, *a, *b, seeds)));
-      if (ex.tune) row.push_back(interval_cell(paired(rf, world, *a, *b, seeds, true)));
+      row.push_back(format_interval(paired(rf, world, *a, *b, seeds)));
+      if (ex.tune) row.push_back(format_interval(paired(rf, world, *a, *b, seeds, true)));
     }
     pair_rows.push_back(row);
   }
@@ -260,9 +255,8 @@ void drive_tables(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan
 nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& run_plan, const RunFolder& rf) {
   const auto& ex = c.experiment;
   if (ex.drive_worlds.empty() || ex.drive_seeds.empty()) return nullptr;
-  const std::uint64_t seed = ex.drive_seeds.front();
-  const std::vector<Driver> who = drivers(run_plan, seed);
   const std::vector<Column> cols = columns(run_plan, ex.drive_seeds);
+  const std::vector<Driver> who = first_seed(cols);
   // everything that has been driven so far
   const nlohmann::json all = read_summaries(c, rf, everyone(cols));
   if (all.is_null()) return nullptr;

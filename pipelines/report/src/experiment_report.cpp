@@ -68,6 +68,13 @@ struct BinaryResult {
 // a value or NaN for JSON null (undefined: nothing was scored)
 double value_or_nan(const nlohmann::json& v) { return v.is_null() ? std::nan("") : v.get<double>(); }
 
+// values as JSON, null where undefined (NaN)
+nlohmann::json nullable(const std::vector<double>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double x : v) a.push_back(std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x));
+  return a;
+}
+
 // mean ± sd of the defined values; NaNs (undefined) left out
 MeanSd mean_sd_defined(const std::vector<double>& v) {
   std::vector<double> d;
@@ -188,11 +195,8 @@ Results gather(const TcvaConfig& c, const RunFolder& rf) {
       const fs::path dir = rf.model(type, seed);
       const nlohmann::json best = nlohmann::json::parse(files::read((dir / "best" / "state.json").string()));
       r.best_epoch[type].push_back(best.at("epoch").get<int>());
-      int rows = -1;  // metrics.csv: a header, then a row per epoch trained
-      if (fs::exists(dir / "metrics.csv")) {
-        std::istringstream lines(files::read((dir / "metrics.csv").string()));
-        for (std::string l; std::getline(lines, l);) rows += !l.empty();
-      }
+      // metrics.csv has a row per epoch trained
+      const int rows = fs::exists(dir / "metrics.csv") ? static_cast<int>(read_csv_table((dir / "metrics.csv").string()).rows.size()) : 0;
       r.epochs_trained[type].push_back(std::max(rows, best.at("epoch").get<int>()));
       for (const char* set : kSets) {
         const fs::path f = dir / set / "evaluation.json";
@@ -247,11 +251,6 @@ nlohmann::json results_json(const TcvaConfig& c, const Results& r) {
         if (!s.changed.empty()) {
           // per seed; null where a seed's set had no changed step (undefined, not 0)
           nlohmann::json& tc = e["terrain_change"];
-          auto nullable = [](const std::vector<double>& v) {
-            nlohmann::json a = nlohmann::json::array();
-            for (double x : v) a.push_back(std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x));
-            return a;
-          };
           for (const auto& b : s.bins) tc["bins"].push_back({b[0], b[1]});
           for (const auto& [rule, v] : s.changed) {
             const std::string key = rule == "model" ? "accuracy" : rule;
@@ -269,11 +268,7 @@ nlohmann::json results_json(const TcvaConfig& c, const Results& r) {
     for (const auto& [set, events] : sets)
       for (const auto& [event, b] : events) {
         nlohmann::json& e = j["models"][type][set][event]["binary"];
-        for (const auto& [key, v] : b.figure) {
-          nlohmann::json a = nlohmann::json::array();
-          for (double x : v) a.push_back(std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x));
-          e[key] = a;
-        }
+        for (const auto& [key, v] : b.figure) e[key] = nullable(v);
         e["calibration_pooled"] = {{"steps", b.steps}, {"predicted_sum", b.predicted}, {"positives", b.positives}};
       }
   return j;
@@ -431,12 +426,6 @@ void changed_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, c
   doc.table(header, rows);
 }
 
-// a paired difference in a table: "+m [lo, hi]", marked within noise where
-// the interval holds 0; "–" with fewer than two pairs
-std::string interval_cell(const PairedInterval& p) {
-  if (p.n < 2) return "–";
-  return fmt::format("{:+.1f} [{:+.1f}, {:+.1f}]{}", p.mean, p.lo, p.hi, p.excludes_zero() ? "" : " (within noise)");
-}
 
 // the method against each other model and the oracle, seed by seed: every seed's
 // models share its split and the test world's samples, so the differences pair
@@ -465,7 +454,7 @@ void paired_table(ReportDocument& doc, const TcvaConfig& c, const Results& r, co
     std::vector<double> d;
     for (std::size_t k = 0; k < a->size(); ++k)
       if (!std::isnan((*a)[k]) && !std::isnan((*b)[k])) d.push_back(100 * ((*a)[k] - (*b)[k]));
-    return interval_cell(paired_bootstrap(d, seed));
+    return format_interval(paired_bootstrap(d, seed));
   };
   std::vector<std::vector<std::string>> rows;
   std::uint64_t seed = 1;
@@ -524,7 +513,7 @@ void comparison_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder&
   auto cell = [&](const std::map<std::uint64_t, double>& a, const std::map<std::uint64_t, double>& b, std::size_t* n) {
     const PairedInterval p = paired_by_seed(a, b, resample_seed++);
     if (n) *n = std::max(*n, p.n);
-    return interval_cell(p);
+    return format_interval(p);
   };
   const std::string method = learn::method_type_name();
   const auto base_method = per_seed(base, method);

@@ -36,6 +36,9 @@ PairedInterval paired_bootstrap(const std::vector<double>& differences, std::uin
 // interval (NaN) with fewer than 2 starts
 PairedInterval seed_start_bootstrap(const std::vector<std::vector<double>>& d, std::uint64_t seed, double level = 0.95,
                                     int resamples = 10000);
+// a paired difference in a table: "+m [lo, hi]", marked within noise where
+// the interval holds 0; "–" without an interval (fewer than two pairs)
+std::string format_interval(const PairedInterval& p);
 // a - b over the seeds both have, NaN (undefined) on either side left out: two
 // runs' numbers by training seed, e.g. a matched ablation beside its base run
 PairedInterval paired_by_seed(const std::map<std::uint64_t, double>& a, const std::map<std::uint64_t, double>& b,

@@ -31,7 +31,7 @@ class RolloutEngine {
   // [W_ih^T; b_ih + b_hh; W_hh^T] ([in + 1 + h, 4h]); the upper input is [attended features | actions]
   torch::Tensor lower_w_, upper_w_;
   torch::Tensor upper_action_w_;           // upper_w_ without the feature rows (trajectory attention's upper pass)
-  torch::Tensor attention_head_w_, event_heads_w_;  // [W^T; b] of the attention head and of the event heads side by side
+  torch::Tensor attention_head_w_, event_heads_w_;  // [W | b] of the attention head, and of the event heads stacked
   torch::Tensor attendable_;               // [G] trajectory attention's weight per cell (0 where the sky closes it)
   // per image
   torch::Tensor features_;                 // [G, C] feature map, contiguous

@@ -37,7 +37,8 @@ struct LstmPass {
   const TrajectoryPool* pooled_gates = nullptr;
   // optional: linear heads read each step's h while it is in cache, instead of
   // a pass over all the hidden states afterwards. head_weights is
-  // [hidden + 1, head_outputs] row-major (W^T, then the bias row); head_out is
+  // [head_outputs, hidden + 1] row-major, torch's Linear layout with the bias
+  // as a last column (each output's weights, then its bias); head_out is
   // [steps, rows, head_outputs]
   const float* head_weights = nullptr;
   std::int64_t head_outputs = 0;
