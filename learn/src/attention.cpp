@@ -1,5 +1,6 @@
 #include "tcva/base/error.h"
 #include "tcva/learn/attention.h"
+#include "tcva/learn/lstm_kernel.h"
 
 #include <cmath>
 #include <limits>
@@ -155,5 +156,73 @@ TrajectoryMasks trajectory_masks(const torch::Tensor& head, const ModelConfig& c
 }
 
 torch::Tensor pool(const torch::Tensor& masks, const torch::Tensor& features) { return torch::matmul(masks, features); }
+
+namespace {
+
+using torch::autograd::AutogradContext;
+using torch::autograd::variable_list;
+
+kernel::TrajectoryPool pool_of(const torch::Tensor& grid, const torch::Tensor& log_sigma2, const torch::Tensor& features,
+                               const torch::Tensor& attendable, double cutoff, std::int64_t grid_h, std::int64_t grid_w) {
+  kernel::TrajectoryPool p;
+  p.grid = grid.data_ptr<float>();
+  p.log_sigma2 = log_sigma2.data_ptr<float>();
+  p.attendable = attendable.data_ptr<float>();
+  p.features = features.data_ptr<float>();
+  p.rows = log_sigma2.numel();
+  p.grid_h = grid_h;
+  p.grid_w = grid_w;
+  p.channels = features.size(2);
+  p.rows_per_image = p.rows / features.size(0);
+  p.cutoff = static_cast<float>(cutoff);
+  p.ld_out = p.channels;
+  return p;
+}
+
+struct PoolTrajectoryFunction : torch::autograd::Function<PoolTrajectoryFunction> {
+  // grid [rows, 2], log_sigma2 [rows], features [B, G, C], attendable [G]; the pooled rows and their masks
+  static variable_list forward(AutogradContext* ctx, const torch::Tensor& grid, const torch::Tensor& log_sigma2,
+                               const torch::Tensor& features, const torch::Tensor& attendable, double cutoff, std::int64_t grid_h,
+                               std::int64_t grid_w) {
+    const torch::Tensor u = grid.contiguous(), l = log_sigma2.contiguous(), f = features.contiguous(), a = attendable.contiguous();
+    kernel::TrajectoryPool p = pool_of(u, l, f, a, cutoff, grid_h, grid_w);
+    torch::Tensor pooled = torch::empty({p.rows, p.channels}), masks = torch::empty({p.rows, grid_h * grid_w});
+    p.out = pooled.data_ptr<float>();
+    p.masks = masks.data_ptr<float>();
+    kernel::trajectory_pool(p);
+    ctx->save_for_backward({u, l, f, a});
+    ctx->saved_data["cutoff"] = cutoff;
+    ctx->saved_data["grid_h"] = grid_h;
+    ctx->saved_data["grid_w"] = grid_w;
+    ctx->mark_non_differentiable({masks});
+    return {pooled, masks};
+  }
+
+  static variable_list backward(AutogradContext* ctx, variable_list grad_out) {
+    const variable_list saved = ctx->get_saved_variables();
+    const torch::Tensor &u = saved[0], &l = saved[1], &f = saved[2], &a = saved[3];
+    const kernel::TrajectoryPool p = pool_of(u, l, f, a, ctx->saved_data["cutoff"].toDouble(), ctx->saved_data["grid_h"].toInt(),
+                                             ctx->saved_data["grid_w"].toInt());
+    const torch::Tensor d_out = grad_out[0].defined() ? grad_out[0].contiguous() : torch::zeros({p.rows, p.channels});
+    torch::Tensor d_grid = torch::empty_like(u), d_l = torch::empty_like(l), d_f = torch::empty_like(f);
+    kernel::trajectory_pool_backward(p, d_out.data_ptr<float>(), d_grid.data_ptr<float>(), d_l.data_ptr<float>(), d_f.data_ptr<float>());
+    return {d_grid, d_l, d_f, torch::Tensor(), torch::Tensor(), torch::Tensor(), torch::Tensor()};
+  }
+};
+
+}  // namespace
+
+PooledTrajectory pool_trajectory(const TrajectoryMasks& points, const torch::Tensor& features, const ModelConfig& c,
+                                 const CameraGeometry& g) {
+  const std::int64_t N = points.log_sigma2.size(0), H = points.log_sigma2.size(1), B = features.size(0), G = g.grid_h * g.grid_w;
+  if (points.grid.scalar_type() != torch::kFloat32 || features.scalar_type() != torch::kFloat32 || features.dim() != 3 ||
+      features.size(1) != G || N % B != 0)
+    throw Error("pool_trajectory: float32 points [N, H] and features [B, " + std::to_string(G) + ", C] with N a multiple of B, got " +
+                c10::str(points.log_sigma2.sizes()) + " and " + c10::str(features.sizes()) + " " + std::string(features.toString()));
+  const torch::Tensor attendable = attendable_cells(g, c.trajectory.max_sky_fraction).to(torch::kFloat32);
+  const variable_list out = PoolTrajectoryFunction::apply(points.grid.reshape({N * H, 2}), points.log_sigma2.reshape({N * H}), features,
+                                                          attendable, c.trajectory.mask_cutoff, g.grid_h, g.grid_w);
+  return {out[0].view({N, H, -1}), out[1].view({N, H, G})};
+}
 
 }  // namespace tcva::learn

@@ -92,35 +92,54 @@ struct PoolScratch {
   std::vector<float> col_edge, row_edge, col;
 };
 
-// adds row r's pooled feature into o[0, channels): each cell's share is (erf(hi) - erf(lo)) / 2 per axis
-void pool_row(const TrajectoryPool& p, std::int64_t r, float* __restrict o, PoolScratch& s) {
-  const std::int64_t gh = p.grid_h, gw = p.grid_w, C = p.channels;
+// row r's normal CDF at every cell edge, erf((edge - centre) / (sigma sqrt 2)), into s
+void pool_edges(const TrajectoryPool& p, std::int64_t r, PoolScratch& s) {
   const float u = p.grid[2 * r], v = p.grid[2 * r + 1];
   const float inv = std::exp(-0.5f * p.log_sigma2[r]) * static_cast<float>(M_SQRT1_2);  // 1 / (sigma sqrt 2)
   float* __restrict col_edge = s.col_edge.data();
   float* __restrict row_edge = s.row_edge.data();
-  float* __restrict col = s.col.data();
   // int counters: AVX2 has no vector int64 -> float conversion, and without one erf stayed scalar (measured)
-  const int edges_w = static_cast<int>(gw) + 1, edges_h = static_cast<int>(gh) + 1;
+  const int edges_w = static_cast<int>(p.grid_w) + 1, edges_h = static_cast<int>(p.grid_h) + 1;
 #pragma omp simd
   for (int k = 0; k < edges_w; ++k) col_edge[k] = std::erf((static_cast<float>(k) - 0.5f - u) * inv);
 #pragma omp simd
   for (int k = 0; k < edges_h; ++k) row_edge[k] = std::erf((static_cast<float>(k) - 0.5f - v) * inv);
-  for (std::int64_t j = 0; j < gw; ++j) col[j] = 0.5f * (col_edge[j + 1] - col_edge[j]);
-  for (std::int64_t i = 0; i < gh; ++i) {
+  for (std::int64_t j = 0; j < p.grid_w; ++j) s.col[j] = 0.5f * (col_edge[j + 1] - col_edge[j]);
+}
+
+// row r's features: its image's, or the one image's
+const float* row_features(const TrajectoryPool& p, std::int64_t r) {
+  return p.rows_per_image > 0 ? p.features + (r / p.rows_per_image) * p.grid_h * p.grid_w * p.channels : p.features;
+}
+
+// visits row r's cells that carry mask weight (above the cutoff and
+// attendable), as cell(i, j, weight); s must hold the row's edges (pool_edges)
+template <class Cell>
+void for_each_weighted_cell(const TrajectoryPool& p, const PoolScratch& s, const Cell& cell) {
+  for (std::int64_t i = 0; i < p.grid_h; ++i) {
     // both factors are at most 1: a row below the cutoff has no cell above it
-    const float ri = 0.5f * (row_edge[i + 1] - row_edge[i]);
+    const float ri = 0.5f * (s.row_edge[i + 1] - s.row_edge[i]);
     if (ri <= 0 || ri < p.cutoff) continue;
-    for (std::int64_t j = 0; j < gw; ++j) {
-      float w = ri * col[j];
+    for (std::int64_t j = 0; j < p.grid_w; ++j) {
+      float w = ri * s.col[j];
       if (w <= 0 || w < p.cutoff) continue;
-      w *= p.attendable[i * gw + j];
+      w *= p.attendable[i * p.grid_w + j];
       if (w == 0) continue;
-      const float* __restrict f = p.features + (i * gw + j) * C;
-#pragma omp simd
-      for (std::int64_t c = 0; c < C; ++c) o[c] += w * f[c];
+      cell(i, j, w);
     }
   }
+}
+
+// adds row r's pooled feature into o[0, channels): each cell's share is (erf(hi) - erf(lo)) / 2 per axis
+void pool_row(const TrajectoryPool& p, std::int64_t r, float* __restrict o, PoolScratch& s) {
+  pool_edges(p, r, s);
+  const std::int64_t C = p.channels;
+  const float* features = row_features(p, r);
+  for_each_weighted_cell(p, s, [&](std::int64_t i, std::int64_t j, float w) {
+    const float* __restrict f = features + (i * p.grid_w + j) * C;
+#pragma omp simd
+    for (std::int64_t c = 0; c < C; ++c) o[c] += w * f[c];
+  });
 }
 
 }  // namespace
@@ -179,7 +198,104 @@ void run_lstm(const LstmPass& p) {
   check(status, "sgemm in the LSTM pass");
 }
 
+namespace {
+
+// training's rows per block: a fixed count, so that a row's products never depend on the thread count
+constexpr std::int64_t kSequenceBlock = 16;
+
+// the blocks of a sequence, one per iteration of an OpenMP loop; body(r0, rows) returns oneDNN's status
+template <class Body>
+void for_each_block(std::int64_t batch, const Body& body) {
+  const std::int64_t blocks = (batch + kSequenceBlock - 1) / kSequenceBlock;
+  dnnl_status_t status = dnnl_success;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::int64_t r0 = b * kSequenceBlock;
+    const dnnl_status_t s = body(r0, std::min(kSequenceBlock, batch - r0));
+    if (s != dnnl_success) {
+#pragma omp critical
+      status = s;
+    }
+  }
+  check(status, "sgemm in the LSTM sequence");
+}
+
+}  // namespace
+
+void lstm_sequence_forward(const LstmSequence& s) {
+  const std::int64_t h = s.hidden, T = s.steps, g4 = 4 * h;
+  for_each_block(s.batch, [&](std::int64_t r0, std::int64_t rows) {
+    for (std::int64_t t = 0; t < T; ++t) {
+      // the block's gates at step t: the input's part, plus h_{t-1} W_hh^T
+      float* gates = s.gates + (r0 * T + t) * g4;
+      for (std::int64_t r = 0; r < rows; ++r)
+        std::memcpy(gates + r * T * g4, s.input_gates + ((r0 + r) * T + t) * g4, sizeof(float) * g4);
+      const float* h_prev = t == 0 ? s.h0 + r0 * h : s.h + (r0 * T + t - 1) * h;
+      const std::int64_t ld_prev = t == 0 ? h : T * h;
+      const dnnl_status_t st = dnnl_sgemm('N', 'T', rows, g4, h, 1.0f, h_prev, ld_prev, s.w_hh, h, 1.0f, gates, T * g4);
+      if (st != dnnl_success) return st;
+      for (std::int64_t r = 0; r < rows; ++r) {
+        float* __restrict a = gates + r * T * g4;
+        const float* __restrict c_prev = t == 0 ? s.c0 + (r0 + r) * h : s.c + ((r0 + r) * T + t - 1) * h;
+        float* __restrict c = s.c + ((r0 + r) * T + t) * h;
+        float* __restrict h_out = s.h + ((r0 + r) * T + t) * h;
+#pragma omp simd
+        for (std::int64_t j = 0; j < h; ++j) {
+          const float i = sigmoid(a[j]), f = sigmoid(a[h + j]), g = fast_tanh(a[2 * h + j]), o = sigmoid(a[3 * h + j]);
+          a[j] = i;
+          a[h + j] = f;
+          a[2 * h + j] = g;
+          a[3 * h + j] = o;
+          c[j] = f * c_prev[j] + i * g;
+          h_out[j] = o * fast_tanh(c[j]);
+        }
+      }
+    }
+    return dnnl_success;
+  });
+}
+
+void lstm_sequence_backward(const LstmSequence& s, const float* dh, float* d_gates, float* dh0, float* dc0) {
+  const std::int64_t h = s.hidden, T = s.steps, g4 = 4 * h;
+  for_each_block(s.batch, [&](std::int64_t r0, std::int64_t rows) {
+    // what step t + 1 hands back to step t through h_t and c_t
+    float* dh_next = dh0 + r0 * h;
+    float* dc_next = dc0 + r0 * h;
+    std::fill(dh_next, dh_next + rows * h, 0.0f);
+    std::fill(dc_next, dc_next + rows * h, 0.0f);
+    for (std::int64_t t = T - 1; t >= 0; --t) {
+      for (std::int64_t r = 0; r < rows; ++r) {
+        const std::int64_t at = (r0 + r) * T + t;
+        const float* __restrict a = s.gates + at * g4;
+        const float* __restrict c = s.c + at * h;
+        const float* __restrict c_prev = t == 0 ? s.c0 + (r0 + r) * h : c - h;
+        const float* __restrict dh_t = dh + at * h;
+        float* __restrict dgh = dh_next + r * h;
+        float* __restrict dgc = dc_next + r * h;
+        float* __restrict d = d_gates + at * g4;
+#pragma omp simd
+        for (std::int64_t j = 0; j < h; ++j) {
+          const float i = a[j], f = a[h + j], g = a[2 * h + j], o = a[3 * h + j];
+          const float tc = fast_tanh(c[j]), dht = dh_t[j] + dgh[j];
+          const float dc = dgc[j] + dht * o * (1.0f - tc * tc);
+          d[j] = dc * g * i * (1.0f - i);
+          d[h + j] = dc * c_prev[j] * f * (1.0f - f);
+          d[2 * h + j] = dc * i * (1.0f - g * g);
+          d[3 * h + j] = dht * tc * o * (1.0f - o);
+          dgc[j] = dc * f;
+        }
+      }
+      // dh_{t-1} = d_gates_t W_hh
+      const dnnl_status_t st =
+          dnnl_sgemm('N', 'N', rows, h, g4, 1.0f, d_gates + (r0 * T + t) * g4, T * g4, s.w_hh, h, 0.0f, dh_next, h);
+      if (st != dnnl_success) return st;
+    }
+    return dnnl_success;
+  });
+}
+
 void trajectory_pool(const TrajectoryPool& p) {
+  const std::int64_t G = p.grid_h * p.grid_w;
 #pragma omp parallel
   {
     PoolScratch scratch(p);
@@ -188,6 +304,67 @@ void trajectory_pool(const TrajectoryPool& p) {
       float* o = p.out + r * p.ld_out;
       std::fill(o, o + p.channels, 0.0f);
       pool_row(p, r, o, scratch);
+      if (p.masks) {
+        float* m = p.masks + r * G;
+        std::fill(m, m + G, 0.0f);
+        for_each_weighted_cell(p, scratch, [&](std::int64_t i, std::int64_t j, float w) { m[i * p.grid_w + j] = w; });
+      }
+    }
+  }
+}
+
+void trajectory_pool_backward(const TrajectoryPool& p, const float* d_out, float* d_grid, float* d_log_sigma2, float* d_features) {
+  const std::int64_t G = p.grid_h * p.grid_w, C = p.channels, gw = p.grid_w, gh = p.grid_h;
+  const std::int64_t per = p.rows_per_image > 0 ? p.rows_per_image : p.rows, images = (p.rows + per - 1) / per;
+  const float inv_sqrt_pi = 0.564189583547756f;
+#pragma omp parallel
+  {
+    PoolScratch s(p);
+    std::vector<float> d_row(static_cast<std::size_t>(gh)), d_col(static_cast<std::size_t>(gw));
+#pragma omp for schedule(static)
+    for (std::int64_t b = 0; b < images; ++b) {
+      float* df = d_features + b * G * C;
+      std::fill(df, df + G * C, 0.0f);
+      for (std::int64_t r = b * per; r < std::min(p.rows, (b + 1) * per); ++r) {
+        pool_edges(p, r, s);
+        const float* features = row_features(p, r);
+        const float* __restrict g = d_out + r * p.ld_out;
+        std::fill(d_row.begin(), d_row.end(), 0.0f);
+        std::fill(d_col.begin(), d_col.end(), 0.0f);
+        // the features' share, and the mask's: w = row_i col_j a_ij, so dm_ij = g . f_ij a_ij
+        for_each_weighted_cell(p, s, [&](std::int64_t i, std::int64_t j, float w) {
+          const float* __restrict f = features + (i * gw + j) * C;
+          float* __restrict dfc = df + (i * gw + j) * C;
+          float dot = 0;
+#pragma omp simd reduction(+ : dot)
+          for (std::int64_t c = 0; c < C; ++c) {
+            dfc[c] += w * g[c];
+            dot += g[c] * f[c];
+          }
+          const float a = p.attendable[i * gw + j];
+          d_row[i] += dot * a * s.col[j];
+          d_col[j] += dot * a * 0.5f * (s.row_edge[i + 1] - s.row_edge[i]);
+        });
+        // through each factor's edges: with z = (edge - centre) s and s = exp(-L/2) / sqrt 2,
+        // d erf(z) / d centre = -2 s e^{-z^2} / sqrt(pi) and d erf(z) / dL = -z e^{-z^2} / sqrt(pi)
+        const float inv = std::exp(-0.5f * p.log_sigma2[r]) * static_cast<float>(M_SQRT1_2);
+        float du = 0, dv = 0, dl = 0;
+        auto axis = [&](const std::vector<float>& d_factor, std::int64_t cells, float centre, float& d_centre) {
+          for (std::int64_t k = 0; k < cells; ++k) {
+            if (d_factor[k] == 0) continue;
+            const float lo = (static_cast<float>(k) - 0.5f - centre) * inv, hi = lo + inv;
+            const float e_lo = std::exp(-lo * lo), e_hi = std::exp(-hi * hi);
+            // factor = (erf(hi) - erf(lo)) / 2
+            d_centre += d_factor[k] * inv * inv_sqrt_pi * (e_lo - e_hi);
+            dl += d_factor[k] * 0.5f * inv_sqrt_pi * (lo * e_lo - hi * e_hi);
+          }
+        };
+        axis(d_col, gw, p.grid[2 * r], du);
+        axis(d_row, gh, p.grid[2 * r + 1], dv);
+        d_grid[2 * r] = du;
+        d_grid[2 * r + 1] = dv;
+        d_log_sigma2[r] = dl;
+      }
     }
   }
 }

@@ -1,6 +1,8 @@
 #include "tcva/base/error.h"
 #include "tcva/learn/model.h"
 
+#include "tcva/learn/lstm_sequence.h"
+
 #include <ATen/autocast_mode.h>
 
 #include <cmath>
@@ -10,17 +12,18 @@ namespace tcva::learn {
 
 namespace {
 
-// (h_0, c_0) of a one-layer LSTM from a precomputed [N, 2 hidden] (h_0 | c_0) row per rollout
-std::tuple<torch::Tensor, torch::Tensor> split_state(const torch::Tensor& hc_rows) {
-  const std::int64_t N = hc_rows.size(0);
-  auto hc = hc_rows.view({N, 2, -1}).transpose(0, 1).contiguous();
-  return {hc[0].unsqueeze(0), hc[1].unsqueeze(0)};
+// (h_0, c_0), [N, hidden] each, of a one-layer LSTM from a precomputed [N, 2 hidden] (h_0 | c_0) row per rollout
+std::pair<torch::Tensor, torch::Tensor> split_state(const torch::Tensor& hc_rows) {
+  const std::int64_t hidden = hc_rows.size(1) / 2;
+  return {hc_rows.narrow(1, 0, hidden), hc_rows.narrow(1, hidden, hidden)};
 }
 
-// uint8 NHWC -> float NCHW in [-0.5, 0.5], contiguous: the permuted view kept
-// channels-last strides into the convolutions, whose steps then ran 8-12 %
-// slower (tcva bench train, paired runs)
-torch::Tensor to_pixels(const torch::Tensor& images_nhwc) {
+// uint8 NHWC -> float NCHW in [-0.5, 0.5]. fp32 wants it contiguous: the
+// permuted view kept channels-last strides into the convolutions, whose steps
+// then ran 8-12 % slower (tcva bench train, paired runs). bf16 wants channels
+// last, which NHWC already is: the permuted view, with no transposing copy
+torch::Tensor to_pixels(const torch::Tensor& images_nhwc, bool channels_last) {
+  if (channels_last) return images_nhwc.to(torch::kFloat32).div(255.0).sub(0.5).permute({0, 3, 1, 2});
   return images_nhwc.permute({0, 3, 1, 2}).contiguous().to(torch::kFloat32).div(255.0).sub(0.5);
 }
 
@@ -94,7 +97,7 @@ TcvaModelImpl::TcvaModelImpl(const ModelConfig& c, const std::vector<EventInfo>&
 
 Encoding TcvaModelImpl::encode(const torch::Tensor& images, const History& history) {
   // the embedding only starts LSTMs: trajectory attention without image routes never reads it
-  Encoding enc = encode_pixels(to_pixels(images), lower_init_ || upper_init_);
+  Encoding enc = encode_pixels(to_pixels(images, bf16_encoder_), lower_init_ || upper_init_);
   if (config_.history > 0) {
     if (!history.defined()) throw Error("model.history is " + std::to_string(config_.history) + " but no history images were given");
     enc.history = encode_history(history);
@@ -123,18 +126,18 @@ torch::Tensor TcvaModelImpl::encode_history(const History& h) {
   if (P != config_.history) throw Error("history of " + std::to_string(P) + " images, model.history is " + std::to_string(config_.history));
   const torch::Tensor flat = h.images.reshape({B * P, h.images.size(2), h.images.size(3), 3});
   // only masks over cells (self-attention's) read the past images' embeddings
-  const Encoding past = encode_pixels(to_pixels(flat), model_type(config_.type).attention == AttentionKind::cells);
+  const Encoding past = encode_pixels(to_pixels(flat, bf16_encoder_), model_type(config_.type).attention == AttentionKind::cells);
   // each past image pooled by its mask: [B*P, 1, G] x [B*P, G, C]
   const torch::Tensor masks = history_masks(past.embedding, h.points.to(torch::kFloat32));
   const torch::Tensor pooled = torch::bmm(masks.unsqueeze(1), past.features).view({B, P, -1});
-  return std::get<0>(std::get<1>(history_lstm_->forward(pooled))).squeeze(0);  // h_n [B, history_hidden]
+  return lstm_sequence(history_lstm_, pooled, {}, {}).select(1, -1);  // h_n [B, history_hidden]
 }
 
 Encoding TcvaModelImpl::encode_pixels(const torch::Tensor& pixels, bool with_embedding) {
   // bf16: oneDNN's bfloat16 convolutions are fastest on channels-last input (tcva bench train:
-  // docs/speed.md measures it on an AVX512_BF16 EPYC)
+  // docs/speed.md measures it on an AVX512_BF16 EPYC), which to_pixels gives them
   Bf16Autocast bf16(bf16_encoder_);
-  torch::Tensor x = torch::relu(conv1_(bf16_encoder_ ? pixels.contiguous(torch::MemoryFormat::ChannelsLast) : pixels));
+  torch::Tensor x = torch::relu(conv1_(pixels));
   x = torch::relu(conv2_(x));                 // stride 4
   const torch::Tensor x3 = torch::relu(conv3_(x));  // stride 8
   const torch::Tensor& f = config_.feature_stride == 4 ? x : x3;  // [B, C, gh, gw]
@@ -143,7 +146,8 @@ Encoding TcvaModelImpl::encode_pixels(const torch::Tensor& pixels, bool with_emb
                                 " but the camera geometry expects " + std::to_string(camera_.grid_h) + "x" +
                                 std::to_string(camera_.grid_w));
   Encoding enc;
-  enc.features = f.flatten(2).transpose(1, 2).contiguous().to(torch::kFloat32);  // [B, G, C]
+  // [B, G, C]: a view of a channels-last map (bf16), one copy of an NCHW one
+  enc.features = f.permute({0, 2, 3, 1}).reshape({f.size(0), -1, f.size(1)}).to(torch::kFloat32).contiguous();
   if (with_embedding) enc.embedding = torch::relu(embed_(torch::relu(conv4_(x3)).mean({2, 3}))).to(torch::kFloat32);
   return enc;
 }
@@ -163,8 +167,7 @@ Prediction TcvaModelImpl::rollout(const Encoding& enc, const torch::Tensor& acti
     torch::Tensor hc;
     if (from_image) hc = from_image(embedding);
     if (from_history) hc = hc.defined() ? hc + from_history(history) : from_history(history);
-    if (!hc.defined()) hc = torch::zeros({N, 2 * config_.hidden}, a.options());
-    return split_state(hc);
+    return hc.defined() ? split_state(hc) : std::pair<torch::Tensor, torch::Tensor>{};
   };
   Prediction out;
   torch::Tensor attended;
@@ -172,24 +175,39 @@ Prediction TcvaModelImpl::rollout(const Encoding& enc, const torch::Tensor& acti
   if (kind == AttentionKind::mean) {
     attended = repeat(mean_pool(enc.features, config_, camera_)).unsqueeze(1).expand({N, H, enc.features.size(2)});
   } else {
-    auto lower = lower_->forward(a, start(lower_init_, history_lower_));
-    torch::Tensor o = attention_head_(std::get<0>(lower));  // [N, H, 3 or G]
+    const auto [h0, c0] = start(lower_init_, history_lower_);
+    torch::Tensor o = attention_head_(lstm_sequence(lower_, a, h0, c0));  // [N, H, 3 or G]
     if (kind == AttentionKind::points) {
-      TrajectoryMasks t = trajectory_masks(o, config_, camera_);
+      const TrajectoryMasks t = trajectory_points(o, config_, camera_);
+      PooledTrajectory pooled = pool_trajectory(t, enc.features, config_, camera_);
       out.attention_xy = t.xy;
       out.log_sigma2 = t.log_sigma2;
-      out.masks = t.masks;
+      out.masks = pooled.masks;
+      attended = pooled.pooled;
     } else {
       out.masks = self_attention_masks(o, config_, camera_);
+      // features of image b serve its rollouts: pool per image group
+      attended = pool(out.masks.view({B, per * H, -1}), enc.features).view({N, H, -1});
     }
-    // features of image b serve its rollouts: pool per image group
-    torch::Tensor m = out.masks.view({B, per * H, -1});
-    attended = pool(m, enc.features).view({N, H, -1});
   }
   torch::Tensor upper_in = torch::cat({attended, a}, -1);
-  torch::Tensor hs = std::get<0>(upper_->forward(upper_in, start(upper_init_, history_upper_)));
+  const auto [h0, c0] = start(upper_init_, history_upper_);
+  torch::Tensor hs = lstm_sequence(upper_, upper_in, h0, c0);
   for (auto& head : heads_) out.events.push_back(head(hs));
   return out;
+}
+
+std::string first_non_finite_gradient(torch::nn::Module& m) {
+  // one reduction for all gradients on every step: their norms' sum is finite
+  // when every element is (bar an overflow, which the exact check per
+  // parameter then clears), and the check per parameter runs only then
+  std::vector<torch::Tensor> grads;
+  for (const auto& p : m.parameters())
+    if (p.grad().defined()) grads.push_back(p.grad());
+  if (grads.empty() || std::isfinite(torch::stack(at::_foreach_norm(grads, 2)).sum().item<double>())) return "";
+  for (const auto& p : m.named_parameters())
+    if (p.value().grad().defined() && !torch::isfinite(p.value().grad()).all().item<bool>()) return p.key();
+  return "";
 }
 
 }  // namespace tcva::learn

@@ -14,6 +14,7 @@
 #include "tcva/base/files.h"
 #include "tcva/base/interrupt.h"
 #include "tcva/dataset/dataset.h"
+#include "tcva/learn/adam_step.h"
 #include "tcva/learn/checkpoint.h"
 #include "tcva/learn/event_metrics.h"
 #include "tcva/learn/loss.h"
@@ -309,6 +310,27 @@ std::vector<std::int64_t> test_subsample(const std::optional<SampleSet>& test, c
   return idx;
 }
 
+// one optimiser step on a batch, the same in training and in `tcva bench
+// train`; its loss before the step. A non-finite loss or gradient leaves the
+// weights as they were and says which in not_finite.
+Loss train_step(TcvaModel& model, torch::optim::Adam& opt, const Batch& b, const ModelConfig& mc, std::string& not_finite) {
+  Loss l = compute_loss(model->forward(b.images, b.actions, b.history), b, mc, model->events());
+  const double total = l.total.item<double>();
+  if (!std::isfinite(total)) {
+    not_finite = fmt::format("the loss is {}", total);
+    return l;
+  }
+  opt.zero_grad();
+  l.total.backward();
+  const std::string bad = first_non_finite_gradient(*model);
+  if (!bad.empty()) {
+    not_finite = "the gradient of " + bad + " is not finite";
+    return l;
+  }
+  adam_step(opt);
+  return l;
+}
+
 // one pass over the training split in the epoch's seeded order; the mean loss
 // per sample. A non-finite loss or gradient stops training naming the step.
 double train_epoch(TcvaModel& model, torch::optim::Adam& opt, const SampleSet& s, const std::vector<std::int64_t>& train_idx,
@@ -327,17 +349,10 @@ double train_epoch(TcvaModel& model, torch::optim::Adam& opt, const SampleSet& s
                                    epoch == 1 ? "no checkpoint yet" : fmt::format("the checkpoint of epoch {} is kept", epoch - 1)).c_str());
     std::vector<std::int64_t> part(order.begin() + b0, order.begin() + std::min(order.size(), b0 + tc.batch));
     Batch b = make_batch(s, part);
-    Loss l = compute_loss(model->forward(b.images, b.actions, b.history), b, mc, model->events());
-    const double total = l.total.item<double>();
-    const std::size_t step = b0 / static_cast<std::size_t>(tc.batch) + 1;
-    if (!std::isfinite(total)) diverged(fmt::format("the loss is {}", total), l, model->events(), epoch, step, out);
-    opt.zero_grad();
-    l.total.backward();
-    for (const auto& p : model->named_parameters())
-      if (p.value().grad().defined() && !torch::isfinite(p.value().grad()).all().item<bool>())
-        diverged("the gradient of " + p.key() + " is not finite", l, model->events(), epoch, step, out);
-    opt.step();
-    loss_sum += total * b.mask.size(0);
+    std::string not_finite;
+    const Loss l = train_step(model, opt, b, mc, not_finite);
+    if (!not_finite.empty()) diverged(not_finite, l, model->events(), epoch, b0 / static_cast<std::size_t>(tc.batch) + 1, out);
+    loss_sum += l.total.item<double>() * b.mask.size(0);
     seen += static_cast<std::size_t>(b.mask.size(0));
     progress_done += b.mask.size(0);
     if (o.on_batch) o.on_batch(progress_done, progress_total);
@@ -695,10 +710,9 @@ nlohmann::json bench_train(const ModelConfig& mc, const std::string& data_dir, i
     return make_batch(s, part);
   };
   auto step = [&](const Batch& b) {
-    Loss l = compute_loss(model->forward(b.images, b.actions, b.history), b, mc, model->events());
-    opt.zero_grad();
-    l.total.backward();
-    opt.step();
+    std::string not_finite;
+    train_step(model, opt, b, mc, not_finite);
+    if (!not_finite.empty()) throw Error("bench train: " + not_finite + " (data " + data_dir + ")");
   };
   for (int k = 0; k < 5; ++k) step(batch_next());  // warm-up
   std::vector<double> rates;

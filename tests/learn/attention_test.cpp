@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "tcva/render/camera.h"
+#include "support/camera_geometry.h"
 
 namespace tcva::learn {
 namespace {
@@ -88,6 +89,46 @@ TEST(Attention, GradientsOfProjectionMaskAndPoolingMatchFiniteDifferences) {
   check(ls, ls.grad(), "log_sigma2");
   check(feats, feats.grad(), "features");
   EXPECT_GT(xy.grad().abs().sum().item<double>(), 0.0);
+}
+
+// the kernel's pooling and its hand-written gradient against the composite of
+// torch ops it replaces (gaussian_mask, the cutoff, the ground-cell rule and
+// the product), in double: three images of two rollouts, masks of every width
+TEST(Attention, PooledTrajectoryAndItsGradientsMatchTheMasksTimesTheFeatures) {
+  torch::manual_seed(11);
+  const CameraGeometry g = testing::default_geometry().to(torch::kFloat32);
+  ModelConfig c;
+  c.trajectory.max_sky_fraction = 0.2;  // some cells closed
+  const std::int64_t B = 3, per = 2, N = B * per, H = 5, G = g.grid_h * g.grid_w, C = 16;
+  TrajectoryMasks t;
+  t.grid = torch::stack({torch::rand({N, H}) * (g.grid_w + 2) - 1, torch::rand({N, H}) * (g.grid_h + 2) - 1}, -1);
+  t.log_sigma2 = torch::rand({N, H}) * 4 - 2;
+  const torch::Tensor features = torch::randn({B, G, C}), probe = torch::randn({N, H, C});
+  auto leaves = [&](torch::Dtype d) {
+    return std::vector<torch::Tensor>{t.grid.to(d).requires_grad_(true), t.log_sigma2.to(d).requires_grad_(true),
+                                      features.to(d).requires_grad_(true)};
+  };
+  // the composite, in double
+  std::vector<torch::Tensor> want = leaves(torch::kFloat64);
+  const torch::Tensor masks = gaussian_mask(want[0], want[1], g.grid_h, g.grid_w, c.trajectory.mask_cutoff) *
+                              attendable_cells(g.to(torch::kFloat64), c.trajectory.max_sky_fraction);
+  const torch::Tensor pooled = torch::bmm(masks.reshape({B, per * H, G}), want[2]).view({N, H, C});
+  (pooled * probe.to(torch::kFloat64)).sum().backward();
+  // the kernel, in float
+  std::vector<torch::Tensor> got = leaves(torch::kFloat32);
+  TrajectoryMasks points = t;
+  points.grid = got[0];
+  points.log_sigma2 = got[1];
+  const PooledTrajectory fused = pool_trajectory(points, got[2], c, g);
+  (fused.pooled * probe).sum().backward();
+  auto gap = [](const torch::Tensor& a, const torch::Tensor& b) {
+    return (a.to(torch::kFloat64) - b).abs().max().item<double>() / b.abs().max().item<double>();
+  };
+  EXPECT_GT(masks.gt(0).sum().item<int>(), N * H) << "the masks should cover more than one cell each";
+  EXPECT_LT(gap(fused.masks, masks.detach()), 1e-5);
+  EXPECT_LT(gap(fused.pooled, pooled.detach()), 1e-5);
+  const char* names[] = {"grid", "log_sigma2", "features"};
+  for (int k = 0; k < 3; ++k) EXPECT_LT(gap(got[k].grad(), want[k].grad()), 1e-5) << names[k];
 }
 
 }  // namespace

@@ -466,3 +466,24 @@ TEST(HistoryNetwork, TrajectoryMaskSitsWhereTheVehicleIsNowInEachPastImage) {
 
 }  // namespace
 }  // namespace tcva::learn
+
+namespace tcva::learn {
+namespace {
+
+// training stops before a step with a broken gradient, naming the parameter;
+// finite gradients too large for their norms' sum to stay finite are not broken
+TEST(Model, TheFirstNonFiniteGradientIsNamedAndHugeFiniteOnesAreNot) {
+  torch::nn::Sequential net(torch::nn::Linear(3, 4), torch::nn::Linear(4, 2));
+  for (auto& p : net->parameters()) p.mutable_grad() = torch::ones_like(p);
+  EXPECT_EQ(first_non_finite_gradient(*net), "");
+  for (auto& p : net->parameters()) p.mutable_grad() = torch::full_like(p, 3e38f);
+  EXPECT_EQ(first_non_finite_gradient(*net), "");
+  for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    for (auto& p : net->parameters()) p.mutable_grad() = torch::ones_like(p);
+    net->named_parameters()["1.bias"].mutable_grad()[1] = bad;
+    EXPECT_EQ(first_non_finite_gradient(*net), "1.bias") << bad;
+  }
+}
+
+}  // namespace
+}  // namespace tcva::learn

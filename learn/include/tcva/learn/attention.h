@@ -87,6 +87,20 @@ torch::Tensor mean_pool_weights(const ModelConfig& config, const CameraGeometry&
 // no-attention's pooled feature: features [..., G, C] -> [..., C], the mean over the admitted cells
 torch::Tensor mean_pool(const torch::Tensor& features, const ModelConfig& config, const CameraGeometry& g);
 
+// trajectory attention's pooled features and masks in training and
+// evaluation: the masks of trajectory_masks() times the features, through the
+// kernel's pool and its hand-written gradient (kernel::trajectory_pool_backward)
+// as one autograd node, where the composite was some forty ops each way.
+// Differentiable in points.grid, points.log_sigma2 and the features
+// [B, G, C]; the masks [N, H, G] are values only. The N rollouts are B images
+// times N / B rollouts each, image-major.
+struct PooledTrajectory {
+  torch::Tensor pooled;  // [N, H, C]
+  torch::Tensor masks;   // [N, H, G]
+};
+PooledTrajectory pool_trajectory(const TrajectoryMasks& points, const torch::Tensor& features, const ModelConfig& config,
+                                 const CameraGeometry& g);
+
 // attended features: masks [N, H, G] times features [N or 1, G, C] -> [N, H, C]
 // (one matrix product; broadcasting a mask over the channels was ~60x slower)
 torch::Tensor pool(const torch::Tensor& masks, const torch::Tensor& features);

@@ -47,6 +47,36 @@ struct LstmPass {
 
 void run_lstm(const LstmPass& pass);
 
+// a one-layer LSTM over a whole sequence, for training: the forward pass
+// keeps what the backward pass needs (every step's cell state and activated
+// gates), and the backward pass runs back through the steps on the same
+// buffers. torch's own LSTM is a dozen dispatched ops per step each way, for
+// a product of [batch, hidden] x [hidden, 4 hidden] that takes microseconds:
+// at training's batch of 32 the dispatching was most of its time
+// (learn/src/lstm_sequence.cpp is the autograd function around these two).
+// Rows are split into one block per OpenMP thread; each block's steps run on
+// its thread alone, so the result does not depend on the scheduling.
+struct LstmSequence {
+  std::int64_t batch = 0, steps = 0, hidden = 0;
+  // [batch, steps, 4 hidden]: x_t W_ih^T + b_ih + b_hh, computed by the caller in one product
+  const float* input_gates = nullptr;
+  const float* w_hh = nullptr;  // [4 hidden, hidden], torch's layout, gates i, f, g, o
+  const float* h0 = nullptr;    // [batch, hidden]
+  const float* c0 = nullptr;    // [batch, hidden]
+  // written by the forward pass, read by the backward pass
+  float* h = nullptr;      // [batch, steps, hidden]: h_t, the sequence's output
+  float* c = nullptr;      // [batch, steps, hidden]: c_t
+  float* gates = nullptr;  // [batch, steps, 4 hidden]: sigmoid(i), sigmoid(f), tanh(g), sigmoid(o)
+};
+
+void lstm_sequence_forward(const LstmSequence& s);
+
+// from the gradient of the outputs h_t (dh, [batch, steps, hidden]), the
+// gradient of every step's gate pre-activations (d_gates, [batch, steps,
+// 4 hidden]; the caller turns them into the weights' and inputs' gradients in
+// three products) and of the initial state (dh0, dc0, [batch, hidden])
+void lstm_sequence_backward(const LstmSequence& s, const float* dh, float* d_gates, float* dh0, float* dc0);
+
 // trajectory attention's pooled features without its masks (learn/attention.h,
 // gaussian_mask and trajectory_masks): a row's mask on cell (i, j) is
 // row_i col_j, each factor a difference of normal CDFs over the cell's edges,
@@ -61,14 +91,24 @@ struct TrajectoryPool {
   const float* grid = nullptr;        // [rows, 2]: the point's (column, row) on the feature grid
   const float* log_sigma2 = nullptr;  // [rows]: log sigma^2 of the mask [cells^2]
   const float* attendable = nullptr;  // [grid_h * grid_w]: a weight per cell (0 or 1), row-major
-  const float* features = nullptr;    // [grid_h * grid_w, channels]
-  std::int64_t rows = 0, grid_h = 0, grid_w = 0, channels = 0;
+  // [images, grid_h * grid_w, channels]: row r pools image r / rows_per_image
+  // (rows_per_image 0: every row pools the one image)
+  const float* features = nullptr;
+  std::int64_t rows = 0, grid_h = 0, grid_w = 0, channels = 0, rows_per_image = 0;
   float cutoff = 0;                   // cells with less mask mass than this are zero (0: none)
   float* out = nullptr;               // trajectory_pool: [rows, ld_out], the first `channels` columns are written
   std::int64_t ld_out = 0;
+  float* masks = nullptr;             // trajectory_pool, optional: [rows, grid_h * grid_w], each row's mask
 };
 
 void trajectory_pool(const TrajectoryPool& pool);
+
+// the gradient of trajectory_pool's output, d_out [rows, ld_out], back to the
+// grid points (d_grid [rows, 2]), log sigma^2 (d_log_sigma2 [rows]) and the
+// features (d_features, like features); a cell below the cutoff or not
+// attendable passes nothing back, as its mask is a constant 0 there. Images
+// are split between threads, so each image's feature gradient has one writer.
+void trajectory_pool_backward(const TrajectoryPool& pool, const float* d_out, float* d_grid, float* d_log_sigma2, float* d_features);
 
 // C[m, n] (ldc) = A[m, k] (lda) B[k, n] (ldb), row-major, on all OpenMP threads
 void gemm(std::int64_t m, std::int64_t n, std::int64_t k, const float* a, std::int64_t lda, const float* b, std::int64_t ldb, float* c,

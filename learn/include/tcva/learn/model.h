@@ -97,4 +97,9 @@ class TcvaModelImpl : public torch::nn::Module {
 };
 TORCH_MODULE(TcvaModel);
 
+// the name of the first parameter whose gradient holds a NaN or an infinity,
+// or "" when every gradient is finite: training stops before a step that would
+// write them into the weights
+std::string first_non_finite_gradient(torch::nn::Module& m);
+
 }  // namespace tcva::learn
