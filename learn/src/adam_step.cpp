@@ -1,6 +1,7 @@
 #include "tcva/learn/adam_step.h"
 
 #include "tcva/base/error.h"
+#include "tcva/learn/lstm_kernel.h"
 
 #include <cmath>
 
@@ -30,20 +31,17 @@ void adam_step(torch::optim::Adam& opt) {
       s.step(s.step() + 1);
       const double bias_correction1 = 1 - std::pow(beta1, s.step()), bias_correction2 = 1 - std::pow(beta2, s.step());
       // torch's scalars, as its ops take them into float
-      const float b1 = static_cast<float>(beta1), b2 = static_cast<float>(beta2), a1 = static_cast<float>(1 - beta1),
-                  a2 = static_cast<float>(1 - beta2), decay = static_cast<float>(o.weight_decay()), eps = static_cast<float>(o.eps()),
-                  root2 = static_cast<float>(std::sqrt(bias_correction2)), step_size = static_cast<float>(-o.lr() / bias_correction1);
-      float* __restrict w = p.data_ptr<float>();
-      const float* __restrict g = p.grad().data_ptr<float>();
-      float* __restrict m = s.exp_avg().data_ptr<float>();
-      float* __restrict v = s.exp_avg_sq().data_ptr<float>();
-      const std::int64_t n = p.numel();
-      for (std::int64_t i = 0; i < n; ++i) {
-        const float gi = decay != 0 ? g[i] + decay * w[i] : g[i];
-        m[i] = m[i] * b1 + a1 * gi;
-        v[i] = v[i] * b2 + a2 * gi * gi;
-        w[i] += step_size * (m[i] / (std::sqrt(v[i]) / root2 + eps));
-      }
+      kernel::AdamUpdate a;
+      a.beta1 = static_cast<float>(beta1);
+      a.beta2 = static_cast<float>(beta2);
+      a.one_minus_beta1 = static_cast<float>(1 - beta1);
+      a.one_minus_beta2 = static_cast<float>(1 - beta2);
+      a.weight_decay = static_cast<float>(o.weight_decay());
+      a.eps = static_cast<float>(o.eps());
+      a.root_bias_correction2 = static_cast<float>(std::sqrt(bias_correction2));
+      a.step_size = static_cast<float>(-o.lr() / bias_correction1);
+      kernel::adam_update(a, p.data_ptr<float>(), p.grad().data_ptr<float>(), s.exp_avg().data_ptr<float>(), s.exp_avg_sq().data_ptr<float>(),
+                          p.numel());
     }
   }
 }

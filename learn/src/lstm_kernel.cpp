@@ -369,6 +369,33 @@ void trajectory_pool_backward(const TrajectoryPool& p, const float* d_out, float
   }
 }
 
+void adam_update(const AdamUpdate& a, float* __restrict w, const float* __restrict grad, float* __restrict m, float* __restrict v,
+                 std::int64_t n) {
+#pragma omp simd
+  for (std::int64_t i = 0; i < n; ++i) {
+    const float g = grad[i] + a.weight_decay * w[i];
+    m[i] = m[i] * a.beta1 + a.one_minus_beta1 * g;
+    v[i] = v[i] * a.beta2 + a.one_minus_beta2 * g * g;
+    w[i] += a.step_size * (m[i] / (std::sqrt(v[i]) / a.root_bias_correction2 + a.eps));
+  }
+}
+
+void pixels_to_float(const std::uint8_t* __restrict nhwc, std::int64_t images, std::int64_t height, std::int64_t width, bool nchw,
+                     float* __restrict out) {
+  const std::int64_t plane = height * width, n = images * plane * 3;
+  if (!nchw) {
+#pragma omp simd
+    for (std::int64_t i = 0; i < n; ++i) out[i] = static_cast<float>(nhwc[i]) / 255.0f - 0.5f;
+    return;
+  }
+  for (std::int64_t b = 0; b < images; ++b)
+    for (std::int64_t c = 0; c < 3; ++c) {
+      const std::uint8_t* in = nhwc + b * plane * 3 + c;
+      float* o = out + (b * 3 + c) * plane;
+      for (std::int64_t p = 0; p < plane; ++p) o[p] = static_cast<float>(in[3 * p]) / 255.0f - 0.5f;
+    }
+}
+
 void gemm(std::int64_t m, std::int64_t n, std::int64_t k, const float* a, std::int64_t lda, const float* b, std::int64_t ldb, float* c,
           std::int64_t ldc) {
   check(dnnl_sgemm('N', 'N', m, n, k, 1.0f, a, lda, b, ldb, 0.0f, c, ldc), "sgemm");

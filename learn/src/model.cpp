@@ -1,6 +1,7 @@
 #include "tcva/base/error.h"
 #include "tcva/learn/model.h"
 
+#include "tcva/learn/lstm_kernel.h"
 #include "tcva/learn/lstm_sequence.h"
 
 #include <ATen/autocast_mode.h>
@@ -23,8 +24,14 @@ std::pair<torch::Tensor, torch::Tensor> split_state(const torch::Tensor& hc_rows
 // then ran 8-12 % slower (tcva bench train, paired runs). bf16 wants channels
 // last, which NHWC already is: the permuted view, with no transposing copy
 torch::Tensor to_pixels(const torch::Tensor& images_nhwc, bool channels_last) {
-  if (channels_last) return images_nhwc.to(torch::kFloat32).div(255.0).sub(0.5).permute({0, 3, 1, 2});
-  return images_nhwc.permute({0, 3, 1, 2}).contiguous().to(torch::kFloat32).div(255.0).sub(0.5);
+  const torch::Tensor in = images_nhwc.contiguous();
+  if (in.scalar_type() != torch::kUInt8 || in.dim() != 4 || in.size(3) != 3)
+    throw Error("images must be uint8 [N, H, W, 3], got " + std::string(in.toString()) + " " + c10::str(in.sizes()));
+  const std::int64_t N = in.size(0), H = in.size(1), W = in.size(2);
+  // one pass (the kernel), where three torch ops were most of a millisecond per training step
+  torch::Tensor out = channels_last ? torch::empty({N, H, W, 3}) : torch::empty({N, 3, H, W});
+  kernel::pixels_to_float(in.data_ptr<std::uint8_t>(), N, H, W, !channels_last, out.data_ptr<float>());
+  return channels_last ? out.permute({0, 3, 1, 2}) : out;
 }
 
 // CPU autocast to bfloat16 for one scope, restoring what was set before; the
@@ -137,9 +144,10 @@ Encoding TcvaModelImpl::encode_pixels(const torch::Tensor& pixels, bool with_emb
   // bf16: oneDNN's bfloat16 convolutions are fastest on channels-last input (tcva bench train:
   // docs/speed.md measures it on an AVX512_BF16 EPYC), which to_pixels gives them
   Bf16Autocast bf16(bf16_encoder_);
-  torch::Tensor x = torch::relu(conv1_(pixels));
-  x = torch::relu(conv2_(x));                 // stride 4
-  const torch::Tensor x3 = torch::relu(conv3_(x));  // stride 8
+  // relu in place: a convolution's backward reads its input and weights, never its output
+  torch::Tensor x = conv1_(pixels).relu_();
+  x = conv2_(x).relu_();                 // stride 4
+  const torch::Tensor x3 = conv3_(x).relu_();  // stride 8
   const torch::Tensor& f = config_.feature_stride == 4 ? x : x3;  // [B, C, gh, gw]
   if (f.size(2) != camera_.grid_h || f.size(3) != camera_.grid_w)
     throw Error("feature map is " + std::to_string(f.size(2)) + "x" + std::to_string(f.size(3)) +

@@ -30,8 +30,9 @@ TEST(AdamStep, FollowsTorchsAdamOnItsOwnStateStepForStep) {
     auto& sa = static_cast<torch::optim::AdamParamState&>(*torch_adam.state().at(c10::guts::to_string(pa[k].unsafeGetTensorImpl())));
     auto& sb = static_cast<torch::optim::AdamParamState&>(*ours.state().at(c10::guts::to_string(pb[k].unsafeGetTensorImpl())));
     EXPECT_EQ(sa.step(), sb.step());
-    EXPECT_LT((sa.exp_avg() - sb.exp_avg()).abs().max().item<double>(), 1e-7);
-    EXPECT_LT((sa.exp_avg_sq() - sb.exp_avg_sq()).abs().max().item<double>(), 1e-9);
+    // within float rounding of each moment's scale (the kernel fuses multiply-adds that torch rounds apart)
+    for (const auto& [ma, mb] : {std::pair{sa.exp_avg(), sb.exp_avg()}, std::pair{sa.exp_avg_sq(), sb.exp_avg_sq()}})
+      EXPECT_LT((ma - mb).abs().max().item<double>(), 1e-6 * ma.abs().max().item<double>());
   }
 }
 

@@ -272,5 +272,24 @@ TEST(LstmKernel, PooledGatesMatchThePooledFeaturesAsInputs) {
   EXPECT_THROW(run_lstm(rest), std::logic_error);
 }
 
+// the encoder's input in either layout: every byte value, each channel where the layout puts it
+TEST(PixelsToFloat, MapsEveryByteToItsFloatInBothLayouts) {
+  const std::int64_t N = 2, H = 3, W = 43;  // 2 x 3 x 43 x 3 = 774 bytes: every value 0..255 at least once
+  std::vector<std::uint8_t> in(static_cast<std::size_t>(N * H * W * 3));
+  for (std::size_t i = 0; i < in.size(); ++i) in[i] = static_cast<std::uint8_t>((i * 7) % 256);
+  std::vector<float> nhwc(in.size()), nchw(in.size());
+  pixels_to_float(in.data(), N, H, W, false, nhwc.data());
+  pixels_to_float(in.data(), N, H, W, true, nchw.data());
+  for (std::int64_t b = 0; b < N; ++b)
+    for (std::int64_t y = 0; y < H; ++y)
+      for (std::int64_t x = 0; x < W; ++x)
+        for (std::int64_t c = 0; c < 3; ++c) {
+          const std::size_t at = static_cast<std::size_t>(((b * H + y) * W + x) * 3 + c);
+          const double want = in[at] / 255.0 - 0.5;
+          ASSERT_NEAR(nhwc[at], want, 1e-7) << at;
+          ASSERT_EQ(nchw[static_cast<std::size_t>(((b * 3 + c) * H + y) * W + x)], nhwc[at]) << b << " " << y << " " << x << " " << c;
+        }
+}
+
 }  // namespace
 }  // namespace tcva::learn::kernel

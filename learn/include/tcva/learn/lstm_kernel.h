@@ -1,5 +1,5 @@
 #pragma once
-// the planner's hot loops on raw float buffers (no torch). The LSTM: oneDNN's
+// the hot loops of planning and training on raw buffers (no torch). The planner's LSTM: oneDNN's
 // sgemm for the gate products, one fused loop for the cell and the heads' product, with rows
 // (rollouts) processed in independent blocks, one OpenMP thread per block,
 // through every step. A block's gates stay in cache between the product and
@@ -109,6 +109,20 @@ void trajectory_pool(const TrajectoryPool& pool);
 // attendable passes nothing back, as its mask is a constant 0 there. Images
 // are split between threads, so each image's feature gradient has one writer.
 void trajectory_pool_backward(const TrajectoryPool& pool, const float* d_out, float* d_grid, float* d_log_sigma2, float* d_features);
+
+// one parameter's Adam update (torch::optim::Adam without amsgrad;
+// learn/adam_step.h keeps its state and scalars): with g = grad + decay w,
+// m = beta1 m + (1 - beta1) g, v = beta2 v + (1 - beta2) g^2, and
+// w += step_size m / (sqrt(v) / root_bias_correction2 + eps)
+struct AdamUpdate {
+  float beta1 = 0, beta2 = 0, one_minus_beta1 = 0, one_minus_beta2 = 0, weight_decay = 0, eps = 0, root_bias_correction2 = 0,
+        step_size = 0;  // -lr / bias_correction1
+};
+void adam_update(const AdamUpdate& a, float* w, const float* grad, float* m, float* v, std::int64_t n);
+
+// the encoder's input: images [images, height, width, 3] uint8 to x / 255 - 1/2,
+// as NCHW ([images, 3, height, width]) or in the images' own NHWC order
+void pixels_to_float(const std::uint8_t* nhwc, std::int64_t images, std::int64_t height, std::int64_t width, bool nchw, float* out);
 
 // C[m, n] (ldc) = A[m, k] (lda) B[k, n] (ldb), row-major, on all OpenMP threads
 void gemm(std::int64_t m, std::int64_t n, std::int64_t k, const float* a, std::int64_t lda, const float* b, std::int64_t ldb, float* c,
