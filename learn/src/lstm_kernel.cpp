@@ -113,7 +113,7 @@ const float* row_features(const TrajectoryPool& p, std::int64_t r) {
 }
 
 // visits row r's cells that carry mask weight (above the cutoff and
-// attendable), as cell(i, j, weight); s must hold the row's edges (pool_edges)
+// attendable), as cell(i, j, weight, row factor); s must hold the row's edges (pool_edges)
 template <class Cell>
 void for_each_weighted_cell(const TrajectoryPool& p, const PoolScratch& s, const Cell& cell) {
   for (std::int64_t i = 0; i < p.grid_h; ++i) {
@@ -125,20 +125,22 @@ void for_each_weighted_cell(const TrajectoryPool& p, const PoolScratch& s, const
       if (w <= 0 || w < p.cutoff) continue;
       w *= p.attendable[i * p.grid_w + j];
       if (w == 0) continue;
-      cell(i, j, w);
+      cell(i, j, w, ri);
     }
   }
 }
 
-// adds row r's pooled feature into o[0, channels): each cell's share is (erf(hi) - erf(lo)) / 2 per axis
-void pool_row(const TrajectoryPool& p, std::int64_t r, float* __restrict o, PoolScratch& s) {
+// adds row r's pooled feature into o[0, channels): each cell's share is (erf(hi) - erf(lo)) / 2 per axis;
+// with a mask row m [grid_h * grid_w] (zeroed by the caller), writes each cell's share there in the same walk
+void pool_row(const TrajectoryPool& p, std::int64_t r, float* __restrict o, PoolScratch& s, float* m = nullptr) {
   pool_edges(p, r, s);
   const std::int64_t C = p.channels;
   const float* features = row_features(p, r);
-  for_each_weighted_cell(p, s, [&](std::int64_t i, std::int64_t j, float w) {
+  for_each_weighted_cell(p, s, [&](std::int64_t i, std::int64_t j, float w, float) {
     const float* __restrict f = features + (i * p.grid_w + j) * C;
 #pragma omp simd
     for (std::int64_t c = 0; c < C; ++c) o[c] += w * f[c];
+    if (m) m[i * p.grid_w + j] = w;
   });
 }
 
@@ -303,12 +305,9 @@ void trajectory_pool(const TrajectoryPool& p) {
     for (std::int64_t r = 0; r < p.rows; ++r) {
       float* o = p.out + r * p.ld_out;
       std::fill(o, o + p.channels, 0.0f);
-      pool_row(p, r, o, scratch);
-      if (p.masks) {
-        float* m = p.masks + r * G;
-        std::fill(m, m + G, 0.0f);
-        for_each_weighted_cell(p, scratch, [&](std::int64_t i, std::int64_t j, float w) { m[i * p.grid_w + j] = w; });
-      }
+      float* m = p.masks ? p.masks + r * G : nullptr;
+      if (m) std::fill(m, m + G, 0.0f);
+      pool_row(p, r, o, scratch, m);
     }
   }
 }
@@ -332,7 +331,7 @@ void trajectory_pool_backward(const TrajectoryPool& p, const float* d_out, float
         std::fill(d_row.begin(), d_row.end(), 0.0f);
         std::fill(d_col.begin(), d_col.end(), 0.0f);
         // the features' share, and the mask's: w = row_i col_j a_ij, so dm_ij = g . f_ij a_ij
-        for_each_weighted_cell(p, s, [&](std::int64_t i, std::int64_t j, float w) {
+        for_each_weighted_cell(p, s, [&](std::int64_t i, std::int64_t j, float w, float row_factor) {
           const float* __restrict f = features + (i * gw + j) * C;
           float* __restrict dfc = df + (i * gw + j) * C;
           float dot = 0;
@@ -343,7 +342,7 @@ void trajectory_pool_backward(const TrajectoryPool& p, const float* d_out, float
           }
           const float a = p.attendable[i * gw + j];
           d_row[i] += dot * a * s.col[j];
-          d_col[j] += dot * a * 0.5f * (s.row_edge[i + 1] - s.row_edge[i]);
+          d_col[j] += dot * a * row_factor;
         });
         // through each factor's edges: with z = (edge - centre) s and s = exp(-L/2) / sqrt 2,
         // d erf(z) / d centre = -2 s e^{-z^2} / sqrt(pi) and d erf(z) / dL = -z e^{-z^2} / sqrt(pi)

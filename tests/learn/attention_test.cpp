@@ -4,6 +4,7 @@
 
 #include "tcva/render/camera.h"
 #include "support/camera_geometry.h"
+#include "support/tensor_gap.h"
 
 namespace tcva::learn {
 namespace {
@@ -121,14 +122,12 @@ TEST(Attention, PooledTrajectoryAndItsGradientsMatchTheMasksTimesTheFeatures) {
   points.log_sigma2 = got[1];
   const PooledTrajectory fused = pool_trajectory(points, got[2], c, g);
   (fused.pooled * probe).sum().backward();
-  auto gap = [](const torch::Tensor& a, const torch::Tensor& b) {
-    return (a.to(torch::kFloat64) - b).abs().max().item<double>() / b.abs().max().item<double>();
-  };
+  using testing::relative_gap;
   EXPECT_GT(masks.gt(0).sum().item<int>(), N * H) << "the masks should cover more than one cell each";
-  EXPECT_LT(gap(fused.masks, masks.detach()), 1e-5);
-  EXPECT_LT(gap(fused.pooled, pooled.detach()), 1e-5);
+  EXPECT_LT(relative_gap(fused.masks, masks.detach()), 1e-5);
+  EXPECT_LT(relative_gap(fused.pooled, pooled.detach()), 1e-5);
   const char* names[] = {"grid", "log_sigma2", "features"};
-  for (int k = 0; k < 3; ++k) EXPECT_LT(gap(got[k].grad(), want[k].grad()), 1e-5) << names[k];
+  for (int k = 0; k < 3; ++k) EXPECT_LT(relative_gap(got[k].grad(), want[k].grad()), 1e-5) << names[k];
 }
 
 }  // namespace

@@ -5,13 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "support/tensor_gap.h"
+
 namespace tcva::learn {
 namespace {
 
-// the largest |a - b| over the largest |b|: one scale for outputs and gradients alike
-double relative_gap(const torch::Tensor& a, const torch::Tensor& b) {
-  return (a.to(torch::kFloat64) - b.to(torch::kFloat64)).abs().max().item<double>() / b.abs().max().item<double>();
-}
+using testing::relative_gap;
 
 struct Gradients {
   torch::Tensor out;
