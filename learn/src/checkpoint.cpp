@@ -2,6 +2,9 @@
 
 #include <filesystem>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 namespace fs = std::filesystem;
 
 namespace tcva::learn {
@@ -22,7 +25,80 @@ void load_checked(T& into, const std::string& file) {
 }  // namespace
 
 void load_weights(TcvaModel& model, const std::string& file) { load_checked(model, file); }
-void load_weights(torch::optim::Adam& optimizer, const std::string& file) { load_checked(optimizer, file); }
+
+namespace {
+
+constexpr const char* kAdamFormat = "tcva adam 1";
+
+std::string state_key(std::size_t group, std::size_t param, const char* what) {
+  return fmt::format("group{}_param{}_{}", group, param, what);
+}
+
+// the key torch's Adam files its state under: the parameter's address
+std::string torch_key(const torch::Tensor& param) { return c10::guts::to_string(param.unsafeGetTensorImpl()); }
+
+}  // namespace
+
+void save_optimizer(torch::optim::Adam& optimizer, std::ostream& out) {
+  torch::serialize::OutputArchive a;
+  a.write("format", c10::IValue(std::string(kAdamFormat)));
+  const auto& groups = optimizer.param_groups();
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const auto& params = groups[g].params();
+    a.write(fmt::format("group{}_params", g), c10::IValue(static_cast<std::int64_t>(params.size())));
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      const auto it = optimizer.state().find(torch_key(params[i]));
+      if (it == optimizer.state().end()) continue;  // no step has touched it yet
+      const auto& s = static_cast<const torch::optim::AdamParamState&>(*it->second);
+      a.write(state_key(g, i, "step"), c10::IValue(s.step()));
+      a.write(state_key(g, i, "exp_avg"), s.exp_avg(), /*is_buffer=*/true);
+      a.write(state_key(g, i, "exp_avg_sq"), s.exp_avg_sq(), /*is_buffer=*/true);
+      if (s.max_exp_avg_sq().defined()) a.write(state_key(g, i, "max_exp_avg_sq"), s.max_exp_avg_sq(), /*is_buffer=*/true);
+    }
+  }
+  a.save_to(out);
+}
+
+void load_weights(torch::optim::Adam& optimizer, const std::string& file) {
+  torch::serialize::InputArchive a;
+  c10::IValue format;
+  try {
+    a.load_from(file);
+    // torch::save's own file (checkpoints written before save_optimizer)
+    if (!a.try_read("format", format)) return load_checked(optimizer, file);
+  } catch (const c10::Error& e) {
+    const std::string what = e.what_without_backtrace();
+    throw CheckpointError(file, "unreadable by LibTorch (" + what.substr(0, what.find('\n')) +
+                                    "): the checkpoint is damaged; remove its folder and train again");
+  }
+  if (!format.isString() || format.toStringRef() != kAdamFormat)
+    throw CheckpointError(file, "an optimiser file of format '" + (format.isString() ? format.toStringRef() : std::string("?")) +
+                                    "', this build reads '" + kAdamFormat + "'");
+  const auto& groups = optimizer.param_groups();
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const auto& params = groups[g].params();
+    c10::IValue count;
+    if (!a.try_read(fmt::format("group{}_params", g), count) || count.toInt() != static_cast<std::int64_t>(params.size()))
+      throw CheckpointError(file, fmt::format("holds another model's optimiser: parameter group {} has {} parameters here, {} in the file", g,
+                                              params.size(), count.isInt() ? count.toInt() : -1));
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      c10::IValue step;
+      if (!a.try_read(state_key(g, i, "step"), step)) continue;
+      auto s = std::make_unique<torch::optim::AdamParamState>();
+      torch::Tensor m, v, v_max;
+      a.read(state_key(g, i, "exp_avg"), m, /*is_buffer=*/true);
+      a.read(state_key(g, i, "exp_avg_sq"), v, /*is_buffer=*/true);
+      if (!m.sizes().equals(params[i].sizes()) || !v.sizes().equals(params[i].sizes()))
+        throw CheckpointError(file, fmt::format("parameter {} of group {} is {} in the model, its state {} in the file", i, g,
+                                                fmt::join(params[i].sizes(), "x"), fmt::join(m.sizes(), "x")));
+      s->step(step.toInt());
+      s->exp_avg(m);
+      s->exp_avg_sq(v);
+      if (a.try_read(state_key(g, i, "max_exp_avg_sq"), v_max, /*is_buffer=*/true)) s->max_exp_avg_sq(v_max);
+      optimizer.state()[torch_key(params[i])] = std::move(s);
+    }
+  }
+}
 
 Checkpoint load_checkpoint(const std::string& dir) {
   Checkpoint c;

@@ -371,7 +371,7 @@ void write_checkpoint(const fs::path& dir, TcvaModel& model, torch::optim::Adam&
   // aborts the process (an exception from a destructor) when the disk is full
   std::ostringstream model_bytes, opt_bytes;
   torch::save(model, model_bytes);
-  torch::save(opt, opt_bytes);
+  save_optimizer(opt, opt_bytes);
   files::write_atomic((tmp / "model.pt").string(), model_bytes.str());
   files::write_atomic((tmp / "optimizer.pt").string(), opt_bytes.str());
   nlohmann::json st;

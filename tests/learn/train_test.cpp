@@ -107,6 +107,63 @@ TEST_F(Train, ResumingAfterAStopGivesTheSameWeightsAsAnUninterruptedRun) {
   EXPECT_EQ(without_seconds(read(root_ / "straight" / "metrics.csv")), without_seconds(read(root_ / "resumed" / "metrics.csv")));
 }
 
+// the same config and seed write the same bytes, the optimiser's file included: torch::save filed
+// each parameter's Adam state under the parameter's address, so a training whose tensors landed
+// elsewhere in memory wrote another optimizer.pt (the tensors held here move the second run's)
+TEST_F(Train, TheSameTrainingWritesTheSameCheckpointBytes) {
+  train(model_, config_, options("bytes_a"));
+  std::vector<torch::Tensor> held;
+  for (int k = 1; k <= 64; ++k) held.push_back(torch::zeros({k * 97}));
+  train(model_, config_, options("bytes_b"));
+  for (const char* f : {"model.pt", "optimizer.pt"}) {
+    const std::string a = read(root_ / "bytes_a" / "checkpoints" / "epoch_0003" / f);
+    EXPECT_GT(a.size(), 1000u) << f;
+    EXPECT_TRUE(a == read(root_ / "bytes_b" / "checkpoints" / "epoch_0003" / f)) << f << " differs between equal trainings";
+  }
+}
+
+// an optimizer.pt in torch::save's format (checkpoints written before save_optimizer) loads to the
+// same state as the file save_optimizer writes; a file of another model is refused, naming it
+TEST(Checkpoint, TheOptimiserLoadsFromEitherFormatAndRefusesAnotherModelsState) {
+  torch::manual_seed(3);
+  torch::nn::Linear net(4, 3);
+  torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(1e-2));
+  for (int k = 0; k < 2; ++k) {
+    opt.zero_grad();
+    net->forward(torch::randn({5, 4})).pow(2).sum().backward();
+    opt.step();
+  }
+  const fs::path dir = fs::temp_directory_path() / "tcva_optimizer_formats";
+  fs::create_directories(dir);
+  torch::save(opt, (dir / "torch.pt").string());
+  {
+    std::ofstream out(dir / "tcva.pt", std::ios::binary);
+    save_optimizer(opt, out);
+  }
+  for (const char* f : {"torch.pt", "tcva.pt"}) {
+    torch::optim::Adam fresh(net->parameters(), torch::optim::AdamOptions(1e-2));
+    load_weights(fresh, (dir / f).string());
+    for (const auto& p : net->parameters()) {
+      const std::string key = c10::guts::to_string(p.unsafeGetTensorImpl());
+      const auto& want = static_cast<const torch::optim::AdamParamState&>(*opt.state().at(key));
+      const auto& got = static_cast<const torch::optim::AdamParamState&>(*fresh.state().at(key));
+      EXPECT_EQ(got.step(), want.step()) << f;
+      EXPECT_TRUE(torch::equal(got.exp_avg(), want.exp_avg())) << f;
+      EXPECT_TRUE(torch::equal(got.exp_avg_sq(), want.exp_avg_sq())) << f;
+    }
+  }
+  torch::nn::Linear other(4, 2);
+  torch::optim::Adam wrong(other->parameters(), torch::optim::AdamOptions(1e-2));
+  try {
+    load_weights(wrong, (dir / "tcva.pt").string());
+    FAIL() << "another model's optimiser state loaded";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("tcva.pt"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("3x4"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 // train.precision bf16 (emulated by oneDNN where the CPU lacks AVX512_BF16: slower, the same rule):
 // the same config and seed give the same weights, a resumed run the uninterrupted run's, and the
 // weights are not fp32's (the bf16 path ran); an fp32 run's checkpoints are not resumed by it
