@@ -17,6 +17,7 @@ AxleOutput split_axle(const AxleInput& in) {
     double cap = std::min(tl, tr);
     out.force_left = out.force_right = clamp_abs(half, cap);
     out.slip = std::abs(half) > cap * (1 + in.slip_margin) + 1e-9;
+    out.deficit = std::max(0.0, std::abs(in.demand) - std::abs(out.force_left + out.force_right));
     return out;
   }
   // locked: the axle carries min(|D|, tl + tr); each wheel up to its own limit,
@@ -30,6 +31,7 @@ AxleOutput split_axle(const AxleInput& in) {
   out.force_left = clamp_abs(fl - c, tl);
   out.force_right = clamp_abs(fr + c, tr);
   out.slip = std::abs(in.demand) > (tl + tr) * (1 + in.slip_margin) + 1e-9;
+  out.deficit = std::max(0.0, std::abs(in.demand) - std::abs(out.force_left + out.force_right));
   return out;
 }
 

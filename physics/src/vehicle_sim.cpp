@@ -95,7 +95,14 @@ namespace {
 struct StepSensing {
   double acc_sq = 0, rate_sq = 0;  // squared vertical acceleration and roll/pitch rate, summed over substeps
   int slip_steps = 0;
+  double deficit = 0, demand = 0;  // the driven axles' undelivered and demanded force, summed over substeps [N]
   bool collision = false;
+};
+
+// one substep of the drivetrain, as the labels read it
+struct DriveResult {
+  bool slip = false;
+  double deficit = 0, demand = 0;  // summed over the driven axles [N]
 };
 
 }  // namespace
@@ -131,8 +138,8 @@ struct VehicleSim::Impl {
 
   void steer(double target, double max_delta);
   void wheel_contacts(const worldgen::World& world, double obstacle_friction, double traction[4], double wheel_speed[4]);
-  bool drive(const VehicleConfig& v, const SensorConfig& sc, double throttle, bool locked, const double traction[4],
-             const double wheel_speed[4]);
+  DriveResult drive(const VehicleConfig& v, const SensorConfig& sc, double throttle, bool locked, const double traction[4],
+                    const double wheel_speed[4]);
   void sense(double dt, btVector3& prev_vel, StepSensing& acc);
 
   void destroy_world() {
@@ -336,15 +343,15 @@ void VehicleSim::Impl::wheel_contacts(const worldgen::World& world, double obsta
 }
 
 // the motor's force split over the driven axles by their differentials (open
-// or locked) and applied to the wheels; true when a driven wheel slips
-bool VehicleSim::Impl::drive(const VehicleConfig& v, const SensorConfig& sc, double throttle, bool locked, const double traction[4],
+// or locked) and applied to the wheels; whether a driven wheel slips, and what the axles could not deliver
+DriveResult VehicleSim::Impl::drive(const VehicleConfig& v, const SensorConfig& sc, double throttle, bool locked, const double traction[4],
                              const double wheel_speed[4]) {
   const bool front_driven = v.drive != DrivenAxles::rwd, rear_driven = v.drive != DrivenAxles::fwd;
   const int driven_axles = (front_driven ? 1 : 0) + (rear_driven ? 1 : 0);
   const btVector3 fwd = chassis->getWorldTransform().getBasis().getColumn(1);
   const double speed = chassis->getLinearVelocity().dot(fwd);
   const double total = motor_force(throttle, speed, v.max_drive_force, v.no_load_speed);
-  bool slip = false;
+  DriveResult d;
   for (int axle = 0; axle < 2; ++axle) {
     bool driven = axle == 0 ? front_driven : rear_driven;
     int l = axle * 2, r = axle * 2 + 1;
@@ -364,16 +371,18 @@ bool VehicleSim::Impl::drive(const VehicleConfig& v, const SensorConfig& sc, dou
     AxleOutput out = split_axle(in);
     wheel_drive[l] = out.force_left;
     wheel_drive[r] = out.force_right;
-    slip = slip || out.slip;
+    d.slip = d.slip || out.slip;
+    d.deficit += out.deficit;
+    d.demand += std::abs(in.demand);
     for (int w : {l, r})
       if (vehicle->getWheelInfo(w).m_raycastInfo.m_isInContact && vehicle->getWheelInfo(w).m_skidInfo < sc.slip_skid_threshold)
-        slip = true;
+        d.slip = true;
   }
   for (int w = 0; w < 4; ++w) vehicle->applyEngineForce(static_cast<btScalar>(wheel_drive[w]), w);
   // rolling resistance and drag act on the chassis against its motion
   const double resist = v.rolling_resistance * v.mass * kGravity * std::tanh(speed / 0.2) + v.drag * speed * std::abs(speed);
   chassis->applyCentralForce(fwd * static_cast<btScalar>(-resist));
-  return slip;
+  return d;
 }
 
 // a substep's sensor readings: vertical acceleration (from the velocity before it),
@@ -415,10 +424,12 @@ StepResult VehicleSim::step(const Action& action) {
     m.steer(steer_target, v.steer_rate_deg > 0 ? v.steer_rate_deg * kPi / 180 * dt : 1e9);
     double traction[4], wheel_speed[4];
     m.wheel_contacts(world_, v.obstacle_friction, traction, wheel_speed);
-    const bool slip = m.drive(v, sc, throttle, locked, traction, wheel_speed);
+    const DriveResult d = m.drive(v, sc, throttle, locked, traction, wheel_speed);
     m.dynamics->stepSimulation(static_cast<btScalar>(dt), 0, static_cast<btScalar>(dt));
     m.sense(dt, prev_vel, acc);
-    if (slip) ++acc.slip_steps;
+    if (d.slip) ++acc.slip_steps;
+    acc.deficit += d.deficit;
+    acc.demand += d.demand;
   }
   // the control step's labels from what its substeps sensed
   StepResult r;
@@ -437,6 +448,7 @@ StepResult VehicleSim::step(const Action& action) {
   r.collision = acc.collision;
   r.slip_fraction = static_cast<double>(acc.slip_steps) / n;
   r.slip = r.slip_fraction >= sc.slip_min_fraction && acc.slip_steps > 0;
+  r.traction_deficit = acc.demand > 0 ? acc.deficit / acc.demand : 0.0;
   bool trying = std::abs(throttle) >= sc.stuck_throttle;
   if (trying && std::abs(r.speed) < sc.stuck_speed) m.slow_time += 1.0 / sim_.control_rate;
   else m.slow_time = 0;

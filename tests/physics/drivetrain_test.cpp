@@ -57,6 +57,24 @@ TEST(Drivetrain, LockCouplingOpposesWheelSpeedDifference) {
   EXPECT_NEAR(out.force_left + out.force_right, 4, 1e-12);
 }
 
+// the deficit is what locking changes: on split grip open delivers twice the weaker wheel's limit and
+// locked the sum of both; on even grip the two deliver the same
+TEST(Drivetrain, TheDeficitDiffersBetweenOpenAndLockedOnSplitGripOnly) {
+  AxleInput in;
+  in.demand = 60;
+  in.traction_left = 5;
+  in.traction_right = 45;
+  EXPECT_DOUBLE_EQ(split_axle(in).deficit, 50);
+  in.locked = true;
+  EXPECT_DOUBLE_EQ(split_axle(in).deficit, 10);
+  in.traction_right = 5;
+  EXPECT_DOUBLE_EQ(split_axle(in).deficit, 50);
+  in.locked = false;
+  EXPECT_DOUBLE_EQ(split_axle(in).deficit, 50);
+  in.demand = -8;  // within the grip, backwards: nothing is missing
+  EXPECT_DOUBLE_EQ(split_axle(in).deficit, 0);
+}
+
 TEST(Drivetrain, MotorForceFallsWithSpeedAndBrakesAtZeroThrottle) {
   EXPECT_DOUBLE_EQ(motor_force(1, 0, 60, 7.5), 60);
   EXPECT_DOUBLE_EQ(motor_force(1, 7.5, 60, 7.5), 0);

@@ -109,6 +109,86 @@ TEST(VehicleSim, SplitFrictionSlopeWithoutADriver) {
   EXPECT_LT(gentle.yaw, locked.yaw / 2);
 }
 
+// the icy hill's buggy (vehicle.no_load_speed 2.7, 4 Hz control) at full throttle for 8 s on a slope,
+// a driver holding the heading uphill: how far it gets, and the traction deficit over its steps
+struct Climb {
+  double x = 0, yaw_deg = 0, deficit = 0;
+  int slips = 0;
+};
+Climb heading_held_climb(const worldgen::World& world, bool lock, double throttle = 1) {
+  VehicleConfig v;
+  v.no_load_speed = 2.7;
+  SimConfig s;
+  s.control_rate = 4;
+  VehicleSim sim(world, v, s);
+  sim.reset({0, 0, 0});
+  Climb c;
+  const int steps = 32;
+  for (int k = 0; k < steps; ++k) {
+    const StepResult r = sim.step({std::clamp(-4.0 * sim.pose().yaw, -1.0, 1.0), throttle, lock});
+    c.slips += r.slip;
+    c.deficit += r.traction_deficit / steps;
+  }
+  c.x = sim.pose().x;
+  c.yaw_deg = sim.pose().yaw * 180 / kPi;
+  return c;
+}
+
+// docs/physics.md's split-friction table (the icy hill's ice 0.15 and dirt 0.9, left wheels on ice).
+// A Coulomb budget says what the drivetrain can deliver: open, each axle twice its ice wheel's limit,
+// 0.15 m g cos a in all, under the load m g (sin a + 0.05 rolling) from 6 deg up, so open crawls or
+// slides back; locked, the sum of the wheels' limits, (0.15 + 0.9) / 2 m g cos a, above the load up
+// to about 25 deg. Locked climbs and holds its heading at the issue's 6, 10 and 14 deg; at 20 deg,
+// where the budget still allows it, the driver can no longer hold the heading against the split
+// grip's yaw moment (at full throttle, and at half: the tyres on dirt carry the axle's force and
+// have little side grip left, the ones on ice little of either), and the buggy slews round and
+// slides back; at 28 deg the budget itself is short. Locking cuts the deficit on every slope.
+TEST(VehicleSim, SplitFrictionHeadingHeldClimbsLockedUpTo14DegreesAndNotBeyond) {
+  for (double slope : {6.0, 10.0, 14.0, 20.0, 28.0}) {
+    TestWorld tw = split_slope(slope);
+    tw.classes = {make_class("ice", 0.15), make_class("dirt", 0.9)};
+    const worldgen::World world = tw.build();
+    const Climb open = heading_held_climb(world, false), locked = heading_held_climb(world, true);
+    const Climb gentle = heading_held_climb(world, true, 0.5);
+    std::printf("slope %4.0f | open x %6.2f yaw %6.1f slips %2d deficit %.2f | locked x %6.2f yaw %6.1f slips %2d deficit %.2f"
+                " | locked at 0.5 x %6.2f yaw %6.1f slips %2d deficit %.2f\n",
+                slope, open.x, open.yaw_deg, open.slips, open.deficit, locked.x, locked.yaw_deg, locked.slips, locked.deficit,
+                gentle.x, gentle.yaw_deg, gentle.slips, gentle.deficit);
+    const double a = slope * kPi / 180, load = std::sin(a) + 0.05;
+    EXPECT_GT(load, 0.15 * std::cos(a)) << "the budget: open cannot climb at " << slope;
+    EXPECT_LT(open.x, 3.0) << "open should crawl (under 0.4 m/s) or slide back at " << slope << " deg";
+    EXPECT_GT(open.deficit, locked.deficit + 0.2) << "locking delivers more of the demand on split friction at " << slope;
+    if (slope <= 14) {
+      EXPECT_GT(locked.x, 5.0) << "locked should climb at " << slope << " deg";
+      EXPECT_LT(std::abs(locked.yaw_deg), 20.0) << "the driver holds the heading at " << slope << " deg";
+    } else {
+      EXPECT_LT(locked.x, 0.0) << "locked should slide back at " << slope << " deg";
+      EXPECT_GT(std::abs(locked.yaw_deg), 45.0) << "having lost the heading at " << slope << " deg";
+      EXPECT_LT(gentle.x, 0.0) << "half throttle does not hold the heading at " << slope << " deg either";
+    }
+    if (slope == 20) EXPECT_GT(0.525 * std::cos(a), load + 0.05) << "at 20 deg the budget alone would let it climb";
+    if (slope == 28) EXPECT_LT(0.525 * std::cos(a), load) << "at 28 deg the budget is short";
+  }
+}
+
+// the lock label (issue 27): the traction deficit differs between locked and open where the two
+// sides' grip differ, and not on uniform ice, where both deliver twice the same wheel's limit
+// (the slip flag is set in both cases on uniform ice: it cannot say where locking helps)
+TEST(VehicleSim, TheTractionDeficitTellsLockedFromOpenOnSplitFrictionAndNotOnUniformIce) {
+  TestWorld split = split_slope(8);
+  split.classes = {make_class("ice", 0.15), make_class("dirt", 0.9)};
+  TestWorld ice = split;
+  ice.class_of = [](double, double) { return 0; };
+  const worldgen::World split_world = split.build(), ice_world = ice.build();
+  const Climb split_open = heading_held_climb(split_world, false), split_locked = heading_held_climb(split_world, true);
+  const Climb ice_open = heading_held_climb(ice_world, false), ice_locked = heading_held_climb(ice_world, true);
+  EXPECT_GT(split_open.deficit - split_locked.deficit, 0.3) << split_open.deficit << " against " << split_locked.deficit;
+  EXPECT_NEAR(ice_open.deficit, ice_locked.deficit, 0.05);
+  EXPECT_GT(ice_open.deficit, 0.3) << "on uniform ice both fall short of the demand";
+  EXPECT_GT(ice_open.slips, 0);
+  EXPECT_GT(ice_locked.slips, 0) << "slip is set on uniform ice locked or not";
+}
+
 TEST(VehicleSim, SlipOnIceButNotOnDirtAtConstantThrottle) {
   TestWorld tw;
   tw.slope_deg = 8;

@@ -11,6 +11,10 @@
 //    A locked axle also couples the wheels' speeds: a force lock_coupling * dv
 //    pushes the faster wheel back and the slower forwards (again within each
 //    wheel's limit), which is what makes a locked vehicle resist turning.
+//  - the deficit is what the axle could not deliver of its demand,
+//    max(0, |D| - |f_l + f_r|): on even grip the same open or locked, on split
+//    grip the weaker wheel's cap times two for open and the sum of the caps for
+//    locked. It is what locking changes, where the slip flag is set by either.
 // docs/physics.md derives and discusses it.
 namespace tcva::physics {
 
@@ -28,6 +32,7 @@ struct AxleInput {
 struct AxleOutput {
   double force_left = 0, force_right = 0;  // delivered, positive forwards [N]
   bool slip = false;                        // demand exceeded what the axle transmits
+  double deficit = 0;                       // |demand| - |force_left + force_right|, at least 0 [N]
 };
 
 AxleOutput split_axle(const AxleInput& in);

@@ -49,6 +49,7 @@ struct StepResult {
   bool stuck = false;       // slow for stuck_time while throttling
   bool slip = false;        // a driven axle slipped for >= slip_min_fraction of the step
   double slip_fraction = 0; // share of physics steps with a slipping driven axle
+  double traction_deficit = 0;  // the driven axles' undelivered demand over their demand, summed over the step (0-1; 0 without demand)
   bool out_of_bounds = false;  // left the world's drivable bounds
   bool flipped = false;     // roll or pitch beyond flip_angle_deg
 };
