@@ -184,6 +184,7 @@ model:
   events:
     - name: terrain
       weight: 1.0
+      positive_weight: 1.0
   sigma_max: 3.0
   ground_z: -0.19
   upper_init_from_image: true
@@ -208,6 +209,7 @@ lock_model:
   events:
     - name: slip
       weight: 1.0
+      positive_weight: 1.0
   sigma_max: 3.0
   ground_z: -0.19
   upper_init_from_image: true
@@ -237,6 +239,7 @@ train:
   threads: 0
   test_every: 1
   test_samples: 2000
+  precision: auto
   seed: 1
 experiment:
   models: [no_attention, self_attention, trajectory_attention]

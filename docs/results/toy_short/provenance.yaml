@@ -1,5 +1,5 @@
 tcva_version: 0.1.0
-build_commit: cd5d6ff63e34
-source_commit: cd5d6ff63e34
+build_commit: 0cdda2ded31b
+source_commit: 0cdda2ded31b
 config_file: configs/toy_short.yaml
-config_digest: 819d8b37d1d66450
+config_digest: abd7f071799e108b

@@ -1,5 +1,5 @@
 tcva_version: 0.1.0
-build_commit: c598c85679d2
-source_commit: c598c85679d2
+build_commit: 0cdda2ded31b
+source_commit: 0cdda2ded31b
 config_file: configs/toy_swap.yaml
-config_digest: 60bb5ff7af689fa5
+config_digest: 5f9e11b1d83d5d1c

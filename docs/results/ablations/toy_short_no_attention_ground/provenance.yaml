@@ -1,5 +1,5 @@
 tcva_version: 0.1.0
-build_commit: c50d35f36639
-source_commit: c50d35f36639
+build_commit: 0cdda2ded31b
+source_commit: 0cdda2ded31b
 config_file: configs/ablations/toy_short_no_attention_ground.yaml
-config_digest: ce37b1c4b9acbc4b
+config_digest: d900101220978d4a

@@ -1,5 +1,5 @@
 tcva_version: 0.1.0
-build_commit: 8f8c0c734a61
-source_commit: 8f8c0c734a61
+build_commit: 0cdda2ded31b
+source_commit: 0cdda2ded31b
 config_file: configs/ablations/toy_short_paper_trajectory.yaml
-config_digest: 15f1d74609161819
+config_digest: 7056d4821679806a

@@ -1,5 +1,5 @@
 tcva_version: 0.1.0
-build_commit: c598c85679d2
-source_commit: c598c85679d2
+build_commit: 0cdda2ded31b
+source_commit: 0cdda2ded31b
 config_file: configs/ablations/toy_swap_no_attention_ground.yaml
-config_digest: 76b810acbae5d68c
+config_digest: 75934f627bde9cc1

@@ -1,5 +1,5 @@
 tcva_version: 0.1.0
-build_commit: c598c85679d2
-source_commit: c598c85679d2
+build_commit: 0cdda2ded31b
+source_commit: 0cdda2ded31b
 config_file: configs/ablations/toy_swap_paper_trajectory.yaml
-config_digest: 01df22a74768a3b3
+config_digest: c7822fef7462eee2
