@@ -55,26 +55,46 @@ TestWorld split_slope(double slope_deg) {
   return tw;
 }
 
+// a driver holding the heading uphill (steer -4 x yaw, the same controller for both differentials:
+// a locked axle on split friction yaws towards the slippery side) at a fixed throttle: how far the
+// buggy gets, its heading, its slip steps, and the traction deficit averaged over the steps
+struct Climb {
+  double x = 0, yaw_deg = 0, deficit = 0;
+  int slips = 0;
+};
+Climb heading_held_climb(const worldgen::World& world, const VehicleConfig& v, const SimConfig& s, bool lock, int steps,
+                         double throttle = 1) {
+  VehicleSim sim(world, v, s);
+  sim.reset({0, 0, 0});
+  Climb c;
+  for (int k = 0; k < steps; ++k) {
+    const StepResult r = sim.step({std::clamp(-4.0 * sim.pose().yaw, -1.0, 1.0), throttle, lock});
+    c.slips += r.slip;
+    c.deficit += r.traction_deficit / steps;
+  }
+  c.x = sim.pose().x;
+  c.yaw_deg = sim.pose().yaw * 180 / kPi;
+  return c;
+}
+
+// the icy hill's buggy (vehicle.no_load_speed 2.7, 4 Hz control) for 8 s (32 steps)
+Climb hill_climb(const worldgen::World& world, bool lock, double throttle = 1) {
+  VehicleConfig v;
+  v.no_load_speed = 2.7;
+  SimConfig s;
+  s.control_rate = 4;
+  return heading_held_climb(world, v, s, lock, 32, throttle);
+}
+
 TEST(VehicleSim, OpenDifferentialStallsOnSplitFrictionSlopeWhileLockedClimbs) {
   worldgen::World world = split_slope(10).build();
-  // a driver holds the heading uphill (a locked axle on split friction yaws
-  // towards the slippery side), the same controller for both differentials
-  auto climb = [&](bool lock) {
-    VehicleSim sim(world, VehicleConfig{}, SimConfig{});
-    sim.reset({0, 0, 0});
-    int slips = 0;
-    for (int k = 0; k < 36; ++k) {  // 6 s
-      double steer = std::clamp(-4.0 * sim.pose().yaw, -1.0, 1.0);
-      slips += sim.step({steer, 1, lock}).slip;
-    }
-    return std::make_pair(sim.pose().x, slips);
-  };
-  auto [open_x, open_slips] = climb(false);
-  auto [lock_x, lock_slips] = climb(true);
-  EXPECT_LT(open_x, 2.0) << "open differential should stall (or slide back)";
-  EXPECT_GT(open_slips, 20) << "open differential should spin the ice wheels";
-  EXPECT_GT(lock_x, 10.0) << "locked differential should climb";
-  EXPECT_LT(lock_slips, open_slips);
+  // the default buggy for 6 s at full throttle, the heading held
+  const Climb open = heading_held_climb(world, VehicleConfig{}, SimConfig{}, false, 36);
+  const Climb locked = heading_held_climb(world, VehicleConfig{}, SimConfig{}, true, 36);
+  EXPECT_LT(open.x, 2.0) << "open differential should stall (or slide back)";
+  EXPECT_GT(open.slips, 20) << "open differential should spin the ice wheels";
+  EXPECT_GT(locked.x, 10.0) << "locked differential should climb";
+  EXPECT_LT(locked.slips, open.slips);
 }
 
 // the same slope with nobody steering (docs/physics.md, "Split friction"):
@@ -109,31 +129,6 @@ TEST(VehicleSim, SplitFrictionSlopeWithoutADriver) {
   EXPECT_LT(gentle.yaw, locked.yaw / 2);
 }
 
-// the icy hill's buggy (vehicle.no_load_speed 2.7, 4 Hz control) at full throttle for 8 s on a slope,
-// a driver holding the heading uphill: how far it gets, and the traction deficit over its steps
-struct Climb {
-  double x = 0, yaw_deg = 0, deficit = 0;
-  int slips = 0;
-};
-Climb heading_held_climb(const worldgen::World& world, bool lock, double throttle = 1) {
-  VehicleConfig v;
-  v.no_load_speed = 2.7;
-  SimConfig s;
-  s.control_rate = 4;
-  VehicleSim sim(world, v, s);
-  sim.reset({0, 0, 0});
-  Climb c;
-  const int steps = 32;
-  for (int k = 0; k < steps; ++k) {
-    const StepResult r = sim.step({std::clamp(-4.0 * sim.pose().yaw, -1.0, 1.0), throttle, lock});
-    c.slips += r.slip;
-    c.deficit += r.traction_deficit / steps;
-  }
-  c.x = sim.pose().x;
-  c.yaw_deg = sim.pose().yaw * 180 / kPi;
-  return c;
-}
-
 // docs/physics.md's split-friction table (the icy hill's ice 0.15 and dirt 0.9, left wheels on ice).
 // A Coulomb budget says what the drivetrain can deliver: open, each axle twice its ice wheel's limit,
 // 0.15 m g cos a in all, under the load m g (sin a + 0.05 rolling) from 6 deg up, so open crawls or
@@ -148,8 +143,8 @@ TEST(VehicleSim, SplitFrictionHeadingHeldClimbsLockedUpTo14DegreesAndNotBeyond) 
     TestWorld tw = split_slope(slope);
     tw.classes = {make_class("ice", 0.15), make_class("dirt", 0.9)};
     const worldgen::World world = tw.build();
-    const Climb open = heading_held_climb(world, false), locked = heading_held_climb(world, true);
-    const Climb gentle = heading_held_climb(world, true, 0.5);
+    const Climb open = hill_climb(world, false), locked = hill_climb(world, true);
+    const Climb gentle = hill_climb(world, true, 0.5);
     std::printf("slope %4.0f | open x %6.2f yaw %6.1f slips %2d deficit %.2f | locked x %6.2f yaw %6.1f slips %2d deficit %.2f"
                 " | locked at 0.5 x %6.2f yaw %6.1f slips %2d deficit %.2f\n",
                 slope, open.x, open.yaw_deg, open.slips, open.deficit, locked.x, locked.yaw_deg, locked.slips, locked.deficit,
@@ -180,8 +175,8 @@ TEST(VehicleSim, TheTractionDeficitTellsLockedFromOpenOnSplitFrictionAndNotOnUni
   TestWorld ice = split;
   ice.class_of = [](double, double) { return 0; };
   const worldgen::World split_world = split.build(), ice_world = ice.build();
-  const Climb split_open = heading_held_climb(split_world, false), split_locked = heading_held_climb(split_world, true);
-  const Climb ice_open = heading_held_climb(ice_world, false), ice_locked = heading_held_climb(ice_world, true);
+  const Climb split_open = hill_climb(split_world, false), split_locked = hill_climb(split_world, true);
+  const Climb ice_open = hill_climb(ice_world, false), ice_locked = hill_climb(ice_world, true);
   EXPECT_GT(split_open.deficit - split_locked.deficit, 0.3) << split_open.deficit << " against " << split_locked.deficit;
   EXPECT_NEAR(ice_open.deficit, ice_locked.deficit, 0.05);
   EXPECT_GT(ice_open.deficit, 0.3) << "on uniform ice both fall short of the demand";
