@@ -88,9 +88,16 @@ collect:
   exploration:
     steering: {mode: hold, hold_steps: 3}
     throttle: {mode: constant, value: 1.0}
-    # the expert lock in the background (paper IV-F), with a random lock 20 % of
-    # the time so that the lock network sees both values on ice and on dirt
+    # the steering data: the expert lock in the background (paper IV-F), with a
+    # random lock 20 % of the time so that the steering network sees both values
     lock: {mode: expert, expert_hold_steps: 4, random_share: 0.2}
+
+# the lock networks' own data (issue 27): the same kind of episodes with the
+# lock a fair coin every step, so that lock and slip are not confounded (the
+# expert locks right after a slip)
+lock_data:
+  samples: 36000            # per collected world
+  lock: {mode: random, switch_prob: 0.5}
 
 # the steering network: H = 16 at 4 Hz (4 s, ~10 m), eq. 12's events
 model:
@@ -103,12 +110,14 @@ model:
     - {name: terrain, weight: 0.5}
     - {name: delta_position, weight: 0.5}
 
-# the lock network: H = 2, slip given steering and lock
+# the lock network: H = 2, the traction deficit (the driven axles' undelivered
+# share of their demand, which locking lowers on split friction and not on
+# uniform ice; docs/physics.md) given steering and lock
 lock_model:
   horizon: 2
   hidden: 64
   history: 3             # what the wheels stand on now matters most to the lock
-  events: [{name: slip}]
+  events: [{name: traction_deficit}]
 
 train:
   world: train
@@ -123,6 +132,9 @@ plan:
   # eq. 12: predicted progress towards the goal weighted by no-collision, minus collision (stuck counts as one)
   rewards: [{term: hill, event: delta_position, hazards: [collision, stuck]}]
   lock: two_stage    # steering first, then the lock network over H = 2 given the planned steering
+  # the lock stage: lock where it lowers the predicted deficit by more than 0.1 a step (not yet tuned)
+  lock_stage:
+    rewards: [{term: slip, event: traction_deficit}, {term: lock_usage, weight: 0.1}]
 
 experiment:
   models: [no_attention, self_attention, trajectory_attention]
@@ -132,7 +144,7 @@ experiment:
   fractions: [0.5]
   fraction_seeds: [1]
   drive_fractions: [0.5]   # table III: the planners of 50 % of the data drive too
-  lock_networks: shared    # one lock network (no-attention, all the data) for every planner: a third of the training
+  lock_networks: each      # the paper's: a lock network per model type, seed and share, on lock_data
   drive_worlds: [train, test_a, test_b, test_c]
   drive_seeds: [1]
   world_groups:
@@ -141,12 +153,12 @@ experiment:
   references: [never_lock, always_lock, expert_lock]
   about: >-
     The paper's icy-hill experiment (IV-F): steer up a hill and lock the differentials where the ice needs it,
-    with a steering network (H = 16, eq. 12) and a lock network (H = 2, slip), both with a history network over
-    the last 3 images, planned in two stages. The train hill trains the models and chooses every epoch; the three
-    test hills are only ever measured. At paper scale: the 190 m hills, 72,000 training samples, H = 16 and 2,
-    the 3-image history. Reduced to fit one session on the 2-core machine, and marked so wherever it matters:
-    one training seed, 3 epochs, one lock network (no-attention, trained on all the data) shared by all six
-    planners (the paper: one per model), the test set of fig. 9 from one test hill (72,000 samples of test_a; the
+    with a steering network (H = 16, eq. 12) and a lock network per model (H = 2, the traction deficit, trained on
+    its own data with the lock a fair coin every step), both with a history network over the last 3 images,
+    planned in two stages. The train hill trains the models and chooses every epoch; the three test hills are only
+    ever measured. At paper scale: the 190 m hills, 72,000 training samples, H = 16 and 2, the 3-image history.
+    Reduced to fit the 2-core machine, and marked so wherever it matters: one training seed, 3 epochs, 36,000
+    lock-network samples per hill, the test set of fig. 9 from one test hill (72,000 samples of test_a; the
     paper: 36,000 from each), CEM with N = 256, and 24 closed-loop episodes of 60 s per hill (the paper: 90 on the
     train hill and 90 on each test hill), so 24 train and 72 test episodes per model and data size.
 

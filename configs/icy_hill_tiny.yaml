@@ -12,6 +12,7 @@ collect:
   episode_seconds: 30
 model: {horizon: 4, hidden: 16}
 lock_model: {hidden: 16}
+lock_data: {samples: 200}
 train: {epochs: 1}
 plan:
   cem: {samples: 64, iterations: 1}
@@ -23,7 +24,7 @@ experiment:
     - {name: train, worlds: [train]}
     - {name: test, worlds: [test_a]}
   model_locks: [policy, expert]
-  lock_networks: each      # the paper's lock network per model (icy_hill.yaml shares one; tested too)
+  lock_networks: each      # the paper's lock network per model, as icy_hill.yaml (the test runs shared too)
   friction_sweep: {terrain: ice, values: [0.3]}
 drive:
   episodes: 2

@@ -1,7 +1,7 @@
 # learning: samples, models, losses (LibTorch, HDF5 through dataset/, Eigen; never Bullet or GL)
 tcva_library(learn
   SOURCES src/samples.cpp src/attention.cpp src/model.cpp src/loss.cpp src/checkpoint.cpp src/checkpoint_files.cpp src/inference.cpp src/lstm_kernel.cpp
-          src/lstm_sequence.cpp src/adam_step.cpp src/trainer.cpp src/terrain_change.cpp src/event_metrics.cpp
+          src/lstm_sequence.cpp src/adam_step.cpp src/trainer.cpp src/terrain_change.cpp src/event_metrics.cpp src/lock_benefit.cpp
   PUBLIC tcva_dataset tcva_schema tcva_base ${TORCH_LIBRARIES}
   PRIVATE spdlog::spdlog fmt::fmt tcva::dnnl ${OpenMP_CXX_LIBRARIES})
 target_include_directories(tcva_learn PUBLIC ${TORCH_INCLUDE_DIRS})

@@ -33,7 +33,7 @@ import numpy as np
 FORMAT_VERSION = 1
 # per-step arrays and the events tcva train can predict from them (learn/src/samples.cpp)
 DISCRETE_EVENTS = ("terrain", "turbulence_class", "collision", "stuck", "slip")
-CONTINUOUS_EVENTS = ("turbulence", "delta_position")
+CONTINUOUS_EVENTS = ("turbulence", "traction_deficit", "delta_position")
 CRASH_ENDS = ("collision", "out_of_bounds")  # dataset/episode_end.h is_crash()
 
 
@@ -129,7 +129,10 @@ def _label(episode, event, k, t):
     if event == "collision":
         # leaving the world is a crash too, on the step that left it
         return np.float32(1.0 if episode["collision"][k] or episode["out_of_bounds"][k] else 0.0)
-    if event in DISCRETE_EVENTS or event == "turbulence":
+    if event == "traction_deficit" and event not in episode:
+        raise DatasetError(f"{episode['shard']}:{episode['name']}: no 'traction_deficit' (collected before tcva recorded it; "
+                           "collect again)")
+    if event in DISCRETE_EVENTS or event in ("turbulence", "traction_deficit"):
         return np.float32(episode[event][k])
     # delta_position: the change of position during step k, in the robot frame at t
     yaw = float(episode["pose"][t, 5])

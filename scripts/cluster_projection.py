@@ -28,7 +28,7 @@ def phase_of(job, ids):
         return "worlds"
     if re.fullmatch(r"collect_.+_\d+-\d+", job):
         return "collect"
-    if job == "collect":
+    if job in ("collect", "collect_lock"):
         return "dataset"
     if job == "inspect" or job.startswith("train_"):
         return "train"

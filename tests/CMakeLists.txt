@@ -111,7 +111,7 @@ add_test(NAME dataset_opens_in_h5py
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dataset/h5py_test.sh $<TARGET_FILE:tcva> ${CMAKE_SOURCE_DIR})
 
 tcva_test(learn_tests
-  SOURCES learn/attention_test.cpp learn/model_test.cpp learn/samples_test.cpp learn/inference_test.cpp learn/lstm_kernel_test.cpp learn/lstm_sequence_test.cpp learn/adam_step_test.cpp learn/terrain_change_test.cpp learn/event_metrics_test.cpp support/malloc_tuning.cpp
+  SOURCES learn/attention_test.cpp learn/model_test.cpp learn/samples_test.cpp learn/inference_test.cpp learn/lstm_kernel_test.cpp learn/lstm_sequence_test.cpp learn/adam_step_test.cpp learn/terrain_change_test.cpp learn/event_metrics_test.cpp learn/lock_benefit_test.cpp support/malloc_tuning.cpp
   LIBS tcva_learn tcva_render)
 target_precompile_headers(learn_tests PRIVATE <torch/torch.h>)
 

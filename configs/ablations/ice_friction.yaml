@@ -14,7 +14,6 @@ name: ablation_ice_friction
 experiment:
   models_from: icy_hill
   models: [trajectory_attention]
-  lock_network_type: no_attention   # the main run's shared lock network
   paper: ""
   drive_fractions: []
   references: [never_lock, always_lock, expert_lock]

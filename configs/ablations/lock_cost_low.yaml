@@ -6,7 +6,7 @@ include: ../icy_hill.yaml
 name: ablation_lock_cost_low
 plan:
   lock_stage:
-    rewards: [{term: slip, weight: 1.0}, {term: lock_usage, weight: 0.01}]
+    rewards: [{term: slip, event: traction_deficit, weight: 1.0}, {term: lock_usage, weight: 0.01}]
 experiment:
   models_from: icy_hill
   paper: ""

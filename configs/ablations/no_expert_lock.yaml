@@ -1,8 +1,8 @@
 # steering data collected without the expert lock (issue 12, §3): the lock
 # switches at random during collection, so the steering network rarely sees
 # the lock engaged where it is needed. Retrains (new data).
-# Reduced: the trajectory-attention planner only, with a no-attention lock
-# network shared as in the main run (trained on the same new data).
+# Reduced: the trajectory-attention planner only, with its own lock network
+# as in the main run (trained on lock_data, which this ablation leaves as it is).
 #   build/tcva run configs/icy_hill.yaml && build/tcva run configs/ablations/no_expert_lock.yaml
 include: ../icy_hill.yaml
 name: ablation_no_expert_lock
@@ -12,10 +12,9 @@ collect:
 experiment:
   paper: ""
   models: [trajectory_attention]
-  lock_network_type: no_attention
   fractions: []
   drive_fractions: []
   references: []
   overlays: 0
   about: >-
-    What the expert lock in the background of the data collection is worth: the icy-hill experiment with the lock switched at random during collection (switch probability 0.1 per step) instead of by the expert rule, everything else as the main run (3 epochs, CEM N 256, 24 episodes of 60 s per hill). Reduced to the trajectory-attention planner with the main run's kind of lock network (no-attention, shared, trained on the new data); compare with the main run's trajectory-attention row at 100 % data. The train hill chose every epoch; the test hills were only measured.
+    What the expert lock in the background of the data collection is worth: the icy-hill experiment with the lock switched at random during collection (switch probability 0.1 per step) instead of by the expert rule, everything else as the main run (3 epochs, CEM N 256, 24 episodes of 60 s per hill). Reduced to the trajectory-attention planner with its own lock network as in the main run (trained on the same lock_data, where the lock is a fair coin); compare with the main run's trajectory-attention row at 100 % data. The train hill chose every epoch; the test hills were only measured.

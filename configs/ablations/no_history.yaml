@@ -2,8 +2,8 @@
 # images, everything else as configs/icy_hill.yaml. Retrains the networks on
 # the same data (the data does not depend on the model: tcva run collects its
 # own copy, with the same seeds, hence the same samples).
-# Reduced: the trajectory-attention planner only, with a no-attention lock
-# network shared as in the main run, so it compares with the main run's
+# Reduced: the trajectory-attention planner only, with its own lock network
+# as in the main run, so it compares with the main run's
 # trajectory-attention row at 100 % data.
 #   build/tcva run configs/icy_hill.yaml && build/tcva run configs/ablations/no_history.yaml
 include: ../icy_hill.yaml
@@ -13,10 +13,9 @@ lock_model: {history: 0}
 experiment:
   paper: ""
   models: [trajectory_attention]
-  lock_network_type: no_attention
   fractions: []
   drive_fractions: []
   references: []
   overlays: 0
   about: >-
-    What the 3-image history network is worth: the icy-hill experiment retrained with model.history 0 and lock_model.history 0 (no history network in either), everything else as the main run (same data seeds, 3 epochs, CEM N 256, 24 episodes of 60 s per hill). Reduced to the trajectory-attention planner with the main run's kind of lock network (no-attention, shared); compare with the main run's trajectory-attention row at 100 % data. The train hill chose every epoch; the test hills were only measured.
+    What the 3-image history network is worth: the icy-hill experiment retrained with model.history 0 and lock_model.history 0 (no history network in either), everything else as the main run (same data seeds, 3 epochs, CEM N 256, 24 episodes of 60 s per hill). Reduced to the trajectory-attention planner with its own lock network, as in the main run; compare with the main run's trajectory-attention row at 100 % data. The train hill chose every epoch; the test hills were only measured.

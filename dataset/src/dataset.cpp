@@ -304,9 +304,14 @@ Episode Dataset::read_episode(std::size_t shard, std::size_t episode, bool with_
   visit_arrays(e, [&](const char* name, auto& data, int per_step) {
     if (std::strcmp(name, "speed") != 0) read_array(g.id, where, name, data, T * static_cast<std::size_t>(per_step));  // speed gave T
   });
-  visit_arrays(e, [&](const char* name, const auto& data, int) {
-    if constexpr (std::is_same_v<typename std::decay_t<decltype(data)>::value_type, float>) check_finite(data, where, name);
+  visit_optional_arrays(e, [&](const char* name, auto& data, int per_step) {
+    if (H5Lexists(g.id, name, H5P_DEFAULT) > 0) read_array(g.id, where, name, data, T * static_cast<std::size_t>(per_step));
   });
+  auto finite = [&](const char* name, const auto& data, int) {
+    if constexpr (std::is_same_v<typename std::decay_t<decltype(data)>::value_type, float>) check_finite(data, where, name);
+  };
+  visit_arrays(e, finite);
+  visit_optional_arrays(e, finite);
   const auto K = static_cast<std::int32_t>(info.attributes.class_names.size());
   for (std::size_t k = 0; k < T; ++k) {
     if (e.terrain[k] < 0 || e.terrain[k] >= K || e.terrain_now[k] < 0 || e.terrain_now[k] >= K || e.scenery_class[k] < -1 ||

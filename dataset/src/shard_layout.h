@@ -56,4 +56,12 @@ void visit_arrays(E& e, V&& v) {
   v("done", e.done, 1);
 }
 
+// per-step arrays added after format 1's first shards: written where an
+// episode has them (collect always fills them), read where a shard has them
+// (left empty where it does not); v(name, array, values per step)
+template <class E, class V>
+void visit_optional_arrays(E& e, V&& v) {
+  v("traction_deficit", e.traction_deficit, 1);
+}
+
 }  // namespace tcva::dataset

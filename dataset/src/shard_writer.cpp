@@ -97,7 +97,11 @@ void ShardWriter::add(const Episode& e) {
                                   std::to_string(T) + " steps, expected " + std::to_string(T * per_step));
   };
   check("image", e.image.size(), H * W * 3);
-  visit_arrays(e, [&](const char* name, const auto& data, int per_step) { check(name, data.size(), static_cast<hsize_t>(per_step)); });
+  auto check_array = [&](const char* name, const auto& data, int per_step) { check(name, data.size(), static_cast<hsize_t>(per_step)); };
+  visit_arrays(e, check_array);
+  visit_optional_arrays(e, [&](const char* name, const auto& data, int per_step) {
+    if (!data.empty()) check_array(name, data, per_step);
+  });
   char name[32];
   std::snprintf(name, sizeof name, "episode_%05lld", static_cast<long long>(episodes_));
   try {
@@ -105,10 +109,14 @@ void ShardWriter::add(const Episode& e) {
     H5Pset_obj_track_times(gcpl.id, false);
     h5::Handle g(H5Gcreate2(static_cast<hid_t>(file_), name, H5P_DEFAULT, gcpl.id, H5P_DEFAULT), H5Gclose);
     h5::write(g.id, "image", e.image, {T, H, W, 3}, compression_, {1, H, W, 3});
-    visit_arrays(e, [&](const char* name, const auto& data, int per_step) {
+    auto write_array = [&](const char* name, const auto& data, int per_step) {
       std::vector<hsize_t> dims{T};
       if (per_step > 1) dims.push_back(static_cast<hsize_t>(per_step));
       h5::write(g.id, name, data, dims);
+    };
+    visit_arrays(e, write_array);
+    visit_optional_arrays(e, [&](const char* name, const auto& data, int per_step) {
+      if (!data.empty()) write_array(name, data, per_step);
     });
     h5::attr(g.id, "index", e.index);
     h5::attr(g.id, "start_pose", std::vector<double>{e.start_x, e.start_y, e.start_yaw}, {3});

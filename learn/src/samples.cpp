@@ -14,7 +14,7 @@ EventInfo describe(const std::string& name, const dataset::ShardAttributes& a) {
   if (name == "terrain") return {name, true, static_cast<int>(a.class_names.size()), 1};
   if (name == "turbulence_class") return {name, true, static_cast<int>(a.turbulence_bins.size()) + 1, 1};
   if (name == "collision" || name == "stuck" || name == "slip") return {name, true, 2, 1};
-  if (name == "turbulence") return {name, false, 0, 1};
+  if (name == "turbulence" || name == "traction_deficit") return {name, false, 0, 1};
   if (name == "delta_position") return {name, false, 0, 2};
   throw dataset::DatasetError("model.events", "unknown event '" + name + "'");
 }
@@ -29,6 +29,7 @@ void label_at(const dataset::Episode& e, const EventInfo& ev, int k, int t, floa
   else if (n == "stuck") out[0] = e.stuck[k];
   else if (n == "slip") out[0] = e.slip[k];
   else if (n == "turbulence") out[0] = e.turbulence[k];
+  else if (n == "traction_deficit") out[0] = e.traction_deficit[k];
   else {
     // change of position during step k, in the robot frame at t
     const double yaw = e.pose[t * 6 + 5], c = std::cos(yaw), s = std::sin(yaw);
@@ -60,6 +61,9 @@ SampleSet build_samples(const dataset::Dataset& data, const ModelConfig& model, 
     for (std::size_t ei = 0; ei < data.shards()[sh].episode_names.size(); ++ei) {
       dataset::Episode e = data.read_episode(sh, ei);
       const int T = e.steps();
+      if (e.traction_deficit.empty() && std::any_of(s.events.begin(), s.events.end(), [](const EventInfo& v) { return v.name == "traction_deficit"; }))
+        throw dataset::DatasetError(data.shards()[sh].path + ":" + data.shards()[sh].episode_names[ei],
+                                    "no 'traction_deficit', which model.events asks for (collected before tcva recorded it; collect again)");
       const auto first_frame = static_cast<std::int64_t>(s.images.size() / frame_bytes);
       s.images.insert(s.images.end(), e.image.begin(), e.image.end());
       const bool crashed = dataset::is_crash(e.end_reason);

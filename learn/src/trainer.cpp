@@ -17,6 +17,7 @@
 #include "tcva/learn/adam_step.h"
 #include "tcva/learn/checkpoint.h"
 #include "tcva/learn/event_metrics.h"
+#include "tcva/learn/lock_benefit.h"
 #include "tcva/learn/loss.h"
 #include "tcva/learn/model.h"
 #include "tcva/learn/samples.h"
@@ -166,6 +167,34 @@ Metrics measure(TcvaModel& model, const SampleSet& s, const std::vector<std::int
   m.attention = att_sum / std::max<std::size_t>(1, idx.size());
   model->train();
   return m;
+}
+
+// each sample's first step: the network's deficit with the lock open minus
+// locked over its whole horizon (the recorded steering and throttle kept), the
+// recorded deficit and whether the step was driven locked
+std::vector<LockStep> lock_steps(TcvaModel& model, const SampleSet& s, const std::vector<std::int64_t>& idx, int event, int batch) {
+  torch::NoGradGuard no_grad;
+  model->eval();
+  const int H = s.horizon;
+  std::vector<LockStep> out;
+  for (std::size_t b0 = 0; b0 < idx.size(); b0 += batch) {
+    interrupt::check("an evaluation");
+    std::vector<std::int64_t> part(idx.begin() + b0, idx.begin() + std::min(idx.size(), b0 + batch));
+    Batch b = make_batch(s, part);
+    auto first_step = [&](double lock) {
+      torch::Tensor a = b.actions.clone();
+      a.select(-1, 2).fill_(lock);
+      return model->forward(b.images, a, b.history).events[event].select(-1, 0).select(-1, 0);
+    };
+    const torch::Tensor benefit = (first_step(0) - first_step(1)).to(torch::kFloat32).contiguous();
+    const float* p = benefit.data_ptr<float>();
+    for (std::size_t r = 0; r < part.size(); ++r) {
+      const auto i = static_cast<std::size_t>(part[r]) * H;
+      out.push_back({p[r], s.labels[event][i], s.actions[i * 3 + 2] > 0.5f});
+    }
+  }
+  model->train();
+  return out;
 }
 
 // class frequencies of the training split: the majority baseline
@@ -629,6 +658,8 @@ nlohmann::json evaluate(const std::string& checkpoint_dir, const std::string& da
     } else {
       ej["mse"] = m.metric[k];
       ej["mse_per_step"] = m.per_step[k];
+      // a lock network: what it predicts locking is worth against what it was worth (lock_benefit.h)
+      if (e.name == "traction_deficit") ej["lock_benefit"] = to_json(lock_benefit(lock_steps(model, s, idx, static_cast<int>(k), 64)));
     }
     j["events"][e.name] = ej;
   }

@@ -19,11 +19,18 @@ struct EventIndex {
   const std::vector<learn::EventInfo>& events;
   std::string term;
   // index of an event in the model's outputs, checked for its kind
-  int find(const std::string& name, bool discrete) const {
+  int find(const std::string& name, bool discrete) const { return find_of(name, discrete ? 1 : 0); }
+  // of either kind
+  int find_any(const std::string& name) const { return find_of(name, -1); }
+
+ private:
+  // kind: 1 a class event, 0 a continuous one, -1 either
+  int find_of(const std::string& name, int kind) const {
+    const bool discrete = kind == 1;
     std::string have;
     for (std::size_t k = 0; k < events.size(); ++k) {
       if (events[k].name == name) {
-        if (events[k].discrete != discrete)
+        if (kind >= 0 && events[k].discrete != discrete)
           throw Error("reward term '" + term + "' needs '" + name + "' as a " +
                                       (discrete ? "class" : "continuous") + " event");
         return static_cast<int>(k);
@@ -97,14 +104,25 @@ class HillTerm : public RewardTerm {
   Hazards hazards_;
 };
 
+// a binary event's probability (slip), or a continuous one-value event itself
+// (traction_deficit, the driven axles' undelivered share of their demand)
 class SlipTerm : public RewardTerm {
  public:
-  SlipTerm(const RewardTermConfig& c, const EventIndex& idx) : event_(idx.find(c.event.empty() ? "slip" : c.event, true)) {}
-  torch::Tensor per_step(const learn::Prediction& p, const RewardContext&) const override { return -event_probability(p.events[event_]); }
+  SlipTerm(const RewardTermConfig& c, const EventIndex& idx)
+      : event_(idx.find_any(c.event.empty() ? "slip" : c.event)), discrete_(idx.events[event_].discrete) {
+    const learn::EventInfo& e = idx.events[event_];
+    if (discrete_ ? e.classes != 2 : e.dims != 1)
+      throw Error("reward term 'slip' needs a binary or a one-value event, '" + e.name + "' has " +
+                  (discrete_ ? std::to_string(e.classes) + " classes" : std::to_string(e.dims) + " values"));
+  }
+  torch::Tensor per_step(const learn::Prediction& p, const RewardContext&) const override {
+    return discrete_ ? -event_probability(p.events[event_]) : -p.events[event_].select(-1, 0);
+  }
   std::string name() const override { return "slip"; }
 
  private:
   int event_;
+  bool discrete_;
 };
 
 class LockUsageTerm : public RewardTerm {

@@ -12,7 +12,7 @@ namespace fs = std::filesystem;
 namespace tcva::dataset {
 namespace {
 
-Episode make_episode(int T, int seed) {
+Episode make_episode(int T, int seed, bool deficit = true) {
   Episode e;
   e.height = 6;
   e.width = 8;
@@ -33,6 +33,7 @@ Episode make_episode(int T, int seed) {
     e.stuck.push_back(0);
     e.slip.push_back(t % 4 == 0);
     e.slip_fraction.push_back(0.25f);
+    if (deficit) e.traction_deficit.push_back(0.1f * static_cast<float>(t % 3));
     e.out_of_bounds.push_back(0);
     e.flipped.push_back(0);
     e.done.push_back(t == T - 1);
@@ -72,14 +73,14 @@ class DatasetTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   // two shards of two episodes each, sidecars and manifest as collect writes them
-  void write_dataset(const fs::path& dir, bool nan = false) {
+  void write_dataset(const fs::path& dir, bool nan = false, bool deficit = true) {
     for (int s = 0; s < 2; ++s) {
       ShardAttributes a = attrs();
       a.shard_index = s;
       a.shard_count = 2;
       ShardWriter w((dir / ("shard_0000" + std::to_string(s) + ".h5")).string(), a, 1);
-      w.add(make_episode(5, s * 10));
-      Episode e = make_episode(3, s * 10 + 1);
+      w.add(make_episode(5, s * 10, deficit));
+      Episode e = make_episode(3, s * 10 + 1, deficit);
       if (nan && s == 1) e.turbulence[1] = std::nanf("");
       w.add(e);
       write_sidecar(dir.string(), w.finish(), "abc");
@@ -119,9 +120,30 @@ TEST_F(DatasetTest, RoundTripsEveryArrayAndAttribute) {
   EXPECT_EQ(got.terrain_now, want.terrain_now);
   EXPECT_EQ(got.collision, want.collision);
   EXPECT_EQ(got.done, want.done);
+  EXPECT_EQ(got.traction_deficit, want.traction_deficit);
   EXPECT_EQ(got.end_reason, "collision");
   EXPECT_DOUBLE_EQ(got.start_yaw, -0.5);
   EXPECT_TRUE(d.read_episode(0, 0, false).image.empty());
+}
+
+// shards written before the traction deficit was recorded still read, with the
+// array empty; one of the wrong length is refused before anything is written
+TEST_F(DatasetTest, TheTractionDeficitIsOptionalOnReadingAndCheckedOnWriting) {
+  write_dataset(dir_, false, false);
+  Dataset d = Dataset::open(dir_.string());
+  const Episode e = d.read_episode(1, 1);
+  EXPECT_EQ(e.steps(), 3);
+  EXPECT_TRUE(e.traction_deficit.empty());
+  EXPECT_EQ(e.slip_fraction.size(), 3u);
+  Episode bad = make_episode(3, 0);
+  bad.traction_deficit.pop_back();
+  ShardWriter w((dir_ / "other.h5").string(), attrs(), 1);
+  try {
+    w.add(bad);
+    ADD_FAILURE() << "a 2-value deficit for 3 steps was written";
+  } catch (const std::exception& x) {
+    EXPECT_NE(std::string(x.what()).find("episode array 'traction_deficit' has 2 values for 3 steps"), std::string::npos) << x.what();
+  }
 }
 
 TEST_F(DatasetTest, SameEpisodesGiveTheSameBytes) {

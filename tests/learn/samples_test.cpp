@@ -18,7 +18,7 @@ namespace {
 // with `end` (a collision on the last step when end is "collision"); frame t
 // is a flat image of brightness 40 t
 fs::path straight_dataset(const std::string& name, int T = 5, int episodes = 1, const std::string& end = "collision", int height = 4,
-                          int width = 4) {
+                          int width = 4, bool deficit = false) {
   fs::path dir = fs::temp_directory_path() / ("tcva_samples_" + name);
   fs::remove_all(dir);
   dataset::ShardAttributes a;
@@ -57,6 +57,7 @@ fs::path straight_dataset(const std::string& name, int T = 5, int episodes = 1, 
     e.stuck.push_back(0);
     e.slip.push_back(0);
     e.slip_fraction.push_back(0);
+    if (deficit) e.traction_deficit.push_back(0.1f * static_cast<float>(t));
     e.out_of_bounds.push_back(end == "out_of_bounds" && t == T - 1);
     e.flipped.push_back(0);
     e.done.push_back(dataset::is_crash(end) && t == T - 1);
@@ -86,6 +87,34 @@ CollisionSet collision_set(const fs::path& dir, int horizon = 3, double positive
   return c;
 }
 SampleSet collision_samples(const fs::path& dir) { return collision_set(dir).s; }
+
+// the lock label: a continuous event read step by step (the last step's past
+// the end); shards collected before it was recorded are refused for it, naming the episode
+TEST(Samples, TheTractionDeficitIsAContinuousLabelAndOlderShardsAreRefusedForIt) {
+  ModelConfig mc;
+  mc.horizon = 2;
+  mc.events = {EventConfig{"traction_deficit", 1}};
+  Rng rng(1);
+  const fs::path dir = straight_dataset("deficit", 5, 1, "time_limit", 4, 4, true);
+  SampleSet s = build_samples(dataset::Dataset::open(dir.string()), mc, rng);
+  ASSERT_EQ(s.events.size(), 1u);
+  EXPECT_FALSE(s.events[0].discrete);
+  EXPECT_EQ(s.events[0].dims, 1);
+  EXPECT_FLOAT_EQ(s.labels[0][3 * 2 + 0], 0.3f);
+  EXPECT_FLOAT_EQ(s.labels[0][3 * 2 + 1], 0.4f);
+  EXPECT_FLOAT_EQ(s.labels[0][4 * 2 + 1], 0.4f);  // past the end: the last step's
+  const fs::path old = straight_dataset("no_deficit", 5, 1, "time_limit");
+  try {
+    build_samples(dataset::Dataset::open(old.string()), mc, rng);
+    ADD_FAILURE() << "trained on a deficit the shards do not have";
+  } catch (const dataset::DatasetError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("shard_00000.h5:episode_00000"), std::string::npos) << what;
+    EXPECT_NE(what.find("no 'traction_deficit'"), std::string::npos) << what;
+  }
+  fs::remove_all(dir);
+  fs::remove_all(old);
+}
 
 TEST(Samples, FuturePositionsLabelsAndBadgrPadding) {
   fs::path dir = straight_dataset("pad");

@@ -91,6 +91,9 @@ TEST_F(Collect, LabelsAgreeWithTheWorld) {
           }
           ++checked;
         }
+        // the lock label of every step, a share of the driven axles' demand
+        ASSERT_EQ(ep.traction_deficit.size(), static_cast<std::size_t>(ep.steps()));
+        for (float d : ep.traction_deficit) EXPECT_TRUE(d >= 0 && d <= 1) << d;
         // only the last step of an episode may be marked done
         for (int t = 0; t + 1 < ep.steps(); ++t) EXPECT_EQ(ep.done[t], 0);
       }
@@ -117,6 +120,57 @@ TEST_F(Collect, LabelsAgreeWithTheWorld) {
   const double train = agreement("train"), test = agreement("test");
   EXPECT_GT(train, 0.9);
   EXPECT_LT(test, 0.3);
+}
+
+// Pearson's chi-square (1 degree of freedom) of a 2 x 2 table n[a][b]
+double chi_square(const double n[2][2]) {
+  const double total = n[0][0] + n[0][1] + n[1][0] + n[1][1];
+  double x = 0;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) {
+      const double expect = (n[a][0] + n[a][1]) * (n[0][b] + n[1][b]) / total;
+      x += (n[a][b] - expect) * (n[a][b] - expect) / expect;
+    }
+  return x;
+}
+
+// the lock networks' own data (lock_data): the lock at a step is independent
+// of whether the buggy slipped at the step before, where the steering data's
+// expert lock follows the slip. On small dirt-and-ice patches, so that slips
+// and grip both occur; 10.83 is chi-square's 0.1 % point
+TEST(CollectLockData, TheLockIsIndependentOfThePreviousSlipUnlikeTheExperts) {
+  const fs::path dir = fs::temp_directory_path() / "tcva_collect_lock_data";
+  fs::remove_all(dir);
+  const TcvaConfig c = load_config(std::string(TCVA_SOURCE_DIR) + "/tests/pipelines/data/tiny_ice.yaml").config;
+  const std::vector<NamedWorld> worlds = build_worlds(c);
+  // table[slip at t-1][lock at t] over every step after an episode's first
+  auto table = [&](const TcvaConfig& config, const std::string& name, double n[2][2]) {
+    CollectOptions o;
+    o.out_dir = (dir / name).string();
+    o.progress = false;
+    collect(config, worlds, o);
+    n[0][0] = n[0][1] = n[1][0] = n[1][1] = 0;
+    dataset::Dataset d = dataset::Dataset::open((dir / name / "train").string());
+    for (std::size_t s = 0; s < d.shards().size(); ++s)
+      for (std::size_t e = 0; e < d.shards()[s].episode_names.size(); ++e) {
+        const dataset::Episode ep = d.read_episode(s, e, false);
+        for (int t = 1; t < ep.steps(); ++t) n[ep.slip[t - 1]][ep.action[t * 3 + 2] > 0.5f] += 1;
+      }
+  };
+  double lock[2][2], expert[2][2];
+  table(lock_data_collect(c), "lock", lock);
+  table(c, "expert", expert);
+  fs::remove_all(dir);
+  // both kinds of step occur often enough for the test to see a dependence
+  ASSERT_GE(lock[0][0] + lock[0][1], 50);
+  ASSERT_GE(lock[1][0] + lock[1][1], 50);
+  ASSERT_GE(expert[1][0] + expert[1][1], 50);
+  EXPECT_LT(chi_square(lock), 10.83) << "P(lock | slip) " << lock[1][1] / (lock[1][0] + lock[1][1]) << ", P(lock | grip) "
+                                     << lock[0][1] / (lock[0][0] + lock[0][1]);
+  EXPECT_GT(chi_square(expert), 10.83);
+  // a fair coin: about half the steps locked
+  const double share = (lock[0][1] + lock[1][1]) / (lock[0][0] + lock[0][1] + lock[1][0] + lock[1][1]);
+  EXPECT_NEAR(share, 0.5, 0.08);
 }
 
 TEST_F(Collect, RunsAreByteIdenticalAndShardJobsMergeIntoTheSameDataset) {

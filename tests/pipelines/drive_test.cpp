@@ -129,6 +129,43 @@ TEST_F(DriveFixture, TheStraightAheadReferenceHoldsTheWheelOnTheSharedStarts) {
   EXPECT_GT(rows, 0);
 }
 
+// the ground under the driven axles, the lens the lock is judged through:
+// split only where an axle's two wheels stand on different friction
+TEST(AxleGround, SplitOnlyWhereAnAxlesWheelsStandOnDifferentFriction) {
+  std::vector<worldgen::TerrainClass> classes(3);
+  classes[0].name = "dirt";
+  classes[0].friction = 0.9;
+  classes[1].name = "ice";
+  classes[1].friction = 0.15;
+  classes[2].name = "mud";
+  classes[2].friction = 0.9;  // another class of dirt's friction
+  EXPECT_EQ(axle_grounds(classes), (std::vector<std::string>{"dirt", "ice", "mud", "split", "mixed", "airborne"}));
+  // four driven wheels: front left, front right, rear left, rear right
+  auto wheels = [](int fl, int fr, int rl, int rr) {
+    std::vector<physics::WheelState> w(4);
+    const int on[4] = {fl, fr, rl, rr};
+    for (int k = 0; k < 4; ++k) {
+      w[k].front = k < 2;
+      w[k].left = k % 2 == 0;
+      w[k].driven = true;
+      w[k].contact = on[k] >= 0;
+      w[k].terrain = on[k];
+    }
+    return w;
+  };
+  EXPECT_EQ(axle_ground(wheels(0, 0, 0, 0), classes), 0);
+  EXPECT_EQ(axle_ground(wheels(1, 1, 1, 1), classes), 1);
+  EXPECT_EQ(axle_ground(wheels(0, 1, 0, 0), classes), 3);   // front axle split
+  EXPECT_EQ(axle_ground(wheels(0, 0, 1, 0), classes), 3);   // rear axle split
+  EXPECT_EQ(axle_ground(wheels(1, 1, 0, 0), classes), 4);   // ice in front, dirt behind: mixed, not split
+  EXPECT_EQ(axle_ground(wheels(0, 2, 0, 2), classes), 4);   // two classes of one friction: not split
+  EXPECT_EQ(axle_ground(wheels(0, 0, -1, 0), classes), 5);  // a wheel in the air
+  // an undriven axle's ground does not count
+  auto rear_drive = wheels(0, 1, 1, 1);
+  rear_drive[0].driven = rear_drive[1].driven = false;
+  EXPECT_EQ(axle_ground(rear_drive, classes), 1);
+}
+
 // a frame strip warns when the planner's best rollouts all score the same (a
 // model that predicts nothing to choose by), and only then
 TEST(FrameStrip, WarnsWhenEveryRolloutScoresTheSame) {

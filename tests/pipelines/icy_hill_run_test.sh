@@ -13,7 +13,7 @@ rm -rf "$run"
 "$tcva" run "$config" --runs "$runs" > "$run.log" 2>&1 || { tail -30 "$run.log"; fail "tcva run failed"; }
 
 # both networks of every model, the 50 % sets, and every kind of drive
-for stage in collect train_trajectory_attention_seed1 train_lock_trajectory_attention_seed1 \
+for stage in collect collect_lock train_trajectory_attention_seed1 train_lock_trajectory_attention_seed1 \
              train_lock_self_attention_seed1_frac50 evaluate_lock_no_attention_seed1_test \
              drive_never_lock_train drive_expert_lock_test_a drive_always_lock_test_a_ice0.3 \
              drive_trajectory_attention_seed1_test_a drive_no_attention_seed1_frac50_train \
@@ -21,6 +21,17 @@ for stage in collect train_trajectory_attention_seed1 train_lock_trajectory_atte
   grep -q "job $stage: done in" "$run.log" || fail "stage $stage did not run"
 done
 test -s "$run/models/lock_trajectory_attention_seed1/best/state.json" || fail "no lock network checkpoint"
+# the lock networks: one per model, on their own data (the lock a fair coin), predicting the traction deficit
+test -s "$run/lock_data/train/manifest.json" || fail "no lock data collected"
+lock_samples=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["samples"])' "$run/lock_data/train/manifest.json")
+[ "$lock_samples" = 200 ] || fail "the lock data has $lock_samples samples, not lock_data.samples' 200"
+for net in lock_trajectory_attention_seed1 lock_self_attention_seed1 lock_no_attention_seed1; do
+  grep -q '"traction_deficit"' "$run/models/$net/best/state.json" || fail "$net does not predict the traction deficit"
+done
+grep -q "\"data\": \"$run/lock_data/test_a\"" "$run/models/lock_no_attention_seed1/test/evaluation.json" \
+  || fail "the lock network was not tested on the lock data"
+grep -q "\"data\": \"$run/data/test_a\"" "$run/models/no_attention_seed1/test/evaluation.json" \
+  || fail "the steering network was not tested on the steering data"
 for net in trajectory_attention_seed1 lock_no_attention_seed1; do
   grep -q 'history: 3' "$run/models/$net/best/state.json" || fail "$net has no history network"
 done
@@ -36,6 +47,21 @@ for row in '| train (100 % data) |' '| test (100 % data) |' '| train (50 % data)
   grep -qF "$row" "$md" || fail "report.md has no row starting '$row'"
 done
 grep -q '^| train | to the goal, expert lock | dirt [0-9.]*, ice [0-9.]* |' "$md" || fail "no lock use per terrain class"
+# the split-friction lock table: lock use and traction deficit by the ground under the driven axles
+grep -q '^### Lock use and traction deficit by the ground under the driven axles' "$md" || fail "no lock table by axle ground"
+grep -q '^| world | driver | .*dirt: share locked (steps) | ice: share locked (steps) | .*split: share locked (steps) |' "$md" \
+  || fail "the axle-ground table lacks dirt, ice and split"
+grep -q '^| train | to the goal, always lock | .*| [0-9.]* / – |' "$md" || fail "always-lock has no locked deficit"
+# each lock network's predicted benefit of locking against the measured one, on its own (randomised) data
+grep -q '"lock_benefit"' "$run/models/lock_trajectory_attention_seed1/test/evaluation.json" || fail "no lock benefit in the evaluation"
+grep -q '^### Lock networks: predicted benefit of locking against the measured one' "$md" || fail "no lock-benefit section"
+grep -q '^| lock network, trajectory attention seed 1 | test | all | ' "$md" || fail "no lock-benefit row of trajectory attention's lock network"
+test -s "$run/plots/lock_benefit.svg" || fail "no lock-benefit figure"
+# the lock rules paired by start: the two-stage planner against the same steering under the other rule and the scripted drivers
+grep -q '^### The lock rules paired by start' "$md" || fail "no paired lock-rule table"
+for b in 'the same steering, lock expert' 'to the goal, never lock' 'to the goal, always lock'; do
+  grep -q "^| test | trajectory attention | $b | [+-][0-9.]* \[" "$md" || fail "no paired row of trajectory attention against $b"
+done
 grep -q '^| world | driver | μ 0.15 | μ 0.3 |$' "$md" || fail "the friction sweep's table lacks the configured and swept mu"
 for f in plots/friction_sweep.svg drive/train/never_lock/paths.png drive/test_a/trajectory_attention_seed1/paths.png; do
   test -s "$run/$f" || fail "the run wrote no $f"

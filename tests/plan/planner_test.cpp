@@ -127,17 +127,19 @@ TEST(Planner, HillRewardSteersTowardTheGoal) {
   EXPECT_LT(planner.plan(in, rng).steer, -0.3);
 }
 
+// a steering model that predicts smooth ground and no collision whatever the actions
+std::unique_ptr<StandIn> calm_steering() {
+  return std::make_unique<StandIn>(kTerrainCollision, 8, [](const torch::Tensor& a) {
+    learn::Prediction p;
+    p.events.push_back(logits(torch::full_like(lateral(a), -10)));
+    p.events.push_back(logits(torch::full_like(lateral(a), -10)));
+    return p;
+  });
+}
+
 TEST(Planner, TwoStageLocksOnlyWhereSlipIsPredicted) {
-  const std::vector<learn::EventInfo> steer_events{{"terrain", true, 2, 1}, {"collision", true, 2, 1}};
   const std::vector<learn::EventInfo> lock_events{{"slip", true, 2, 1}};
-  auto steering = [&]() {
-    return std::make_unique<StandIn>(steer_events, 8, [](const torch::Tensor& a) {
-      learn::Prediction p;
-      p.events.push_back(logits(torch::full_like(lateral(a), -10)));
-      p.events.push_back(logits(torch::full_like(lateral(a), -10)));
-      return p;
-    });
-  };
+  auto steering = [] { return calm_steering(); };
   // slip at step t unless locked there, on ice only (first step) or everywhere
   auto lock_model = [&](bool ice_everywhere) {
     return std::make_unique<StandIn>(lock_events, 2, [ice_everywhere](const torch::Tensor& a) {
@@ -205,6 +207,44 @@ TEST(Planner, TwoStageLockPlanDependsOnThePlannedSteering) {
   PlanOutput go_right = right.plan(input(), rng);
   ASSERT_LT(go_right.steer, 0.0) << "the stand-in steering model should send the plan right";
   EXPECT_FALSE(go_right.lock);
+}
+
+// on the traction deficit (a continuous event) the lock stage locks where
+// locking lowers the predicted deficit by more than the lock's price (split
+// friction), and not where the deficit is high either way (uniform ice)
+TEST(Planner, TwoStageOnTheTractionDeficitLocksWhereLockingLowersIt) {
+  const std::vector<learn::EventInfo> lock_events{{"traction_deficit", false, 0, 1}};
+  auto steering = [] { return calm_steering(); };
+  // deficit open and locked, the same at every step; [N, H, 1]
+  auto deficit = [&](float open, float locked) {
+    return std::make_unique<StandIn>(lock_events, 2, [open, locked](const torch::Tensor& a) {
+      learn::Prediction p;
+      torch::Tensor lock = a.select(-1, 2);
+      p.events.push_back((open + (locked - open) * lock).unsqueeze(-1));
+      return p;
+    });
+  };
+  PlanConfig c = offroad_config();
+  c.lock = PlanLock::two_stage;
+  c.lock_stage.rewards = {{RewardTermKind::slip, 1.0, "traction_deficit", {}}, {RewardTermKind::lock_usage, 0.1, "", {}}};
+  Rng rng(6);
+  Planner split(c, steering(), deficit(0.6f, 0.2f));
+  EXPECT_TRUE(split.plan(input(), rng).lock);
+  Planner ice(c, steering(), deficit(0.8f, 0.8f));
+  EXPECT_FALSE(ice.plan(input(), rng).lock);
+  // a benefit below the lock's price: not worth it
+  Planner small(c, steering(), deficit(0.5f, 0.45f));
+  EXPECT_FALSE(small.plan(input(), rng).lock);
+  // the slip term refuses a continuous event of two values
+  c.lock_stage.rewards = {{RewardTermKind::slip, 1.0, "delta_position", {}}};
+  const std::vector<learn::EventInfo> two{{"delta_position", false, 0, 2}};
+  auto two_values = std::make_unique<StandIn>(two, 2, [](const torch::Tensor&) { return learn::Prediction{}; });
+  try {
+    Planner p(c, steering(), std::move(two_values));
+    ADD_FAILURE() << "the slip term read a two-value event";
+  } catch (const tcva::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'delta_position' has 2 values"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Planner, RefusesRewardsTheModelCannotScore) {

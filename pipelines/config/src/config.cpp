@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "tcva/base/error.h"
+#include "tcva/base/rng.h"
 #include "tcva/schema/yaml_archive.h"
 
 namespace tcva::pipelines {
@@ -174,9 +175,17 @@ void validate(const LoadedConfig& lc) {
   if (!ex.friction_sweep.values.empty() && ex.friction_sweep.terrain.empty())
     fail(lc, "experiment.friction_sweep.terrain", "friction_sweep.values is given but no terrain class");
   if (c.plan.lock == plan::PlanLock::two_stage && !ex.models.empty()) {
+    // the lock stage's reward reads what the lock network predicts
     const auto& ev = c.lock_model.events;
-    if (std::none_of(ev.begin(), ev.end(), [](const learn::EventConfig& e) { return e.name == "slip"; }))
-      fail(lc, "lock_model.events", "plan.lock two_stage plans the lock on predicted slip: the lock model must predict slip");
+    const auto& terms = c.plan.lock_stage.rewards;
+    for (std::size_t k = 0; k < terms.size(); ++k) {
+      if (terms[k].term != plan::RewardTermKind::slip) continue;
+      const std::string want = terms[k].event.empty() ? "slip" : terms[k].event;
+      if (std::none_of(ev.begin(), ev.end(), [&](const learn::EventConfig& e) { return e.name == want; }))
+        fail(lc, "lock_model.events",
+             fmt::format("plan.lock two_stage plans the lock on predicted {} (plan.lock_stage.rewards.{}): the lock model must predict it",
+                         want, k));
+    }
   }
   if (!ex.lock_network_type.empty() && ex.lock_networks != LockNetworks::shared)
     fail(lc, "experiment.lock_network_type", "'" + ex.lock_network_type + "' names a shared lock network's type, but "
@@ -262,5 +271,13 @@ LoadedConfig load_defaults(const std::string& name, const std::vector<std::strin
 }
 
 std::string dump(const TcvaConfig& config) { return schema::to_yaml_string(config); }
+
+TcvaConfig lock_data_collect(const TcvaConfig& config) {
+  TcvaConfig c = config;
+  c.collect.samples = config.lock_data.samples;
+  c.collect.exploration.lock = config.lock_data.lock;
+  c.seed = derive_seed(config.seed, 0x10C4DA7A);  // the lock data's stream
+  return c;
+}
 
 }  // namespace tcva::pipelines

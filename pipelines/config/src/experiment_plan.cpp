@@ -52,6 +52,9 @@ void add_network(ExperimentPlan& p, std::vector<PlannedTraining>& to, const Tcva
   t.train.fraction = share;
   t.train_world = c.train.world;
   t.test_world = share < 1.0 ? "" : c.train.test_world;
+  const bool own_data = lock && c.lock_data.samples > 0;
+  t.data = own_data ? rf.lock_data() : rf.data();
+  t.collect_job = own_data ? "collect_lock" : "collect";
   struct Set {
     const char* name;
     learn::Subset subset;

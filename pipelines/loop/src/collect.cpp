@@ -163,6 +163,7 @@ dataset::ShardRecord make_shard(const TcvaConfig& c, const worldgen::World& worl
       e.stuck.push_back(r.stuck);
       e.slip.push_back(r.slip);
       e.slip_fraction.push_back(static_cast<float>(r.slip_fraction));
+      e.traction_deficit.push_back(static_cast<float>(r.traction_deficit));
       e.out_of_bounds.push_back(r.out_of_bounds);
       e.flipped.push_back(r.flipped);
       e.done.push_back(0);

@@ -39,6 +39,7 @@ double distance_to(const worldgen::Goal& g, double x, double y) { return std::hy
 struct StepInfo {
   double plan_ms = 0;
   float predicted = 0;
+  int ground = 0;  // axle_ground at the end of the step
 };
 
 struct Frame {
@@ -189,6 +190,26 @@ nlohmann::json summarize(const std::vector<EpisodeMetrics>& eps, const std::stri
     tj["lock_usage"] = steps > 0 ? static_cast<double>(locked) / steps : 0.0;
     tj["slip_rate"] = steps > 0 ? static_cast<double>(slips) / steps : 0.0;
   }
+  // ... and per ground under the driven axles, with the traction deficit locked and open
+  const std::vector<std::string> grounds = axle_grounds(classes);
+  for (std::size_t g = 0; g < grounds.size(); ++g) {
+    long long steps = 0, locked = 0, slips = 0;
+    double deficit_locked = 0, deficit_open = 0;
+    for (const auto& e : eps) {
+      if (g >= e.steps_by_ground.size()) continue;  // an episode recorded before the ground was
+      steps += e.steps_by_ground[g];
+      locked += e.locked_by_ground[g];
+      slips += e.slips_by_ground[g];
+      deficit_locked += e.deficit_locked_by_ground[g];
+      deficit_open += e.deficit_open_by_ground[g];
+    }
+    nlohmann::json& gj = j["by_axle_ground"][grounds[g]];
+    gj["steps"] = steps;
+    gj["lock_usage"] = steps > 0 ? static_cast<double>(locked) / steps : 0.0;
+    gj["slip_rate"] = steps > 0 ? static_cast<double>(slips) / steps : 0.0;
+    gj["deficit_locked"] = locked > 0 ? deficit_locked / locked : 0.0;
+    gj["deficit_open"] = steps > locked ? deficit_open / (steps - locked) : 0.0;
+  }
   if (policy == "planner") j["plan_ms"] = column([](const EpisodeMetrics& e) { return e.mean_plan_ms; });
   std::map<std::string, int> ends;
   for (const auto& e : eps) ends[e.end] += 1;
@@ -226,6 +247,11 @@ void score_episode(EpisodeMetrics& m, const std::vector<StepRecord>& records, co
   m.end = end;
   m.steps_by_terrain.assign(static_cast<std::size_t>(n_terrain), 0);
   m.locked_by_terrain = m.slips_by_terrain = m.steps_by_terrain;
+  const std::size_t n_ground = static_cast<std::size_t>(n_terrain) + 3;  // axle_grounds
+  m.steps_by_ground.assign(n_ground, 0);
+  m.locked_by_ground = m.slips_by_ground = m.steps_by_ground;
+  m.deficit_locked_by_ground.assign(n_ground, 0.0);
+  m.deficit_open_by_ground = m.deficit_locked_by_ground;
   double px = m.start.x, py = m.start.y, ms = 0;
   int locked = 0, slips = 0;
   for (std::size_t i = 0; i < records.size(); ++i) {
@@ -243,6 +269,11 @@ void score_episode(EpisodeMetrics& m, const std::vector<StepRecord>& records, co
       m.locked_by_terrain[t] += records[i].action.lock;
       m.slips_by_terrain[t] += r.slip;
     }
+    const auto g = static_cast<std::size_t>(info[i].ground);
+    m.steps_by_ground[g] += 1;
+    m.locked_by_ground[g] += records[i].action.lock;
+    m.slips_by_ground[g] += r.slip;
+    (records[i].action.lock ? m.deficit_locked_by_ground : m.deficit_open_by_ground)[g] += r.traction_deficit;
   }
   m.mean_plan_ms = records.empty() ? 0 : ms / static_cast<double>(records.size());
   m.lock_usage = records.empty() ? 0 : static_cast<double>(locked) / static_cast<double>(records.size());
@@ -433,7 +464,7 @@ std::vector<DrivenEpisode> drive_episodes(const TcvaConfig& c, const worldgen::W
     auto records = run_episode(sim, planner || strip ? renderer.get() : nullptr, policy, steps_allowed,
                                [&](const Observation& obs, const StepRecord& rec) {
                                  lock_now = rec.action.lock;
-                                 info.push_back({planner ? last.ms : 0.0, planner ? last.reward : 0.f});
+                                 info.push_back({planner ? last.ms : 0.0, planner ? last.reward : 0.f, axle_ground(sim.wheels(), world.classes())});
                                  if (strip && obs.image && obs.step % dc.strip_every == 0 && static_cast<int>(frames.size()) < dc.strip_frames)
                                    frames.push_back(strip_frame(*obs.image, planner ? last.top : std::vector<plan::Rollout>{}, camera, c,
                                                                 obs.speed, obs.step));
@@ -506,6 +537,40 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
   return write_drive(c, world, o, drive_episodes(c, world, o));
 }
 
+std::vector<std::string> axle_grounds(const std::vector<worldgen::TerrainClass>& classes) {
+  std::vector<std::string> out;
+  for (const auto& c : classes) out.push_back(c.name);
+  out.insert(out.end(), {"split", "mixed", "airborne"});
+  return out;
+}
+
+int axle_ground(const std::vector<physics::WheelState>& wheels, const std::vector<worldgen::TerrainClass>& classes) {
+  const int n = static_cast<int>(classes.size());
+  const int split = n, mixed = n + 1, airborne = n + 2;
+  bool any = false;
+  for (const auto& w : wheels)
+    if (w.driven) {
+      if (!w.contact || w.terrain < 0 || w.terrain >= n) return airborne;
+      any = true;
+    }
+  if (!any) return airborne;
+  // the friction under each driven axle's two wheels
+  int first = -1;
+  bool one_class = true;
+  for (const bool front : {true, false}) {
+    double mu = -1;
+    for (const auto& w : wheels) {
+      if (!w.driven || w.front != front) continue;
+      const double m = classes[static_cast<std::size_t>(w.terrain)].friction;
+      if (mu >= 0 && m != mu) return split;
+      mu = m;
+      if (first < 0) first = w.terrain;
+      one_class = one_class && w.terrain == first;
+    }
+  }
+  return one_class ? first : mixed;
+}
+
 std::string episode_file(int index, std::uint64_t seed) { return fmt::format("{:03d}_seed{}.csv", index, seed); }
 
 std::string strip_warning(const std::vector<float>& rewards) {
@@ -523,7 +588,9 @@ nlohmann::json to_json(const DrivenEpisode& d) {
                   {"has_goal", m.has_goal}, {"route_percent", m.route_percent}, {"rate_to_goal", m.rate_to_goal},
                   {"final_distance", m.final_distance}, {"distance_driven", m.distance_driven}, {"mean_plan_ms", m.mean_plan_ms},
                   {"lock_usage", m.lock_usage}, {"slips_per_100m", m.slips_per_100m}, {"steps_by_terrain", m.steps_by_terrain},
-                  {"locked_by_terrain", m.locked_by_terrain}, {"slips_by_terrain", m.slips_by_terrain}};
+                  {"locked_by_terrain", m.locked_by_terrain}, {"slips_by_terrain", m.slips_by_terrain},
+                  {"steps_by_ground", m.steps_by_ground}, {"locked_by_ground", m.locked_by_ground}, {"slips_by_ground", m.slips_by_ground},
+                  {"deficit_locked_by_ground", m.deficit_locked_by_ground}, {"deficit_open_by_ground", m.deficit_open_by_ground}};
   nlohmann::json path = nlohmann::json::array();
   for (const auto& p : d.path) path.push_back({p.x, p.y, p.z, p.roll, p.pitch, p.yaw});
   j["path"] = path;
@@ -555,6 +622,15 @@ DrivenEpisode driven_episode_from_json(const nlohmann::json& j) {
   e.steps_by_terrain = m.at("steps_by_terrain").get<std::vector<int>>();
   e.locked_by_terrain = m.at("locked_by_terrain").get<std::vector<int>>();
   e.slips_by_terrain = m.at("slips_by_terrain").get<std::vector<int>>();
+  // absent from an episode recorded before the axles' ground was: left empty
+  e.steps_by_ground = m.value("steps_by_ground", std::vector<int>{});
+  e.locked_by_ground = m.value("locked_by_ground", std::vector<int>{});
+  e.slips_by_ground = m.value("slips_by_ground", std::vector<int>{});
+  e.deficit_locked_by_ground = m.value("deficit_locked_by_ground", std::vector<double>{});
+  e.deficit_open_by_ground = m.value("deficit_open_by_ground", std::vector<double>{});
+  if (e.locked_by_ground.size() != e.steps_by_ground.size() || e.slips_by_ground.size() != e.steps_by_ground.size() ||
+      e.deficit_locked_by_ground.size() != e.steps_by_ground.size() || e.deficit_open_by_ground.size() != e.steps_by_ground.size())
+    throw Error("a recorded episode's per-ground counts differ in length");
   for (const auto& p : j.at("path")) {
     physics::Pose q;
     q.x = p.at(0).get<double>();

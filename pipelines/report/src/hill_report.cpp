@@ -100,21 +100,230 @@ struct TerrainUse {
   long long steps = 0;
   double locked = 0, slips = 0;
 };
-std::map<std::string, TerrainUse> terrain_use(const RunFolder& rf, const std::vector<std::string>& worlds, const std::string& who) {
-  std::map<std::string, TerrainUse> out;
+// each of a driver's summaries over the worlds that have one: fn(name, entry) for
+// every entry of its section `key` (by_terrain, by_axle_ground)
+template <class Fn>
+void for_each_summary_entry(const RunFolder& rf, const std::vector<std::string>& worlds, const std::string& who, const char* key, Fn fn) {
   for (const auto& w : worlds) {
     const fs::path f = rf.drive(w, who) / "summary.json";
     if (!fs::exists(f)) continue;
     const nlohmann::json s = nlohmann::json::parse(files::read(f.string()));
-    if (!s.contains("by_terrain")) continue;
-    for (auto& [name, t] : s.at("by_terrain").items()) {
-      const long long n = t.at("steps").get<long long>();
-      out[name].steps += n;
-      out[name].locked += n * t.at("lock_usage").get<double>();
-      out[name].slips += n * t.at("slip_rate").get<double>();
+    if (!s.contains(key)) continue;
+    for (auto& [name, entry] : s.at(key).items()) fn(name, entry);
+  }
+}
+
+std::map<std::string, TerrainUse> terrain_use(const RunFolder& rf, const std::vector<std::string>& worlds, const std::string& who) {
+  std::map<std::string, TerrainUse> out;
+  for_each_summary_entry(rf, worlds, who, "by_terrain", [&](const std::string& name, const nlohmann::json& t) {
+    const long long n = t.at("steps").get<long long>();
+    out[name].steps += n;
+    out[name].locked += n * t.at("lock_usage").get<double>();
+    out[name].slips += n * t.at("slip_rate").get<double>();
+  });
+  return out;
+}
+
+// per ground under the driven axles (drive's axle_grounds), pooled over worlds from the drives' summaries
+struct GroundUse {
+  long long steps = 0;
+  double locked = 0, slips = 0, deficit_locked = 0, deficit_open = 0;  // counts and the deficit's sums
+};
+std::vector<std::pair<std::string, GroundUse>> ground_use(const RunFolder& rf, const std::vector<std::string>& worlds, const std::string& who) {
+  std::vector<std::pair<std::string, GroundUse>> out;
+  for_each_summary_entry(rf, worlds, who, "by_axle_ground", [&](const std::string& name, const nlohmann::json& g) {
+    auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == name; });
+    if (it == out.end()) it = out.insert(out.end(), {name, GroundUse{}});
+    const long long n = g.at("steps").get<long long>();
+    const double locked = n * g.at("lock_usage").get<double>();
+    GroundUse& u = it->second;
+    u.steps += n;
+    u.locked += locked;
+    u.slips += n * g.at("slip_rate").get<double>();
+    u.deficit_locked += locked * g.at("deficit_locked").get<double>();
+    u.deficit_open += (n - locked) * g.at("deficit_open").get<double>();
+  });
+  return out;
+}
+
+// where the lock is used and what it does there, by the ground under the driven
+// axles: a lock helps on split friction and not on uniform ground (docs/physics.md)
+void axle_ground_tables(ReportDocument& doc, const TcvaConfig& c, const std::vector<Row>& rows, const std::vector<Driver>& everyone,
+                        const RunFolder& rf, nlohmann::json& out) {
+  doc.heading(3, "Lock use and traction deficit by the ground under the driven axles (pooled steps)");
+  doc.paragraph("The ground under the driven wheels at the end of each step: one class under every driven wheel, *split* "
+                "where an axle's two wheels stand on classes of different friction (where a locked differential can pass "
+                "the grip of one wheel to the other), *mixed* where no axle is split but the driven wheels stand on "
+                "more than one class, *airborne* where a driven wheel is off the ground. The first table gives the share of steps driven "
+                "locked (and the steps); the second the mean traction deficit (the driven axles' undelivered share of "
+                "their demand) of the locked and of the open steps, the lock label the lock networks predict.");
+  std::vector<std::vector<std::string>> use_rows, deficit_rows;
+  // the columns in drive's order (the classes, split, mixed, airborne), of the first row's first world
+  const std::vector<std::string> names = axle_grounds(generator_settings(c, rows.front().worlds.front()).classes);
+  for (const auto& row : rows)
+    for (const auto& d : everyone) {
+      const auto use = ground_use(rf, row.worlds, d.who);
+      if (use.empty()) continue;
+      std::vector<std::string> locked{row.name, d.label}, deficit{row.name, d.label};
+      for (const auto& name : names) {
+        const auto found = std::find_if(use.begin(), use.end(), [&](const auto& p) { return p.first == name; });
+        const GroundUse u = found == use.end() ? GroundUse{} : found->second;
+        const double open = static_cast<double>(u.steps) - u.locked;
+        locked.push_back(u.steps == 0 ? "–" : fmt::format("{:.2f} ({})", u.locked / u.steps, u.steps));
+        deficit.push_back(u.steps == 0 ? "–"
+                                       : fmt::format("{} / {}", u.locked > 0 ? fmt::format("{:.2f}", u.deficit_locked / u.locked) : "–",
+                                                     open > 0 ? fmt::format("{:.2f}", u.deficit_open / open) : "–"));
+        out[row.name][d.who]["by_axle_ground"][name] = {
+            {"steps", u.steps}, {"lock_usage", u.steps > 0 ? u.locked / u.steps : 0.0}, {"slip_rate", u.steps > 0 ? u.slips / u.steps : 0.0},
+            {"deficit_locked", u.locked > 0 ? u.deficit_locked / u.locked : 0.0}, {"deficit_open", open > 0 ? u.deficit_open / open : 0.0}};
+      }
+      use_rows.push_back(locked);
+      deficit_rows.push_back(deficit);
     }
+  if (use_rows.empty()) return;
+  std::vector<std::string> use_header{"world", "driver"}, deficit_header{"world", "driver"};
+  for (const auto& n : names) {
+    use_header.push_back(n + ": share locked (steps)");
+    deficit_header.push_back(n + ": deficit locked / open");
+  }
+  doc.table(use_header, use_rows);
+  doc.table(deficit_header, deficit_rows);
+}
+
+// the lock networks' predicted benefit of locking against the measured one
+// (learn/lock_benefit.h), on validation and the test world, for each lock
+// network of the whole training split
+void lock_benefit_section(ReportDocument& doc, const ExperimentPlan& run_plan, const RunFolder& rf, nlohmann::json& out) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<Panel> panels;
+  for (const char* set : {"validation", "test"}) {
+    Panel panel{fmt::format("lock benefit ({})", set), "predicted benefit (deficit open − locked)", "measured benefit", {}, 0, 0};
+    double lo = 0, hi = 0;
+    for (const PlannedTraining& t : run_plan.trainings) {
+      if (!t.lock || t.share < 1.0) continue;
+      const fs::path f = t.folder / set / "evaluation.json";
+      if (!fs::exists(f)) continue;
+      const nlohmann::json j = nlohmann::json::parse(files::read(f.string()));
+      const nlohmann::json* b = nullptr;
+      if (j.contains("events") && j["events"].contains("traction_deficit") && j["events"]["traction_deficit"].contains("lock_benefit"))
+        b = &j["events"]["traction_deficit"]["lock_benefit"];
+      if (!b) continue;
+      const std::string who = fmt::format("lock network, {} seed {}", model_label(t.type), t.seed);
+      out["lock_benefit"][t.folder.filename().string()][set] = *b;
+      auto measured = [](const nlohmann::json& bin) {
+        if (bin["measured"].is_null()) return std::string("–");
+        return bin["measured_se"].is_null() ? fmt::format("{:.3f}", bin["measured"].get<double>())
+                                            : fmt::format("{:.3f} ± {:.3f}", bin["measured"].get<double>(), bin["measured_se"].get<double>());
+      };
+      Series se{who, {}, {}, {}, false};
+      int k = 0;
+      for (const auto& bin : (*b)["bins"]) {
+        rows.push_back({who, set, fmt::format("{} ({:.3f} to {:.3f})", ++k, bin["predicted_lo"].get<double>(), bin["predicted_hi"].get<double>()),
+                        fmt::format("{:.3f}", bin["mean_predicted"].get<double>()), measured(bin),
+                        fmt::format("{} / {}", bin["open"].get<long long>(), bin["locked"].get<long long>())});
+        if (bin["measured"].is_null()) continue;
+        se.x.push_back(bin["mean_predicted"].get<double>());
+        se.mean.push_back(bin["measured"].get<double>());
+        se.sd.push_back(bin["measured_se"].is_null() ? 0.0 : bin["measured_se"].get<double>());
+        lo = std::min({lo, se.x.back(), se.mean.back()});
+        hi = std::max({hi, se.x.back(), se.mean.back()});
+      }
+      const nlohmann::json& all = (*b)["all"];
+      rows.push_back({who, set, "all", fmt::format("{:.3f}", all["mean_predicted"].get<double>()), measured(all),
+                      fmt::format("{} / {}", all["open"].get<long long>(), all["locked"].get<long long>())});
+      if (!se.x.empty()) panel.series.push_back(se);
+    }
+    if (panel.series.empty()) continue;
+    panel.series.push_back(Series{"measured = predicted", {lo, hi}, {lo, hi}, {}, true});
+    panel.key = "top left";
+    panels.push_back(panel);
+  }
+  if (rows.empty()) return;
+  doc.heading(3, "Lock networks: predicted benefit of locking against the measured one");
+  const bool randomised = std::any_of(run_plan.trainings.begin(), run_plan.trainings.end(),
+                                      [](const PlannedTraining& t) { return t.lock && t.collect_job == "collect_lock"; });
+  doc.paragraph(std::string("Each lock network predicts the traction deficit of a sample's first step with the lock open and with it "
+                            "locked over its horizon (the recorded steering and throttle kept); their difference is the benefit it "
+                            "predicts. The samples are binned into equal counts by that prediction. In each bin the measured benefit "
+                            "is the mean recorded deficit of the steps driven open minus that of the steps driven locked, ± its "
+                            "standard error. ") +
+                (randomised ? "That is the lock's effect, because in the lock networks' data (`lock_data`) the lock was a fair "
+                              "coin whatever the state. "
+                            : "**Confounded**: these networks were evaluated on the steering data, where the lock follows the "
+                              "exploration's rule (the expert locks after a slip), so the measured column mixes the lock's "
+                              "effect with where it was used (`lock_data.samples` > 0 gives them data with a random lock). ") +
+                "A network that knows where the lock helps shows a measured benefit that grows with its prediction; the "
+                "lock stage locks where the prediction exceeds the lock's price.");
+  doc.table({"network", "set", "bin (predicted)", "mean predicted", "measured", "steps open / locked"}, rows);
+  if (!panels.empty()) {
+    plot(panels, (rf.plots() / "lock_benefit").string());
+    doc.image("plots/lock_benefit.svg", "measured against predicted benefit of locking, per bin of the prediction, ± standard error "
+                                        "(band); on the dashed diagonal the prediction means what it says");
+  }
+}
+
+// a driver's route per start (world, episode seed) over a row's worlds
+std::map<std::pair<std::string, double>, double> route_by_start(Episodes& episodes, const std::vector<std::string>& worlds,
+                                                               const std::string& who) {
+  std::map<std::pair<std::string, double>, double> out;
+  for (const auto& w : worlds) {
+    const std::vector<double> seeds = episodes.pooled({w}, who, "seed"), route = episodes.pooled({w}, who, "route_percent");
+    for (std::size_t k = 0; k < seeds.size(); ++k) out[{w, seeds[k]}] = route[k];
   }
   return out;
+}
+
+// the lock rules paired by start: each model's planner under its lock rule
+// (the two-stage planner, with its lock network) against the same steering
+// network under the other lock rules, and against the reference drivers; per
+// row and share, the mean difference in route with its 95 % bootstrap
+// interval over the starts and the training seeds (seed_start_bootstrap)
+void paired_lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes, nlohmann::json& out) {
+  const ExperimentConfig& ex = c.experiment;
+  if (ex.models.empty() || ex.model_locks.empty()) return;
+  const DriveLock first = ex.model_locks.front();
+  struct Against {
+    std::string key, label;
+    DriveLock lock = DriveLock::policy;
+    bool reference = false;
+  };
+  std::vector<Against> against;
+  for (DriveLock l : ex.model_locks)
+    if (l != first) against.push_back({"lock_" + schema::name_of(l), "the same steering, lock " + schema::name_of(l), l, false});
+  for (Reference r : ex.references) against.push_back({schema::name_of(r), model_label(schema::name_of(r)), first, true});
+  std::vector<std::vector<std::string>> rows;
+  for (const Row& row : rows_of(c))
+    for (double share : drive_shares(ex))
+      for (const auto& type : ex.models)
+        for (const Against& b : against) {
+          // d[seed][start], over the starts every seed's pair has
+          std::vector<std::map<std::pair<std::string, double>, double>> ra, rb;
+          for (auto seed : ex.drive_seeds) {
+            ra.push_back(route_by_start(episodes, row.worlds, driver_name(type, seed, share, first)));
+            rb.push_back(route_by_start(episodes, row.worlds, b.reference ? b.key : driver_name(type, seed, share, b.lock)));
+          }
+          std::vector<std::vector<double>> d(ra.size());
+          for (const auto& [start, v] : ra.front()) {
+            bool all = true;
+            for (std::size_t k = 0; k < ra.size(); ++k) all = all && ra[k].count(start) && rb[k].count(start);
+            if (!all) continue;
+            for (std::size_t k = 0; k < ra.size(); ++k) d[k].push_back(ra[k].at(start) - rb[k].at(start));
+          }
+          if (d.front().empty()) continue;
+          const PairedInterval p = seed_start_bootstrap(d, 0x10c4);
+          const Driver a = model_driver(type, ex.drive_seeds.front(), share, first);
+          rows.push_back({row.name, driver_label(a), b.label, format_interval(p)});
+          out[row.name][a.who]["paired_route"][b.key] = {{"mean", p.mean}, {"lo", p.lo}, {"hi", p.hi}, {"starts", p.n}};
+        }
+  if (rows.empty()) return;
+  doc.heading(3, "The lock rules paired by start (route, percentage points)");
+  doc.paragraph(fmt::format(
+      "Each model's planner under its lock rule ({}) minus the same steering network under another lock rule, and minus "
+      "each reference driver, start by start (the same start poses for every driver): the mean difference in route "
+      "with its 95 % bootstrap interval, resampling the training seeds ({}) and then the starts. A difference is measured "
+      "only where the interval excludes 0.",
+      schema::name_of(first), ex.drive_seeds.size()));
+  doc.table({"world", "a", "b", "a − b [95 % interval]"}, rows);
 }
 
 // the lock: does it matter (the reference drivers), and what it does for everyone
@@ -249,8 +458,13 @@ void hill_tables(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan&
   if (c.experiment.drive_worlds.empty()) return;
   Episodes episodes(rf);
   if (!c.experiment.friction_sweep.values.empty()) friction_table(doc, c, run_plan, rf, episodes, nullptr);
-  else if (!c.experiment.models.empty()) table_iii(doc, c, run_plan, episodes);
-  else lock_table(doc, c, run_plan, episodes);
+  else if (!c.experiment.models.empty()) {
+    table_iii(doc, c, run_plan, episodes);
+    nlohmann::json unused;
+    paired_lock_table(doc, c, episodes, unused);
+  } else {
+    lock_table(doc, c, run_plan, episodes);
+  }
 }
 
 nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& run_plan, const RunFolder& rf) {
@@ -292,6 +506,7 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const Expe
                                                                  : "'" + schema::name_of(c.plan.lock) + "'")));
   if (!ex.models.empty()) table_iii(doc, c, run_plan, episodes);
   lock_table(doc, c, run_plan, episodes);
+  paired_lock_table(doc, c, episodes, out);
   doc.heading(3, "Lock use and slip per terrain class (pooled steps)");
   std::vector<std::vector<std::string>> terrain_rows;
   for (const auto& row : rows)
@@ -308,6 +523,8 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const Expe
       terrain_rows.push_back({row.name, d.label, locked, slipped});
     }
   doc.table({"world", "driver", "share of steps locked, per class under the chassis", "share of steps slipping"}, terrain_rows);
+  axle_ground_tables(doc, c, rows, everyone, rf, out);
+  lock_benefit_section(doc, run_plan, rf, out);
   friction_table(doc, c, run_plan, rf, episodes, &out);
 
   // how the episodes ended

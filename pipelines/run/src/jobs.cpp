@@ -26,6 +26,14 @@ RunContext::RunContext(const LoadedConfig& lc, RunFolder rf)
   std::string k = world_key;
   for (const auto& w : c.worlds) k += collect_config_hash(c, w.name);
   collect_key = files::digest(k);
+  auto reads_lock_data = [](const PlannedTraining& t) { return t.collect_job == "collect_lock"; };
+  if (std::any_of(plan.trainings.begin(), plan.trainings.end(), reads_lock_data) ||
+      std::any_of(plan.sweep.begin(), plan.sweep.end(), reads_lock_data)) {
+    lock_collect = lock_data_collect(c);
+    std::string lk = world_key;
+    for (const auto& w : c.worlds) lk += collect_config_hash(*lock_collect, w.name);
+    lock_collect_key = files::digest(lk);
+  }
 }
 
 const std::vector<NamedWorld>& RunContext::worlds() {

@@ -117,40 +117,49 @@ TcvaConfig collect_job_config(const TcvaConfig& c, const std::string& world) {
   return one;
 }
 
-// labelled trajectories in every collected world: a job per set of
-// cluster.collect_shards shards (collect resumes shard by shard by itself),
-// then `collect` writes the manifests once every shard is there
-void add_collect_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
-  const TcvaConfig& c = ctx->config;
+// one collection's jobs (collect's, or the lock networks' own, lock_data):
+// a job per world and set of cluster.collect_shards shards (collect resumes
+// shard by shard by itself), then job `id` writes the manifests once every
+// shard is there. `config` is what collects, `root` its folder of world datasets
+void add_collection(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const std::string& id, const TcvaConfig& config,
+                    const fs::path& root, const std::string& key) {
   std::vector<std::string> shard_jobs;
-  const int n = shard_count(c.collect), per = c.cluster.collect_shards;
-  for (const auto& w : c.worlds) {
-    if (!c.collect.worlds.empty() && std::find(c.collect.worlds.begin(), c.collect.worlds.end(), w.name) == c.collect.worlds.end())
+  const int n = shard_count(config.collect), per = config.cluster.collect_shards;
+  for (const auto& w : config.worlds) {
+    if (!config.collect.worlds.empty() &&
+        std::find(config.collect.worlds.begin(), config.collect.worlds.end(), w.name) == config.collect.worlds.end())
       continue;
     for (int a = 0; a < n; a += per) {
       const int b = std::min(n, a + per) - 1;
       const std::string world = w.name;
-      shard_jobs.push_back(fmt::format("collect_{}_{}-{}", world, a, b));
+      shard_jobs.push_back(fmt::format("{}_{}_{}-{}", id, world, a, b));
       Job& job = g.add({shard_jobs.back(), "collect", {"worldgen"},
-             [ctx, world, a, b] { return files::digest(collect_config_hash(ctx->config, world) + fmt::format(" {}-{}", a, b)); },
-             [ctx, world, a, b] {
-               const TcvaConfig one = collect_job_config(ctx->config, world);
+             [ctx, &config, world, a, b] { return files::digest(collect_config_hash(config, world) + fmt::format(" {}-{}", a, b)); },
+             [ctx, &config, root, id, world, a, b] {
+               const TcvaConfig one = collect_job_config(config, world);
                CollectOptions o;
-               o.out_dir = ctx->folder.data().string();
+               o.out_dir = root.string();
                o.workers = one.threads;
                o.first_shard = a;
                o.last_shard = b;
                o.manifests = false;
                CollectResult r = collect(one, ctx->worlds(), o);
-               spdlog::info("collect {} shards {}-{}: {} samples in {} new shards ({} already complete), {:.1f} s", world, a, b,
+               spdlog::info("{} {} shards {}-{}: {} samples in {} new shards ({} already complete), {:.1f} s", id, world, a, b,
                             r.samples_written, r.shards_written, r.shards_skipped, r.seconds);
              }});
       // a shard damaged since it was made (missing, or of another size): the job is not done, and its rerun makes it again
-      job.intact = [ctx, world, a, b] { return !damaged_shards(ctx->folder.data(world).string(), a, b); };
+      job.intact = [root, world, a, b] { return !damaged_shards((root / world).string(), a, b); };
     }
   }
-  g.add({"collect", "dataset", shard_jobs, [ctx] { return ctx->collect_key; },
-         [ctx] { collect_manifests(ctx->config, ctx->worlds(), ctx->folder.data().string(), true); }});
+  g.add({id, "dataset", shard_jobs, [key] { return key; },
+         [ctx, &config, root] { collect_manifests(config, ctx->worlds(), root.string(), true); }});
+}
+
+// labelled trajectories in every collected world, and the lock networks' own
+// data when a training reads it
+void add_collect_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
+  add_collection(ctx, g, "collect", ctx->config, ctx->folder.data(), ctx->collect_key);
+  if (ctx->lock_collect) add_collection(ctx, g, "collect_lock", *ctx->lock_collect, ctx->folder.lock_data(), ctx->lock_collect_key);
   // beside the trainings: nothing needs it
   g.add({"inspect", "train", {"collect"}, [ctx] { return ctx->collect_key; },
          [ctx] {
@@ -163,15 +172,15 @@ void add_collect_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
 // (keyed by the best checkpoint it reads). The training's key is the digest of
 // what learn::train receives: its model and training settings, and the data
 void add_training(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const PlannedTraining& t) {
-  g.add({t.id, "train", {"collect"},
+  g.add({t.id, "train", {t.collect_job},
          [ctx, &t] {
-           read_input(ctx->folder.data(t.train_world) / "manifest.json", "collect");
-           return files::digest(schema::to_yaml_string(t.model) + schema::to_yaml_string(t.train) + ctx->collect_key);
+           read_input(t.data / t.train_world / "manifest.json", t.collect_job);
+           return files::digest(schema::to_yaml_string(t.model) + schema::to_yaml_string(t.train) + ctx->data_key(t));
          },
-         [ctx, &t] {
+         [&t] {
            learn::TrainOptions o;
-           o.train_dir = ctx->folder.data(t.train_world).string();
-           o.test_dir = t.test_world.empty() ? "" : ctx->folder.data(t.test_world).string();
+           o.train_dir = (t.data / t.train_world).string();
+           o.test_dir = t.test_world.empty() ? "" : (t.data / t.test_world).string();
            o.out_dir = t.folder.string();
            Progress bar(0, true, "train " + t.folder.filename().string());
            o.on_batch = [&bar](long long d, long long n) { bar.update(d, n); };
@@ -180,8 +189,8 @@ void add_training(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const Pla
          }});
   for (const PlannedEvaluation& e : t.evaluations)
     g.add({e.id, "evaluate", {t.id},
-           [ctx, &t] { return files::digest(read_input(t.best() / "state.json", t.id) + ctx->collect_key); },
-           [ctx, &t, &e] { learn::evaluate(t.best().string(), ctx->folder.data(e.world).string(), e.out.string(), e.subset); }});
+           [ctx, &t] { return files::digest(read_input(t.best() / "state.json", t.id) + ctx->data_key(t)); },
+           [&t, &e] { learn::evaluate(t.best().string(), (t.data / e.world).string(), e.out.string(), e.subset); }});
 }
 
 // every planned model of every seed on the whole training split; then fig. 5
@@ -252,6 +261,11 @@ JobOutcome run_until_done(const JobGraph& g, const Job& job, const JobFolder& fo
 // of another config, refused before a run writes anything
 void refuse_data_of_another_config(const TcvaConfig& c, const RunFolder& rf) {
   for (const auto& w : c.worlds) refuse_shards_of_another_config(collect_job_config(c, w.name), w.name, rf.data(w.name).string());
+  if (c.lock_data.samples > 0) {
+    const TcvaConfig lock = lock_data_collect(c);
+    for (const auto& w : c.worlds)
+      refuse_shards_of_another_config(collect_job_config(lock, w.name), w.name, (rf.lock_data() / w.name).string());
+  }
 }
 
 JobRunOptions job_options(const TcvaConfig& c) {
@@ -292,8 +306,8 @@ void run(const LoadedConfig& lc, const std::string& runs_dir, bool force) {
   if (!c.experiment.models_from.empty()) spdlog::info("driving the models of run '{}' ({})", c.experiment.models_from, rf.models_dir.string());
   if (force) {
     // --force redoes every job; data of another config is replaced rather than mixed
-    spdlog::info("--force: redoing every job, replacing data/, models/, drive/ and tune/");
-    for (const fs::path& p : {rf.dir / "data", rf.dir / "models", rf.dir / "stages", rf.dir / "timing.json", rf.overlays(),
+    spdlog::info("--force: redoing every job, replacing data/, lock_data/, models/, drive/ and tune/");
+    for (const fs::path& p : {rf.dir / "data", rf.lock_data(), rf.dir / "models", rf.dir / "stages", rf.dir / "timing.json", rf.overlays(),
                              rf.plots(), rf.dir / "results.json", rf.dir / "drive", rf.dir / "tune"})
       fs::remove_all(p);
   }

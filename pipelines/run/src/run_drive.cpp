@@ -90,8 +90,14 @@ void merge_blocks(const TcvaConfig& c, const worldgen::World& world, const Drive
   std::set<std::string> keep_blocks, keep_episodes;
   for (const auto& [a, b] : blocks) {
     keep_blocks.insert(block_file(a, b));
-    for (const auto& e : nlohmann::json::parse(files::read((out / "blocks" / block_file(a, b)).string())))
-      episodes.push_back(driven_episode_from_json(e));
+    const fs::path block = out / "blocks" / block_file(a, b);
+    for (const auto& e : nlohmann::json::parse(files::read(block.string()))) {
+      try {
+        episodes.push_back(driven_episode_from_json(e));
+      } catch (const std::exception& x) {
+        throw Error(block.string() + ": " + x.what() + " (delete it: its drive job makes it again)");
+      }
+    }
   }
   for (const auto& e : episodes) keep_episodes.insert(episode_file(e.index, e.metrics.seed));
   write_drive(c, world, o, episodes);

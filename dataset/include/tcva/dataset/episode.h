@@ -25,6 +25,7 @@ struct Episode {
   std::vector<std::int32_t> turbulence_class;  // [T]
   std::vector<std::uint8_t> collision, stuck, slip, out_of_bounds, flipped;  // [T]
   std::vector<float> slip_fraction;      // [T]
+  std::vector<float> traction_deficit;   // [T] driven axles' undelivered share of their demand; empty in shards made before it
   std::vector<std::uint8_t> done;        // [T] 1 on the last step when an event ended the episode
   // episode attributes
   std::int64_t index = 0;

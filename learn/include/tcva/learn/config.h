@@ -12,7 +12,7 @@ namespace tcva::learn {
 
 // one predicted event; discrete events are classified, continuous ones regressed
 struct EventConfig {
-  std::string name = "terrain";  // terrain | turbulence_class | collision | stuck | slip | turbulence | delta_position
+  std::string name = "terrain";  // terrain | turbulence_class | collision | stuck | slip | turbulence | traction_deficit | delta_position
   double weight = 1.0;
   // a binary event's positives weigh this much in its cross-entropy (BADGR rebalances
   // its rare collisions); 1 = unweighted
@@ -20,7 +20,7 @@ struct EventConfig {
   template <class V>
   void visit(V& v) {
     v("name", name, "event to predict",
-      schema::Spec().one_of({"terrain", "turbulence_class", "collision", "stuck", "slip", "turbulence", "delta_position"}));
+      schema::Spec().one_of({"terrain", "turbulence_class", "collision", "stuck", "slip", "turbulence", "traction_deficit", "delta_position"}));
     v("weight", weight, "weight of its loss term", schema::Spec().min(0));
     v("positive_weight", positive_weight,
       "binary events (collision, stuck, slip): weight of a positive step in the cross-entropy against a negative's 1 "

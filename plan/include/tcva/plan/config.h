@@ -38,7 +38,7 @@ struct CemConfig {
 // one named reward term; the planner's reward is the weighted sum of its terms
 //   offroad    eq. 11: -sum_i (1 - c_i) E[class_i] + c_i K   (event: a class event, 0 = smoothest)
 //   hill       eq. 12:  sum_i (1 - c_i) (dp_i . g) - c_i      (event: delta_position; g: unit goal vector)
-//   slip       -sum_i p(slip_i)
+//   slip       -sum_i p(slip_i), or -sum_i d_i for a continuous event (event: traction_deficit)
 //   lock_usage -sum_i lock_i                                  (penalises the action itself)
 // c_i is the probability that any of `hazards` happens at step i.
 enum class RewardTermKind { offroad, hill, slip, lock_usage };
@@ -55,7 +55,8 @@ struct RewardTermConfig {
   void visit(V& v) {
     v("term", term, "reward term");
     v("weight", weight, "weight of the term", schema::Spec().range(-1e6, 1e6));
-    v("event", event, "event the term reads (default: turbulence_class for offroad, delta_position for hill, slip for slip)");
+    v("event", event, "event the term reads (default: turbulence_class for offroad, delta_position for hill, slip for slip; "
+                      "slip also reads traction_deficit)");
     v("hazards", hazards, "events counted as collisions (offroad, hill)",
       schema::Spec().one_of({"collision", "stuck", "slip"}));
   }

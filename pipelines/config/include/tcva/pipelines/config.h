@@ -284,6 +284,22 @@ inline learn::ModelConfig default_lock_model() {
   return m;
 }
 
+// the lock network's own data (paper IV-F: lock and slip must not be
+// confounded): collected like `collect` (its worlds, episodes, steering and
+// throttle) with its own random stream and this lock rule; the steering data
+// keeps collect's (the expert lock). samples 0: the lock networks train on
+// collect's data
+struct LockDataConfig {
+  int samples = 0;  // per world
+  LockConfig lock{ExplorationLock::random, 0.5};
+  template <class V>
+  void visit(V& v) {
+    v("samples", samples, "samples per world of the lock networks' own data (0: they train on collect's)",
+      schema::Spec().range(0, 100000000));
+    v("lock", lock, "its lock rule (random with switch_prob 0.5: a fresh fair coin every step, whatever the state)");
+  }
+};
+
 struct TcvaConfig {
   std::string name = "run";
   std::uint64_t seed = 1;
@@ -296,6 +312,7 @@ struct TcvaConfig {
   CollectConfig collect;
   learn::ModelConfig model;
   learn::ModelConfig lock_model = default_lock_model();
+  LockDataConfig lock_data;
   learn::TrainConfig train;
   ExperimentConfig experiment;
   plan::PlanConfig plan;
@@ -316,6 +333,7 @@ struct TcvaConfig {
     v("model", model, "the event-predictive model");
     v("lock_model", lock_model, "plan.lock two_stage: the lock network, trained beside each model with its type "
       "(short horizon, predicting slip given steering and lock)");
+    v("lock_data", lock_data, "plan.lock two_stage: the lock networks' own data, the lock drawn independently of the state");
     v("train", train, "training (`tcva train`)");
     v("experiment", experiment, "what `tcva run` trains and compares");
     v("plan", plan, "the CEM planner over a trained model");
@@ -348,5 +366,10 @@ LoadedConfig load_defaults(const std::string& name, const std::vector<std::strin
 
 // the resolved config as YAML text (what `tcva config` prints and runs record)
 std::string dump(const TcvaConfig& config);
+
+// what collects the lock networks' own data (lock_data): the config with
+// collect.samples and collect.exploration.lock from lock_data, and a seed of
+// its own so that its episodes are not collect's with another lock
+TcvaConfig lock_data_collect(const TcvaConfig& config);
 
 }  // namespace tcva::pipelines

@@ -41,6 +41,11 @@ struct PlannedTraining {
   learn::TrainConfig train;
   std::string train_world;
   std::string test_world;  // tested every epoch; empty for the sweep's smaller shares (their evaluation tests them once)
+  // the folder of world datasets it trains and is evaluated on, and the job
+  // that completes them: data/ and collect, or for a lock network with
+  // lock_data.samples > 0 lock_data/ and collect_lock
+  std::filesystem::path data;
+  std::string collect_job = "collect";
   std::filesystem::path folder;  // models/<model>/
   std::vector<PlannedEvaluation> evaluations;
   std::filesystem::path best() const { return folder / "best"; }

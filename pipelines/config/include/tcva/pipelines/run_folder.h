@@ -25,6 +25,8 @@ struct RunFolder {
   std::filesystem::path worlds() const { return dir / "worlds"; }
   std::filesystem::path data() const { return dir / "data"; }
   std::filesystem::path data(const std::string& world) const { return dir / "data" / world; }
+  // lock_data/<world>/: the lock networks' own data (lock_data.samples > 0)
+  std::filesystem::path lock_data() const { return dir / "lock_data"; }
   // models/<type>_seed<s>/: checkpoints/, best/, metrics.csv, {train,validation,test}/evaluation.json
   // (a smaller training set of fig. 6: models/<type>_seed<s>_frac<percent>/)
   // (plan.lock two_stage: its lock network beside it, models/lock_<type>_seed<s>[_frac<percent>]/)

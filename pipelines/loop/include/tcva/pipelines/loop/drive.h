@@ -34,7 +34,20 @@ struct EpisodeMetrics {
   double slips_per_100m = 0;       // slip steps per 100 m driven
   // per terrain class (under the chassis): steps, of them locked, of them slipping
   std::vector<int> steps_by_terrain, locked_by_terrain, slips_by_terrain;
+  // per ground under the driven axles (axle_grounds): steps, of them locked,
+  // of them slipping, and the traction deficit summed over them, locked and open
+  std::vector<int> steps_by_ground, locked_by_ground, slips_by_ground;
+  std::vector<double> deficit_locked_by_ground, deficit_open_by_ground;
 };
+
+// the kinds of ground under the driven axles a drive reports lock use on:
+// each terrain class (every driven wheel on it), then "split" (an axle's two
+// wheels on classes of different friction: where a lock helps), "mixed" (no
+// axle split, but the driven wheels on more than one class: the axles on
+// different ground) and "airborne" (a driven wheel off the ground, or on an obstacle)
+std::vector<std::string> axle_grounds(const std::vector<worldgen::TerrainClass>& classes);
+// the index into axle_grounds of the ground under the driven wheels
+int axle_ground(const std::vector<physics::WheelState>& wheels, const std::vector<worldgen::TerrainClass>& classes);
 
 struct DriveOptions {
   std::string checkpoint, lock_checkpoint;  // policy planner (lock: plan.lock two_stage)

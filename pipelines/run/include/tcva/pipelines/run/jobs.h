@@ -58,6 +58,12 @@ class RunContext {
   const ExperimentPlan plan;  // the jobs' entries: each job's lambdas hold references into it
   std::string world_key;    // the worlds' settings
   std::string collect_key;  // ... and every collected world's
+  // the lock networks' own data (lock_data), when a planned training reads it:
+  // what collects it and its key (empty otherwise)
+  std::optional<TcvaConfig> lock_collect;
+  std::string lock_collect_key;
+  // the key of the data a training reads (its collect_job's)
+  const std::string& data_key(const PlannedTraining& t) const { return t.collect_job == "collect_lock" ? lock_collect_key : collect_key; }
   const std::vector<NamedWorld>& worlds();
 
  private:
