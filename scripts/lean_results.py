@@ -10,8 +10,10 @@
         Keeps only DIR's figures (plots/): maps, frame strips, overlays, world
         previews and contact sheets are removed, and the report's links to them
         become a line that names the file and says how to draw it again
-        (`tcva report` on the run folder). For an ablation whose page shows its
-        tables and sweep figures only.
+        (`tcva report` on the run folder); so are the gnuplot scripts beside the
+        figures (plots/*.gp, which no report links: `tcva report` writes them
+        again, and results.json holds their numbers). For an ablation whose
+        page shows its tables and sweep figures only.
 
 Both are idempotent and print what they removed and the bytes saved.
 """
@@ -76,10 +78,12 @@ def thin(folder):
         return f"*(figure `{rel}` not committed, to keep the repository lean; `tcva report` on the run folder draws it)*"
     for md in markdown_files(folder):
         rewrite_links(md, resolve)
-    saved = sum(p.stat().st_size for p in drop)
-    for p in drop:
+    scripts = sorted((folder / "plots").glob("*.gp"))
+    saved = sum(p.stat().st_size for p in drop + scripts)
+    for p in drop + scripts:
         p.unlink()
-    print(f"lean_results thin: {len(drop)} figures outside plots/ removed from {folder}, {saved} bytes saved")
+    print(f"lean_results thin: {len(drop)} figures outside plots/ and {len(scripts)} gnuplot scripts removed from {folder}, "
+          f"{saved} bytes saved")
 
 
 def main():

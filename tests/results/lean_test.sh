@@ -2,7 +2,8 @@
 # scripts/lean_results.py: dedup removes a figure another folder already has
 # and points every link at the copy that stays (main runs before ablations);
 # thin removes what is outside plots/ and names it in the report instead of
-# leaving a broken link; both run twice without changing anything more.
+# leaving a broken link, and the gnuplot scripts; both run twice without
+# changing anything more.
 set -euo pipefail
 src=$1
 lean="/usr/bin/python3 $src/scripts/lean_results.py"
@@ -15,6 +16,7 @@ printf 'same picture' > "$r/hill/worlds/train/preview.png"
 cp "$r/hill/worlds/train/preview.png" "$r/ablations/cost/worlds/train/preview.png"
 printf 'a map' > "$r/ablations/cost/drive/a/paths.png"
 printf '<svg/>' > "$r/ablations/cost/plots/sweep.svg"
+printf 'plot "-"' > "$r/ablations/cost/plots/sweep.gp"
 cat > "$r/ablations/cost/report.md" <<'MD'
 ![the world](worlds/train/preview.png)
 ![a map](drive/a/paths.png)
@@ -31,6 +33,7 @@ grep -qF '![the world](../../hill/worlds/train/preview.png)' "$r/ablations/cost/
 $lean thin "$r/ablations/cost" > "$tmp/out" || { cat "$tmp/out"; fail "thin failed"; }
 test ! -e "$r/ablations/cost/drive/a/paths.png" || fail "thin kept a map outside plots/"
 test -e "$r/ablations/cost/plots/sweep.svg" || fail "thin removed a figure in plots/"
+test ! -e "$r/ablations/cost/plots/sweep.gp" || fail "thin kept a gnuplot script"
 grep -qF '*(figure `drive/a/paths.png` not committed' "$r/ablations/cost/report.md" \
   || { cat "$r/ablations/cost/report.md"; fail "the report does not name the figure left out"; }
 grep -qF '![the sweep](plots/sweep.svg)' "$r/ablations/cost/report.md" || fail "thin touched a kept figure's link"
