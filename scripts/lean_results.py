@@ -15,8 +15,14 @@
         again, and results.json holds their numbers). For an ablation whose
         page shows its tables and sweep figures only.
 
-Both are idempotent and print what they removed and the bytes saved.
+    scripts/lean_results.py json DIR
+        Rewrites every JSON file under DIR with one value per line and no
+        indentation (the same values, keys in the same order, still a line per
+        value for diffs): a third of the bytes of tcva's indented JSON.
+
+All are idempotent and print what they removed and the bytes saved.
 """
+import json
 import hashlib
 import os
 import re
@@ -86,8 +92,23 @@ def thin(folder):
           f"{saved} bytes saved")
 
 
+def unindent_json(folder):
+    saved = 0
+    for p in sorted(folder.rglob("*.json")):
+        before = p.read_bytes()
+        try:
+            value = json.loads(before)
+        except ValueError as e:
+            sys.exit(f"lean_results: {p}: not JSON ({e})")
+        after = (json.dumps(value, indent=0, ensure_ascii=False) + "\n").encode()
+        if after != before:
+            p.write_bytes(after)
+            saved += len(before) - len(after)
+    print(f"lean_results json: JSON under {folder} unindented, {saved} bytes saved")
+
+
 def main():
-    if len(sys.argv) < 2 or sys.argv[1] not in ("dedup", "thin"):
+    if len(sys.argv) < 2 or sys.argv[1] not in ("dedup", "thin", "json"):
         sys.exit(__doc__)
     if sys.argv[1] == "dedup":
         root = Path(sys.argv[2]) if len(sys.argv) > 2 else root_of_repo / "docs" / "results"
@@ -96,8 +117,8 @@ def main():
         dedup(root)
     else:
         if len(sys.argv) != 3 or not Path(sys.argv[2]).is_dir():
-            sys.exit("lean_results: thin needs an existing results folder")
-        thin(Path(sys.argv[2]))
+            sys.exit(f"lean_results: {sys.argv[1]} needs an existing results folder")
+        (thin if sys.argv[1] == "thin" else unindent_json)(Path(sys.argv[2]))
 
 
 if __name__ == "__main__":

@@ -5,7 +5,8 @@
 # quantised to a palette (pngquant: a third of the bytes). Never datasets,
 # shards, checkpoints or report.html (its images are the PNGs, embedded again;
 # `tcva report` rebuilds it). A figure another committed folder already has
-# is linked there instead of copied again (scripts/lean_results.py dedup);
+# is linked there instead of copied again (scripts/lean_results.py dedup),
+# and the JSON is unindented (lean_results.py json: a value per line);
 # --thin keeps only the figures in plots/ (an ablation whose page shows its
 # tables and sweeps). Ends with the results budget check.
 #   scripts/publish_results.sh runs/toy_swap docs/results/toy_swap [--thin]
@@ -47,5 +48,6 @@ grep '\.png$' "$copied" | while read -r png; do
 done
 [ -z "$thin" ] || /usr/bin/python3 "$here/lean_results.py" thin "$dest"
 /usr/bin/python3 "$here/lean_results.py" dedup "$here/../docs/results"
+/usr/bin/python3 "$here/lean_results.py" json "$dest"
 echo "publish_results: $(find "$dest" -type f | wc -l) files, $(du -sh "$dest" | cut -f1) in $dest"
 "$here/check_results_budget.sh"

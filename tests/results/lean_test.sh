@@ -2,8 +2,8 @@
 # scripts/lean_results.py: dedup removes a figure another folder already has
 # and points every link at the copy that stays (main runs before ablations);
 # thin removes what is outside plots/ and names it in the report instead of
-# leaving a broken link, and the gnuplot scripts; both run twice without
-# changing anything more.
+# leaving a broken link, and the gnuplot scripts; json unindents the JSON;
+# all run twice without changing anything more.
 set -euo pipefail
 src=$1
 lean="/usr/bin/python3 $src/scripts/lean_results.py"
@@ -39,9 +39,21 @@ grep -qF '*(figure `drive/a/paths.png` not committed' "$r/ablations/cost/report.
 grep -qF '![the sweep](plots/sweep.svg)' "$r/ablations/cost/report.md" || fail "thin touched a kept figure's link"
 grep -qF '[a page](https://example.org/x.png)' "$r/ablations/cost/report.md" || fail "thin touched a web link"
 
+# json: the same values, one per line, no indentation; the non-ASCII kept
+printf '{\n  "b": [\n    1.5,\n    2\n  ],\n  "a": "μ 0.3"\n}\n' > "$r/ablations/cost/results.json"
+$lean json "$r" > "$tmp/out" || { cat "$tmp/out"; fail "json failed"; }
+printf '{\n"b": [\n1.5,\n2\n],\n"a": "μ 0.3"\n}\n' | cmp -s - "$r/ablations/cost/results.json" \
+  || { cat "$r/ablations/cost/results.json"; fail "json did not unindent to one value per line"; }
+printf '{"a": ' > "$r/hill/broken.json"
+if $lean json "$r" > "$tmp/out" 2>&1; then fail "json accepted a broken file"; fi
+grep -q "broken.json: not JSON" "$tmp/out" || { cat "$tmp/out"; fail "the error does not name the file"; }
+rm "$r/hill/broken.json"
+
 # idempotent
 cp "$r/ablations/cost/report.md" "$tmp/before.md"
-$lean dedup "$r" > /dev/null && $lean thin "$r/ablations/cost" > /dev/null
+cp "$r/ablations/cost/results.json" "$tmp/before.json"
+$lean dedup "$r" > /dev/null && $lean thin "$r/ablations/cost" > /dev/null && $lean json "$r" > /dev/null
+cmp -s "$tmp/before.json" "$r/ablations/cost/results.json" || fail "a second json pass changed the file"
 cmp -s "$tmp/before.md" "$r/ablations/cost/report.md" || fail "a second pass changed the report"
 # bad input exits non-zero naming the problem
 if $lean thin "$tmp/nowhere" > "$tmp/out" 2>&1; then fail "thin of a missing folder succeeded"; fi

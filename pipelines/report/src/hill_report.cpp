@@ -291,8 +291,16 @@ void paired_lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episo
   for (DriveLock l : ex.model_locks)
     if (l != first) against.push_back({"lock_" + schema::name_of(l), "the same steering, lock " + schema::name_of(l), l, false});
   for (Reference r : ex.references) against.push_back({schema::name_of(r), model_label(schema::name_of(r)), first, true});
-  std::vector<std::vector<std::string>> rows;
+  // each row, then its friction-sweep copies (the same starts on worlds that differ only in one class's friction)
+  std::vector<Row> groups = rows_of(c);
   for (const Row& row : rows_of(c))
+    for (double mu : ex.friction_sweep.values) {
+      Row copy{fmt::format("{}, μ_{} {:g}", row.name, ex.friction_sweep.terrain, mu), {}};
+      for (const auto& w : row.worlds) copy.worlds.push_back(friction_world(w, ex.friction_sweep.terrain, mu));
+      groups.push_back(copy);
+    }
+  std::vector<std::vector<std::string>> rows;
+  for (const Row& row : groups)
     for (double share : drive_shares(ex))
       for (const auto& type : ex.models)
         for (const Against& b : against) {
