@@ -2,11 +2,14 @@
 # grows with height, steering and locking the differentials.
 #   build/tcva run configs/icy_hill.yaml        (resumes)
 # `build/tcva config --explain` documents every key and its range.
-# What made the lock matter on these hills (docs/results/icy_hill/lock_matters.md):
+# What made the lock matter on these hills (docs/results/ablations/README.md):
 # fine-grained ice (patch_wavelength 1.5 m, about three track widths) so that
-# the wheels of an axle often stand on different ground, mu_ice 0.15 (below
-# the ~0.25 a 12 m hill's steep flank needs, above the 0.1 on which nothing
-# climbs) and a dirt base growing to 60 % ice on top.
+# the wheels of an axle often stand on different ground, a dirt base growing
+# to 60 % ice on top, and mu_ice 0.05. The scripted drivers that steer
+# straight for the goal need the lock from 0.15 down; the learned planner's
+# steering does not at 0.15 (its route always locked minus never locked: -5
+# points, within noise) and does at 0.05 (+23), so Table III tests the lock
+# only there. Chosen on the train hill (configs/ablations/lock_deficit_dev*.yaml).
 name: icy_hill
 seed: 1
 
@@ -26,7 +29,7 @@ worlds:
           roughness_amplitude: 0.01
           appearance: {color: [0.42, 0.33, 0.24], pattern: noise, scale: 1.0, contrast: 0.25}
         - name: ice
-          friction: 0.15
+          friction: 0.05     # issue 27: where the lock matters to the learned planner (was 0.15)
           appearance: {color: [0.80, 0.86, 0.92], pattern: noise, scale: 2.0, contrast: 0.08}
       hill:
         size: 190

@@ -3,7 +3,7 @@
 # the ice's friction changed, with its lock network (policy) and never locked,
 # beside the drivers that steer straight for the goal and lock never, always or
 # by the expert rule. Re-drives only: the models learned
-# on the configured ice (mu 0.15, the unchanged hills), so this asks how a fixed
+# on the configured ice (icy_hill.yaml's mu, the unchanged hills), so this asks how a fixed
 # planner copes with other ice, not what it would learn on it. The scripted
 # reference drivers over the same sweep are configs/ablations/lock_matters.yaml.
 # Reduced: one planner, two lock rules for it and 8 episodes per hill (8 train,
@@ -18,7 +18,7 @@ experiment:
   drive_fractions: []
   references: [never_lock, always_lock, expert_lock]
   model_locks: [policy, off]
-  friction_sweep: {terrain: ice, values: [0.05, 0.2, 0.3]}
+  friction_sweep: {terrain: ice, values: [0.1, 0.15, 0.3]}
 drive:
   episodes: 8
   frame_strips: 0

@@ -8,6 +8,60 @@
 #   build/tcva run configs/ablations/lock_deficit_dev.yaml
 include: ../icy_hill.yaml
 name: lock_deficit_dev
+# the train hill as it was when this ran: ice friction 0.15
+worlds:
+  - name: train
+    generate:
+      generator: hill
+      seed: 21
+      cell: 0.25
+      hills: {amplitude: 0.6, wavelength: 30}
+      classes:
+        - name: dirt
+          friction: 0.9
+          roughness_amplitude: 0.01
+          appearance: {color: [0.42, 0.33, 0.24], pattern: noise, scale: 1.0, contrast: 0.25}
+        - name: ice
+          friction: 0.15     # the hills before issue 27 (icy_hill.yaml now: 0.05)
+          appearance: {color: [0.80, 0.86, 0.92], pattern: noise, scale: 2.0, contrast: 0.08}
+      hill:
+        size: 190
+        height: 12
+        radius: 45
+        patch_wavelength: 1.5
+        fractions: [1.0, 0.0]       # at the base: dirt
+        fractions_top: [0.4, 0.6]   # on top: 60 % ice
+        tree_density: 6
+        rock_density: 5
+        spawn_r_min: 72
+        spawn_r_max: 82
+  # three test hills: other arrangements of ice, trees, rocks and scenery, other colours
+  - name: test_a
+    from: train
+    reseed: 31
+    palette:
+      trunk: [0.30, 0.22, 0.16]
+      canopy: [0.05, 0.16, 0.09]
+      canopy_shape: 2.4
+      sky_zenith: [0.45, 0.50, 0.62]
+      sky_horizon: [0.86, 0.80, 0.70]
+  - name: test_b
+    from: train
+    reseed: 41
+    palette:
+      rock: [0.42, 0.30, 0.24]
+      foliage: [0.22, 0.30, 0.08]
+      outcrop: [0.45, 0.33, 0.26]
+      sky_zenith: [0.30, 0.42, 0.70]
+  - name: test_c
+    from: train
+    reseed: 51
+    palette:
+      trunk: [0.24, 0.20, 0.18]
+      canopy: [0.12, 0.22, 0.07]
+      canopy_shape: 1.8
+      scenery_canopy: [0.10, 0.20, 0.06]
+      sky_horizon: [0.75, 0.78, 0.84]
 collect:
   worlds: [train]
 train:

@@ -1,5 +1,5 @@
-# lock_deficit_dev on a slicker train hill (ice friction 0.05, the hills'
-# 0.15): lock_deficit_dev_ice found the lock worth +23 route points to the
+# lock_deficit_dev on a slicker train hill (ice friction 0.05, lock_deficit_dev's
+# 0.15; icy_hill.yaml took 0.05 from this): lock_deficit_dev_ice found the lock worth +23 route points to the
 # learned planner's steering there (always against never locked) and nothing
 # at 0.15. Trained and driven on this hill, does the lock network learn to
 # lock where it helps, and does the two-stage planner beat the same steering
@@ -21,7 +21,7 @@ worlds:
           roughness_amplitude: 0.01
           appearance: {color: [0.42, 0.33, 0.24], pattern: noise, scale: 1.0, contrast: 0.25}
         - name: ice
-          friction: 0.05   # the hills: 0.15
+          friction: 0.05   # lock_deficit_dev: 0.15
           appearance: {color: [0.80, 0.86, 0.92], pattern: noise, scale: 2.0, contrast: 0.08}
       hill:
         size: 190

@@ -10,7 +10,7 @@ experiment:
   models: []
   paper: ""
   references: [never_lock, always_lock, expert_lock]
-  friction_sweep: {terrain: ice, values: [0.05, 0.1, 0.2, 0.3, 0.9]}
+  friction_sweep: {terrain: ice, values: [0.1, 0.15, 0.2, 0.3, 0.9]}
   about: >-
     The lock-matters check of the icy-hill experiment (IV-F) and its ice-friction ablation: reference drivers only,
     steering towards the goal, with the lock never, always or by the expert rule. Every hill is measured;

@@ -32,7 +32,8 @@ std::string error_of(const std::string& path, const std::vector<std::string>& ov
 }
 
 // every ablation includes its experiment's config and loads alone: the hill's
-// with its four hills, the toys' (toy_*.yaml) with the trail and its swapped twin
+// with its four hills (a development probe that drives the train hill alone
+// may hold that one only), the toys' (toy_*.yaml) with the trail and its swapped twin
 TEST(Config, EveryAblationConfigLoads) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(kSource + "/configs/ablations")) {
@@ -40,7 +41,9 @@ TEST(Config, EveryAblationConfigLoads) {
     const LoadedConfig lc = load_config(e.path().string());
     EXPECT_GT(lc.layers.size(), 1u) << e.path() << " includes nothing";
     const bool toy = e.path().filename().string().rfind("toy_", 0) == 0;
-    EXPECT_EQ(lc.config.worlds.size(), toy ? 2u : 4u) << e.path();
+    const bool train_hill_only = lc.config.experiment.drive_worlds == std::vector<std::string>{"train"};
+    if (train_hill_only && lc.config.worlds.size() == 1) EXPECT_EQ(lc.config.worlds.front().name, "train") << e.path();
+    else EXPECT_EQ(lc.config.worlds.size(), toy ? 2u : 4u) << e.path();
     ++n;
   }
   EXPECT_GE(n, 14);

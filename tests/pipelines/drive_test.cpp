@@ -200,14 +200,16 @@ TEST_F(DriveFixture, MissingInputsAreClearErrors) {
   EXPECT_ANY_THROW(drive(c, world, o));
 }
 
-// the hill experiment's premise (issue 12, docs/results/icy_hill): on the
-// shipped train hill a driver steering for the goal gets clearly further when
-// it locks (always, or by the expert rule) than when it never does, and with
-// the ice as grippy as dirt the lock is worth nothing
+// the hill experiment's premise (issue 12, docs/results/ablations): on the
+// shipped train hill with ice of friction 0.15 a driver steering for the goal
+// gets clearly further when it locks (always, or by the expert rule) than when
+// it never does, and with the ice as grippy as dirt the lock is worth nothing
+// (the shipped hill's ice is slicker, 0.05: issue 27 chose it for the learned
+// planner, whose steering needs the lock only there)
 TEST(IcyHill, TheLockMattersOnIceAndNotOnDirt) {
   TcvaConfig c = load_config(std::string(TCVA_SOURCE_DIR) + "/configs/icy_hill.yaml").config;
   c.worlds.resize(1);  // the train hill
-  const worldgen::World hill = build_worlds(c).front().world;
+  const worldgen::World hill = with_friction(build_worlds(c).front().world, "ice", 0.15, "icy_hill/train_ice0.15");
   c.drive.policy = DrivePolicy::goal;
   c.drive.episodes = 16;
   DriveOptions o;
@@ -231,19 +233,19 @@ TEST(IcyHill, AFrictionCopyDiffersOnlyInThatClassesFriction) {
   fs::remove_all(dir);
   {
     std::ofstream(dir.string() + ".yaml") << "include: " << TCVA_SOURCE_DIR << "/configs/icy_hill.yaml\n"
-                                          << "name: ice_ablation\nexperiment: {friction_sweep: {terrain: ice, values: [0.05]}}\n";
+                                          << "name: ice_ablation\nexperiment: {friction_sweep: {terrain: ice, values: [0.1]}}\n";
   }
   TcvaConfig c = load_config(dir.string() + ".yaml").config;
-  ASSERT_EQ(c.worlds.front().generate->classes.at(1).friction, 0.15);  // from the included hill config
+  ASSERT_EQ(c.worlds.front().generate->classes.at(1).friction, 0.05);  // from the included hill config
   c.worlds.resize(1);
   const worldgen::World hill = build_worlds(c).front().world;
   worldgen::save_world(hill, (dir / "train").string());
-  worldgen::save_world(with_friction(hill, c.experiment.friction_sweep.terrain, c.experiment.friction_sweep.values.at(0), "x/train_ice0.05"),
-                       (dir / "train_ice0.05").string());
+  worldgen::save_world(with_friction(hill, c.experiment.friction_sweep.terrain, c.experiment.friction_sweep.values.at(0), "x/train_ice0.1"),
+                       (dir / "train_ice0.1").string());
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir / "train")) {
     const std::string name = e.path().filename().string();
-    const std::string a = read(e.path()), b = read(dir / "train_ice0.05" / name);
+    const std::string a = read(e.path()), b = read(dir / "train_ice0.1" / name);
     ++files;
     if (name != "world.yaml") {
       EXPECT_EQ(a, b) << name;
@@ -255,8 +257,8 @@ TEST(IcyHill, AFrictionCopyDiffersOnlyInThatClassesFriction) {
     for (std::string la, lb; std::getline(sa, la) && std::getline(sb, lb);)
       if (la != lb && la.find("id:") == std::string::npos) diff.push_back({la, lb});
     ASSERT_EQ(diff.size(), 1u);
-    EXPECT_NE(diff[0].first.find("friction: 0.15"), std::string::npos) << diff[0].first;
-    EXPECT_NE(diff[0].second.find("friction: 0.05"), std::string::npos) << diff[0].second;
+    EXPECT_NE(diff[0].first.find("friction: 0.05"), std::string::npos) << diff[0].first;
+    EXPECT_NE(diff[0].second.find("friction: 0.1"), std::string::npos) << diff[0].second;
   }
   EXPECT_GE(files, 2);
   fs::remove_all(dir);

@@ -64,7 +64,7 @@ for b in 'the same steering, lock expert' 'to the goal, never lock' 'to the goal
 done
 grep -q "^| test, μ_ice 0.3 | trajectory attention | the same steering, lock expert | [+-][0-9.]* \[" "$md" \
   || fail "no paired row on the friction-sweep copies"
-grep -q '^| world | driver | μ 0.15 | μ 0.3 |$' "$md" || fail "the friction sweep's table lacks the configured and swept mu"
+grep -q '^| world | driver | μ 0.05 | μ 0.3 |$' "$md" || fail "the friction sweep's table lacks the configured and swept mu"
 for f in plots/friction_sweep.svg drive/train/never_lock/paths.png drive/test_a/trajectory_attention_seed1/paths.png; do
   test -s "$run/$f" || fail "the run wrote no $f"
   grep -qF "($f)" "$md" || fail "report.md does not show $f"

@@ -1,0 +1,5 @@
+tcva_version: 0.1.0
+build_commit: e00f94f9ecbf
+source_commit: e00f94f9ecbf
+config_file: configs/ablations/lock_deficit_dev_ice.yaml
+config_digest: 2ee8fbaba6c2f705
