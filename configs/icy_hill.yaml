@@ -1,6 +1,6 @@
 # the paper's icy hill (IV-F, table III, fig. 9): climb a hill whose ice
 # grows with height, steering and locking the differentials.
-#   build/tcva run configs/icy_hill.yaml        (resumes)
+#   build/tcva run configs/icy_hill.yaml        (resumes; an estimated 10 hours of both cores here)
 # `build/tcva config --explain` documents every key and its range.
 # What made the lock matter on these hills (docs/results/ablations/README.md):
 # fine-grained ice (patch_wavelength 1.5 m, about three track widths) so that
@@ -125,13 +125,13 @@ lock_model:
 train:
   world: train
   test_world: test_a
-  epochs: 3              # ~5 min an epoch per network with the 3-image history on 2 cores (validation loss
-                         # still falls slowly after 3: no-attention 3.39 at epoch 3, 3.28 at epoch 6)
+  epochs: 20             # at most: each seed trains until its validation loss stops improving
+  patience: 3            # (~80 s an epoch of the steering network, ~35 s of a lock network, on 2 cores)
   batch: 32
   test_samples: 4000     # the per-epoch test curve on a fixed seeded subsample (issue 24); the evaluation reads every test sample
 
 plan:
-  cem: {samples: 256, iterations: 2, elite_fraction: 0.05, init_std: 0.5}   # N = 256: the drive budget of one session
+  cem: {samples: 256, iterations: 2, elite_fraction: 0.05, init_std: 0.5}   # N = 256 (10-16 ms a step): the 2-core machine's drive budget
   # eq. 12: predicted progress towards the goal weighted by no-collision, minus collision (stuck counts as one)
   rewards: [{term: hill, event: delta_position, hazards: [collision, stuck]}]
   lock: two_stage    # steering first, then the lock network over H = 2 given the planned steering
@@ -141,15 +141,16 @@ plan:
 
 experiment:
   models: [no_attention, self_attention, trajectory_attention]
-  seeds: [1]
+  seeds: [1, 2, 3]
   overlays: 8
   paper: table_III
   fractions: [0.5]
-  fraction_seeds: [1]
+  fraction_seeds: [1, 2, 3]  # fig. 9 with three seeds
   drive_fractions: [0.5]   # table III: the planners of 50 % of the data drive too
+  model_locks: [policy, off]  # each planner with its lock network, and the same steering never locking (paired by start)
   lock_networks: each      # the paper's: a lock network per model type, seed and share, on lock_data
   drive_worlds: [train, test_a, test_b, test_c]
-  drive_seeds: [1]
+  drive_seeds: [1, 2, 3]   # the paired intervals resample these seeds and the shared starts
   world_groups:
     - {name: train, worlds: [train]}
     - {name: test, worlds: [test_a, test_b, test_c]}
@@ -158,14 +159,15 @@ experiment:
     The paper's icy-hill experiment (IV-F): steer up a hill and lock the differentials where the ice needs it,
     with a steering network (H = 16, eq. 12) and a lock network per model (H = 2, the traction deficit, trained on
     its own data with the lock a fair coin every step), both with a history network over the last 3 images,
-    planned in two stages. The train hill trains the models and chooses every epoch; the three test hills are only
-    ever measured. At paper scale: the 190 m hills, 72,000 training samples, H = 16 and 2, the 3-image history.
-    Reduced to fit the 2-core machine, and marked so wherever it matters: one training seed, 3 epochs, 36,000
-    lock-network samples per hill, the test set of fig. 9 from one test hill (72,000 samples of test_a; the
-    paper: 36,000 from each), CEM with N = 256, and 24 closed-loop episodes of 60 s per hill (the paper: 90 on the
-    train hill and 90 on each test hill), so 24 train and 72 test episodes per model and data size.
-
+    planned in two stages, on hills whose ice has friction 0.05 (chosen on the train hill: where the lock matters
+    to the learned planner's steering). The train hill trains the models and chooses every epoch; the three test
+    hills are only ever measured. At the paper's power where the 2-core machine allows: the 190 m hills, 72,000
+    training samples, H = 16 and 2, the 3-image history, three training seeds each trained until its validation
+    loss has not improved for 3 epochs (at most 20), fig. 9 with three seeds, 90 closed-loop episodes of 60 s on
+    the train hill and on each test hill from shared starts, every planner also driven never locking, and
+    intervals over seeds and starts. Reduced, and marked so: 36,000 lock-network samples per hill, the test set of
+    fig. 9 from one test hill (72,000 samples of test_a; the paper: 36,000 from each), CEM with N = 256.
 drive:
-  episodes: 24           # per hill (the paper: 90; one session's budget on 2 cores)
+  episodes: 90           # per hill, the paper's
   seconds: 60
   frame_strips: 2

@@ -13,11 +13,14 @@ collect:
 model: {horizon: 4, hidden: 16}
 lock_model: {hidden: 16}
 lock_data: {samples: 200}
-train: {epochs: 1}
+train: {epochs: 1, patience: 0}
 plan:
   cem: {samples: 64, iterations: 1}
   lock_stage: {cem: {samples: 16}}
 experiment:
+  seeds: [1]
+  fraction_seeds: [1]
+  drive_seeds: [1]
   overlays: 2
   drive_worlds: [train, test_a]
   world_groups:

@@ -64,10 +64,16 @@ worlds:
       sky_horizon: [0.75, 0.78, 0.84]
 collect:
   worlds: [train]
+# the scale it ran at (icy_hill.yaml has since grown to the paper's power)
 train:
   test_world: ""
+  epochs: 3
+  patience: 0
 experiment:
   paper: ""
+  seeds: [1]
+  fraction_seeds: [1]
+  drive_seeds: [1]
   models: [trajectory_attention]
   fractions: []
   drive_fractions: []
@@ -83,4 +89,5 @@ experiment:
     episodes of 60 s from shared starts. One training seed, 3 epochs, 72,000 steering and 36,000 lock samples. The
     train hill is where the networks were trained and epochs chosen: nothing here measures generalisation.
 drive:
+  episodes: 24
   frame_strips: 1

@@ -18,4 +18,4 @@ experiment:
   references: []
   overlays: 0
   about: >-
-    What the 3-image history network is worth: the icy-hill experiment retrained with model.history 0 and lock_model.history 0 (no history network in either), everything else as the main run (same data seeds, 3 epochs, CEM N 256, 24 episodes of 60 s per hill). Reduced to the trajectory-attention planner with its own lock network, as in the main run; compare with the main run's trajectory-attention row at 100 % data. The train hill chose every epoch; the test hills were only measured.
+    What the 3-image history network is worth: the icy-hill experiment retrained with model.history 0 and lock_model.history 0 (no history network in either), everything else as the main run (same data seeds). Reduced to the trajectory-attention planner with its own lock network, as in the main run; compare with the main run's trajectory-attention row at 100 % data. The train hill chose every epoch; the test hills were only measured.

@@ -19,4 +19,4 @@ experiment:
   references: []
   overlays: 0
   about: >-
-    What the lock is worth to a learned planner: the icy-hill experiment with the lock action removed from collection, training and planning (open differentials throughout), everything else as the main run (3 epochs, CEM N 256, 24 episodes of 60 s per hill). Reduced to the trajectory-attention planner; compare with the main run's trajectory-attention row at 100 % data and with its never-lock reference driver. The train hill chose every epoch; the test hills were only measured.
+    What the lock is worth to a learned planner: the icy-hill experiment with the lock action removed from collection, training and planning (open differentials throughout), everything else as the main run. Reduced to the trajectory-attention planner; compare with the main run's trajectory-attention row at 100 % data and with its never-lock reference driver. The train hill chose every epoch; the test hills were only measured.
