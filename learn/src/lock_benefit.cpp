@@ -7,6 +7,7 @@ namespace tcva::learn {
 
 namespace {
 
+// the steps of [first, last), sorted by the prediction
 LockBenefitBin summarise(std::vector<LockStep>::const_iterator first, std::vector<LockStep>::const_iterator last) {
   LockBenefitBin b;
   if (first == last) return b;
@@ -20,8 +21,6 @@ LockBenefitBin summarise(std::vector<LockStep>::const_iterator first, std::vecto
     sq[k] += it->deficit * it->deficit;
     ++n[k];
     predicted += it->predicted;
-    b.predicted_lo = std::min(b.predicted_lo, it->predicted);
-    b.predicted_hi = std::max(b.predicted_hi, it->predicted);
   }
   b.open = n[0];
   b.locked = n[1];

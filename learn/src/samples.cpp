@@ -57,11 +57,13 @@ SampleSet build_samples(const dataset::Dataset& data, const ModelConfig& model, 
   s.history = P;
   const std::size_t frame_bytes = static_cast<std::size_t>(s.height) * s.width * 3;
   s.images.reserve(static_cast<std::size_t>(data.samples()) * frame_bytes);
+  const bool wants_deficit =
+      std::any_of(s.events.begin(), s.events.end(), [](const EventInfo& v) { return v.name == "traction_deficit"; });
   for (std::size_t sh = 0; sh < data.shards().size(); ++sh)
     for (std::size_t ei = 0; ei < data.shards()[sh].episode_names.size(); ++ei) {
       dataset::Episode e = data.read_episode(sh, ei);
       const int T = e.steps();
-      if (e.traction_deficit.empty() && std::any_of(s.events.begin(), s.events.end(), [](const EventInfo& v) { return v.name == "traction_deficit"; }))
+      if (wants_deficit && e.traction_deficit.empty())
         throw dataset::DatasetError(data.shards()[sh].path + ":" + data.shards()[sh].episode_names[ei],
                                     "no 'traction_deficit', which model.events asks for (collected before tcva recorded it; collect again)");
       const auto first_frame = static_cast<std::int64_t>(s.images.size() / frame_bytes);

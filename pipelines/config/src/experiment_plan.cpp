@@ -54,7 +54,7 @@ void add_network(ExperimentPlan& p, std::vector<PlannedTraining>& to, const Tcva
   t.test_world = share < 1.0 ? "" : c.train.test_world;
   const bool own_data = lock && c.lock_data.samples > 0;
   t.data = own_data ? rf.lock_data() : rf.data();
-  t.collect_job = own_data ? "collect_lock" : "collect";
+  t.collect_job = own_data ? PlannedTraining::kLockDataJob : "collect";
   struct Set {
     const char* name;
     learn::Subset subset;

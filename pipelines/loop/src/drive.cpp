@@ -30,6 +30,9 @@ namespace tcva::pipelines {
 
 namespace {
 
+// axle_grounds beside the terrain classes: split, mixed, airborne
+constexpr int kGroundsBesideClasses = 3;
+
 // stream labels of an episode seed's random generators
 constexpr std::uint64_t kStartStream = 0x57a27, kPlanStream = 0x91a2, kRandomStream = 0xe8b1;
 
@@ -247,7 +250,7 @@ void score_episode(EpisodeMetrics& m, const std::vector<StepRecord>& records, co
   m.end = end;
   m.steps_by_terrain.assign(static_cast<std::size_t>(n_terrain), 0);
   m.locked_by_terrain = m.slips_by_terrain = m.steps_by_terrain;
-  const std::size_t n_ground = static_cast<std::size_t>(n_terrain) + 3;  // axle_grounds
+  const auto n_ground = static_cast<std::size_t>(n_terrain + kGroundsBesideClasses);
   m.steps_by_ground.assign(n_ground, 0);
   m.locked_by_ground = m.slips_by_ground = m.steps_by_ground;
   m.deficit_locked_by_ground.assign(n_ground, 0.0);
@@ -541,6 +544,7 @@ std::vector<std::string> axle_grounds(const std::vector<worldgen::TerrainClass>&
   std::vector<std::string> out;
   for (const auto& c : classes) out.push_back(c.name);
   out.insert(out.end(), {"split", "mixed", "airborne"});
+  static_assert(kGroundsBesideClasses == 3, "axle_grounds' names beside the classes");
   return out;
 }
 

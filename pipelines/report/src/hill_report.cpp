@@ -129,14 +129,12 @@ struct GroundUse {
   long long steps = 0;
   double locked = 0, slips = 0, deficit_locked = 0, deficit_open = 0;  // counts and the deficit's sums
 };
-std::vector<std::pair<std::string, GroundUse>> ground_use(const RunFolder& rf, const std::vector<std::string>& worlds, const std::string& who) {
-  std::vector<std::pair<std::string, GroundUse>> out;
+std::map<std::string, GroundUse> ground_use(const RunFolder& rf, const std::vector<std::string>& worlds, const std::string& who) {
+  std::map<std::string, GroundUse> out;
   for_each_summary_entry(rf, worlds, who, "by_axle_ground", [&](const std::string& name, const nlohmann::json& g) {
-    auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == name; });
-    if (it == out.end()) it = out.insert(out.end(), {name, GroundUse{}});
     const long long n = g.at("steps").get<long long>();
     const double locked = n * g.at("lock_usage").get<double>();
-    GroundUse& u = it->second;
+    GroundUse& u = out[name];
     u.steps += n;
     u.locked += locked;
     u.slips += n * g.at("slip_rate").get<double>();
@@ -166,7 +164,7 @@ void axle_ground_tables(ReportDocument& doc, const TcvaConfig& c, const std::vec
       if (use.empty()) continue;
       std::vector<std::string> locked{row.name, d.label}, deficit{row.name, d.label};
       for (const auto& name : names) {
-        const auto found = std::find_if(use.begin(), use.end(), [&](const auto& p) { return p.first == name; });
+        const auto found = use.find(name);
         const GroundUse u = found == use.end() ? GroundUse{} : found->second;
         const double open = static_cast<double>(u.steps) - u.locked;
         locked.push_back(u.steps == 0 ? "–" : fmt::format("{:.2f} ({})", u.locked / u.steps, u.steps));
@@ -241,7 +239,7 @@ void lock_benefit_section(ReportDocument& doc, const ExperimentPlan& run_plan, c
   if (rows.empty()) return;
   doc.heading(3, "Lock networks: predicted benefit of locking against the measured one");
   const bool randomised = std::any_of(run_plan.trainings.begin(), run_plan.trainings.end(),
-                                      [](const PlannedTraining& t) { return t.lock && t.collect_job == "collect_lock"; });
+                                      [](const PlannedTraining& t) { return t.lock && t.reads_lock_data(); });
   doc.paragraph(std::string("Each lock network predicts the traction deficit of a sample's first step with the lock open and with it "
                             "locked over its horizon (the recorded steering and throttle kept); their difference is the benefit it "
                             "predicts. The samples are binned into equal counts by that prediction. In each bin the measured benefit "

@@ -23,16 +23,18 @@ RunContext::RunContext(const LoadedConfig& lc, RunFolder rf)
     : loaded(lc), config(lc.config), folder(std::move(rf)), plan(plan_experiment(config, folder)) {
   const TcvaConfig& c = config;
   world_key = files::digest(std::string(build::version()) + c.name + schema::emit(schema::to_yaml(c.worlds)));
-  std::string k = world_key;
-  for (const auto& w : c.worlds) k += collect_config_hash(c, w.name);
-  collect_key = files::digest(k);
-  auto reads_lock_data = [](const PlannedTraining& t) { return t.collect_job == "collect_lock"; };
+  // a collection's key: the worlds', then every world's collect config hash under what collects it
+  auto key_of = [&](const TcvaConfig& collecting) {
+    std::string k = world_key;
+    for (const auto& w : c.worlds) k += collect_config_hash(collecting, w.name);
+    return files::digest(k);
+  };
+  collect_key = key_of(c);
+  auto reads_lock_data = [](const PlannedTraining& t) { return t.reads_lock_data(); };
   if (std::any_of(plan.trainings.begin(), plan.trainings.end(), reads_lock_data) ||
       std::any_of(plan.sweep.begin(), plan.sweep.end(), reads_lock_data)) {
     lock_collect = lock_data_collect(c);
-    std::string lk = world_key;
-    for (const auto& w : c.worlds) lk += collect_config_hash(*lock_collect, w.name);
-    lock_collect_key = files::digest(lk);
+    lock_collect_key = key_of(*lock_collect);
   }
 }
 

@@ -159,7 +159,7 @@ void add_collection(const std::shared_ptr<RunContext>& ctx, JobGraph& g, const s
 // data when a training reads it
 void add_collect_jobs(const std::shared_ptr<RunContext>& ctx, JobGraph& g) {
   add_collection(ctx, g, "collect", ctx->config, ctx->folder.data(), ctx->collect_key);
-  if (ctx->lock_collect) add_collection(ctx, g, "collect_lock", *ctx->lock_collect, ctx->folder.lock_data(), ctx->lock_collect_key);
+  if (ctx->lock_collect) add_collection(ctx, g, PlannedTraining::kLockDataJob, *ctx->lock_collect, ctx->folder.lock_data(), ctx->lock_collect_key);
   // beside the trainings: nothing needs it
   g.add({"inspect", "train", {"collect"}, [ctx] { return ctx->collect_key; },
          [ctx] {

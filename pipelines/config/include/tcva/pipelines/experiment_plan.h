@@ -46,6 +46,8 @@ struct PlannedTraining {
   // lock_data.samples > 0 lock_data/ and collect_lock
   std::filesystem::path data;
   std::string collect_job = "collect";
+  bool reads_lock_data() const { return collect_job == kLockDataJob; }
+  static constexpr const char* kLockDataJob = "collect_lock";
   std::filesystem::path folder;  // models/<model>/
   std::vector<PlannedEvaluation> evaluations;
   std::filesystem::path best() const { return folder / "best"; }

@@ -63,7 +63,7 @@ class RunContext {
   std::optional<TcvaConfig> lock_collect;
   std::string lock_collect_key;
   // the key of the data a training reads (its collect_job's)
-  const std::string& data_key(const PlannedTraining& t) const { return t.collect_job == "collect_lock" ? lock_collect_key : collect_key; }
+  const std::string& data_key(const PlannedTraining& t) const { return t.reads_lock_data() ? lock_collect_key : collect_key; }
   const std::vector<NamedWorld>& worlds();
 
  private:
