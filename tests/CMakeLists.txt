@@ -17,7 +17,7 @@ function(tcva_test name)
 endfunction()
 
 tcva_test(base_tests SANITIZE
-  SOURCES base/files_test.cpp base/error_test.cpp base/interrupt_test.cpp base/claim_test.cpp base/statistics_test.cpp
+  SOURCES base/files_test.cpp base/error_test.cpp base/interrupt_test.cpp base/claim_test.cpp base/statistics_test.cpp base/json_integer_test.cpp
   LIBS tcva_base)
 
 tcva_test(physics_tests SANITIZE

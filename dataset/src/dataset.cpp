@@ -14,6 +14,7 @@
 #include "h5_util.h"
 #include "shard_layout.h"
 #include "tcva/base/files.h"
+#include "tcva/base/json_integer.h"
 
 namespace fs = std::filesystem;
 
@@ -67,9 +68,9 @@ nlohmann::json to_json(const ShardRecord& r) {
 ShardRecord from_json(const nlohmann::json& j) {
   ShardRecord r;
   r.file = j.at("file").get<std::string>();
-  r.episodes = j.at("episodes").get<std::int64_t>();
-  r.samples = j.at("samples").get<std::int64_t>();
-  r.bytes = j.at("bytes").get<std::int64_t>();
+  r.episodes = json_integer<std::int64_t>(j.at("episodes"));
+  r.samples = json_integer<std::int64_t>(j.at("samples"));
+  r.bytes = json_integer<std::int64_t>(j.at("bytes"));
   r.sha256 = j.at("sha256").get<std::string>();
   return r;
 }
@@ -230,9 +231,9 @@ Manifest read_manifest(const std::string& dir) {
   try {
     nlohmann::json j = nlohmann::json::parse(f);
     Manifest m;
-    m.format_version = j.at("format_version").get<int>();
+    m.format_version = json_integer<int>(j.at("format_version"));
     m.config_hash = j.at("config_hash").get<std::string>();
-    m.expected_shards = j.at("expected_shards").get<std::int64_t>();
+    m.expected_shards = json_integer<std::int64_t>(j.at("expected_shards"));
     for (const auto& s : j.at("shards")) m.shards.push_back(from_json(s));
     return m;
   } catch (const std::exception& e) {

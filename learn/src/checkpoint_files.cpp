@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "tcva/base/files.h"
+#include "tcva/base/json_integer.h"
 #include "tcva/dataset/shard.h"
 #include "tcva/learn/model_type.h"
 #include "tcva/schema/yaml_archive.h"
@@ -40,7 +41,7 @@ bool verify_checksums(const std::string& dir, const std::vector<std::string>& na
     std::uintmax_t bytes = 0;
     std::string sha;
     try {
-      bytes = j.at(name).at("bytes").get<std::uintmax_t>();
+      bytes = json_integer<std::uintmax_t>(j.at(name).at("bytes"));
       sha = j.at(name).at("sha256").get<std::string>();
     } catch (const nlohmann::json::exception& e) {
       throw CheckpointError(sums.string(), std::string("malformed: ") + e.what());
@@ -82,12 +83,12 @@ CheckpointState read_checkpoint_state(const std::string& dir) {
     if (!model_yaml["cells_at_receptive_fields"]) c.config.cells_at_receptive_fields = false;
     c.camera_K = c.state.at("camera_K").get<std::vector<double>>();
     c.camera_T_robot_camera = c.state.at("camera_T_robot_camera").get<std::vector<double>>();
-    c.image_height = c.state.at("image").at(0).get<int>();
-    c.image_width = c.state.at("image").at(1).get<int>();
+    c.image_height = json_integer<int>(c.state.at("image").at(0));
+    c.image_width = json_integer<int>(c.state.at("image").at(1));
     c.class_names = c.state.at("class_names").get<std::vector<std::string>>();
     if (c.state.contains("events")) {
       for (const auto& e : c.state.at("events"))
-        c.events.push_back({e.at("name").get<std::string>(), e.at("discrete").get<bool>(), e.at("classes").get<int>(), e.at("dims").get<int>()});
+        c.events.push_back({e.at("name").get<std::string>(), e.at("discrete").get<bool>(), json_integer<int>(e.at("classes")), json_integer<int>(e.at("dims"))});
     } else {
       // checkpoints from before "events" was recorded: class counts from the priors
       for (const auto& ev : c.config.events) {

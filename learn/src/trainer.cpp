@@ -12,6 +12,7 @@
 
 #include "tcva/base/error.h"
 #include "tcva/base/files.h"
+#include "tcva/base/json_integer.h"
 #include "tcva/base/interrupt.h"
 #include "tcva/dataset/dataset.h"
 #include "tcva/learn/adam_step.h"
@@ -303,10 +304,10 @@ int resume(const TrainConfig& tc, const fs::path& out, const fs::path& ckpts, co
   load_weights(opt, (dir / "optimizer.pt").string());
   TrainResult& r = p.r;
   r.epochs_done = last;
-  r.best_epoch = st.at("best_epoch").get<int>();
+  r.best_epoch = json_integer<int>(st.at("best_epoch"));
   r.best_validation_loss = st.at("best_validation_loss").get<double>();
   r.best_validation_metrics = st.at("best_validation_metrics").get<std::vector<double>>();
-  p.bad_epochs = st.at("bad_epochs").get<int>();
+  p.bad_epochs = json_integer<int>(st.at("bad_epochs"));
   p.metrics = st.at("metrics").get<std::string>();
   r.resumed = true;
   spdlog::info("train: resuming after epoch {}", last);

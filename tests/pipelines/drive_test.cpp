@@ -166,6 +166,46 @@ TEST(AxleGround, SplitOnlyWhereAnAxlesWheelsStandOnDifferentFriction) {
   EXPECT_EQ(axle_ground(rear_drive, classes), 1);
 }
 
+// a drive block's episodes read back with their counts per terrain and per axle ground
+TEST(GroundTally, ADrivenEpisodeReadsBackItsCountsAndOlderRecordsReadWithoutTheNewerOnes) {
+  DrivenEpisode d;
+  d.metrics.by_terrain.reset(2);
+  d.metrics.by_ground.reset(5);
+  d.metrics.by_terrain.add(1, true, true, 0.25);
+  d.metrics.by_terrain.add(1, false, false, 0.5);
+  d.metrics.by_ground.add(2, true, false, 0.125);
+  const nlohmann::json j = to_json(d);
+  const DrivenEpisode back = driven_episode_from_json(j);
+  for (const auto* t : {&back.metrics.by_terrain, &back.metrics.by_ground}) {
+    const GroundTally& want = t == &back.metrics.by_terrain ? d.metrics.by_terrain : d.metrics.by_ground;
+    EXPECT_EQ(t->steps, want.steps);
+    EXPECT_EQ(t->locked, want.locked);
+    EXPECT_EQ(t->slips, want.slips);
+    EXPECT_EQ(t->deficit_locked, want.deficit_locked);
+    EXPECT_EQ(t->deficit_open, want.deficit_open);
+  }
+  EXPECT_EQ(back.metrics.by_terrain.deficit_open, (std::vector<double>{0.0, 0.5}));
+  // an episode recorded before the axles' ground and the terrain's deficit were: those read empty
+  nlohmann::json old = j;
+  for (const char* key : {"steps_by_ground", "locked_by_ground", "slips_by_ground", "deficit_locked_by_ground",
+                          "deficit_open_by_ground", "deficit_locked_by_terrain", "deficit_open_by_terrain"})
+    old["metrics"].erase(key);
+  const DrivenEpisode older = driven_episode_from_json(old);
+  EXPECT_EQ(older.metrics.by_terrain.steps, d.metrics.by_terrain.steps);
+  EXPECT_EQ(older.metrics.by_ground.kinds(), 0u);
+  EXPECT_TRUE(older.metrics.by_terrain.deficit_locked.empty());
+  // the terrain's counts are required; counts of different lengths, or a float for a count, are errors
+  nlohmann::json bad = j;
+  bad["metrics"].erase("steps_by_terrain");
+  EXPECT_ANY_THROW(driven_episode_from_json(bad));
+  bad = j;
+  bad["metrics"]["slips_by_ground"] = {0, 0};
+  EXPECT_THROW(driven_episode_from_json(bad), Error);
+  bad = j;
+  bad["metrics"]["steps_by_terrain"] = {0, 1e300};
+  EXPECT_THROW(driven_episode_from_json(bad), nlohmann::json::type_error);
+}
+
 // a frame strip warns when the planner's best rollouts all score the same (a
 // model that predicts nothing to choose by), and only then
 TEST(FrameStrip, WarnsWhenEveryRolloutScoresTheSame) {

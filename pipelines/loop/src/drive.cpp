@@ -13,6 +13,7 @@
 
 #include "tcva/base/error.h"
 #include "tcva/base/files.h"
+#include "tcva/base/json_integer.h"
 #include "tcva/base/statistics.h"
 #include "tcva/pipelines/loop/csv.h"
 #include "tcva/pipelines/loop/episode.h"
@@ -180,39 +181,35 @@ nlohmann::json summarize(const std::vector<EpisodeMetrics>& eps, const std::stri
   }
   j["lock_usage"] = column([](const EpisodeMetrics& e) { return e.lock_usage; });
   j["slips_per_100m"] = column([](const EpisodeMetrics& e) { return e.slips_per_100m; });
-  // pooled over all episodes' steps: where the lock was used and where it slipped
-  for (std::size_t t = 0; t < classes.size(); ++t) {
-    long long steps = 0, locked = 0, slips = 0;
-    for (const auto& e : eps) {
-      steps += e.steps_by_terrain[t];
-      locked += e.locked_by_terrain[t];
-      slips += e.slips_by_terrain[t];
+  // pooled over all episodes' steps: where the lock was used, where it slipped, and the traction deficit locked and open,
+  // per terrain class under the chassis and per ground under the driven axles
+  const auto pool = [&](GroundTally EpisodeMetrics::*tally, const std::vector<std::string>& names) {
+    nlohmann::json out;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      long long steps = 0, locked = 0, slips = 0;
+      double deficit_locked = 0, deficit_open = 0;
+      for (const auto& e : eps) {
+        const GroundTally& t = e.*tally;
+        if (k >= t.kinds()) continue;  // an episode recorded before this kind of ground was
+        steps += t.steps[k];
+        locked += t.locked[k];
+        slips += t.slips[k];
+        deficit_locked += t.deficit_locked.empty() ? 0.0 : t.deficit_locked[k];
+        deficit_open += t.deficit_open.empty() ? 0.0 : t.deficit_open[k];
+      }
+      nlohmann::json& kj = out[names[k]];
+      kj["steps"] = steps;
+      kj["lock_usage"] = steps > 0 ? static_cast<double>(locked) / steps : 0.0;
+      kj["slip_rate"] = steps > 0 ? static_cast<double>(slips) / steps : 0.0;
+      kj["deficit_locked"] = locked > 0 ? deficit_locked / locked : 0.0;
+      kj["deficit_open"] = steps > locked ? deficit_open / (steps - locked) : 0.0;
     }
-    nlohmann::json& tj = j["by_terrain"][classes[t].name];
-    tj["steps"] = steps;
-    tj["lock_usage"] = steps > 0 ? static_cast<double>(locked) / steps : 0.0;
-    tj["slip_rate"] = steps > 0 ? static_cast<double>(slips) / steps : 0.0;
-  }
-  // ... and per ground under the driven axles, with the traction deficit locked and open
-  const std::vector<std::string> grounds = axle_grounds(classes);
-  for (std::size_t g = 0; g < grounds.size(); ++g) {
-    long long steps = 0, locked = 0, slips = 0;
-    double deficit_locked = 0, deficit_open = 0;
-    for (const auto& e : eps) {
-      if (g >= e.steps_by_ground.size()) continue;  // an episode recorded before the ground was
-      steps += e.steps_by_ground[g];
-      locked += e.locked_by_ground[g];
-      slips += e.slips_by_ground[g];
-      deficit_locked += e.deficit_locked_by_ground[g];
-      deficit_open += e.deficit_open_by_ground[g];
-    }
-    nlohmann::json& gj = j["by_axle_ground"][grounds[g]];
-    gj["steps"] = steps;
-    gj["lock_usage"] = steps > 0 ? static_cast<double>(locked) / steps : 0.0;
-    gj["slip_rate"] = steps > 0 ? static_cast<double>(slips) / steps : 0.0;
-    gj["deficit_locked"] = locked > 0 ? deficit_locked / locked : 0.0;
-    gj["deficit_open"] = steps > locked ? deficit_open / (steps - locked) : 0.0;
-  }
+    return out;
+  };
+  std::vector<std::string> class_names;
+  for (const auto& c : classes) class_names.push_back(c.name);
+  j["by_terrain"] = pool(&EpisodeMetrics::by_terrain, class_names);
+  j["by_axle_ground"] = pool(&EpisodeMetrics::by_ground, axle_grounds(classes));
   if (policy == "planner") j["plan_ms"] = column([](const EpisodeMetrics& e) { return e.mean_plan_ms; });
   std::map<std::string, int> ends;
   for (const auto& e : eps) ends[e.end] += 1;
@@ -248,13 +245,8 @@ void score_episode(EpisodeMetrics& m, const std::vector<StepRecord>& records, co
   m.steps = static_cast<int>(records.size());
   m.seconds = m.steps / control_rate;
   m.end = end;
-  m.steps_by_terrain.assign(static_cast<std::size_t>(n_terrain), 0);
-  m.locked_by_terrain = m.slips_by_terrain = m.steps_by_terrain;
-  const auto n_ground = static_cast<std::size_t>(n_terrain + kGroundsBesideClasses);
-  m.steps_by_ground.assign(n_ground, 0);
-  m.locked_by_ground = m.slips_by_ground = m.steps_by_ground;
-  m.deficit_locked_by_ground.assign(n_ground, 0.0);
-  m.deficit_open_by_ground = m.deficit_locked_by_ground;
+  m.by_terrain.reset(static_cast<std::size_t>(n_terrain));
+  m.by_ground.reset(static_cast<std::size_t>(n_terrain + kGroundsBesideClasses));
   double px = m.start.x, py = m.start.y, ms = 0;
   int locked = 0, slips = 0;
   for (std::size_t i = 0; i < records.size(); ++i) {
@@ -266,17 +258,9 @@ void score_episode(EpisodeMetrics& m, const std::vector<StepRecord>& records, co
     ms += info[i].plan_ms;
     locked += records[i].action.lock;
     slips += r.slip;
-    if (r.terrain >= 0 && r.terrain < n_terrain) {
-      const auto t = static_cast<std::size_t>(r.terrain);
-      m.steps_by_terrain[t] += 1;
-      m.locked_by_terrain[t] += records[i].action.lock;
-      m.slips_by_terrain[t] += r.slip;
-    }
-    const auto g = static_cast<std::size_t>(info[i].ground);
-    m.steps_by_ground[g] += 1;
-    m.locked_by_ground[g] += records[i].action.lock;
-    m.slips_by_ground[g] += r.slip;
-    (records[i].action.lock ? m.deficit_locked_by_ground : m.deficit_open_by_ground)[g] += r.traction_deficit;
+    const bool lock = records[i].action.lock;
+    if (r.terrain >= 0 && r.terrain < n_terrain) m.by_terrain.add(static_cast<std::size_t>(r.terrain), lock, r.slip, r.traction_deficit);
+    m.by_ground.add(static_cast<std::size_t>(info[i].ground), lock, r.slip, r.traction_deficit);
   }
   m.mean_plan_ms = records.empty() ? 0 : ms / static_cast<double>(records.size());
   m.lock_usage = records.empty() ? 0 : static_cast<double>(locked) / static_cast<double>(records.size());
@@ -540,6 +524,20 @@ DriveResult drive(const TcvaConfig& c, const worldgen::World& world, const Drive
   return write_drive(c, world, o, drive_episodes(c, world, o));
 }
 
+void GroundTally::reset(std::size_t kinds) {
+  steps.assign(kinds, 0);
+  locked = slips = steps;
+  deficit_locked.assign(kinds, 0.0);
+  deficit_open = deficit_locked;
+}
+
+void GroundTally::add(std::size_t kind, bool lock, bool slip, double deficit) {
+  steps.at(kind) += 1;
+  locked.at(kind) += lock;
+  slips.at(kind) += slip;
+  (lock ? deficit_locked : deficit_open).at(kind) += deficit;
+}
+
 std::vector<std::string> axle_grounds(const std::vector<worldgen::TerrainClass>& classes) {
   std::vector<std::string> out;
   for (const auto& c : classes) out.push_back(c.name);
@@ -583,6 +581,40 @@ std::string strip_warning(const std::vector<float>& rewards) {
   return *hi - *lo <= 1e-6f * std::max(1.f, std::abs(*hi)) ? "every rollout scores the same: the model predicts nothing to plan by" : "";
 }
 
+namespace {
+
+// a tally's five counts as <count>_by_<kind> fields of an episode's metrics
+void write_tally(nlohmann::json& m, const GroundTally& t, const std::string& kind) {
+  m["steps_by_" + kind] = t.steps;
+  m["locked_by_" + kind] = t.locked;
+  m["slips_by_" + kind] = t.slips;
+  m["deficit_locked_by_" + kind] = t.deficit_locked;
+  m["deficit_open_by_" + kind] = t.deficit_open;
+}
+
+// ... read back; an episode recorded before a count was has it empty (a
+// required tally must have its steps, locked and slips)
+GroundTally read_tally(const nlohmann::json& m, const std::string& kind, bool required) {
+  GroundTally t;
+  const auto ints = [&](const std::string& name) {
+    const std::string key = name + "_by_" + kind;
+    return m.contains(key) || required ? json_integers<int>(m.at(key)) : std::vector<int>{};
+  };
+  const auto reals = [&](const std::string& name) { return m.value(name + "_by_" + kind, std::vector<double>{}); };
+  t.steps = ints("steps");
+  t.locked = ints("locked");
+  t.slips = ints("slips");
+  t.deficit_locked = reals("deficit_locked");
+  t.deficit_open = reals("deficit_open");
+  const std::size_t n = t.kinds();
+  if (t.locked.size() != n || t.slips.size() != n || (t.deficit_locked.size() != n && !t.deficit_locked.empty()) ||
+      t.deficit_open.size() != t.deficit_locked.size())
+    throw Error(fmt::format("a recorded episode's counts by {} differ in length", kind));
+  return t;
+}
+
+}  // namespace
+
 nlohmann::json to_json(const DrivenEpisode& d) {
   const EpisodeMetrics& m = d.metrics;
   nlohmann::json j;
@@ -591,10 +623,9 @@ nlohmann::json to_json(const DrivenEpisode& d) {
                   {"end", m.end}, {"offroad_return", m.offroad_return}, {"percent_completed", m.percent_completed},
                   {"has_goal", m.has_goal}, {"route_percent", m.route_percent}, {"rate_to_goal", m.rate_to_goal},
                   {"final_distance", m.final_distance}, {"distance_driven", m.distance_driven}, {"mean_plan_ms", m.mean_plan_ms},
-                  {"lock_usage", m.lock_usage}, {"slips_per_100m", m.slips_per_100m}, {"steps_by_terrain", m.steps_by_terrain},
-                  {"locked_by_terrain", m.locked_by_terrain}, {"slips_by_terrain", m.slips_by_terrain},
-                  {"steps_by_ground", m.steps_by_ground}, {"locked_by_ground", m.locked_by_ground}, {"slips_by_ground", m.slips_by_ground},
-                  {"deficit_locked_by_ground", m.deficit_locked_by_ground}, {"deficit_open_by_ground", m.deficit_open_by_ground}};
+                  {"lock_usage", m.lock_usage}, {"slips_per_100m", m.slips_per_100m}, };
+  write_tally(j["metrics"], m.by_terrain, "terrain");
+  write_tally(j["metrics"], m.by_ground, "ground");
   nlohmann::json path = nlohmann::json::array();
   for (const auto& p : d.path) path.push_back({p.x, p.y, p.z, p.roll, p.pitch, p.yaw});
   j["path"] = path;
@@ -605,12 +636,12 @@ nlohmann::json to_json(const DrivenEpisode& d) {
 
 DrivenEpisode driven_episode_from_json(const nlohmann::json& j) {
   DrivenEpisode d;
-  d.index = j.at("index").get<int>();
+  d.index = json_integer<int>(j.at("index"));
   const nlohmann::json& m = j.at("metrics");
   EpisodeMetrics& e = d.metrics;
-  e.seed = m.at("seed").get<std::uint64_t>();
+  e.seed = json_integer<std::uint64_t>(m.at("seed"));
   e.start = {m.at("start").at(0).get<double>(), m.at("start").at(1).get<double>(), m.at("start").at(2).get<double>()};
-  e.steps = m.at("steps").get<int>();
+  e.steps = json_integer<int>(m.at("steps"));
   e.seconds = m.at("seconds").get<double>();
   e.end = m.at("end").get<std::string>();
   e.offroad_return = m.at("offroad_return").get<double>();
@@ -623,18 +654,8 @@ DrivenEpisode driven_episode_from_json(const nlohmann::json& j) {
   e.mean_plan_ms = m.at("mean_plan_ms").get<double>();
   e.lock_usage = m.at("lock_usage").get<double>();
   e.slips_per_100m = m.at("slips_per_100m").get<double>();
-  e.steps_by_terrain = m.at("steps_by_terrain").get<std::vector<int>>();
-  e.locked_by_terrain = m.at("locked_by_terrain").get<std::vector<int>>();
-  e.slips_by_terrain = m.at("slips_by_terrain").get<std::vector<int>>();
-  // absent from an episode recorded before the axles' ground was: left empty
-  e.steps_by_ground = m.value("steps_by_ground", std::vector<int>{});
-  e.locked_by_ground = m.value("locked_by_ground", std::vector<int>{});
-  e.slips_by_ground = m.value("slips_by_ground", std::vector<int>{});
-  e.deficit_locked_by_ground = m.value("deficit_locked_by_ground", std::vector<double>{});
-  e.deficit_open_by_ground = m.value("deficit_open_by_ground", std::vector<double>{});
-  if (e.locked_by_ground.size() != e.steps_by_ground.size() || e.slips_by_ground.size() != e.steps_by_ground.size() ||
-      e.deficit_locked_by_ground.size() != e.steps_by_ground.size() || e.deficit_open_by_ground.size() != e.steps_by_ground.size())
-    throw Error("a recorded episode's per-ground counts differ in length");
+  e.by_terrain = read_tally(m, "terrain", true);
+  e.by_ground = read_tally(m, "ground", false);
   for (const auto& p : j.at("path")) {
     physics::Pose q;
     q.x = p.at(0).get<double>();

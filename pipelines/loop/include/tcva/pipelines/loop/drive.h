@@ -16,6 +16,17 @@
 
 namespace tcva::pipelines {
 
+// an episode's steps counted per kind of ground (a terrain class, or the
+// ground under the driven axles): how many, of them locked, of them slipping,
+// and the traction deficit summed over the locked and over the open ones
+struct GroundTally {
+  std::vector<int> steps, locked, slips;
+  std::vector<double> deficit_locked, deficit_open;
+  void reset(std::size_t kinds);  // kinds of ground, every count 0
+  void add(std::size_t kind, bool lock, bool slip, double deficit);
+  std::size_t kinds() const { return steps.size(); }
+};
+
 struct EpisodeMetrics {
   std::uint64_t seed = 0;
   worldgen::Pose2 start;
@@ -32,12 +43,8 @@ struct EpisodeMetrics {
   double mean_plan_ms = 0;         // planner only
   double lock_usage = 0;           // share of steps driven with the differential locked
   double slips_per_100m = 0;       // slip steps per 100 m driven
-  // per terrain class (under the chassis): steps, of them locked, of them slipping
-  std::vector<int> steps_by_terrain, locked_by_terrain, slips_by_terrain;
-  // per ground under the driven axles (axle_grounds): steps, of them locked,
-  // of them slipping, and the traction deficit summed over them, locked and open
-  std::vector<int> steps_by_ground, locked_by_ground, slips_by_ground;
-  std::vector<double> deficit_locked_by_ground, deficit_open_by_ground;
+  GroundTally by_terrain;  // per terrain class under the chassis
+  GroundTally by_ground;   // per ground under the driven axles (axle_grounds)
 };
 
 // the kinds of ground under the driven axles a drive reports lock use on:
