@@ -14,6 +14,8 @@ and a small headline table into the front page, README.md.
                                                    no_expert_lock} beside icy_hill's trajectory attention)
     scripts/readme_table.py headlines     (the front page's headline tables alone, of every published experiment)
     scripts/readme_table.py all           (every published experiment's tables, then the front page's)
+    scripts/readme_table.py verdicts offroad|icy_hill REPORT.md   (prints the front page's verdicts on the test
+                                           world(s) that a report's paired tables give, and changes nothing)
 """
 import csv
 import json
@@ -240,7 +242,8 @@ def drive_headline(name):
     title = next(l[4:] for l in text if l.startswith("### "))
     table = table_after(text, text.index("### " + title))
     rows = [l for l in table[2:] if l.split("|")[1].strip().startswith("test")]
-    return [f"{title}, test world{'s' if name == 'icy_hill' else ''}:", ""] + table[:2] + rows + paired_verdicts(text)
+    verdicts = hill_verdicts(text) if name == "icy_hill" else paired_verdicts(text)
+    return [f"{title}, test world{'s' if name == 'icy_hill' else ''}:", ""] + table[:2] + rows + verdicts
 
 
 def paired_verdicts(text):
@@ -268,6 +271,47 @@ def paired_verdicts(text):
         else:
             continue
         out.append(f"- {cells[0]}: {value}, {verdict}")
+    return out
+
+
+def hill_verdicts(text):
+    """the headline's paired comparisons on the test hills, as the report gives them (a difference is measured only
+    where its 95 % interval over seeds and starts excludes 0): table III's models against each other, and each
+    model's planner against its own steering never locking and against always-lock, the comparisons issue 27 names;
+    one column per share of the training data"""
+    cells, shares, order = {}, [], []
+
+    def put(label, share, value):
+        if share not in shares:
+            shares.append(share)
+        if label not in order:
+            order.append(label)
+        cells[(label, share)] = value
+
+    models_at = next((k for k, l in enumerate(text) if l.startswith("### Paired differences in route")), None)
+    if models_at is not None:
+        for row in table_after(text, models_at)[2:]:
+            world, pair, value = [c.strip() for c in row.strip("|").split("|")]
+            m = re.fullmatch(r"test \((.*) data\)", world)
+            if m:
+                put(pair, m.group(1), value)
+    locks_at = next((k for k, l in enumerate(text) if l.startswith("### The lock rules paired by start")), None)
+    if locks_at is not None:
+        for row in table_after(text, locks_at)[2:]:
+            world, a, b, value = [c.strip() for c in row.strip("|").split("|")]
+            if world != "test" or b not in ("the same steering, lock off", "to the goal, always lock"):
+                continue
+            m = re.fullmatch(r"(.*), (\S+ %) data", a)
+            model, share = (m.group(1), m.group(2)) if m else (a, "100 %")
+            put(f"{model}, its lock − " + ("the same steering never locking" if b.endswith("lock off") else "the scripted always-lock driver"),
+                share, value)
+    if not cells:
+        return []
+    out = ["", "Paired differences in route on the test hills (a − b on the same starts, percentage points, 95 % "
+           "interval over seeds and starts), as the report gives them:", "",
+           "| a − b | " + " | ".join(f"{s} data" for s in shares) + " |", "|---|" + "---:|" * len(shares)]
+    for label in order:
+        out.append(f"| {label} | " + " | ".join(cells.get((label, s), "–") for s in shares) + " |")
     return out
 
 
@@ -314,6 +358,12 @@ def headline(name):
 
 
 name = sys.argv[1] if len(sys.argv) > 1 else "toy_swap"
+if name == "verdicts":
+    if len(sys.argv) != 4 or sys.argv[2] not in drives:
+        sys.exit("readme_table: usage: readme_table.py verdicts offroad|icy_hill REPORT.md")
+    text = Path(sys.argv[3]).read_text().splitlines()
+    print("\n".join(hill_verdicts(text) if sys.argv[2] == "icy_hill" else paired_verdicts(text)))
+    sys.exit(0)
 if name in ("all", "headlines"):
     for n in (toys + drives + ablations if name == "all" else []):
         if published(n):

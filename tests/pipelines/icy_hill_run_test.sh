@@ -64,6 +64,22 @@ for b in 'the same steering, lock expert' 'to the goal, never lock' 'to the goal
 done
 grep -q "^| test, μ_ice 0.3 | trajectory attention | the same steering, lock expert | [+-][0-9.]* \[" "$md" \
   || fail "no paired row on the friction-sweep copies"
+# table III's models paired by start (seeds and starts resampled), in the report and results.json
+grep -q '^### Paired differences in route (same starts)' "$md" || fail "no paired table of table III's models"
+for row in '| test (100 % data) | trajectory attention − no-attention |' '| test (50 % data) | self-attention − no-attention |' \
+           '| train (100 % data) | trajectory attention − self-attention |'; do
+  grep -qF "$row" "$md" || fail "the paired model table has no row starting '$row'"
+done
+python3 -c 'import json, sys; p = json.load(open(sys.argv[1]))["drive"]["test"]["trajectory_attention_seed1"]["paired_route"]["no_attention"]; assert p["lo"] <= p["mean"] <= p["hi"] and p["starts"] == 2, p' \
+  "$run/results.json" || fail "results.json lacks trajectory attention's paired route against no-attention"
+# the front page's verdicts on the test hills come from these tables (scripts/readme_table.py)
+verdicts=$(python3 "$src/scripts/readme_table.py" verdicts icy_hill "$md") || fail "readme_table.py verdicts failed"
+for row in '| a − b | 100 % data | 50 % data |' '| trajectory attention − no-attention | ' \
+           '| trajectory attention, its lock − the scripted always-lock driver | '; do
+  grep -qF "$row" <<< "$verdicts" || fail "the front page's verdicts have no row '$row'"
+done
+grep -q '^| trajectory attention − no-attention | [+-][0-9.]* \[.*\] .*| [+-][0-9.]* \[' <<< "$verdicts" \
+  || fail "the verdicts lack an interval at each share"
 grep -q '^| world | driver | μ 0.05 | μ 0.3 |$' "$md" || fail "the friction sweep's table lacks the configured and swept mu"
 for f in plots/friction_sweep.svg drive/train/never_lock/paths.png drive/test_a/trajectory_attention_seed1/paths.png; do
   test -s "$run/$f" || fail "the run wrote no $f"

@@ -44,6 +44,10 @@ grep -q '| recall, leaving the world \[%\] |' "$md" || fail "report.md does not 
 /usr/bin/python3 -c 'import json, sys; sys.exit(len(json.load(open(sys.argv[1]))["models"]["trajectory_attention"]["test"]["collision"]["binary"]["auroc"]) != 2)' \
   "$run/results.json" || fail "results.json has no collision AUROC per seed"
 grep -q '^### Paired differences in return' "$run/headline.md" || fail "headline.md lacks the paired differences"
+# the front page's verdicts on the test world come from the headline's paired table (scripts/readme_table.py)
+verdicts=$(python3 "$src/scripts/readme_table.py" verdicts offroad "$run/headline.md") || fail "readme_table.py verdicts failed"
+grep -q '^- trajectory attention − no-attention: [+-][0-9.]* \[[^]]*\], \(within noise\|a measured difference\)$' <<< "$verdicts" \
+  || fail "the front page's verdicts lack trajectory attention against no-attention"
 for f in plots/turbulence_class_data_efficiency.svg plots/collision_data_efficiency.svg plots/tune_trace.svg plots/collision_calibration.svg \
          drive/test/trajectory_attention_seed1/paths.png drive/train/straight/paths.png drive/test/no_attention_seed1/frames_000.png; do
   test -s "$run/$f" || fail "the run wrote no $f"

@@ -271,11 +271,84 @@ std::map<std::pair<std::string, double>, double> route_by_start(Episodes& episod
   return out;
 }
 
+// a's route minus b's, start by start over a row's worlds, for each training
+// seed (who_a(seed), who_b(seed)): the 95 % bootstrap interval over the seeds
+// and the starts that every seed's pair has (seed_start_bootstrap); nullopt
+// where no start has both
+template <class WhoA, class WhoB>
+std::optional<PairedInterval> paired_route(Episodes& episodes, const std::vector<std::string>& worlds,
+                                           const std::vector<std::uint64_t>& seeds, WhoA who_a, WhoB who_b) {
+  std::vector<std::map<std::pair<std::string, double>, double>> ra, rb;
+  for (auto seed : seeds) {
+    ra.push_back(route_by_start(episodes, worlds, who_a(seed)));
+    rb.push_back(route_by_start(episodes, worlds, who_b(seed)));
+  }
+  // d[seed][start]
+  std::vector<std::vector<double>> d(ra.size());
+  for (const auto& [start, v] : ra.front()) {
+    bool all = true;
+    for (std::size_t k = 0; k < ra.size(); ++k) all = all && ra[k].count(start) && rb[k].count(start);
+    if (!all) continue;
+    for (std::size_t k = 0; k < ra.size(); ++k) d[k].push_back(ra[k].at(start) - rb[k].at(start));
+  }
+  if (d.front().empty()) return std::nullopt;
+  return seed_start_bootstrap(d, 0x10c4);
+}
+
+// a paired difference as results.json records it
+nlohmann::json interval_json(const PairedInterval& p) { return {{"mean", p.mean}, {"lo", p.lo}, {"hi", p.hi}, {"starts", p.n}}; }
+
+// each row, then its friction-sweep copies (the same starts on worlds that differ only in one class's friction)
+std::vector<Row> rows_with_sweep(const TcvaConfig& c) {
+  const ExperimentConfig& ex = c.experiment;
+  std::vector<Row> groups = rows_of(c);
+  for (const Row& row : rows_of(c))
+    for (double mu : ex.friction_sweep.values) {
+      Row copy{fmt::format("{}, μ_{} {:g}", row.name, ex.friction_sweep.terrain, mu), {}};
+      for (const auto& w : row.worlds) copy.worlds.push_back(friction_world(w, ex.friction_sweep.terrain, mu));
+      groups.push_back(copy);
+    }
+  return groups;
+}
+
+// table III's models paired by start: each pair of model types under the first
+// lock rule, per row and share of the data (the order of table II's pairs:
+// the later model in experiment.models minus each earlier one)
+void paired_model_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes, nlohmann::json& out) {
+  const ExperimentConfig& ex = c.experiment;
+  if (ex.models.size() < 2 || ex.model_locks.empty()) return;
+  const DriveLock lock = ex.model_locks.front();
+  std::vector<std::vector<std::string>> rows;
+  for (const Row& row : rows_of(c))
+    for (double share : drive_shares(ex))
+      for (std::size_t i = ex.models.size(); i-- > 0;)
+        for (std::size_t j = 0; j < i; ++j) {
+          const std::string &a = ex.models[i], &b = ex.models[j];
+          const auto p = paired_route(
+              episodes, row.worlds, ex.drive_seeds, [&](std::uint64_t s) { return driver_name(a, s, share, lock); },
+              [&](std::uint64_t s) { return driver_name(b, s, share, lock); });
+          if (!p) continue;
+          const Driver da = model_driver(a, ex.drive_seeds.front(), share, lock);
+          rows.push_back({fmt::format("{} ({} data)", row.name, share_label(share)), model_label(a) + " − " + model_label(b),
+                          format_interval(*p)});
+          out[row.name][da.who]["paired_route"][b] = interval_json(*p);
+        }
+  if (rows.empty()) return;
+  doc.heading(3, "Paired differences in route (same starts)");
+  doc.paragraph(fmt::format(
+      "Table III's models, a minus b, start by start (the same start poses for every driver), each under the lock rule "
+      "{}: the mean difference in route (percentage points) with its 95 % bootstrap interval, resampling the training "
+      "seeds ({}) and then the starts, so that it holds the seed-to-seed variation too. A difference is measured only "
+      "where the interval excludes 0.",
+      schema::name_of(lock), ex.drive_seeds.size()));
+  doc.table({"world", "a − b", "a − b [95 % interval]"}, rows);
+}
+
 // the lock rules paired by start: each model's planner under its lock rule
 // (the two-stage planner, with its lock network) against the same steering
 // network under the other lock rules, and against the reference drivers; per
 // row and share, the mean difference in route with its 95 % bootstrap
-// interval over the starts and the training seeds (seed_start_bootstrap)
+// interval over the starts and the training seeds (paired_route)
 void paired_lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes, nlohmann::json& out) {
   const ExperimentConfig& ex = c.experiment;
   if (ex.models.empty() || ex.model_locks.empty()) return;
@@ -289,37 +362,18 @@ void paired_lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episo
   for (DriveLock l : ex.model_locks)
     if (l != first) against.push_back({"lock_" + schema::name_of(l), "the same steering, lock " + schema::name_of(l), l, false});
   for (Reference r : ex.references) against.push_back({schema::name_of(r), model_label(schema::name_of(r)), first, true});
-  // each row, then its friction-sweep copies (the same starts on worlds that differ only in one class's friction)
-  std::vector<Row> groups = rows_of(c);
-  for (const Row& row : rows_of(c))
-    for (double mu : ex.friction_sweep.values) {
-      Row copy{fmt::format("{}, μ_{} {:g}", row.name, ex.friction_sweep.terrain, mu), {}};
-      for (const auto& w : row.worlds) copy.worlds.push_back(friction_world(w, ex.friction_sweep.terrain, mu));
-      groups.push_back(copy);
-    }
   std::vector<std::vector<std::string>> rows;
-  for (const Row& row : groups)
+  for (const Row& row : rows_with_sweep(c))
     for (double share : drive_shares(ex))
       for (const auto& type : ex.models)
         for (const Against& b : against) {
-          // d[seed][start], over the starts every seed's pair has
-          std::vector<std::map<std::pair<std::string, double>, double>> ra, rb;
-          for (auto seed : ex.drive_seeds) {
-            ra.push_back(route_by_start(episodes, row.worlds, driver_name(type, seed, share, first)));
-            rb.push_back(route_by_start(episodes, row.worlds, b.reference ? b.key : driver_name(type, seed, share, b.lock)));
-          }
-          std::vector<std::vector<double>> d(ra.size());
-          for (const auto& [start, v] : ra.front()) {
-            bool all = true;
-            for (std::size_t k = 0; k < ra.size(); ++k) all = all && ra[k].count(start) && rb[k].count(start);
-            if (!all) continue;
-            for (std::size_t k = 0; k < ra.size(); ++k) d[k].push_back(ra[k].at(start) - rb[k].at(start));
-          }
-          if (d.front().empty()) continue;
-          const PairedInterval p = seed_start_bootstrap(d, 0x10c4);
+          const auto p = paired_route(
+              episodes, row.worlds, ex.drive_seeds, [&](std::uint64_t s) { return driver_name(type, s, share, first); },
+              [&](std::uint64_t s) { return b.reference ? b.key : driver_name(type, s, share, b.lock); });
+          if (!p) continue;
           const Driver a = model_driver(type, ex.drive_seeds.front(), share, first);
-          rows.push_back({row.name, driver_label(a), b.label, format_interval(p)});
-          out[row.name][a.who]["paired_route"][b.key] = {{"mean", p.mean}, {"lo", p.lo}, {"hi", p.hi}, {"starts", p.n}};
+          rows.push_back({row.name, driver_label(a), b.label, format_interval(*p)});
+          out[row.name][a.who]["paired_route"][b.key] = interval_json(*p);
         }
   if (rows.empty()) return;
   doc.heading(3, "The lock rules paired by start (route, percentage points)");
@@ -467,6 +521,7 @@ void hill_tables(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan&
   else if (!c.experiment.models.empty()) {
     table_iii(doc, c, run_plan, episodes);
     nlohmann::json unused;
+    paired_model_table(doc, c, episodes, unused);
     paired_lock_table(doc, c, episodes, unused);
   } else {
     lock_table(doc, c, run_plan, episodes);
@@ -511,6 +566,7 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const Expe
                                       c.plan.lock == plan::PlanLock::two_stage ? "planned by the lock network over H = 2 given the planned steering (two-stage)"
                                                                  : "'" + schema::name_of(c.plan.lock) + "'")));
   if (!ex.models.empty()) table_iii(doc, c, run_plan, episodes);
+  paired_model_table(doc, c, episodes, out);
   lock_table(doc, c, run_plan, episodes);
   paired_lock_table(doc, c, episodes, out);
   doc.heading(3, "Lock use and slip per terrain class (pooled steps)");
