@@ -88,6 +88,13 @@ TEST(Config, SemanticErrorsNameTheFileLineAndKey) {
   e = error_of(dup);
   EXPECT_NE(e.find(":5:"), std::string::npos) << e;
   EXPECT_NE(e.find("worlds[1].name: world 'a' is defined twice"), std::string::npos) << e;
+  // a world lock_<w> beside w would share job names with w's lock data; without lock data it is fine
+  std::string lock = write_temp("lock", "name: x\nworlds:\n  - name: a\n    generate: {classes: [{name: c}]}\n  - name: lock_a\n"
+                                        "    from: a\n    swap_classes: [0]\ntrain: {world: a}\ndrive: {world: a}\n");
+  e = error_of(lock, {"lock_data.samples=100"});
+  EXPECT_NE(e.find("worlds[1].name: 'lock_a' would give its collection the job names of the lock data of world 'a'"), std::string::npos) << e;
+  EXPECT_EQ(error_of(lock), "no error");
+  EXPECT_EQ(error_of(lock, {"lock_data.samples=100", "collect.worlds=[lock_a]"}), "no error");
   std::string gen = write_temp("gen", "name: x\nworlds:\n  - name: a\n    generate: {classes: [{name: c}]}\n  - name: b\n"
                                       "    from: a\n    swap_classes: [0]\n    generate: {seed: 3}\n");
   EXPECT_NE(error_of(gen).find("worlds[1].generate: a world derived with 'from' takes no 'generate' section"), std::string::npos);
