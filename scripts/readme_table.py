@@ -95,12 +95,21 @@ def ms(v, digits=1):
     return f"{statistics.mean(v):.{digits}f} ± {sd(v):.{digits}f}"
 
 
-def episode_rows(run, worlds, who):
-    """the episodes.csv rows of one driver, over several drive worlds of a run"""
+def seed_drives(run, world, model):
+    """the drive folders of every training seed of a model (100 % data, its own lock rule) on a world"""
+    drives = sorted(d for d in (run / "drive" / world).iterdir() if re.fullmatch(re.escape(model) + r"_seed\d+", d.name))
+    if not drives:
+        sys.exit(f"readme_table: {run.relative_to(root)}/drive/{world} has no drive of {model}")
+    return drives
+
+
+def episode_rows(run, worlds, model):
+    """the episodes.csv rows of one model's drives, every training seed's, over several drive worlds of a run"""
     rows = []
     for w in worlds:
-        with open(run / "drive" / w / who / "episodes.csv") as f:
-            rows += list(csv.DictReader(f))
+        for d in seed_drives(run, w, model):
+            with open(d / "episodes.csv") as f:
+                rows += list(csv.DictReader(f))
     return rows
 
 
@@ -113,17 +122,16 @@ def lock_cost_table():
     pooled over the episodes of the train hill and of the three test hills."""
     lines = ["The lock planner's usage cost (`plan.lock_stage.rewards` lock_usage weight) varied; the same trained networks "
              "re-driven from the same starts (`experiment.models_from: icy_hill`); route and lock use per episode, mean ± σ "
-             "(sample), lock use per class pooled over steps.", "",
+             "(sample), lock use per class pooled over steps; every training seed's drives pooled.", "",
              "| world | model | lock cost | route [%] | lock use | locked on dirt | locked on ice |", "|---|---|---:|---:|---:|---:|---:|"]
     for group, worlds in hill_groups:
         for model, label in zip(models, labels):
             for cost, run in lock_cost_runs:
-                rows = episode_rows(run, worlds, f"{model}_seed1")
+                rows = episode_rows(run, worlds, model)
                 route = [float(r["route_percent"]) for r in rows]
                 use = [float(r["lock_usage"]) for r in rows]
                 steps = {}
-                for w in worlds:
-                    d = run / "drive" / w / f"{model}_seed1"
+                for d in (d for w in worlds for d in seed_drives(run, w, model)):
                     for cls, t in json.loads((d / "summary.json").read_text())["by_terrain"].items():
                         n, locked = steps.get(cls, (0, 0.0))
                         steps[cls] = (n + t["steps"], locked + t["lock_usage"] * t["steps"])
@@ -144,8 +152,8 @@ def recipe_table():
     one ingredient of the paper's recipe: route, rate and lock use per episode pooled over the train hill and over
     the three test hills, and the terrain accuracy of fig. 9 on the test set."""
     lines = ["The trajectory-attention planner (100 % data) retrained without one ingredient of the recipe, driven from "
-             "the same starts as the main run; per episode mean ± σ (sample), train hill and the three test hills pooled; "
-             "terrain accuracy on the test set (fig. 9).", "",
+             "the same starts as the main run; per episode mean ± σ (sample), train hill and the three test hills pooled, every "
+             "training seed's drives pooled; terrain accuracy on the test set (fig. 9), mean ± σ over the training seeds.", "",
              "| ablation | train route [%] | test route [%] | test rate to goal [m/s] | test lock use | test terrain acc. [%] |",
              "|---|---:|---:|---:|---:|---:|"]
     for label, run in recipe_runs:
@@ -154,11 +162,11 @@ def recipe_table():
             continue
         cells = {}
         for group, worlds in hill_groups:
-            rows = episode_rows(run, worlds, "trajectory_attention_seed1")
+            rows = episode_rows(run, worlds, "trajectory_attention")
             cells[group] = {k: [float(r[k]) for r in rows] for k in ("route_percent", "rate_to_goal", "lock_usage")}
         acc = json.loads((run / "results.json").read_text())["models"]["trajectory_attention"]["test"]["terrain"]["accuracy"]
         lines.append(f"| {label} | {ms(cells['train']['route_percent'])} | {ms(cells['test']['route_percent'])} | "
-                     f"{ms(cells['test']['rate_to_goal'], 2)} | {ms(cells['test']['lock_usage'], 2)} | {100 * acc[0]:.1f} |")
+                     f"{ms(cells['test']['rate_to_goal'], 2)} | {ms(cells['test']['lock_usage'], 2)} | {cell(acc)} |")
     return lines
 
 
@@ -269,7 +277,7 @@ def paired_verdicts(text):
             mean, se = (float(x) for x in value.split("±"))
             verdict = "a measured difference" if abs(mean) > 1.96 * se else "within noise (within 1.96 standard errors of 0)"
         else:
-            continue
+            value, verdict = "–", "not measured (no start driven by both)"
         out.append(f"- {cells[0]}: {value}, {verdict}")
     return out
 
@@ -319,17 +327,17 @@ def ablations_headline():
     """the front page's rows of the icy hill's ablations: the trajectory-attention planner's route without one
     ingredient of the recipe, and under the lock costs (the same cells as the ablations page's tables)"""
     lines = ["The icy hill's trajectory-attention planner (100 % data), percent of the route, per episode mean ± σ "
-             "(sample), the train hill and the three test hills pooled:", "",
+             "(sample), the train hill and the three test hills pooled, every training seed's drives pooled:", "",
              "| ablation | train route [%] | test route [%] |", "|---|---:|---:|"]
     for label, run in recipe_runs:
         if run.exists():
             lines.append(f"| {label} | " + " | ".join(ms([float(r["route_percent"]) for r in
-                                                          episode_rows(run, worlds, "trajectory_attention_seed1")])
+                                                          episode_rows(run, worlds, "trajectory_attention")])
                                                       for _, worlds in hill_groups) + " |")
     for cost, run in lock_cost_runs:
         if run.parent.name == "lock_cost" and run.exists():
             lines.append(f"| lock cost {cost}, the same networks re-driven | " +
-                         " | ".join(ms([float(r["route_percent"]) for r in episode_rows(run, worlds, "trajectory_attention_seed1")])
+                         " | ".join(ms([float(r["route_percent"]) for r in episode_rows(run, worlds, "trajectory_attention")])
                                     for _, worlds in hill_groups) + " |")
     return lines
 

@@ -19,6 +19,18 @@ std::string format_interval(const PairedInterval& p) {
   return fmt::format("{:+.1f} [{:+.1f}, {:+.1f}]{}", p.mean, p.lo, p.hi, p.excludes_zero() ? "" : " (within noise)");
 }
 
+namespace {
+
+// the percentile interval of the resampled means: as many of them below lo as above hi
+void percentile_interval(std::vector<double>& means, double level, PairedInterval& out) {
+  std::sort(means.begin(), means.end());
+  const std::size_t k = std::min(means.size() / 2, static_cast<std::size_t>((1 - level) / 2 * static_cast<double>(means.size())));
+  out.lo = means[k];
+  out.hi = means[means.size() - 1 - k];
+}
+
+}  // namespace
+
 PairedInterval paired_bootstrap(const std::vector<double>& d, std::uint64_t seed, double level, int resamples) {
   PairedInterval out;
   out.n = d.size();
@@ -36,11 +48,7 @@ PairedInterval paired_bootstrap(const std::vector<double>& d, std::uint64_t seed
     for (std::size_t k = 0; k < d.size(); ++k) sum += d[rng.below(d.size())];
     m = sum / static_cast<double>(d.size());
   }
-  std::sort(means.begin(), means.end());
-  const double tail = (1 - level) / 2;
-  auto at = [&](double q) { return means[std::min(means.size() - 1, static_cast<std::size_t>(q * static_cast<double>(means.size())))]; };
-  out.lo = at(tail);
-  out.hi = at(1 - tail);
+  percentile_interval(means, level, out);
   return out;
 }
 
@@ -70,11 +78,7 @@ PairedInterval seed_start_bootstrap(const std::vector<std::vector<double>>& d, s
       for (std::size_t e : starts) sum += d[s][e];
     m = sum / static_cast<double>(S * E);
   }
-  std::sort(means.begin(), means.end());
-  const double tail = (1 - level) / 2;
-  auto at = [&](double q) { return means[std::min(means.size() - 1, static_cast<std::size_t>(q * static_cast<double>(means.size())))]; };
-  out.lo = at(tail);
-  out.hi = at(1 - tail);
+  percentile_interval(means, level, out);
   return out;
 }
 

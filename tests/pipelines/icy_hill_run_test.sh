@@ -70,7 +70,7 @@ for row in '| test (100 % data) | trajectory attention − no-attention |' '| te
            '| train (100 % data) | trajectory attention − self-attention |'; do
   grep -qF "$row" "$md" || fail "the paired model table has no row starting '$row'"
 done
-python3 -c 'import json, sys; p = json.load(open(sys.argv[1]))["drive"]["test"]["trajectory_attention_seed1"]["paired_route"]["no_attention"]; assert p["lo"] <= p["mean"] <= p["hi"] and p["starts"] == 2, p' \
+python3 -c 'import json, sys; p = json.load(open(sys.argv[1]))["drive"]["test"]["trajectory_attention"]["paired_route"]["no_attention"]; assert p["lo"] <= p["mean"] <= p["hi"] and (p["seeds"], p["starts"], p["pairs"]) == (1, 2, 2), p' \
   "$run/results.json" || fail "results.json lacks trajectory attention's paired route against no-attention"
 # the front page's verdicts on the test hills come from these tables (scripts/readme_table.py)
 verdicts=$(python3 "$src/scripts/readme_table.py" verdicts icy_hill "$md") || fail "readme_table.py verdicts failed"
@@ -119,6 +119,36 @@ if grep -q 'job train_no_attention_seed1' "$run.shared.log"; then fail "the lock
 grep -q "\"lock_checkpoint\": \"$runs/icy_hill_tiny_shared/models/lock_no_attention_seed1/best\"" \
   "$runs/icy_hill_tiny_shared/drive/train/trajectory_attention_seed1_frac50/summary.json" || fail "a planner did not lock with the shared network"
 grep -q '^### Percent of the route to the goal completed' "$runs/icy_hill_tiny_shared/headline.md" || fail "headline.md lacks table III"
+
+# two training seeds: table III's cell is the mean of the seeds' means ± σ over the seeds (each seed's mean over
+# its episodes, checked here from the drives' episodes.csv), the pooled tables pool both seeds' drives
+two=$runs/icy_hill_tiny_seeds.yaml
+printf 'include: %s\nname: icy_hill_tiny_seeds\nexperiment:\n  seeds: [1, 2]\n  drive_seeds: [1, 2]\n  models: [trajectory_attention]\n  fractions: []\n  drive_fractions: []\n  overlays: 0\n  drive_worlds: [train]\n  world_groups: [{name: train, worlds: [train]}]\n  model_locks: [policy]\n  references: [never_lock]\n  friction_sweep: {values: []}\ndrive: {episodes: 3, frame_strips: 0}\n' "$config" > "$two"
+rm -rf "$runs/icy_hill_tiny_seeds"
+"$tcva" run "$two" --runs "$runs" > "$run.seeds.log" 2>&1 || { tail -20 "$run.seeds.log"; fail "the two-seed run failed"; }
+expected=$(python3 - "$runs/icy_hill_tiny_seeds/drive/train" <<'PY'
+import csv, statistics, sys
+means = [statistics.mean(float(r["route_percent"]) for r in csv.DictReader(open(f"{sys.argv[1]}/trajectory_attention_seed{s}/episodes.csv")))
+         for s in (1, 2)]
+print(f"{statistics.mean(means):.1f} ± {statistics.stdev(means):.1f}")
+PY
+)
+grep -qF "| train (100 % data) | **$expected** |" "$runs/icy_hill_tiny_seeds/headline.md" \
+  || { grep 'train (100 % data) |' "$runs/icy_hill_tiny_seeds/headline.md"; fail "table III's two-seed cell is not $expected (the seeds' means ± σ)"; }
+grep -q "With 2 training seeds, a model's cell is the mean over seeds" "$runs/icy_hill_tiny_seeds/headline.md" || fail "table III does not say its ± is over seeds"
+python3 - "$runs/icy_hill_tiny_seeds" <<'PY' || fail "results.json lacks the two-seed pairing, each seed's own numbers or the seeds' pooled steps"
+import json, sys
+run = sys.argv[1]
+r = json.load(open(f"{run}/results.json"))["drive"]["train"]
+p = r["trajectory_attention"]["paired_route"]["never_lock"]
+assert (p["seeds"], p["starts"], p["pairs"]) == (2, 3, 6), p
+assert r["trajectory_attention_seed1"]["route_percent"]["n"] == 3 and r["trajectory_attention_seed2"]["route_percent"]["n"] == 3, r.keys()
+steps = [sum(t["steps"] for t in json.load(open(f"{run}/drive/train/trajectory_attention_seed{s}/summary.json"))["by_terrain"].values())
+         for s in (1, 2)]
+pooled = sum(t["steps"] for t in r["trajectory_attention"]["by_terrain"].values())
+assert pooled == sum(steps) and min(steps) > 0, (pooled, steps)
+PY
+grep -q '^| train | trajectory attention, seed 2 | ' "$runs/icy_hill_tiny_seeds/report.md" || fail "the endings table has no row of seed 2"
 
 # a second run skips every stage
 "$tcva" run "$config" --runs "$runs" > "$run.second.log" 2>&1

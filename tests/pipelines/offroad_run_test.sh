@@ -81,4 +81,10 @@ grep -q "job drive_random_train: done in" "$run.third.log" || fail "a changed dr
 for stage in tune_no_attention_seed1 tune_trajectory_attention_seed1 train_self_attention_seed1 collect; do
   grep -q "job $stage: up to date, skipped" "$run.third.log" || fail "a changed drive.frame_strips redid $stage"
 done
+
+# a model with one of its two seeds driven: its cell says so (and its ± is over that seed's episodes)
+mv "$run/drive/test/self_attention_seed2" "$run/drive/test/self_attention_seed2.away"
+"$tcva" report "$config" --runs "$runs" --set drive.frame_strips=0 > "$run.partial.log" 2>&1 || fail "the report of a partial run failed"
+grep -q '^| test | [^|]* | [0-9.]* ± [0-9.]* (1 of 2 seeds) | ' "$md" || { grep '^| test |' "$md" | head -3; fail "a model driven by one of its two seeds is not marked"; }
+mv "$run/drive/test/self_attention_seed2.away" "$run/drive/test/self_attention_seed2"
 echo ok

@@ -99,6 +99,25 @@ bool safe_name(const std::string& s) {
   return true;
 }
 
+// the lock data's jobs are collect_lock_<world>_<a>-<b>: the names of the
+// collection jobs of a world lock_<world>, were both collected
+void validate_lock_data_names(const LoadedConfig& lc) {
+  const TcvaConfig& c = lc.config;
+  if (c.lock_data.samples == 0) return;
+  auto collected = [&](const std::string& n) {
+    const bool defined = std::any_of(c.worlds.begin(), c.worlds.end(), [&](const WorldSpec& w) { return w.name == n; });
+    return defined && (c.collect.worlds.empty() || std::count(c.collect.worlds.begin(), c.collect.worlds.end(), n));
+  };
+  for (std::size_t i = 0; i < c.worlds.size(); ++i) {
+    const std::string& n = c.worlds[i].name;
+    if (n.rfind("lock_", 0) == 0 && collected(n) && collected(n.substr(5)))
+      fail(lc, "worlds." + std::to_string(i) + ".name",
+           fmt::format("'{}' would give its collection the job names of the lock data of world '{}' (collect_lock_{}_<shards>); "
+                       "rename it",
+                       n, n.substr(5), n.substr(5)));
+  }
+}
+
 void validate(const LoadedConfig& lc) {
   const TcvaConfig& c = lc.config;
   if (!safe_name(c.name)) fail(lc, "name", "'" + c.name + "' must be letters, digits, '-' or '_' (it names a folder)");
@@ -146,20 +165,7 @@ void validate(const LoadedConfig& lc) {
     for (std::size_t k = 0; k < c.collect.worlds.size(); ++k)
       if (!world_named(c.collect.worlds[k])) fail(lc, "collect.worlds." + std::to_string(k), "'" + c.collect.worlds[k] + "' is not a world of the run");
     if (!world_named(c.drive.world)) fail(lc, "drive.world", "'" + c.drive.world + "' is not a world of the run");
-    // the lock data's jobs are collect_lock_<world>_<a>-<b>: the same names as the collection jobs of a world lock_<world>
-    if (c.lock_data.samples > 0) {
-      auto collected = [&](const std::string& n) {
-        return world_named(n) && (c.collect.worlds.empty() || std::count(c.collect.worlds.begin(), c.collect.worlds.end(), n));
-      };
-      for (std::size_t i = 0; i < c.worlds.size(); ++i) {
-        const std::string& n = c.worlds[i].name;
-        if (n.rfind("lock_", 0) == 0 && collected(n) && collected(n.substr(5)))
-          fail(lc, "worlds." + std::to_string(i) + ".name",
-               fmt::format("'{}' would give its collection the job names of the lock data of world '{}' "
-                           "(collect_lock_{}_<shards>); rename it",
-                           n, n.substr(5), n.substr(5)));
-      }
-    }
+    validate_lock_data_names(lc);
   }
   for (std::size_t k = 0; k < ex.drive_worlds.size(); ++k)
     if (!world_named(ex.drive_worlds[k]))

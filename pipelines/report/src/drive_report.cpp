@@ -140,10 +140,12 @@ Cell table_cell(const nlohmann::json& all, const std::string& world, const Colum
   }
   Cell c;
   if (means.empty()) return c;
-  if (means.size() == 1) return {means.front(), mean_pm(one.at(key))};
+  const std::string partial = means.size() < n ? fmt::format(" ({} of {} seeds)", means.size(), n) : "";
+  // one seed driven: its mean ± σ over episodes
+  if (means.size() == 1) return {means.front(), mean_pm(one.at(key)) + partial};
   const MeanSd m = mean_sd(means);
   c.mean = m.mean;
-  c.text = format_mean_sd(m, 1) + (means.size() < n ? fmt::format(" ({} of {} seeds)", means.size(), n) : "");
+  c.text = format_mean_sd(m, 1) + partial;
   return c;
 }
 

@@ -1,6 +1,9 @@
 // the report's closed-loop section for worlds with a goal (the icy hill):
 // table III, the lock-matters check, lock usage per terrain, the lock-rule and
-// friction ablations, maps. Episodes are pooled over the worlds of a row.
+// friction ablations, maps. Episodes are pooled over the worlds of a row;
+// table III's cells average the training seeds' means (as table II's), the
+// paired tables resample seeds and starts, and the other tables pool every
+// seed's drives (DriverGroup).
 #include "tcva/pipelines/report/hill_report.h"
 
 #include <fmt/format.h>
@@ -54,12 +57,47 @@ double configured_friction(const TcvaConfig& c, const std::string& world, const 
 
 std::string share_label(double share) { return fmt::format("{:g} %", 100 * share); }
 
-// everyone who drives (the first drive seed's models): the references, then the
-// models per share and lock rule, labelled with them
-std::vector<Driver> all_drivers(const TcvaConfig& c, const ExperimentPlan& run_plan) {
-  std::vector<Driver> everyone = run_plan.references();
-  for (const Driver& d : run_plan.models(c.experiment.drive_seeds.front())) everyone.push_back(d);
+// one driver over the training seeds of experiment.drive_seeds: a reference
+// policy (one drive per world), or a model type at one share and lock rule,
+// whose every seed's model drives the same starts
+struct DriverGroup {
+  Driver first;                   // the first seed's driver: the label, and the maps
+  std::vector<std::string> whos;  // each seed's drive (a reference's one)
+  // what results.json names the numbers pooled over the seeds: a reference's
+  // name, or <type>[_frac<p>][_lock_<rule>]
+  std::string key() const {
+    if (!first.model) return first.who;
+    return first.type + (first.share < 1.0 ? "_frac" + RunFolder::fraction_percent(first.share) : "") +
+           (first.lock == DriveLock::policy ? "" : "_lock_" + schema::name_of(first.lock));
+  }
+};
+
+// everyone who drives: the references, then the models per share and lock rule, labelled with them
+std::vector<DriverGroup> all_drivers(const TcvaConfig& c, const ExperimentPlan& run_plan) {
+  std::vector<DriverGroup> everyone;
+  for (const Driver& r : run_plan.references()) everyone.push_back({r, {r.who}});
+  for (const Driver& d : run_plan.models(c.experiment.drive_seeds.front())) {
+    DriverGroup g{d, {}};
+    for (auto seed : c.experiment.drive_seeds) g.whos.push_back(driver_name(d.type, seed, d.share, d.lock));
+    everyone.push_back(g);
+  }
   return everyone;
+}
+
+// what a table that pools every seed's drives says about it ("" with one seed)
+std::string seeds_pooled(const TcvaConfig& c) {
+  const auto& seeds = c.experiment.drive_seeds;
+  if (seeds.size() < 2) return "";
+  std::string list;
+  for (auto s : seeds) list += (list.empty() ? "" : ", ") + std::to_string(s);
+  return fmt::format(" A model's row pools the drives of its {} training seeds ({}).", seeds.size(), list);
+}
+
+// the first seed's drivers (the maps and frame strips show those)
+std::vector<Driver> first_drivers(const std::vector<DriverGroup>& everyone) {
+  std::vector<Driver> out;
+  for (const auto& g : everyone) out.push_back(g.first);
+  return out;
 }
 
 // every drive's episodes.csv, each read once however many cells it fills
@@ -78,6 +116,15 @@ class Episodes {
         const std::string& x = cells.at(static_cast<std::size_t>(k));
         v.push_back(x.empty() ? 0.0 : std::stod(x));
       }
+    }
+    return v;
+  }
+  // the same pooled over several drives (a driver's seeds)
+  std::vector<double> pooled(const std::vector<std::string>& worlds, const std::vector<std::string>& whos, const std::string& column) {
+    std::vector<double> v;
+    for (const auto& who : whos) {
+      const std::vector<double> one = pooled(worlds, who, column);
+      v.insert(v.end(), one.begin(), one.end());
     }
     return v;
   }
@@ -100,22 +147,25 @@ struct TerrainUse {
   long long steps = 0;
   double locked = 0, slips = 0;
 };
-// each of a driver's summaries over the worlds that have one: fn(name, entry) for
-// every entry of its section `key` (by_terrain, by_axle_ground)
+// each summary of a driver's drives (its seeds') over the worlds that have one:
+// fn(name, entry) for every entry of its section `key` (by_terrain, by_axle_ground)
 template <class Fn>
-void for_each_summary_entry(const RunFolder& rf, const std::vector<std::string>& worlds, const std::string& who, const char* key, Fn fn) {
-  for (const auto& w : worlds) {
-    const fs::path f = rf.drive(w, who) / "summary.json";
-    if (!fs::exists(f)) continue;
-    const nlohmann::json s = nlohmann::json::parse(files::read(f.string()));
-    if (!s.contains(key)) continue;
-    for (auto& [name, entry] : s.at(key).items()) fn(name, entry);
-  }
+void for_each_summary_entry(const RunFolder& rf, const std::vector<std::string>& worlds, const std::vector<std::string>& whos,
+                            const char* key, Fn fn) {
+  for (const auto& who : whos)
+    for (const auto& w : worlds) {
+      const fs::path f = rf.drive(w, who) / "summary.json";
+      if (!fs::exists(f)) continue;
+      const nlohmann::json s = nlohmann::json::parse(files::read(f.string()));
+      if (!s.contains(key)) continue;
+      for (auto& [name, entry] : s.at(key).items()) fn(name, entry);
+    }
 }
 
-std::map<std::string, TerrainUse> terrain_use(const RunFolder& rf, const std::vector<std::string>& worlds, const std::string& who) {
+std::map<std::string, TerrainUse> terrain_use(const RunFolder& rf, const std::vector<std::string>& worlds,
+                                              const std::vector<std::string>& whos) {
   std::map<std::string, TerrainUse> out;
-  for_each_summary_entry(rf, worlds, who, "by_terrain", [&](const std::string& name, const nlohmann::json& t) {
+  for_each_summary_entry(rf, worlds, whos, "by_terrain", [&](const std::string& name, const nlohmann::json& t) {
     const long long n = t.at("steps").get<long long>();
     out[name].steps += n;
     out[name].locked += n * t.at("lock_usage").get<double>();
@@ -129,9 +179,10 @@ struct GroundUse {
   long long steps = 0;
   double locked = 0, slips = 0, deficit_locked = 0, deficit_open = 0;  // counts and the deficit's sums
 };
-std::map<std::string, GroundUse> ground_use(const RunFolder& rf, const std::vector<std::string>& worlds, const std::string& who) {
+std::map<std::string, GroundUse> ground_use(const RunFolder& rf, const std::vector<std::string>& worlds,
+                                            const std::vector<std::string>& whos) {
   std::map<std::string, GroundUse> out;
-  for_each_summary_entry(rf, worlds, who, "by_axle_ground", [&](const std::string& name, const nlohmann::json& g) {
+  for_each_summary_entry(rf, worlds, whos, "by_axle_ground", [&](const std::string& name, const nlohmann::json& g) {
     const long long n = g.at("steps").get<long long>();
     const double locked = n * g.at("lock_usage").get<double>();
     GroundUse& u = out[name];
@@ -146,7 +197,7 @@ std::map<std::string, GroundUse> ground_use(const RunFolder& rf, const std::vect
 
 // where the lock is used and what it does there, by the ground under the driven
 // axles: a lock helps on split friction and not on uniform ground (docs/physics.md)
-void axle_ground_tables(ReportDocument& doc, const TcvaConfig& c, const std::vector<Row>& rows, const std::vector<Driver>& everyone,
+void axle_ground_tables(ReportDocument& doc, const TcvaConfig& c, const std::vector<Row>& rows, const std::vector<DriverGroup>& everyone,
                         const RunFolder& rf, nlohmann::json& out) {
   doc.heading(3, "Lock use and traction deficit by the ground under the driven axles (pooled steps)");
   doc.paragraph("The ground under the driven wheels at the end of each step: one class under every driven wheel, *split* "
@@ -154,15 +205,16 @@ void axle_ground_tables(ReportDocument& doc, const TcvaConfig& c, const std::vec
                 "the grip of one wheel to the other), *mixed* where no axle is split but the driven wheels stand on "
                 "more than one class, *airborne* where a driven wheel is off the ground. The first table gives the share of steps driven "
                 "locked (and the steps); the second the mean traction deficit (the driven axles' undelivered share of "
-                "their demand) of the locked and of the open steps, the lock label the lock networks predict.");
+                "their demand) of the locked and of the open steps, the lock label the lock networks predict." +
+                seeds_pooled(c));
   std::vector<std::vector<std::string>> use_rows, deficit_rows;
   // the columns in drive's order (the classes, split, mixed, airborne), of the first row's first world
   const std::vector<std::string> names = axle_grounds(generator_settings(c, rows.front().worlds.front()).classes);
   for (const auto& row : rows)
     for (const auto& d : everyone) {
-      const auto use = ground_use(rf, row.worlds, d.who);
+      const auto use = ground_use(rf, row.worlds, d.whos);
       if (use.empty()) continue;
-      std::vector<std::string> locked{row.name, d.label}, deficit{row.name, d.label};
+      std::vector<std::string> locked{row.name, d.first.label}, deficit{row.name, d.first.label};
       for (const auto& name : names) {
         const auto found = use.find(name);
         const GroundUse u = found == use.end() ? GroundUse{} : found->second;
@@ -171,7 +223,7 @@ void axle_ground_tables(ReportDocument& doc, const TcvaConfig& c, const std::vec
         deficit.push_back(u.steps == 0 ? "–"
                                        : fmt::format("{} / {}", u.locked > 0 ? fmt::format("{:.2f}", u.deficit_locked / u.locked) : "–",
                                                      open > 0 ? fmt::format("{:.2f}", u.deficit_open / open) : "–"));
-        out[row.name][d.who]["by_axle_ground"][name] = {
+        out[row.name][d.key()]["by_axle_ground"][name] = {
             {"steps", u.steps}, {"lock_usage", u.steps > 0 ? u.locked / u.steps : 0.0}, {"slip_rate", u.steps > 0 ? u.slips / u.steps : 0.0},
             {"deficit_locked", u.locked > 0 ? u.deficit_locked / u.locked : 0.0}, {"deficit_open", open > 0 ? u.deficit_open / open : 0.0}};
       }
@@ -295,8 +347,17 @@ std::optional<PairedInterval> paired_route(Episodes& episodes, const std::vector
   return seed_start_bootstrap(d, 0x10c4);
 }
 
-// a paired difference as results.json records it
-nlohmann::json interval_json(const PairedInterval& p) { return {{"mean", p.mean}, {"lo", p.lo}, {"hi", p.hi}, {"starts", p.n}}; }
+// a paired difference as results.json records it: the (seed, start) pairs, of how many seeds and starts
+nlohmann::json interval_json(const PairedInterval& p, std::size_t seeds) {
+  return {{"mean", p.mean}, {"lo", p.lo}, {"hi", p.hi}, {"pairs", p.n}, {"seeds", seeds}, {"starts", p.n / seeds}};
+}
+
+// a paired difference in a table, marked where fewer starts than every row's
+// world times drive.episodes were shared (a drive missing episodes)
+std::string interval_cell(const PairedInterval& p, std::size_t seeds, std::size_t expected_starts) {
+  const std::size_t starts = p.n / seeds;
+  return format_interval(p) + (starts < expected_starts ? fmt::format(" ({} of {} starts)", starts, expected_starts) : "");
+}
 
 // each row, then its friction-sweep copies (the same starts on worlds that differ only in one class's friction)
 std::vector<Row> rows_with_sweep(const TcvaConfig& c) {
@@ -330,8 +391,8 @@ void paired_model_table(ReportDocument& doc, const TcvaConfig& c, Episodes& epis
           if (!p) continue;
           const Driver da = model_driver(a, ex.drive_seeds.front(), share, lock);
           rows.push_back({fmt::format("{} ({} data)", row.name, share_label(share)), model_label(a) + " − " + model_label(b),
-                          format_interval(*p)});
-          out[row.name][da.who]["paired_route"][b] = interval_json(*p);
+                          interval_cell(*p, ex.drive_seeds.size(), row.worlds.size() * episode_seeds(c.drive).size())});
+          out[row.name][DriverGroup{da, {}}.key()]["paired_route"][b] = interval_json(*p, ex.drive_seeds.size());
         }
   if (rows.empty()) return;
   doc.heading(3, "Paired differences in route (same starts)");
@@ -372,8 +433,9 @@ void paired_lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episo
               [&](std::uint64_t s) { return b.reference ? b.key : driver_name(type, s, share, b.lock); });
           if (!p) continue;
           const Driver a = model_driver(type, ex.drive_seeds.front(), share, first);
-          rows.push_back({row.name, driver_label(a), b.label, format_interval(*p)});
-          out[row.name][a.who]["paired_route"][b.key] = interval_json(*p);
+          rows.push_back({row.name, driver_label(a), b.label,
+                          interval_cell(*p, ex.drive_seeds.size(), row.worlds.size() * episode_seeds(c.drive).size())});
+          out[row.name][DriverGroup{a, {}}.key()]["paired_route"][b.key] = interval_json(*p, ex.drive_seeds.size());
         }
   if (rows.empty()) return;
   doc.heading(3, "The lock rules paired by start (route, percentage points)");
@@ -389,19 +451,20 @@ void paired_lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episo
 // the lock: does it matter (the reference drivers), and what it does for everyone
 void lock_table(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& run_plan, Episodes& episodes) {
   const std::vector<Row> rows = rows_of(c);
-  const std::vector<Driver> everyone = all_drivers(c, run_plan);
+  const std::vector<DriverGroup> everyone = all_drivers(c, run_plan);
   doc.heading(3, "The differential lock: route, use and slip");
   doc.paragraph("The reference drivers steer towards the goal (steer = gain × bearing, `drive.goal_gain`) at the exploration's "
                 "throttle and lock never, always, or by the expert rule (lock while a driven axle slips and for "
                 "`collect.exploration.lock.expert_hold_steps` steps after). *Lock use* is the share of steps driven locked; "
-                "*slips per 100 m* counts slip steps over the distance driven.");
+                "*slips per 100 m* counts slip steps over the distance driven. Mean ± σ over episodes." + seeds_pooled(c));
   std::vector<std::vector<std::string>> lock_rows;
   for (const auto& row : rows)
     for (const auto& d : everyone) {
-      const std::vector<double> route = episodes.pooled(row.worlds, d.who, "route_percent");
+      const std::vector<double> route = episodes.pooled(row.worlds, d.whos, "route_percent");
       if (route.empty()) continue;
-      lock_rows.push_back({row.name, d.label, cell(route, 1), cell(episodes.pooled(row.worlds, d.who, "rate_to_goal"), 2),
-                           cell(episodes.pooled(row.worlds, d.who, "lock_usage"), 2), cell(episodes.pooled(row.worlds, d.who, "slips_per_100m"), 0)});
+      lock_rows.push_back({row.name, d.first.label, cell(route, 1), cell(episodes.pooled(row.worlds, d.whos, "rate_to_goal"), 2),
+                           cell(episodes.pooled(row.worlds, d.whos, "lock_usage"), 2),
+                           cell(episodes.pooled(row.worlds, d.whos, "slips_per_100m"), 0)});
     }
   doc.table({"world", "driver", "route [%]", "rate to goal [m/s]", "lock use", "slips per 100 m"}, lock_rows);
 
@@ -412,14 +475,18 @@ void friction_table(ReportDocument& doc, const TcvaConfig& c, const ExperimentPl
                     nlohmann::json* out) {
   const auto& ex = c.experiment;
   const std::vector<Row> rows = rows_of(c);
-  const std::vector<Driver> everyone = all_drivers(c, run_plan);
+  const std::vector<DriverGroup> everyone = all_drivers(c, run_plan);
   const FrictionSweep& sweep = ex.friction_sweep;
   if (!sweep.values.empty()) {
+    // the columns: the swept values and the configured one
+    std::set<double> mus(sweep.values.begin(), sweep.values.end());
+    mus.insert(configured_friction(c, rows.front().worlds.front(), sweep.terrain));
     doc.heading(3, fmt::format("Friction of '{}' varied", sweep.terrain));
     doc.paragraph(fmt::format("Every driver again in copies of the worlds that differ only in the friction of '{}' "
                               "(worlds/<world>_{}<μ>/; the configured μ {:g} is the worlds themselves), with the models "
-                              "trained on the configured worlds: only driving is redone.",
-                              sweep.terrain, sweep.terrain, configured_friction(c, rows.front().worlds.front(), sweep.terrain)));
+                              "trained on the configured worlds: only driving is redone. Mean ± σ over episodes.{}",
+                              sweep.terrain, sweep.terrain, configured_friction(c, rows.front().worlds.front(), sweep.terrain),
+                              seeds_pooled(c)));
     std::vector<Panel> panels;
     std::vector<std::vector<std::string>> sweep_rows;
     for (const auto& row : rows) {
@@ -428,31 +495,29 @@ void friction_table(ReportDocument& doc, const TcvaConfig& c, const ExperimentPl
         std::map<double, std::vector<double>> by_mu;
         // the worlds as configured, at their own mu (one value for the row: the first world's)
         const double base_mu = configured_friction(c, row.worlds.front(), sweep.terrain);
-        if (std::vector<double> v = episodes.pooled(row.worlds, d.who, "route_percent"); !v.empty()) by_mu[base_mu] = v;
+        if (std::vector<double> v = episodes.pooled(row.worlds, d.whos, "route_percent"); !v.empty()) by_mu[base_mu] = v;
         for (double mu : sweep.values) {
           std::vector<std::string> worlds;
           for (const auto& w : row.worlds) worlds.push_back(friction_world(w, sweep.terrain, mu));
-          std::vector<double> v = episodes.pooled(worlds, d.who, "route_percent");
+          std::vector<double> v = episodes.pooled(worlds, d.whos, "route_percent");
           if (!v.empty()) by_mu[mu] = v;
         }
         if (by_mu.empty()) continue;
-        Series s{d.label, {}, {}, {}, !d.model};
-        std::vector<std::string> cells{row.name, d.label};
+        Series s{d.first.label, {}, {}, {}, !d.first.model};
+        std::vector<std::string> cells{row.name, d.first.label};
         for (const auto& [mu, v] : by_mu) {
           s.x.push_back(mu);
           s.mean.push_back(mean_sd(v).mean);
           s.sd.push_back(mean_sd(v).sd / std::sqrt(static_cast<double>(v.size())));
-          if (out) (*out)[row.name][d.who]["friction_sweep"][fmt::format("{:g}", mu)] = mean_sd(v).mean;
+          if (out) (*out)[row.name][d.key()]["friction_sweep"][fmt::format("{:g}", mu)] = mean_sd(v).mean;
         }
-        for (const auto& [mu, v] : by_mu) cells.push_back(cell(v, 1));
+        for (double mu : mus) cells.push_back(by_mu.count(mu) ? cell(by_mu.at(mu), 1) : "–");
         sweep_rows.push_back(cells);
         p.series.push_back(s);
       }
       if (!p.series.empty()) panels.push_back(p);
     }
     std::vector<std::string> header{"world", "driver"};
-    std::set<double> mus(sweep.values.begin(), sweep.values.end());
-    mus.insert(configured_friction(c, rows.front().worlds.front(), sweep.terrain));
     for (double mu : mus) header.push_back(fmt::format("μ {:g}", mu));
     doc.table(header, sweep_rows);
     if (!panels.empty()) {
@@ -464,8 +529,30 @@ void friction_table(ReportDocument& doc, const TcvaConfig& c, const ExperimentPl
 
 }
 
+// a table III cell: with one training seed its episodes' mean ± σ; with several,
+// the mean over seeds of each seed's mean over its episodes, ± σ over the seeds
+// (as table II's); NaN mean where nothing has been driven
+struct SeedCell {
+  double mean = std::nan("");
+  std::string text = "–";
+};
+SeedCell seed_cell(Episodes& episodes, const std::vector<std::string>& worlds, const std::vector<std::string>& whos,
+                   const std::string& key, int digits) {
+  std::vector<double> means, one;
+  for (const auto& who : whos) {
+    std::vector<double> v = episodes.pooled(worlds, who, key);
+    if (v.empty()) continue;
+    means.push_back(mean_sd(v).mean);
+    one = std::move(v);
+  }
+  if (means.empty()) return {};
+  const std::string partial = means.size() < whos.size() ? fmt::format(" ({} of {} seeds)", means.size(), whos.size()) : "";
+  if (whos.size() == 1 || means.size() == 1) return {means.front(), cell(one, digits) + partial};
+  return {mean_sd(means).mean, format_mean_sd(mean_sd(means), digits) + partial};
+}
+
 // table III: route and rate to goal per row of worlds and share of the data, beside the paper's
-void table_iii(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& run_plan, Episodes& episodes) {
+void table_iii(ReportDocument& doc, const TcvaConfig& c, Episodes& episodes) {
   const auto& ex = c.experiment;
   const std::vector<Row> rows = rows_of(c);
   const std::vector<double> shares = drive_shares(ex);
@@ -485,17 +572,18 @@ void table_iii(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& r
       for (const auto& row : rows) {
         const std::string name = fmt::format("{} ({} data)", row.name, share_label(share));
         std::vector<std::string> cells{name};
-        std::vector<std::vector<double>> values;
+        std::vector<SeedCell> values;
         double best = -1e300;
-        for (const auto& d : run_plan.models(ex.drive_seeds.front(), share, ex.model_locks.front())) {
-          values.push_back(episodes.pooled(row.worlds, d.who, m.key));
-          if (!values.back().empty()) best = std::max(best, mean_sd(values.back()).mean);
+        for (const auto& type : ex.models) {
+          std::vector<std::string> whos;
+          for (auto seed : ex.drive_seeds) whos.push_back(driver_name(type, seed, share, ex.model_locks.front()));
+          values.push_back(seed_cell(episodes, row.worlds, whos, m.key, m.digits));
+          if (!std::isnan(values.back().mean)) best = std::max(best, values.back().mean);
         }
         bool any = false;
-        for (const auto& v : values) {
-          any = any || !v.empty();
-          const std::string s = cell(v, m.digits);
-          cells.push_back(!v.empty() && mean_sd(v).mean == best ? "**" + s + "**" : s);
+        for (const SeedCell& v : values) {
+          any = any || !std::isnan(v.mean);
+          cells.push_back(!std::isnan(v.mean) && v.mean == best ? "**" + v.text + "**" : v.text);
         }
         if (any) table.push_back(cells);
         const std::string paper_row = fmt::format("{}, {:g}", row.name, 100 * share);
@@ -508,6 +596,9 @@ void table_iii(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& r
       }
     doc.table(header, table);
   }
+  if (ex.drive_seeds.size() > 1)
+    doc.paragraph(fmt::format("With {} training seeds, a model's cell is the mean over seeds of each seed's mean over its "
+                              "episodes, ± σ over the seeds.", ex.drive_seeds.size()));
 }
 
 }  // namespace
@@ -519,7 +610,7 @@ void hill_tables(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan&
   Episodes episodes(rf);
   if (!c.experiment.friction_sweep.values.empty()) friction_table(doc, c, run_plan, rf, episodes, nullptr);
   else if (!c.experiment.models.empty()) {
-    table_iii(doc, c, run_plan, episodes);
+    table_iii(doc, c, episodes);
     nlohmann::json unused;
     paired_model_table(doc, c, episodes, unused);
     paired_lock_table(doc, c, episodes, unused);
@@ -533,14 +624,16 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const Expe
   if (ex.drive_worlds.empty()) return nullptr;
   Episodes episodes(rf);
   const std::vector<Row> rows = rows_of(c);
-  const std::vector<Driver> everyone = all_drivers(c, run_plan);
+  const std::vector<DriverGroup> everyone = all_drivers(c, run_plan);
   nlohmann::json out;
+  // every drive's own numbers (each seed's), per row
   for (const auto& row : rows)
     for (const auto& d : everyone)
-      for (const char* key : {"route_percent", "rate_to_goal", "lock_usage", "slips_per_100m"}) {
-        const std::vector<double> v = episodes.pooled(row.worlds, d.who, key);
-        if (!v.empty()) out[row.name][d.who][key] = {{"mean", mean_sd(v).mean}, {"std", mean_sd(v).sd}, {"n", v.size()}};
-      }
+      for (const auto& who : d.whos)
+        for (const char* key : {"route_percent", "rate_to_goal", "lock_usage", "slips_per_100m"}) {
+          const std::vector<double> v = episodes.pooled(row.worlds, who, key);
+          if (!v.empty()) out[row.name][who][key] = {{"mean", mean_sd(v).mean}, {"std", mean_sd(v).sd}, {"n", v.size()}};
+        }
   if (out.is_null()) return nullptr;
 
   const int per_world = static_cast<int>(episode_seeds(c.drive).size());
@@ -557,7 +650,8 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const Expe
       "Every policy drives the same {} episodes per world from starts on a ring around the hill's base, facing the top "
       "(start poses and all randomness come from the episode seed alone). A row pools its worlds' episodes ({}). "
       "*Route* is the share of the start's distance to the goal that was covered when the episode ended (100 % at the "
-      "goal); *rate to goal* that distance gained per second.{} Mean ± σ over episodes.",
+      "goal); *rate to goal* that distance gained per second.{} Mean ± σ over episodes (in table III with several training "
+      "seeds: over the seeds' means).",
       per_world, row_text,
       ex.models.empty() ? std::string()
                         : fmt::format(" The planner: CEM with N = {} and {} iterations over the steering network's reward "
@@ -565,7 +659,7 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const Expe
                                       c.plan.cem.samples, c.plan.cem.iterations,
                                       c.plan.lock == plan::PlanLock::two_stage ? "planned by the lock network over H = 2 given the planned steering (two-stage)"
                                                                  : "'" + schema::name_of(c.plan.lock) + "'")));
-  if (!ex.models.empty()) table_iii(doc, c, run_plan, episodes);
+  if (!ex.models.empty()) table_iii(doc, c, episodes);
   paired_model_table(doc, c, episodes, out);
   lock_table(doc, c, run_plan, episodes);
   paired_lock_table(doc, c, episodes, out);
@@ -573,17 +667,18 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const Expe
   std::vector<std::vector<std::string>> terrain_rows;
   for (const auto& row : rows)
     for (const auto& d : everyone) {
-      const auto use = terrain_use(rf, row.worlds, d.who);
+      const auto use = terrain_use(rf, row.worlds, d.whos);
       if (use.empty()) continue;
       std::string locked, slipped;
       for (const auto& [name, u] : use) {
         if (u.steps == 0) continue;
         locked += fmt::format("{}{} {:.2f}", locked.empty() ? "" : ", ", name, u.locked / u.steps);
         slipped += fmt::format("{}{} {:.2f}", slipped.empty() ? "" : ", ", name, u.slips / u.steps);
-        out[row.name][d.who]["by_terrain"][name] = {{"steps", u.steps}, {"lock_usage", u.locked / u.steps}, {"slip_rate", u.slips / u.steps}};
+        out[row.name][d.key()]["by_terrain"][name] = {{"steps", u.steps}, {"lock_usage", u.locked / u.steps}, {"slip_rate", u.slips / u.steps}};
       }
-      terrain_rows.push_back({row.name, d.label, locked, slipped});
+      terrain_rows.push_back({row.name, d.first.label, locked, slipped});
     }
+  if (const std::string pooled = seeds_pooled(c); !pooled.empty()) doc.paragraph(pooled.substr(1));
   doc.table({"world", "driver", "share of steps locked, per class under the chassis", "share of steps slipping"}, terrain_rows);
   axle_ground_tables(doc, c, rows, everyone, rf, out);
   lock_benefit_section(doc, run_plan, rf, out);
@@ -593,19 +688,22 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const Expe
   doc.heading(3, "How the episodes ended");
   std::vector<std::vector<std::string>> end_rows;
   for (const auto& world : drive_world_names(c))
-    for (const auto& d : everyone) {
-      const fs::path f = rf.drive(world, d.who) / "summary.json";
-      if (!fs::exists(f)) continue;
-      const nlohmann::json s = nlohmann::json::parse(files::read(f.string()));
-      std::string ends;
-      for (auto& [name, n] : s.at("ends").items()) ends += fmt::format("{}{} {}", ends.empty() ? "" : ", ", name, n.get<int>());
-      end_rows.push_back({world, d.label, ends, s.contains("plan_ms") ? fmt::format("{:.1f}", s["plan_ms"]["mean"].get<double>()) : ""});
-    }
+    for (const auto& d : everyone)
+      for (std::size_t k = 0; k < d.whos.size(); ++k) {
+        const fs::path f = rf.drive(world, d.whos[k]) / "summary.json";
+        if (!fs::exists(f)) continue;
+        const nlohmann::json s = nlohmann::json::parse(files::read(f.string()));
+        std::string ends;
+        for (auto& [name, n] : s.at("ends").items()) ends += fmt::format("{}{} {}", ends.empty() ? "" : ", ", name, n.get<int>());
+        const std::string label = d.whos.size() > 1 ? fmt::format("{}, seed {}", d.first.label, ex.drive_seeds[k]) : d.first.label;
+        end_rows.push_back({world, label, ends, s.contains("plan_ms") ? fmt::format("{:.1f}", s["plan_ms"]["mean"].get<double>()) : ""});
+      }
   doc.table({"world", "driver", "episodes ended by", "planner ms per step"}, end_rows);
 
-  drive_pictures(doc, c, rf, everyone,
+  drive_pictures(doc, c, rf, first_drivers(everyone),
                  "Top-down, every episode of a driver on one world: the start (dot), the path coloured by the lock (orange "
-                 "where locked), and a red cross where an event ended it.");
+                 "where locked), and a red cross where an event ended it." +
+                     (ex.drive_seeds.size() > 1 ? fmt::format(" The models of training seed {}.", ex.drive_seeds.front()) : ""));
   return out;
 }
 

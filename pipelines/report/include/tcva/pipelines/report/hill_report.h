@@ -1,7 +1,8 @@
 #pragma once
 // the report's closed-loop section on worlds with a goal (private to
 // pipelines): table III (route and rate to goal per row of worlds and share of
-// the training data), the lock-matters check of the reference drivers, lock use
+// the training data, over the training seeds of experiment.drive_seeds) and its
+// paired differences by start, the lock-matters check of the reference drivers, lock use
 // and slip per terrain class, the friction ablation, maps
 #include <nlohmann/json.hpp>
 
@@ -14,7 +15,9 @@ namespace tcva::pipelines {
 // the whole section; returns what it showed, for results.json (null: nothing driven yet)
 nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& config, const ExperimentPlan& run_plan, const RunFolder& run);
 
-// table III alone (also the run's headline.md)
+// what the run's headline.md shows: table III and its paired differences (the
+// models against each other, and each planner against the other lock rules and
+// the reference drivers); an ablation with a friction sweep, the sweep
 void hill_tables(ReportDocument& doc, const TcvaConfig& config, const ExperimentPlan& run_plan, const RunFolder& run);
 
 }  // namespace tcva::pipelines
