@@ -95,20 +95,37 @@ def ms(v, digits=1):
     return f"{statistics.mean(v):.{digits}f} ± {sd(v):.{digits}f}"
 
 
-def seed_drives(run, world, model):
-    """the drive folders of every training seed of a model (100 % data, its own lock rule) on a world"""
-    drives = sorted(d for d in (run / "drive" / world).iterdir() if re.fullmatch(re.escape(model) + r"_seed\d+", d.name))
-    if not drives:
-        sys.exit(f"readme_table: {run.relative_to(root)}/drive/{world} has no drive of {model}")
-    return drives
+def drive_seeds(run, world, model):
+    """the training seeds whose model (100 % data, its own lock rule) drove on a world: drive/<world>/<model>_seed<k>"""
+    found = [re.fullmatch(re.escape(model) + r"_seed(\d+)", d.name) for d in (run / "drive" / world).iterdir()]
+    return {int(m.group(1)) for m in found if m}
 
 
-def episode_rows(run, worlds, model):
-    """the episodes.csv rows of one model's drives, every training seed's, over several drive worlds of a run"""
+def common_seeds(runs, model):
+    """the training seeds whose model drove every hill in every one of runs (those that exist), so that runs compared
+    in one table pool the same seeds' drives"""
+    seeds = None
+    for run in runs:
+        if run.exists():
+            for _, worlds in hill_groups:
+                for w in worlds:
+                    seeds = drive_seeds(run, w, model) if seeds is None else seeds & drive_seeds(run, w, model)
+    if not seeds:
+        sys.exit(f"readme_table: no training seed of {model} drove every hill in each of "
+                 + ", ".join(str(r.relative_to(root)) for r in runs if r.exists()))
+    return sorted(seeds)
+
+
+def seeds_text(seeds):
+    return f"training seed{'s' if len(seeds) > 1 else ''} {', '.join(map(str, seeds))}"
+
+
+def episode_rows(run, worlds, model, seeds):
+    """the episodes.csv rows of one model's drives by the given training seeds, over several drive worlds of a run"""
     rows = []
     for w in worlds:
-        for d in seed_drives(run, w, model):
-            with open(d / "episodes.csv") as f:
+        for k in seeds:
+            with open(run / "drive" / w / f"{model}_seed{k}" / "episodes.csv") as f:
                 rows += list(csv.DictReader(f))
     return rows
 
@@ -120,18 +137,22 @@ lock_cost_runs = [("0.01 (×0.1)", results_dir / "ablations/lock_cost/low"), ("0
 def lock_cost_table():
     """Route and lock use of the icy hill's planners (100 % data) under three lock-usage costs,
     pooled over the episodes of the train hill and of the three test hills."""
+    runs = [run for _, run in lock_cost_runs]
     lines = ["The lock planner's usage cost (`plan.lock_stage.rewards` lock_usage weight) varied; the same trained networks "
              "re-driven from the same starts (`experiment.models_from: icy_hill`); route and lock use per episode, mean ± σ "
-             "(sample), lock use per class pooled over steps; every training seed's drives pooled.", "",
+             "(sample), lock use per class pooled over steps; a model's rows pool the drives of the training seeds that "
+             "every run drove (" + "; ".join(f"{label}: {seeds_text(common_seeds(runs, m))}" for m, label in zip(models, labels))
+             + ").", "",
              "| world | model | lock cost | route [%] | lock use | locked on dirt | locked on ice |", "|---|---|---:|---:|---:|---:|---:|"]
     for group, worlds in hill_groups:
         for model, label in zip(models, labels):
+            seeds = common_seeds(runs, model)
             for cost, run in lock_cost_runs:
-                rows = episode_rows(run, worlds, model)
+                rows = episode_rows(run, worlds, model, seeds)
                 route = [float(r["route_percent"]) for r in rows]
                 use = [float(r["lock_usage"]) for r in rows]
                 steps = {}
-                for d in (d for w in worlds for d in seed_drives(run, w, model)):
+                for d in (run / "drive" / w / f"{model}_seed{k}" for w in worlds for k in seeds):
                     for cls, t in json.loads((d / "summary.json").read_text())["by_terrain"].items():
                         n, locked = steps.get(cls, (0, 0.0))
                         steps[cls] = (n + t["steps"], locked + t["lock_usage"] * t["steps"])
@@ -151,9 +172,11 @@ def recipe_table():
     """The trajectory-attention planner (100 % data) of the icy hill beside the same planner retrained without
     one ingredient of the paper's recipe: route, rate and lock use per episode pooled over the train hill and over
     the three test hills, and the terrain accuracy of fig. 9 on the test set."""
+    seeds = common_seeds([run for _, run in recipe_runs], "trajectory_attention")
     lines = ["The trajectory-attention planner (100 % data) retrained without one ingredient of the recipe, driven from "
-             "the same starts as the main run; per episode mean ± σ (sample), train hill and the three test hills pooled, every "
-             "training seed's drives pooled; terrain accuracy on the test set (fig. 9), mean ± σ over the training seeds.", "",
+             "the same starts as the main run; per episode mean ± σ (sample), train hill and the three test hills pooled, the "
+             f"drives of {seeds_text(seeds)} (those every run drove) pooled; terrain accuracy on the test set (fig. 9), "
+             "mean ± σ over those seeds.", "",
              "| ablation | train route [%] | test route [%] | test rate to goal [m/s] | test lock use | test terrain acc. [%] |",
              "|---|---:|---:|---:|---:|---:|"]
     for label, run in recipe_runs:
@@ -162,9 +185,11 @@ def recipe_table():
             continue
         cells = {}
         for group, worlds in hill_groups:
-            rows = episode_rows(run, worlds, "trajectory_attention")
+            rows = episode_rows(run, worlds, "trajectory_attention", seeds)
             cells[group] = {k: [float(r[k]) for r in rows] for k in ("route_percent", "rate_to_goal", "lock_usage")}
-        acc = json.loads((run / "results.json").read_text())["models"]["trajectory_attention"]["test"]["terrain"]["accuracy"]
+        results = json.loads((run / "results.json").read_text())
+        acc = [a for k, a in zip(results["seeds"], results["models"]["trajectory_attention"]["test"]["terrain"]["accuracy"])
+               if k in seeds]
         lines.append(f"| {label} | {ms(cells['train']['route_percent'])} | {ms(cells['test']['route_percent'])} | "
                      f"{ms(cells['test']['rate_to_goal'], 2)} | {ms(cells['test']['lock_usage'], 2)} | {cell(acc)} |")
     return lines
@@ -277,7 +302,7 @@ def paired_verdicts(text):
             mean, se = (float(x) for x in value.split("±"))
             verdict = "a measured difference" if abs(mean) > 1.96 * se else "within noise (within 1.96 standard errors of 0)"
         else:
-            value, verdict = "–", "not measured (no start driven by both)"
+            value, verdict = "–", "not measured (fewer than 2 starts driven by both)"
         out.append(f"- {cells[0]}: {value}, {verdict}")
     return out
 
@@ -309,8 +334,9 @@ def hill_verdicts(text):
             world, a, b, value = [c.strip() for c in row.strip("|").split("|")]
             if world != "test" or b not in ("the same steering, lock off", "to the goal, always lock"):
                 continue
-            m = re.fullmatch(r"(.*), (\S+ %) data", a)
-            model, share = (m.group(1), m.group(2)) if m else (a, "100 %")
+            # "<model>[, <share> data][, lock <rule>]" (driver_label)
+            m = re.fullmatch(r"(.*?)(?:, (\S+ %) data)?(, lock \S+)?", a)
+            model, share = m.group(1) + (m.group(3) or ""), m.group(2) or "100 %"
             put(f"{model}, its lock − " + ("the same steering never locking" if b.endswith("lock off") else "the scripted always-lock driver"),
                 share, value)
     if not cells:
@@ -326,18 +352,19 @@ def hill_verdicts(text):
 def ablations_headline():
     """the front page's rows of the icy hill's ablations: the trajectory-attention planner's route without one
     ingredient of the recipe, and under the lock costs (the same cells as the ablations page's tables)"""
+    seeds = common_seeds([run for _, run in recipe_runs + lock_cost_runs], "trajectory_attention")
     lines = ["The icy hill's trajectory-attention planner (100 % data), percent of the route, per episode mean ± σ "
-             "(sample), the train hill and the three test hills pooled, every training seed's drives pooled:", "",
+             f"(sample), the train hill and the three test hills pooled, the drives of {seeds_text(seeds)} pooled:", "",
              "| ablation | train route [%] | test route [%] |", "|---|---:|---:|"]
     for label, run in recipe_runs:
         if run.exists():
             lines.append(f"| {label} | " + " | ".join(ms([float(r["route_percent"]) for r in
-                                                          episode_rows(run, worlds, "trajectory_attention")])
+                                                          episode_rows(run, worlds, "trajectory_attention", seeds)])
                                                       for _, worlds in hill_groups) + " |")
     for cost, run in lock_cost_runs:
         if run.parent.name == "lock_cost" and run.exists():
             lines.append(f"| lock cost {cost}, the same networks re-driven | " +
-                         " | ".join(ms([float(r["route_percent"]) for r in episode_rows(run, worlds, "trajectory_attention")])
+                         " | ".join(ms([float(r["route_percent"]) for r in episode_rows(run, worlds, "trajectory_attention", seeds)])
                                     for _, worlds in hill_groups) + " |")
     return lines
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include "tcva/base/rng.h"
 
@@ -19,17 +21,14 @@ std::string format_interval(const PairedInterval& p) {
   return fmt::format("{:+.1f} [{:+.1f}, {:+.1f}]{}", p.mean, p.lo, p.hi, p.excludes_zero() ? "" : " (within noise)");
 }
 
-namespace {
-
-// the percentile interval of the resampled means: as many of them below lo as above hi
-void percentile_interval(std::vector<double>& means, double level, PairedInterval& out) {
-  std::sort(means.begin(), means.end());
-  const std::size_t k = std::min(means.size() / 2, static_cast<std::size_t>((1 - level) / 2 * static_cast<double>(means.size())));
-  out.lo = means[k];
-  out.hi = means[means.size() - 1 - k];
+std::pair<double, double> percentile_interval(std::vector<double> values, double level) {
+  if (values.empty()) return {std::nan(""), std::nan("")};
+  std::sort(values.begin(), values.end());
+  // (the tail's count rounded down; the 1e-9 keeps e.g. (1 - 0.8) / 2 * 10 from flooring to 0)
+  const double tail = (1 - level) / 2 * static_cast<double>(values.size());
+  const std::size_t k = std::min(values.size() / 2, static_cast<std::size_t>(tail + 1e-9));
+  return {values[k], values[values.size() - 1 - k]};
 }
-
-}  // namespace
 
 PairedInterval paired_bootstrap(const std::vector<double>& d, std::uint64_t seed, double level, int resamples) {
   PairedInterval out;
@@ -48,7 +47,7 @@ PairedInterval paired_bootstrap(const std::vector<double>& d, std::uint64_t seed
     for (std::size_t k = 0; k < d.size(); ++k) sum += d[rng.below(d.size())];
     m = sum / static_cast<double>(d.size());
   }
-  percentile_interval(means, level, out);
+  std::tie(out.lo, out.hi) = percentile_interval(std::move(means), level);
   return out;
 }
 
@@ -78,7 +77,7 @@ PairedInterval seed_start_bootstrap(const std::vector<std::vector<double>>& d, s
       for (std::size_t e : starts) sum += d[s][e];
     m = sum / static_cast<double>(S * E);
   }
-  percentile_interval(means, level, out);
+  std::tie(out.lo, out.hi) = percentile_interval(std::move(means), level);
   return out;
 }
 

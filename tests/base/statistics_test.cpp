@@ -81,6 +81,18 @@ TEST(SeedStartBootstrap, TheIntervalHoldsTheSeedToSeedVariation) {
   EXPECT_TRUE(std::isnan(seed_start_bootstrap({{1}, {2}}, 3).lo));
 }
 
+// order statistics by hand: as many values below lo as above hi (the old
+// index, ceil at the top, put hi one value higher: 9 and 39 here)
+TEST(PercentileInterval, LeavesAsManyValuesAboveHiAsBelowLo) {
+  std::vector<double> ten, forty;
+  for (int k = 9; k >= 0; --k) ten.push_back(k);  // unsorted on purpose
+  for (int k = 0; k < 40; ++k) forty.push_back(k);
+  EXPECT_EQ(percentile_interval(ten, 0.8), std::make_pair(1.0, 8.0));
+  EXPECT_EQ(percentile_interval(forty, 0.95), std::make_pair(1.0, 38.0));
+  EXPECT_EQ(percentile_interval({5.0}, 0.95), std::make_pair(5.0, 5.0));
+  EXPECT_TRUE(std::isnan(percentile_interval({}, 0.95).first));
+}
+
 // two hand-made tables whose bootstrap distributions are known exactly: with
 // no start-to-start variation only the seeds' draw matters (means 0, 2, 4 with
 // chances 1/4, 1/2, 1/4), with identical seeds only the starts' (1, 2, 3 alike),

@@ -95,6 +95,9 @@ TEST(Config, SemanticErrorsNameTheFileLineAndKey) {
   EXPECT_NE(e.find("worlds[1].name: 'lock_a' would give its collection the job names of the lock data of world 'a'"), std::string::npos) << e;
   EXPECT_EQ(error_of(lock), "no error");
   EXPECT_EQ(error_of(lock, {"lock_data.samples=100", "collect.worlds=[lock_a]"}), "no error");
+  const std::string hill = kSource + "/configs/icy_hill_tiny.yaml";
+  e = error_of(hill, {"experiment.world_groups=[{name: g, worlds: []}]"});
+  EXPECT_NE(e.find("experiment.world_groups[0].worlds: a world group needs a world"), std::string::npos) << e;
   std::string gen = write_temp("gen", "name: x\nworlds:\n  - name: a\n    generate: {classes: [{name: c}]}\n  - name: b\n"
                                       "    from: a\n    swap_classes: [0]\n    generate: {seed: 3}\n");
   EXPECT_NE(error_of(gen).find("worlds[1].generate: a world derived with 'from' takes no 'generate' section"), std::string::npos);

@@ -85,6 +85,6 @@ done
 # a model with one of its two seeds driven: its cell says so (and its ± is over that seed's episodes)
 mv "$run/drive/test/self_attention_seed2" "$run/drive/test/self_attention_seed2.away"
 "$tcva" report "$config" --runs "$runs" --set drive.frame_strips=0 > "$run.partial.log" 2>&1 || fail "the report of a partial run failed"
-grep -q '^| test | [^|]* | [0-9.]* ± [0-9.]* (1 of 2 seeds) | ' "$md" || { grep '^| test |' "$md" | head -3; fail "a model driven by one of its two seeds is not marked"; }
+grep -q '^| test | [^|]* | [0-9.]* ± [0-9.]* (1 of 2 seeds; ± over its episodes) | ' "$md" || { grep '^| test |' "$md" | head -3; fail "a model driven by one of its two seeds is not marked"; }
 mv "$run/drive/test/self_attention_seed2.away" "$run/drive/test/self_attention_seed2"
 echo ok

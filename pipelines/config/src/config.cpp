@@ -184,12 +184,14 @@ void validate(const LoadedConfig& lc) {
     if (std::find(ex.fractions.begin(), ex.fractions.end(), ex.drive_fractions[k]) == ex.fractions.end())
       fail(lc, "experiment.drive_fractions." + std::to_string(k),
            fmt::format("{} is not one of experiment.fractions (only trained shares can drive)", ex.drive_fractions[k]));
-  for (std::size_t g = 0; g < ex.world_groups.size(); ++g)
+  for (std::size_t g = 0; g < ex.world_groups.size(); ++g) {
+    if (ex.world_groups[g].worlds.empty()) fail(lc, fmt::format("experiment.world_groups.{}.worlds", g), "a world group needs a world");
     for (std::size_t k = 0; k < ex.world_groups[g].worlds.size(); ++k) {
       const std::string& w = ex.world_groups[g].worlds[k];
       if (std::find(ex.drive_worlds.begin(), ex.drive_worlds.end(), w) == ex.drive_worlds.end())
         fail(lc, fmt::format("experiment.world_groups.{}.worlds.{}", g, k), "'" + w + "' is not one of experiment.drive_worlds");
     }
+  }
   if (!ex.models_from.empty() && (!safe_name(ex.models_from) || ex.models_from == c.name))
     fail(lc, "experiment.models_from", "'" + ex.models_from + "' must name another run (letters, digits, '-' or '_')");
   if (!ex.friction_sweep.values.empty() && ex.friction_sweep.terrain.empty())

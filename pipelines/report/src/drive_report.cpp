@@ -140,7 +140,8 @@ Cell table_cell(const nlohmann::json& all, const std::string& world, const Colum
   }
   Cell c;
   if (means.empty()) return c;
-  const std::string partial = means.size() < n ? fmt::format(" ({} of {} seeds)", means.size(), n) : "";
+  const std::string partial =
+      means.size() < n ? fmt::format(" ({} of {} seeds{})", means.size(), n, means.size() == 1 ? "; ± over its episodes" : "") : "";
   // one seed driven: its mean ± σ over episodes
   if (means.size() == 1) return {means.front(), mean_pm(one.at(key)) + partial};
   const MeanSd m = mean_sd(means);

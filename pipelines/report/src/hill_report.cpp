@@ -531,7 +531,8 @@ void friction_table(ReportDocument& doc, const TcvaConfig& c, const ExperimentPl
 
 // a table III cell: with one training seed its episodes' mean ± σ; with several,
 // the mean over seeds of each seed's mean over its episodes, ± σ over the seeds
-// (as table II's); NaN mean where nothing has been driven
+// (as table II's). A seed counts once it has driven every world of the row (a
+// run resumed across sessions may have driven some); NaN mean where none has
 struct SeedCell {
   double mean = std::nan("");
   std::string text = "–";
@@ -540,13 +541,17 @@ SeedCell seed_cell(Episodes& episodes, const std::vector<std::string>& worlds, c
                    const std::string& key, int digits) {
   std::vector<double> means, one;
   for (const auto& who : whos) {
+    const bool every_world =
+        std::all_of(worlds.begin(), worlds.end(), [&](const std::string& w) { return !episodes.pooled({w}, who, key).empty(); });
+    if (!every_world) continue;
     std::vector<double> v = episodes.pooled(worlds, who, key);
-    if (v.empty()) continue;
     means.push_back(mean_sd(v).mean);
     one = std::move(v);
   }
   if (means.empty()) return {};
-  const std::string partial = means.size() < whos.size() ? fmt::format(" ({} of {} seeds)", means.size(), whos.size()) : "";
+  const std::string partial = means.size() < whos.size() ? fmt::format(" ({} of {} seeds{})", means.size(), whos.size(),
+                                                                        means.size() == 1 ? "; ± over its episodes" : "")
+                                                         : "";
   if (whos.size() == 1 || means.size() == 1) return {means.front(), cell(one, digits) + partial};
   return {mean_sd(means).mean, format_mean_sd(mean_sd(means), digits) + partial};
 }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tcva {
@@ -26,6 +27,10 @@ struct PairedInterval {
   std::size_t n = 0;
   bool excludes_zero() const { return n >= 2 && (lo > 0 || hi < 0); }
 };
+// the central `level` interval of a sample by its order statistics: lo is the
+// k-th smallest and hi the k-th largest, k = floor((1 - level) / 2 * n), so
+// that as many values lie below lo as above hi (NaN for an empty sample)
+std::pair<double, double> percentile_interval(std::vector<double> values, double level);
 PairedInterval paired_bootstrap(const std::vector<double>& differences, std::uint64_t seed, double level = 0.95, int resamples = 10000);
 // the same for differences of two levels: d[s][e], training seed s and episode
 // start e, the starts shared by every seed. Each resample draws the seeds with
