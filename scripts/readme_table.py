@@ -132,12 +132,36 @@ def episode_rows(run, worlds, model, seeds):
 
 lock_cost_runs = [("0.01 (×0.1)", results_dir / "ablations/lock_cost/low"), ("0.1 (icy_hill)", results_dir / "icy_hill"),
                   ("1.0 (×10)", results_dir / "ablations/lock_cost/high")]
+# the config file each ablation folder was run from (what it changes of configs/icy_hill.yaml)
+ablation_sources = {"ablations/lock_cost/low": "lock_cost_low", "ablations/lock_cost/high": "lock_cost_high",
+                    "ablations/no_history": "no_history", "ablations/open_differential": "open_differential",
+                    "ablations/no_expert_lock": "no_expert_lock"}
+# the sections of a run's config.yaml that decide what it measures (not how it is labelled, scheduled or reported)
+measured_sections = ["worlds", "vehicle", "sim", "camera", "collect", "lock_data", "model", "lock_model", "train", "plan"]
+
+
+def differs_from_main(run):
+    """the sections of an ablation's resolved config.yaml that differ from the published icy_hill's, among those its own
+    config file does not set: an ablation run before the main run was re-run (other hills, another lock) measures
+    something else, and its row is not set beside the main run's"""
+    import yaml  # python3-yaml (scripts/setup.sh)
+    rel = run.relative_to(results_dir).as_posix()
+    if rel not in ablation_sources:
+        return []
+    own = yaml.safe_load((root / "configs" / "ablations" / f"{ablation_sources[rel]}.yaml").read_text()) or {}
+    mine = yaml.safe_load((run / "config.yaml").read_text())
+    main = yaml.safe_load((results_dir / "icy_hill" / "config.yaml").read_text())
+    return [k for k in measured_sections if k not in own and mine.get(k) != main.get(k)]
+
+
+def not_compared(label, diff, columns):
+    return f"| {label} | run on another configuration than icy_hill's ({', '.join(diff)} differ): not compared |" + " |" * (columns - 2)
 
 
 def lock_cost_table():
     """Route and lock use of the icy hill's planners (100 % data) under three lock-usage costs,
     pooled over the episodes of the train hill and of the three test hills."""
-    runs = [run for _, run in lock_cost_runs]
+    runs = [run for _, run in lock_cost_runs if not differs_from_main(run)]
     lines = ["The lock planner's usage cost (`plan.lock_stage.rewards` lock_usage weight) varied; the same trained networks "
              "re-driven from the same starts (`experiment.models_from: icy_hill`); route and lock use per episode, mean ± σ "
              "(sample), lock use per class pooled over steps; a model's rows pool the drives of the training seeds that "
@@ -148,6 +172,9 @@ def lock_cost_table():
         for model, label in zip(models, labels):
             seeds = common_seeds(runs, model)
             for cost, run in lock_cost_runs:
+                if run not in runs:
+                    lines.append(not_compared(f"{group} | {label} | {cost}", differs_from_main(run), 5))
+                    continue
                 rows = episode_rows(run, worlds, model, seeds)
                 route = [float(r["route_percent"]) for r in rows]
                 use = [float(r["lock_usage"]) for r in rows]
@@ -172,7 +199,8 @@ def recipe_table():
     """The trajectory-attention planner (100 % data) of the icy hill beside the same planner retrained without
     one ingredient of the paper's recipe: route, rate and lock use per episode pooled over the train hill and over
     the three test hills, and the terrain accuracy of fig. 9 on the test set."""
-    seeds = common_seeds([run for _, run in recipe_runs], "trajectory_attention")
+    compared = [(label, run) for label, run in recipe_runs if run.exists() and not differs_from_main(run)]
+    seeds = common_seeds([run for _, run in compared], "trajectory_attention")
     lines = ["The trajectory-attention planner (100 % data) retrained without one ingredient of the recipe, driven from "
              "the same starts as the main run; per episode mean ± σ (sample), train hill and the three test hills pooled, the "
              f"drives of {seeds_text(seeds)} (those every run drove) pooled; terrain accuracy on the test set (fig. 9), "
@@ -182,6 +210,9 @@ def recipe_table():
     for label, run in recipe_runs:
         if not run.exists():
             lines.append(f"| {label} | not run | | | | |")
+            continue
+        if differs_from_main(run):
+            lines.append(not_compared(label, differs_from_main(run), 6))
             continue
         cells = {}
         for group, worlds in hill_groups:
@@ -352,17 +383,22 @@ def hill_verdicts(text):
 def ablations_headline():
     """the front page's rows of the icy hill's ablations: the trajectory-attention planner's route without one
     ingredient of the recipe, and under the lock costs (the same cells as the ablations page's tables)"""
-    seeds = common_seeds([run for _, run in recipe_runs + lock_cost_runs], "trajectory_attention")
+    runs = [run for _, run in recipe_runs + lock_cost_runs if run.exists() and not differs_from_main(run)]
+    seeds = common_seeds(runs, "trajectory_attention")
     lines = ["The icy hill's trajectory-attention planner (100 % data), percent of the route, per episode mean ± σ "
              f"(sample), the train hill and the three test hills pooled, the drives of {seeds_text(seeds)} pooled:", "",
              "| ablation | train route [%] | test route [%] |", "|---|---:|---:|"]
     for label, run in recipe_runs:
-        if run.exists():
+        if run.exists() and run not in runs:
+            lines.append(not_compared(label, differs_from_main(run), 3))
+        elif run.exists():
             lines.append(f"| {label} | " + " | ".join(ms([float(r["route_percent"]) for r in
                                                           episode_rows(run, worlds, "trajectory_attention", seeds)])
                                                       for _, worlds in hill_groups) + " |")
     for cost, run in lock_cost_runs:
-        if run.parent.name == "lock_cost" and run.exists():
+        if run.parent.name == "lock_cost" and run.exists() and run not in runs:
+            lines.append(not_compared(f"lock cost {cost}, the same networks re-driven", differs_from_main(run), 3))
+        elif run.parent.name == "lock_cost" and run.exists():
             lines.append(f"| lock cost {cost}, the same networks re-driven | " +
                          " | ".join(ms([float(r["route_percent"]) for r in episode_rows(run, worlds, "trajectory_attention", seeds)])
                                     for _, worlds in hill_groups) + " |")
