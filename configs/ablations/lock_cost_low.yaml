@@ -12,5 +12,6 @@ experiment:
   paper: ""
   drive_fractions: []
   references: []
+  model_locks: [policy]   # never locking would repeat the main run's drives: the cost prices the lock alone
 drive:
   frame_strips: 0
