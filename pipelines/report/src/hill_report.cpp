@@ -402,7 +402,7 @@ void paired_model_table(ReportDocument& doc, const TcvaConfig& c, Episodes& epis
       "seeds ({}) and then the starts, so that it holds the seed-to-seed variation too. A difference is measured only "
       "where the interval excludes 0.",
       schema::name_of(lock), ex.drive_seeds.size()));
-  doc.table({"world", "a − b", "a − b [95 % interval]"}, rows);
+  doc.table({"world", "pair (a − b)", "difference [95 % interval]"}, rows);
 }
 
 // the lock rules paired by start: each model's planner under its lock rule
