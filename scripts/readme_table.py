@@ -18,6 +18,7 @@ and a small headline table into the front page, README.md.
                                            world(s) that a report's paired tables give, and changes nothing)
 """
 import csv
+import functools
 import json
 import math
 import os
@@ -140,6 +141,7 @@ ablation_sources = {"ablations/lock_cost/low": "lock_cost_low", "ablations/lock_
 measured_sections = ["worlds", "vehicle", "sim", "camera", "collect", "lock_data", "model", "lock_model", "train", "plan"]
 
 
+@functools.cache  # every table asks for each run, and the answer reads three YAML files
 def differs_from_main(run):
     """the sections of an ablation's resolved config.yaml that differ from the published icy_hill's, among those its own
     config file does not set: an ablation run before the main run was re-run (other hills, another lock) measures
@@ -162,15 +164,16 @@ def lock_cost_table():
     """Route and lock use of the icy hill's planners (100 % data) under three lock-usage costs,
     pooled over the episodes of the train hill and of the three test hills."""
     runs = [run for _, run in lock_cost_runs if not differs_from_main(run)]
+    seeds_of = {m: common_seeds(runs, m) for m in models}
     lines = ["The lock planner's usage cost (`plan.lock_stage.rewards` lock_usage weight) varied; the same trained networks "
              "re-driven from the same starts (`experiment.models_from: icy_hill`); route and lock use per episode, mean ± σ "
              "(sample), lock use per class pooled over steps; a model's rows pool the drives of the training seeds that "
-             "every run drove (" + "; ".join(f"{label}: {seeds_text(common_seeds(runs, m))}" for m, label in zip(models, labels))
+             "every run drove (" + "; ".join(f"{label}: {seeds_text(seeds_of[m])}" for m, label in zip(models, labels))
              + ").", "",
              "| world | model | lock cost | route [%] | lock use | locked on dirt | locked on ice |", "|---|---|---:|---:|---:|---:|---:|"]
     for group, worlds in hill_groups:
         for model, label in zip(models, labels):
-            seeds = common_seeds(runs, model)
+            seeds = seeds_of[model]
             for cost, run in lock_cost_runs:
                 if run not in runs:
                     lines.append(not_compared(f"{group} | {label} | {cost}", differs_from_main(run), 5))
@@ -306,8 +309,12 @@ def drive_headline(name):
     title = next(l[4:] for l in text if l.startswith("### "))
     table = table_after(text, text.index("### " + title))
     rows = [l for l in table[2:] if l.split("|")[1].strip().startswith("test")]
-    verdicts = hill_verdicts(text) if name == "icy_hill" else paired_verdicts(text)
-    return [f"{title}, test world{'s' if name == 'icy_hill' else ''}:", ""] + table[:2] + rows + verdicts
+    return [f"{title}, test world{'s' if name == 'icy_hill' else ''}:", ""] + table[:2] + rows + verdicts(name, text)
+
+
+def verdicts(name, text):
+    """a closed-loop experiment's verdicts on its test world(s), from its report's paired tables"""
+    return hill_verdicts(text) if name == "icy_hill" else paired_verdicts(text)
 
 
 def paired_verdicts(text):
@@ -433,7 +440,7 @@ if name == "verdicts":
     if len(sys.argv) != 4 or sys.argv[2] not in drives:
         sys.exit("readme_table: usage: readme_table.py verdicts offroad|icy_hill REPORT.md")
     text = Path(sys.argv[3]).read_text().splitlines()
-    print("\n".join(hill_verdicts(text) if sys.argv[2] == "icy_hill" else paired_verdicts(text)))
+    print("\n".join(verdicts(sys.argv[2], text)))
     sys.exit(0)
 if name in ("all", "headlines"):
     for n in (toys + drives + ablations if name == "all" else []):

@@ -140,8 +140,7 @@ Cell table_cell(const nlohmann::json& all, const std::string& world, const Colum
   }
   Cell c;
   if (means.empty()) return c;
-  const std::string partial =
-      means.size() < n ? fmt::format(" ({} of {} seeds{})", means.size(), n, means.size() == 1 ? "; ± over its episodes" : "") : "";
+  const std::string partial = seeds_driven_note(means.size(), n);
   // one seed driven: its mean ± σ over episodes
   if (means.size() == 1) return {means.front(), mean_pm(one.at(key)) + partial};
   const MeanSd m = mean_sd(means);
@@ -151,6 +150,11 @@ Cell table_cell(const nlohmann::json& all, const std::string& world, const Colum
 }
 
 }  // namespace
+
+std::string seeds_driven_note(std::size_t driven, std::size_t configured) {
+  if (driven >= configured) return "";
+  return fmt::format(" ({} of {} seeds{})", driven, configured, driven == 1 ? "; ± over its episodes" : "");
+}
 
 void drive_tables(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan& run_plan, const RunFolder& rf) {
   const auto& ex = c.experiment;

@@ -7,6 +7,7 @@
 #include "tcva/pipelines/report/hill_report.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -60,16 +61,18 @@ std::string share_label(double share) { return fmt::format("{:g} %", 100 * share
 // one driver over the training seeds of experiment.drive_seeds: a reference
 // policy (one drive per world), or a model type at one share and lock rule,
 // whose every seed's model drives the same starts
+// what results.json names a driver's numbers pooled over the seeds: a
+// reference's name, or <type>[_frac<p>][_lock_<rule>]
+std::string pooled_key(const Driver& d) {
+  if (!d.model) return d.who;
+  return d.type + (d.share < 1.0 ? "_frac" + RunFolder::fraction_percent(d.share) : "") +
+         (d.lock == DriveLock::policy ? "" : "_lock_" + schema::name_of(d.lock));
+}
+
 struct DriverGroup {
   Driver first;                   // the first seed's driver: the label, and the maps
   std::vector<std::string> whos;  // each seed's drive (a reference's one)
-  // what results.json names the numbers pooled over the seeds: a reference's
-  // name, or <type>[_frac<p>][_lock_<rule>]
-  std::string key() const {
-    if (!first.model) return first.who;
-    return first.type + (first.share < 1.0 ? "_frac" + RunFolder::fraction_percent(first.share) : "") +
-           (first.lock == DriveLock::policy ? "" : "_lock_" + schema::name_of(first.lock));
-  }
+  std::string key() const { return pooled_key(first); }
 };
 
 // everyone who drives: the references, then the models per share and lock rule, labelled with them
@@ -88,9 +91,7 @@ std::vector<DriverGroup> all_drivers(const TcvaConfig& c, const ExperimentPlan& 
 std::string seeds_pooled(const TcvaConfig& c) {
   const auto& seeds = c.experiment.drive_seeds;
   if (seeds.size() < 2) return "";
-  std::string list;
-  for (auto s : seeds) list += (list.empty() ? "" : ", ") + std::to_string(s);
-  return fmt::format(" A model's row pools the drives of its {} training seeds ({}).", seeds.size(), list);
+  return fmt::format(" A model's row pools the drives of its {} training seeds ({}).", seeds.size(), fmt::join(seeds, ", "));
 }
 
 // the first seed's drivers (the maps and frame strips show those)
@@ -379,6 +380,7 @@ void paired_model_table(ReportDocument& doc, const TcvaConfig& c, Episodes& epis
   const ExperimentConfig& ex = c.experiment;
   if (ex.models.size() < 2 || ex.model_locks.empty()) return;
   const DriveLock lock = ex.model_locks.front();
+  const std::size_t per_world = episode_seeds(c.drive).size();
   std::vector<std::vector<std::string>> rows;
   for (const Row& row : rows_of(c))
     for (double share : drive_shares(ex))
@@ -389,10 +391,10 @@ void paired_model_table(ReportDocument& doc, const TcvaConfig& c, Episodes& epis
               episodes, row.worlds, ex.drive_seeds, [&](std::uint64_t s) { return driver_name(a, s, share, lock); },
               [&](std::uint64_t s) { return driver_name(b, s, share, lock); });
           if (!p) continue;
-          const Driver da = model_driver(a, ex.drive_seeds.front(), share, lock);
           rows.push_back({fmt::format("{} ({} data)", row.name, share_label(share)), model_label(a) + " − " + model_label(b),
-                          interval_cell(*p, ex.drive_seeds.size(), row.worlds.size() * episode_seeds(c.drive).size())});
-          out[row.name][DriverGroup{da, {}}.key()]["paired_route"][b] = interval_json(*p, ex.drive_seeds.size());
+                          interval_cell(*p, ex.drive_seeds.size(), row.worlds.size() * per_world)});
+          out[row.name][pooled_key(model_driver(a, ex.drive_seeds.front(), share, lock))]["paired_route"][b] =
+              interval_json(*p, ex.drive_seeds.size());
         }
   if (rows.empty()) return;
   doc.heading(3, "Paired differences in route (same starts)");
@@ -423,6 +425,7 @@ void paired_lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episo
   for (DriveLock l : ex.model_locks)
     if (l != first) against.push_back({"lock_" + schema::name_of(l), "the same steering, lock " + schema::name_of(l), l, false});
   for (Reference r : ex.references) against.push_back({schema::name_of(r), model_label(schema::name_of(r)), first, true});
+  const std::size_t per_world = episode_seeds(c.drive).size();
   std::vector<std::vector<std::string>> rows;
   for (const Row& row : rows_with_sweep(c))
     for (double share : drive_shares(ex))
@@ -433,9 +436,8 @@ void paired_lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episo
               [&](std::uint64_t s) { return b.reference ? b.key : driver_name(type, s, share, b.lock); });
           if (!p) continue;
           const Driver a = model_driver(type, ex.drive_seeds.front(), share, first);
-          rows.push_back({row.name, driver_label(a), b.label,
-                          interval_cell(*p, ex.drive_seeds.size(), row.worlds.size() * episode_seeds(c.drive).size())});
-          out[row.name][DriverGroup{a, {}}.key()]["paired_route"][b.key] = interval_json(*p, ex.drive_seeds.size());
+          rows.push_back({row.name, driver_label(a), b.label, interval_cell(*p, ex.drive_seeds.size(), row.worlds.size() * per_world)});
+          out[row.name][pooled_key(a)]["paired_route"][b.key] = interval_json(*p, ex.drive_seeds.size());
         }
   if (rows.empty()) return;
   doc.heading(3, "The lock rules paired by start (route, percentage points)");
@@ -541,17 +543,19 @@ SeedCell seed_cell(Episodes& episodes, const std::vector<std::string>& worlds, c
                    const std::string& key, int digits) {
   std::vector<double> means, one;
   for (const auto& who : whos) {
-    const bool every_world =
-        std::all_of(worlds.begin(), worlds.end(), [&](const std::string& w) { return !episodes.pooled({w}, who, key).empty(); });
+    std::vector<double> v;
+    bool every_world = true;
+    for (const auto& w : worlds) {
+      const std::vector<double> on_w = episodes.pooled({w}, who, key);
+      every_world = every_world && !on_w.empty();
+      v.insert(v.end(), on_w.begin(), on_w.end());
+    }
     if (!every_world) continue;
-    std::vector<double> v = episodes.pooled(worlds, who, key);
     means.push_back(mean_sd(v).mean);
     one = std::move(v);
   }
   if (means.empty()) return {};
-  const std::string partial = means.size() < whos.size() ? fmt::format(" ({} of {} seeds{})", means.size(), whos.size(),
-                                                                        means.size() == 1 ? "; ± over its episodes" : "")
-                                                         : "";
+  const std::string partial = seeds_driven_note(means.size(), whos.size());
   if (whos.size() == 1 || means.size() == 1) return {means.front(), cell(one, digits) + partial};
   return {mean_sd(means).mean, format_mean_sd(mean_sd(means), digits) + partial};
 }

@@ -18,6 +18,11 @@ nlohmann::json drive_section(ReportDocument& doc, const TcvaConfig& config, cons
 // table II alone: return and percent completed, per world, default and tuned, beside the paper's
 void drive_tables(ReportDocument& doc, const TcvaConfig& config, const ExperimentPlan& run_plan, const RunFolder& run);
 
+// what a table cell of a model says when only `driven` of its `configured`
+// training seeds have driven: " (k of n seeds)", with "; ± over its episodes"
+// for one seed ("" when every seed has)
+std::string seeds_driven_note(std::size_t driven, std::size_t configured);
+
 // the maps of every drive (paths.png) and the models' first-person frame strips (fig. 7), per drive world
 // (frame strips are drawn for models only)
 void drive_pictures(ReportDocument& doc, const TcvaConfig& config, const RunFolder& run, const std::vector<Driver>& who,
