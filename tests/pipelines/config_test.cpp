@@ -33,20 +33,22 @@ std::string error_of(const std::string& path, const std::vector<std::string>& ov
 
 // every ablation includes its experiment's config and loads alone: the hill's
 // with its four hills (a development probe that drives the train hill alone
-// may hold that one only), the toys' (toy_*.yaml) with the trail and its swapped twin
+// may hold that one only), the toys' (toy_*.yaml) with the trail and its swapped
+// twin, the off-road ones (offroad_*.yaml) with the train and test worlds
 TEST(Config, EveryAblationConfigLoads) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(kSource + "/configs/ablations")) {
     if (e.path().extension() != ".yaml") continue;
     const LoadedConfig lc = load_config(e.path().string());
     EXPECT_GT(lc.layers.size(), 1u) << e.path() << " includes nothing";
-    const bool toy = e.path().filename().string().rfind("toy_", 0) == 0;
+    const std::string file = e.path().filename().string();
+    const bool two_worlds = file.rfind("toy_", 0) == 0 || file.rfind("offroad_", 0) == 0;
     const bool train_hill_only = lc.config.experiment.drive_worlds == std::vector<std::string>{"train"};
     if (train_hill_only && lc.config.worlds.size() == 1) EXPECT_EQ(lc.config.worlds.front().name, "train") << e.path();
-    else EXPECT_EQ(lc.config.worlds.size(), toy ? 2u : 4u) << e.path();
+    else EXPECT_EQ(lc.config.worlds.size(), two_worlds ? 2u : 4u) << e.path();
     ++n;
   }
-  EXPECT_GE(n, 14);
+  EXPECT_GE(n, 19);
 }
 
 TEST(Config, ShippedConfigsLoadAndResolve) {
