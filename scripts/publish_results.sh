@@ -40,10 +40,16 @@ cd "$run"
   echo "$dest/$f" >> "$copied"
 done
 # a palette of up to 256 colours, kept only where it reaches quality 60-90 (else the PNG stays as it was)
-# (pngquant exits 98 or 99 when it keeps the original); only the PNGs copied now, never twice
+# (pngquant exits 98 or 99 when it keeps the original); only the PNGs copied now, never twice. The maps of
+# the episodes (paths.png: the class colours, a few path colours, markers) take 32 colours whatever the
+# quality score says: no visible change, half the bytes of 256
 grep '\.png$' "$copied" | while read -r png; do
   rc=0
-  pngquant --quality=60-90 --speed 3 --strip -f --ext .png "$png" || rc=$?
+  case "$(basename "$png")" in
+    paths.png) palette=(32) ;;
+    *) palette=(--quality=60-90) ;;
+  esac
+  pngquant "${palette[@]}" --speed 3 --strip -f --ext .png "$png" || rc=$?
   case "$rc" in 0|98|99) ;; *) echo "publish_results: pngquant failed on $png ($rc)"; exit 1 ;; esac
 done
 [ -z "$thin" ] || /usr/bin/python3 "$here/lean_results.py" thin "$dest"
