@@ -131,7 +131,12 @@ train:
   test_samples: 4000     # the per-epoch test curve on a fixed seeded subsample (issue 24); the evaluation reads every test sample
 
 plan:
-  cem: {samples: 256, iterations: 2, elite_fraction: 0.05, init_std: 0.5}   # N = 256 (10-16 ms a step): the 2-core machine's drive budget
+  # N = 256: the 2-core machine's drive budget, not its per-step limit. `tcva bench plan --config
+  # configs/icy_hill.yaml --set plan.cem.samples=N` (hidden 64, H = 16, 2 threads, the machine otherwise
+  # idle, 2026-12-25): 6.3 ms a steering plan at N = 256, 20.5 at 1024, 38.8 at 2048 (the off-road
+  # experiment's N, within issue 27's 90 ms a step); a drive step with the lock stage, rendering and physics
+  # took 10-16 ms at 256, so N = 2048 would make the ~8 hours of this run's drives about 23
+  cem: {samples: 256, iterations: 2, elite_fraction: 0.05, init_std: 0.5}
   # eq. 12: predicted progress towards the goal weighted by no-collision, minus collision (stuck counts as one)
   rewards: [{term: hill, event: delta_position, hazards: [collision, stuck]}]
   lock: two_stage    # steering first, then the lock network over H = 2 given the planned steering
