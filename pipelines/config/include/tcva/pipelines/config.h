@@ -267,7 +267,7 @@ struct ClusterConfig {
     v("stale_after", stale_after, "seconds without a heartbeat after which another process takes a job's claim over",
       schema::Spec().above(0).max(86400));
     v("partition", partition, "Slurm partition of every job (empty: the cluster's default)");
-    v("small", small, "resources of the small jobs: worldgen, dataset manifests and inspection, drive merges, report");
+    v("small", small, "resources of the small jobs: worldgen, dataset manifests, drive merges, report (a dataset's inspection runs as a train job)");
     v("collect", collect, "resources of a collect job");
     v("train", train, "resources of a training job");
     v("evaluate", evaluate, "resources of an evaluation or overlay job");
