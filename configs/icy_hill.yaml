@@ -92,8 +92,10 @@ collect:
     steering: {mode: hold, hold_steps: 3}
     throttle: {mode: constant, value: 1.0}
     # the steering data: the expert lock in the background (paper IV-F), with a
-    # random lock 20 % of the time so that the steering network sees both values
-    lock: {mode: expert, expert_hold_steps: 4, random_share: 0.2}
+    # random lock on about 20 % of the steps so that the steering network sees
+    # both values: random_share is the chance per step of a random value held
+    # for expert_hold_steps (4), so 4p / (1 + 3p) of the steps, 20 % at p = 0.06
+    lock: {mode: expert, expert_hold_steps: 4, random_share: 0.06}
 
 # the lock networks' own data (issue 27): the same kind of episodes with the
 # lock a fair coin every step, so that lock and slip are not confounded (the
@@ -152,7 +154,10 @@ experiment:
   fractions: [0.5]
   fraction_seeds: [1, 2, 3]  # fig. 9 with three seeds
   drive_fractions: [0.5]   # table III: the planners of 50 % of the data drive too
-  model_locks: [policy, off]  # each planner with its lock network, and the same steering never locking (paired by start)
+  # each planner with its lock network, and the same steering never and always
+  # locking (paired by start): what the lock network's choice is worth against
+  # either constant rule given the same steering
+  model_locks: [policy, off, on]
   lock_networks: each      # the paper's: a lock network per model type, seed and share, on lock_data
   drive_worlds: [train, test_a, test_b, test_c]
   drive_seeds: [1, 2, 3]   # the paired intervals resample these seeds and the shared starts
@@ -162,16 +167,18 @@ experiment:
   references: [never_lock, always_lock, expert_lock]
   about: >-
     The paper's icy-hill experiment (IV-F): steer up a hill and lock the differentials where the ice needs it,
-    with a steering network (H = 16, eq. 12) and a lock network per model (H = 2, the traction deficit, trained on
-    its own data with the lock a fair coin every step), both with a history network over the last 3 images,
+    with a steering network (H = 16, eq. 12; its data collected with the expert lock, a random lock on 20 % of the
+    steps) and a lock network per model (H = 2, the traction deficit, trained on its own data with the lock a fair
+    coin every step), both with a history network over the last 3 images,
     planned in two stages, on hills whose ice has friction 0.05 (chosen on the train hill: where the lock matters
     to the learned planner's steering). The train hill trains the models and chooses every epoch; the three test
     hills are only ever measured. At the paper's power where the 2-core machine allows: the 190 m hills, 72,000
     training samples, H = 16 and 2, the 3-image history, three training seeds each trained until its validation
     loss has not improved for 3 epochs (at most 20), fig. 9 with three seeds, 90 closed-loop episodes of 60 s on
-    the train hill and on each test hill from shared starts, every planner also driven never locking, and
+    the train hill and on each test hill from shared starts, every planner also driven never and always locking, and
     intervals over seeds and starts. Reduced, and marked so: 36,000 lock-network samples per hill, the test set of
-    fig. 9 from one test hill (72,000 samples of test_a; the paper: 36,000 from each), CEM with N = 256.
+    fig. 9 from one test hill (72,000 samples of test_a; the paper: 36,000 from each), CEM with N = 256 (N = 2048
+    plans within 90 ms a step here, but would make the drives about 3 times as long).
 drive:
   episodes: 90           # per hill, the paper's
   seconds: 60

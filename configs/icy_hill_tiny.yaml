@@ -26,7 +26,7 @@ experiment:
   world_groups:
     - {name: train, worlds: [train]}
     - {name: test, worlds: [test_a]}
-  model_locks: [policy, expert]
+  model_locks: [policy, expert, on]
   lock_networks: each      # the paper's lock network per model, as icy_hill.yaml (the test runs shared too)
   friction_sweep: {terrain: ice, values: [0.3]}
 drive:

@@ -131,8 +131,28 @@ def episode_rows(run, worlds, model, seeds):
     return rows
 
 
-lock_cost_runs = [("0.01 (×0.1)", results_dir / "ablations/lock_cost/low"), ("0.1 (icy_hill)", results_dir / "icy_hill"),
-                  ("1.0 (×10)", results_dir / "ablations/lock_cost/high")]
+def lock_cost(run):
+    """the lock stage's usage cost a run was driven with (its config.yaml's plan.lock_stage lock_usage weight)"""
+    import yaml  # python3-yaml (scripts/setup.sh)
+    rewards = yaml.safe_load((run / "config.yaml").read_text())["plan"]["lock_stage"]["rewards"]
+    return next(r["weight"] for r in rewards if r["term"] == "lock_usage")
+
+
+@functools.cache
+def lock_cost_runs():
+    """(label, run) of the lock-cost comparison, each labelled with the cost its config.yaml records"""
+    main = results_dir / "icy_hill"
+    out = []
+    for run in (results_dir / "ablations/lock_cost/low", main, results_dir / "ablations/lock_cost/high"):
+        if not (run / "config.yaml").exists():
+            out.append((run.name, run))
+        elif run == main:
+            out.append((f"{lock_cost(run)} (icy_hill)", run))
+        else:
+            out.append((f"{lock_cost(run)} (×{lock_cost(run) / lock_cost(main):g})", run))
+    return out
+
+
 # the config file each ablation folder was run from (what it changes of configs/icy_hill.yaml)
 ablation_sources = {"ablations/lock_cost/low": "lock_cost_low", "ablations/lock_cost/high": "lock_cost_high",
                     "ablations/no_history": "no_history", "ablations/open_differential": "open_differential",
@@ -163,7 +183,7 @@ def not_compared(label, diff, columns):
 def lock_cost_table():
     """Route and lock use of the icy hill's planners (100 % data) under three lock-usage costs,
     pooled over the episodes of the train hill and of the three test hills."""
-    runs = [run for _, run in lock_cost_runs if not differs_from_main(run)]
+    runs = [run for _, run in lock_cost_runs() if not differs_from_main(run)]
     seeds_of = {m: common_seeds(runs, m) for m in models}
     lines = ["The lock planner's usage cost (`plan.lock_stage.rewards` lock_usage weight) varied; the same trained networks "
              "re-driven from the same starts (`experiment.models_from: icy_hill`); route and lock use per episode, mean ± σ "
@@ -174,7 +194,7 @@ def lock_cost_table():
     for group, worlds in hill_groups:
         for model, label in zip(models, labels):
             seeds = seeds_of[model]
-            for cost, run in lock_cost_runs:
+            for cost, run in lock_cost_runs():
                 if run not in runs:
                     lines.append(not_compared(f"{group} | {label} | {cost}", differs_from_main(run), 5))
                     continue
@@ -348,7 +368,8 @@ def paired_verdicts(text):
 def hill_verdicts(text):
     """the headline's paired comparisons on the test hills, as the report gives them (a difference is measured only
     where its 95 % interval over seeds and starts excludes 0): table III's models against each other, and each
-    model's planner against its own steering never locking and against always-lock, the comparisons issue 27 names;
+    model's planner against its own steering never and always locking and against the scripted always-lock driver,
+    the comparisons issue 27 names;
     one column per share of the training data"""
     cells, shares, order = {}, [], []
 
@@ -370,13 +391,15 @@ def hill_verdicts(text):
     if locks_at is not None:
         for row in table_after(text, locks_at)[2:]:
             world, a, b, value = [c.strip() for c in row.strip("|").split("|")]
-            if world != "test" or b not in ("the same steering, lock off", "to the goal, always lock"):
+            against = {"the same steering, lock off": "the same steering never locking",
+                       "the same steering, lock on": "the same steering always locking",
+                       "to the goal, always lock": "the scripted always-lock driver"}
+            if world != "test" or b not in against:
                 continue
             # "<model>[, <share> data][, lock <rule>]" (driver_label)
             m = re.fullmatch(r"(.*?)(?:, (\S+ %) data)?(, lock \S+)?", a)
             model, share = m.group(1) + (m.group(3) or ""), m.group(2) or "100 %"
-            put(f"{model}, its lock − " + ("the same steering never locking" if b.endswith("lock off") else "the scripted always-lock driver"),
-                share, value)
+            put(f"{model}, its lock − {against[b]}", share, value)
     if not cells:
         return []
     out = ["", "Paired differences in route on the test hills (a − b on the same starts, percentage points, 95 % "
@@ -390,7 +413,7 @@ def hill_verdicts(text):
 def ablations_headline():
     """the front page's rows of the icy hill's ablations: the trajectory-attention planner's route without one
     ingredient of the recipe, and under the lock costs (the same cells as the ablations page's tables)"""
-    runs = [run for _, run in recipe_runs + lock_cost_runs if run.exists() and not differs_from_main(run)]
+    runs = [run for _, run in recipe_runs + lock_cost_runs() if run.exists() and not differs_from_main(run)]
     seeds = common_seeds(runs, "trajectory_attention")
     lines = ["The icy hill's trajectory-attention planner (100 % data), percent of the route, per episode mean ± σ "
              f"(sample), the train hill and the three test hills pooled, the drives of {seeds_text(seeds)} pooled:", "",
@@ -402,7 +425,7 @@ def ablations_headline():
             lines.append(f"| {label} | " + " | ".join(ms([float(r["route_percent"]) for r in
                                                           episode_rows(run, worlds, "trajectory_attention", seeds)])
                                                       for _, worlds in hill_groups) + " |")
-    for cost, run in lock_cost_runs:
+    for cost, run in lock_cost_runs():
         if run.parent.name == "lock_cost" and run.exists() and run not in runs:
             lines.append(not_compared(f"lock cost {cost}, the same networks re-driven", differs_from_main(run), 3))
         elif run.parent.name == "lock_cost" and run.exists():

@@ -14,6 +14,7 @@ experiment:
   models: [trajectory_attention]
   fractions: []
   drive_fractions: []
+  model_locks: [policy, off]   # as run before: its planner and the same steering never locking (not the main run's always-locking drives too)
   references: []
   overlays: 0
   about: >-

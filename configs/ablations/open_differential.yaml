@@ -12,6 +12,7 @@ collect:
 plan:
   lock: off
 experiment:
+  model_locks: [policy]   # the policy is off: a second, never-locking drive would repeat it
   paper: ""
   models: [trajectory_attention]
   fractions: []

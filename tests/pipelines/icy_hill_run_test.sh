@@ -17,7 +17,7 @@ for stage in collect collect_lock train_trajectory_attention_seed1 train_lock_tr
              train_lock_self_attention_seed1_frac50 evaluate_lock_no_attention_seed1_test \
              drive_never_lock_train drive_expert_lock_test_a drive_always_lock_test_a_ice0.3 \
              drive_trajectory_attention_seed1_test_a drive_no_attention_seed1_frac50_train \
-             drive_self_attention_seed1_lock_expert_test_a drive_trajectory_attention_seed1_train_ice0.3 report; do
+             drive_self_attention_seed1_lock_expert_test_a drive_no_attention_seed1_frac50_lock_on_train drive_trajectory_attention_seed1_train_ice0.3 report; do
   grep -q "job $stage: done in" "$run.log" || fail "stage $stage did not run"
 done
 test -s "$run/models/lock_trajectory_attention_seed1/best/state.json" || fail "no lock network checkpoint"
@@ -59,7 +59,7 @@ grep -q '^| lock network, trajectory attention seed 1 | test | all | ' "$md" || 
 test -s "$run/plots/lock_benefit.svg" || fail "no lock-benefit figure"
 # the lock rules paired by start: the two-stage planner against the same steering under the other rule and the scripted drivers
 grep -q '^### The lock rules paired by start' "$md" || fail "no paired lock-rule table"
-for b in 'the same steering, lock expert' 'to the goal, never lock' 'to the goal, always lock'; do
+for b in 'the same steering, lock expert' 'the same steering, lock on' 'to the goal, never lock' 'to the goal, always lock'; do
   grep -q "^| test | trajectory attention | $b | [+-][0-9.]* \[" "$md" || fail "no paired row of trajectory attention against $b"
 done
 grep -q "^| test, μ_ice 0.3 | trajectory attention | the same steering, lock expert | [+-][0-9.]* \[" "$md" \
@@ -75,7 +75,8 @@ python3 -c 'import json, sys; p = json.load(open(sys.argv[1]))["drive"]["test"][
 # the front page's verdicts on the test hills come from these tables (scripts/readme_table.py)
 verdicts=$(python3 "$src/scripts/readme_table.py" verdicts icy_hill "$md") || fail "readme_table.py verdicts failed"
 for row in '| a − b | 100 % data | 50 % data |' '| trajectory attention − no-attention | ' \
-           '| trajectory attention, its lock − the scripted always-lock driver | '; do
+           '| trajectory attention, its lock − the scripted always-lock driver | ' \
+           '| trajectory attention, its lock − the same steering always locking | '; do
   grep -qF "$row" <<< "$verdicts" || fail "the front page's verdicts have no row '$row'"
 done
 grep -q '^| trajectory attention − no-attention | [+-][0-9.]* \[.*\] .*| [+-][0-9.]* \[' <<< "$verdicts" \
