@@ -1,6 +1,6 @@
 # the paper's icy hill (IV-F, table III, fig. 9): climb a hill whose ice
 # grows with height, steering and locking the differentials.
-#   build/tcva run configs/icy_hill.yaml        (resumes; an estimated 10 hours of both cores here)
+#   build/tcva run configs/icy_hill.yaml        (resumes; an estimated 23 hours of both cores here: about 13 of drives, 10 of training and evaluation)
 # `build/tcva config --explain` documents every key and its range.
 # What made the lock matter on these hills (docs/results/ablations/README.md):
 # fine-grained ice (patch_wavelength 1.5 m, about three track widths) so that
@@ -137,7 +137,7 @@ plan:
   # configs/icy_hill.yaml --set plan.cem.samples=N` (hidden 64, H = 16, 2 threads, the machine otherwise
   # idle, 2026-12-25): 6.3 ms a steering plan at N = 256, 20.5 at 1024, 38.8 at 2048 (the off-road
   # experiment's N, within issue 27's 90 ms a step); a drive step with the lock stage, rendering and physics
-  # took 10-16 ms at 256, so N = 2048 would make the ~8 hours of this run's drives about 23
+  # took 10-16 ms at 256, so N = 2048 (~45 ms a step) would make the ~13 hours of this run's drives about 45
   cem: {samples: 256, iterations: 2, elite_fraction: 0.05, init_std: 0.5}
   # eq. 12: predicted progress towards the goal weighted by no-collision, minus collision (stuck counts as one)
   rewards: [{term: hill, event: delta_position, hazards: [collision, stuck]}]
@@ -178,7 +178,7 @@ experiment:
     the train hill and on each test hill from shared starts, every planner also driven never and always locking, and
     intervals over seeds and starts. Reduced, and marked so: 36,000 lock-network samples per hill, the test set of
     fig. 9 from one test hill (72,000 samples of test_a; the paper: 36,000 from each), CEM with N = 256 (N = 2048
-    plans within 90 ms a step here, but would make the drives about 3 times as long).
+    plans within 90 ms a step here, but would make the drives about 3.5 times as long).
 drive:
   episodes: 90           # per hill, the paper's
   seconds: 60
