@@ -10,6 +10,7 @@ plan:
   lock_stage:
     rewards: [{term: slip, event: traction_deficit, weight: 1.0}, {term: lock_usage, weight: 0.3}]
 experiment:
+  compare_with: icy_hill   # the report pairs each planner with the main run's, start by start
   models_from: icy_hill
   paper: ""
   drive_fractions: []

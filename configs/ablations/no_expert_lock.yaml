@@ -10,6 +10,7 @@ collect:
   exploration:
     lock: {mode: random, switch_prob: 0.1, random_share: 0}
 experiment:
+  compare_with: icy_hill   # the report pairs each planner with the main run's, start by start
   paper: ""
   models: [trajectory_attention]
   fractions: []

@@ -11,6 +11,7 @@ name: ablation_no_history
 model: {history: 0}
 lock_model: {history: 0}
 experiment:
+  compare_with: icy_hill   # the report pairs each planner with the main run's, start by start
   paper: ""
   models: [trajectory_attention]
   fractions: []

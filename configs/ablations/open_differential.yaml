@@ -12,6 +12,7 @@ collect:
 plan:
   lock: off
 experiment:
+  compare_with: icy_hill   # the report pairs each planner with the main run's, start by start
   model_locks: [policy]   # the policy is off: a second, never-locking drive would repeat it
   paper: ""
   models: [trajectory_attention]

@@ -99,7 +99,7 @@ done
 
 # a re-drive ablation (experiment.models_from) drives the first run's models and trains nothing
 abl=$runs/icy_hill_tiny_redrive.yaml
-printf 'include: %s\nname: icy_hill_tiny_redrive\nexperiment:\n  models_from: icy_hill_tiny\n  drive_fractions: []\n  model_locks: [off]\n  references: []\n  friction_sweep: {values: []}\n' "$config" > "$abl"
+printf 'include: %s\nname: icy_hill_tiny_redrive\nexperiment:\n  models_from: icy_hill_tiny\n  compare_with: icy_hill_tiny\n  drive_fractions: []\n  model_locks: [off, expert]\n  references: []\n  friction_sweep: {values: []}\n' "$config" > "$abl"
 rm -rf "$runs/icy_hill_tiny_redrive"
 "$tcva" run "$abl" --runs "$runs" > "$run.redrive.log" 2>&1 || { tail -20 "$run.redrive.log"; fail "the re-drive run failed"; }
 if grep -q 'job \(collect\|train_\)' "$run.redrive.log"; then fail "the re-drive run collected or trained"; fi
@@ -107,6 +107,18 @@ grep -q "job drive_trajectory_attention_seed1_lock_off_test_a: done in" "$run.re
 grep -q "\"checkpoint\": \"$run/models/trajectory_attention_seed1/best\"" "$runs/icy_hill_tiny_redrive/drive/test_a/trajectory_attention_seed1_lock_off/summary.json" \
   || fail "the re-drive run drove other models than the first run's"
 "$tcva" report "$abl" --runs "$runs" > "$run.redrive_report.log" 2>&1 || { tail -5 "$run.redrive_report.log"; fail "tcva report of the re-drive run failed"; }
+# paired with the base run (experiment.compare_with), start by start: its expert-lock drive is the base's own
+# (the same networks, starts and settings), so it minus the base's planner is the base's planner minus that
+# drive, negated
+grep -q '^### Paired with icy_hill_tiny.s planners' "$runs/icy_hill_tiny_redrive/report.md" || fail "the re-drive report is not paired with its base"
+grep -q '^| test | trajectory attention, lock off | [+-][0-9.]* \[' "$runs/icy_hill_tiny_redrive/report.md" || fail "no paired row of the re-drive's lock-off planner"
+python3 - "$run/results.json" "$runs/icy_hill_tiny_redrive/results.json" <<'PY' || fail "the re-drive's expert-lock planner minus the base's is not the base's paired lock-rule cell negated"
+import json, sys
+base = json.load(open(sys.argv[1]))["drive"]["test"]["trajectory_attention"]["paired_route"]["lock_expert"]
+mine = json.load(open(sys.argv[2]))["drive"]["test"]["trajectory_attention_lock_expert"]["paired_with_base"]
+assert abs(mine["mean"] + base["mean"]) < 1e-9 and abs(mine["lo"] + base["hi"]) < 1e-9 and abs(mine["hi"] + base["lo"]) < 1e-9, (mine, base)
+assert (mine["seeds"], mine["starts"]) == (base["seeds"], base["starts"]), (mine, base)
+PY
 
 # experiment.lock_networks shared: one lock network on the whole split locks for every planner, here of
 # a type (lock_network_type) that no planner has

@@ -325,16 +325,17 @@ std::map<std::pair<std::string, double>, double> route_by_start(Episodes& episod
 }
 
 // a's route minus b's, start by start over a row's worlds, for each training
-// seed (who_a(seed), who_b(seed)): the 95 % bootstrap interval over the seeds
-// and the starts that every seed's pair has (seed_start_bootstrap); nullopt
-// where no start has both
+// seed (who_a(seed) of a's run, who_b(seed) of b's): the 95 % bootstrap
+// interval over the seeds and the starts that every seed's pair has
+// (seed_start_bootstrap); nullopt where no start has both
 template <class WhoA, class WhoB>
-std::optional<PairedInterval> paired_route(Episodes& episodes, const std::vector<std::string>& worlds,
+std::optional<PairedInterval> paired_route(Episodes& a, Episodes& b, const std::vector<std::string>& worlds,
                                            const std::vector<std::uint64_t>& seeds, WhoA who_a, WhoB who_b) {
+  if (seeds.empty()) return std::nullopt;
   std::vector<std::map<std::pair<std::string, double>, double>> ra, rb;
   for (auto seed : seeds) {
-    ra.push_back(route_by_start(episodes, worlds, who_a(seed)));
-    rb.push_back(route_by_start(episodes, worlds, who_b(seed)));
+    ra.push_back(route_by_start(a, worlds, who_a(seed)));
+    rb.push_back(route_by_start(b, worlds, who_b(seed)));
   }
   // d[seed][start]
   std::vector<std::vector<double>> d(ra.size());
@@ -388,7 +389,7 @@ void paired_model_table(ReportDocument& doc, const TcvaConfig& c, Episodes& epis
         for (std::size_t j = 0; j < i; ++j) {
           const std::string &a = ex.models[i], &b = ex.models[j];
           const auto p = paired_route(
-              episodes, row.worlds, ex.drive_seeds, [&](std::uint64_t s) { return driver_name(a, s, share, lock); },
+              episodes, episodes, row.worlds, ex.drive_seeds, [&](std::uint64_t s) { return driver_name(a, s, share, lock); },
               [&](std::uint64_t s) { return driver_name(b, s, share, lock); });
           if (!p) continue;
           rows.push_back({fmt::format("{} ({} data)", row.name, share_label(share)), model_label(a) + " − " + model_label(b),
@@ -432,7 +433,7 @@ void paired_lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episo
       for (const auto& type : ex.models)
         for (const Against& b : against) {
           const auto p = paired_route(
-              episodes, row.worlds, ex.drive_seeds, [&](std::uint64_t s) { return driver_name(type, s, share, first); },
+              episodes, episodes, row.worlds, ex.drive_seeds, [&](std::uint64_t s) { return driver_name(type, s, share, first); },
               [&](std::uint64_t s) { return b.reference ? b.key : driver_name(type, s, share, b.lock); });
           if (!p) continue;
           const Driver a = model_driver(type, ex.drive_seeds.front(), share, first);
@@ -448,6 +449,55 @@ void paired_lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episo
       "only where the interval excludes 0.",
       schema::name_of(first), ex.drive_seeds.size()));
   doc.table({"world", "a", "b", "a − b [95 % interval]"}, rows);
+}
+
+// a matched ablation against its base run (experiment.compare_with), start by
+// start: each planner here, under each of its lock rules, minus the planner of
+// the same type, training seed and share in the base run under the base's own
+// lock network. What the ablation's change is worth, with the bootstrap over
+// the seeds both runs drove and the starts (the same episode seeds in both)
+void paired_base_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, Episodes& episodes, nlohmann::json* out) {
+  const ExperimentConfig& ex = c.experiment;
+  if (ex.compare_with.empty() || ex.models.empty() || ex.model_locks.empty()) return;
+  const RunFolder base(rf.dir.parent_path() / ex.compare_with);
+  Episodes theirs(base);
+  const std::size_t per_world = episode_seeds(c.drive).size();
+  std::vector<std::vector<std::string>> rows;
+  for (const Row& row : rows_of(c))
+    for (double share : drive_shares(ex))
+      for (const auto& type : ex.models)
+        for (DriveLock l : ex.model_locks) {
+          const auto here = [&](std::uint64_t s) { return driver_name(type, s, share, l); };
+          const auto there = [&](std::uint64_t s) { return driver_name(type, s, share, DriveLock::policy); };
+          // the seeds whose drives both runs have on every world of the row
+          std::vector<std::uint64_t> seeds;
+          for (auto s : ex.drive_seeds) {
+            bool both = true;
+            for (const auto& w : row.worlds)
+              both = both && !episodes.pooled({w}, here(s), "seed").empty() && !theirs.pooled({w}, there(s), "seed").empty();
+            if (both) seeds.push_back(s);
+          }
+          const auto p = paired_route(episodes, theirs, row.worlds, seeds, here, there);
+          if (!p) continue;
+          const Driver a = model_driver(type, seeds.front(), share, l);
+          rows.push_back({row.name, driver_label(a), interval_cell(*p, seeds.size(), row.worlds.size() * per_world),
+                          std::to_string(seeds.size())});
+          if (out) (*out)[row.name][pooled_key(a)]["paired_with_base"] = interval_json(*p, seeds.size());
+        }
+  doc.heading(3, fmt::format("Paired with {}'s planners (route, percentage points)", ex.compare_with));
+  if (rows.empty()) {
+    doc.paragraph(fmt::format("No drive of `{}` shares a training seed and starts with this run's yet: run it first, then "
+                              "`tcva report` on this run.",
+                              (base.dir / "drive").string()));
+    return;
+  }
+  doc.paragraph(fmt::format(
+      "Each planner of this run minus the planner of the same type, training seed and share of the data in `{}` (with "
+      "its own lock network), start by start (both runs drive the same start poses): what this run's change is worth. "
+      "The mean difference in route with its 95 % bootstrap interval, resampling the training seeds both runs drove and "
+      "then the starts. A difference is measured only where the interval excludes 0.",
+      ex.compare_with));
+  doc.table({"world", "this run's planner", "minus the base's [95 % interval]", "seeds"}, rows);
 }
 
 // the lock: does it matter (the reference drivers), and what it does for everyone
@@ -623,6 +673,7 @@ void hill_tables(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan&
     nlohmann::json unused;
     paired_model_table(doc, c, episodes, unused);
     paired_lock_table(doc, c, episodes, unused);
+    paired_base_table(doc, c, rf, episodes, nullptr);
   } else {
     lock_table(doc, c, run_plan, episodes);
   }
@@ -672,6 +723,7 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const Expe
   paired_model_table(doc, c, episodes, out);
   lock_table(doc, c, run_plan, episodes);
   paired_lock_table(doc, c, episodes, out);
+  paired_base_table(doc, c, rf, episodes, &out);
   doc.heading(3, "Lock use and slip per terrain class (pooled steps)");
   std::vector<std::vector<std::string>> terrain_rows;
   for (const auto& row : rows)

@@ -148,7 +148,7 @@ struct ExperimentConfig {
   std::vector<WorldGroup> world_groups;      // drive tables' rows pooling worlds (empty: a row per drive world)
   FrictionSweep friction_sweep;
   std::string models_from;  // another run's name: drive its trained models, collect and train nothing (re-drive ablations)
-  std::string compare_with;  // another run's name: the report sets this run's test accuracy beside its results.json, seed by seed
+  std::string compare_with;  // another run's name: the report sets this run's test accuracy beside its results.json, seed by seed, and (the hill) its planners' route beside the base's, start by start
   template <class V>
   void visit(V& v) {
     v("models", models, "model types to train and compare (empty: no training)",
@@ -182,7 +182,8 @@ struct ExperimentConfig {
     v("models_from", models_from, "drive the trained models of this other run (runs/<models_from>/models/) and train "
       "none: an ablation that only re-drives (empty: this run trains its own)");
     v("compare_with", compare_with, "a matched ablation's base run (runs/<compare_with>/results.json, on the same worlds): "
-      "the report gives the paired differences over the seeds both finished (empty: none)");
+      "the report gives the paired differences over the seeds both finished, and on the hill each planner's route "
+      "minus the base's of the same type, seed and share, start by start (empty: none)");
   }
 };
 
