@@ -1,7 +1,7 @@
 # the paper's off-road experiment (IV-D, table II, fig. 6): plan low-turbulence,
 # collision-free paths in closed loop on a train world and a visually distinct
 # test world, tune CEM with NLopt on the train world, and sweep the training-set size.
-#   build/tcva run configs/offroad.yaml        (resumes; about 7 hours of both cores here, docs/results/offroad/README.md)
+#   build/tcva run configs/offroad.yaml        (resumes; about 10 hours of both cores here, docs/results/offroad/README.md)
 # `build/tcva config --explain` documents every key and its range.
 name: offroad
 seed: 1
