@@ -136,7 +136,7 @@ grep -q '^### Percent of the route to the goal completed' "$runs/icy_hill_tiny_s
 # two training seeds: table III's cell is the mean of the seeds' means ± σ over the seeds (each seed's mean over
 # its episodes, checked here from the drives' episodes.csv), the pooled tables pool both seeds' drives
 two=$runs/icy_hill_tiny_seeds.yaml
-printf 'include: %s\nname: icy_hill_tiny_seeds\nexperiment:\n  seeds: [1, 2]\n  drive_seeds: [1, 2]\n  models: [trajectory_attention]\n  fractions: []\n  drive_fractions: []\n  overlays: 0\n  drive_worlds: [train]\n  world_groups: [{name: train, worlds: [train]}]\n  model_locks: [policy]\n  references: [never_lock]\n  friction_sweep: {values: []}\ndrive: {episodes: 3, frame_strips: 0}\n' "$config" > "$two"
+printf 'include: %s\nname: icy_hill_tiny_seeds\nexperiment:\n  compare_with: icy_hill_tiny\n  seeds: [1, 2]\n  drive_seeds: [1, 2]\n  models: [trajectory_attention]\n  fractions: []\n  drive_fractions: []\n  overlays: 0\n  drive_worlds: [train]\n  world_groups: [{name: train, worlds: [train]}]\n  model_locks: [policy]\n  references: [never_lock]\n  friction_sweep: {values: []}\ndrive: {episodes: 3, frame_strips: 0}\n' "$config" > "$two"
 rm -rf "$runs/icy_hill_tiny_seeds"
 "$tcva" run "$two" --runs "$runs" > "$run.seeds.log" 2>&1 || { tail -20 "$run.seeds.log"; fail "the two-seed run failed"; }
 expected=$(python3 - "$runs/icy_hill_tiny_seeds/drive/train" <<'PY'
@@ -162,6 +162,11 @@ pooled = sum(t["steps"] for t in r["trajectory_attention"]["by_terrain"].values(
 assert pooled == sum(steps) and min(steps) > 0, (pooled, steps)
 PY
 grep -q '^| train | trajectory attention, seed 2 | ' "$runs/icy_hill_tiny_seeds/report.md" || fail "the endings table has no row of seed 2"
+# a retraining ablation beside its base (experiment.compare_with): test accuracy seed by seed, and route start by
+# start over the one seed both drove
+grep -q '^### Matched comparison with icy_hill_tiny' "$runs/icy_hill_tiny_seeds/report.md" || fail "the two-seed run's report has no matched comparison"
+grep -q '^| train | trajectory attention | [+-][0-9.]* \[.*\] .*| 1 |$' "$runs/icy_hill_tiny_seeds/report.md" \
+  || fail "the two-seed run's planner is not paired with the base's over the one seed both drove"
 
 # a second run skips every stage
 "$tcva" run "$config" --runs "$runs" > "$run.second.log" 2>&1
