@@ -98,6 +98,11 @@ TEST(Config, SemanticErrorsNameTheFileLineAndKey) {
   EXPECT_EQ(error_of(lock), "no error");
   EXPECT_EQ(error_of(lock, {"lock_data.samples=100", "collect.worlds=[lock_a]"}), "no error");
   const std::string hill = kSource + "/configs/icy_hill_tiny.yaml";
+  e = error_of(hill, {"experiment.seeds=[1, 2]", "experiment.drive_seeds=[1, 2]"});
+  EXPECT_NE(e.find("experiment.drive_seeds[1]: seed 2 drives at experiment.drive_fractions but is not one of "
+                   "experiment.fraction_seeds"), std::string::npos) << e;
+  EXPECT_EQ(error_of(hill, {"experiment.seeds=[1, 2]", "experiment.drive_seeds=[1, 2]", "experiment.fraction_seeds=[1, 2]"}), "no error");
+  EXPECT_EQ(error_of(hill, {"experiment.seeds=[1, 2]", "experiment.drive_seeds=[1, 2]", "experiment.drive_fractions=[]"}), "no error");
   e = error_of(hill, {"experiment.world_groups=[{name: g, worlds: []}]"});
   EXPECT_NE(e.find("experiment.world_groups[0].worlds: a world group needs a world"), std::string::npos) << e;
   std::string gen = write_temp("gen", "name: x\nworlds:\n  - name: a\n    generate: {classes: [{name: c}]}\n  - name: b\n"

@@ -184,6 +184,13 @@ void validate(const LoadedConfig& lc) {
     if (std::find(ex.fractions.begin(), ex.fractions.end(), ex.drive_fractions[k]) == ex.fractions.end())
       fail(lc, "experiment.drive_fractions." + std::to_string(k),
            fmt::format("{} is not one of experiment.fractions (only trained shares can drive)", ex.drive_fractions[k]));
+  // a drive seed's smaller shares drive too: they must be trained (else the drive fails hours into a run)
+  if (!ex.drive_fractions.empty() && !ex.drive_worlds.empty())
+    for (std::size_t k = 0; k < ex.drive_seeds.size(); ++k)
+      if (std::find(ex.fraction_seeds.begin(), ex.fraction_seeds.end(), ex.drive_seeds[k]) == ex.fraction_seeds.end())
+        fail(lc, "experiment.drive_seeds." + std::to_string(k),
+             fmt::format("seed {} drives at experiment.drive_fractions but is not one of experiment.fraction_seeds "
+                         "(only trained shares can drive)", ex.drive_seeds[k]));
   for (std::size_t g = 0; g < ex.world_groups.size(); ++g) {
     if (ex.world_groups[g].worlds.empty()) fail(lc, fmt::format("experiment.world_groups.{}.worlds", g), "a world group needs a world");
     for (std::size_t k = 0; k < ex.world_groups[g].worlds.size(); ++k) {
