@@ -180,6 +180,20 @@ def not_compared(label, diff, columns):
     return f"| {label} | run on another configuration than icy_hill's ({', '.join(diff)} differ): not compared |" + " |" * (columns - 2)
 
 
+def paired_with_main(run, group, model):
+    """an ablation's planner minus the main run's of the same type, seed and share, start by start, as its report gives
+    it (results.json's paired_with_base, experiment.compare_with: icy_hill): the mean route difference and its 95 %
+    interval over the seeds both runs drove and the starts; – for the main run itself and for a run reported before
+    the pairing existed"""
+    if run == results_dir / "icy_hill":
+        return "–"
+    p = json.loads((run / "results.json").read_text()).get("drive", {}).get(group, {}).get(model, {}).get("paired_with_base")
+    if not p or p["pairs"] < 2:
+        return "–"
+    measured = p["lo"] > 0 or p["hi"] < 0
+    return f"{p['mean']:+.1f} [{p['lo']:+.1f}, {p['hi']:+.1f}]" + ("" if measured else " (within noise)")
+
+
 def lock_cost_table():
     """Route and lock use of the icy hill's planners (100 % data) under three lock-usage costs,
     pooled over the episodes of the train hill and of the three test hills."""
@@ -190,13 +204,14 @@ def lock_cost_table():
              "(sample), lock use per class pooled over steps; a model's rows pool the drives of the training seeds that "
              "every run drove (" + "; ".join(f"{label}: {seeds_text(seeds_of[m])}" for m, label in zip(models, labels))
              + ").", "",
-             "| world | model | lock cost | route [%] | lock use | locked on dirt | locked on ice |", "|---|---|---:|---:|---:|---:|---:|"]
+             "| world | model | lock cost | route [%] | route − icy_hill's, paired by start [95 %] | lock use | locked on dirt | "
+             "locked on ice |", "|---|---|---:|---:|---:|---:|---:|---:|"]
     for group, worlds in hill_groups:
         for model, label in zip(models, labels):
             seeds = seeds_of[model]
             for cost, run in lock_cost_runs():
                 if run not in runs:
-                    lines.append(not_compared(f"{group} | {label} | {cost}", differs_from_main(run), 5))
+                    lines.append(not_compared(f"{group} | {label} | {cost}", differs_from_main(run), 6))
                     continue
                 rows = episode_rows(run, worlds, model, seeds)
                 route = [float(r["route_percent"]) for r in rows]
@@ -208,7 +223,8 @@ def lock_cost_table():
                         steps[cls] = (n + t["steps"], locked + t["lock_usage"] * t["steps"])
                 on = {c: (locked / n if n else 0.0) for c, (n, locked) in steps.items()}
                 lines.append(f"| {group} | {label} | {cost} | {statistics.mean(route):.1f} ± {sd(route):.1f} | "
-                             f"{statistics.mean(use):.2f} ± {sd(use):.2f} | {on.get('dirt', 0):.2f} | {on.get('ice', 0):.2f} |")
+                             f"{paired_with_main(run, group, model)} | {statistics.mean(use):.2f} ± {sd(use):.2f} | "
+                             f"{on.get('dirt', 0):.2f} | {on.get('ice', 0):.2f} |")
     return lines
 
 
@@ -228,14 +244,15 @@ def recipe_table():
              "the same starts as the main run; per episode mean ± σ (sample), train hill and the three test hills pooled, the "
              f"drives of {seeds_text(seeds)} (those every run drove) pooled; terrain accuracy on the test set (fig. 9), "
              "mean ± σ over those seeds.", "",
-             "| ablation | train route [%] | test route [%] | test rate to goal [m/s] | test lock use | test terrain acc. [%] |",
-             "|---|---:|---:|---:|---:|---:|"]
+             "| ablation | train route [%] | test route [%] | test route − icy_hill's, paired by start [95 %] | "
+             "test rate to goal [m/s] | test lock use | test terrain acc. [%] |",
+             "|---|---:|---:|---:|---:|---:|---:|"]
     for label, run in recipe_runs:
         if not run.exists():
-            lines.append(f"| {label} | not run | | | | |")
+            lines.append(f"| {label} | not run | | | | | |")
             continue
         if differs_from_main(run):
-            lines.append(not_compared(label, differs_from_main(run), 6))
+            lines.append(not_compared(label, differs_from_main(run), 7))
             continue
         cells = {}
         for group, worlds in hill_groups:
@@ -245,7 +262,7 @@ def recipe_table():
         acc = [a for k, a in zip(results["seeds"], results["models"]["trajectory_attention"]["test"]["terrain"]["accuracy"])
                if k in seeds]
         lines.append(f"| {label} | {ms(cells['train']['route_percent'])} | {ms(cells['test']['route_percent'])} | "
-                     f"{ms(cells['test']['rate_to_goal'], 2)} | {ms(cells['test']['lock_usage'], 2)} | {cell(acc)} |")
+                     f"{paired_with_main(run, 'test', 'trajectory_attention')} | {ms(cells['test']['rate_to_goal'], 2)} | {ms(cells['test']['lock_usage'], 2)} | {cell(acc)} |")
     return lines
 
 
@@ -417,21 +434,24 @@ def ablations_headline():
     seeds = common_seeds(runs, "trajectory_attention")
     lines = ["The icy hill's trajectory-attention planner (100 % data), percent of the route, per episode mean ± σ "
              f"(sample), the train hill and the three test hills pooled, the drives of {seeds_text(seeds)} pooled:", "",
-             "| ablation | train route [%] | test route [%] |", "|---|---:|---:|"]
+             "| ablation | train route [%] | test route [%] | test route − icy_hill's, paired by start [95 %] |",
+             "|---|---:|---:|---:|"]
     for label, run in recipe_runs:
         if run.exists() and run not in runs:
-            lines.append(not_compared(label, differs_from_main(run), 3))
+            lines.append(not_compared(label, differs_from_main(run), 4))
         elif run.exists():
             lines.append(f"| {label} | " + " | ".join(ms([float(r["route_percent"]) for r in
                                                           episode_rows(run, worlds, "trajectory_attention", seeds)])
-                                                      for _, worlds in hill_groups) + " |")
+                                                      for _, worlds in hill_groups)
+                         + f" | {paired_with_main(run, 'test', 'trajectory_attention')} |")
     for cost, run in lock_cost_runs():
         if run.parent.name == "lock_cost" and run.exists() and run not in runs:
-            lines.append(not_compared(f"lock cost {cost}, the same networks re-driven", differs_from_main(run), 3))
+            lines.append(not_compared(f"lock cost {cost}, the same networks re-driven", differs_from_main(run), 4))
         elif run.parent.name == "lock_cost" and run.exists():
             lines.append(f"| lock cost {cost}, the same networks re-driven | " +
                          " | ".join(ms([float(r["route_percent"]) for r in episode_rows(run, worlds, "trajectory_attention", seeds)])
-                                    for _, worlds in hill_groups) + " |")
+                                    for _, worlds in hill_groups)
+                         + f" | {paired_with_main(run, 'test', 'trajectory_attention')} |")
     return lines
 
 
@@ -459,6 +479,11 @@ def headline(name):
 
 
 name = sys.argv[1] if len(sys.argv) > 1 else "toy_swap"
+if name == "paired":  # one cell of the ablation tables' paired column, for a run folder (tests)
+    if len(sys.argv) != 5:
+        sys.exit("readme_table: usage: readme_table.py paired RUN_DIR WORLD_GROUP DRIVER_KEY")
+    print(paired_with_main(Path(sys.argv[2]), sys.argv[3], sys.argv[4]))
+    sys.exit(0)
 if name == "verdicts":
     if len(sys.argv) != 4 or sys.argv[2] not in drives:
         sys.exit("readme_table: usage: readme_table.py verdicts offroad|icy_hill REPORT.md")

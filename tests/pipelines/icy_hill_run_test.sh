@@ -119,6 +119,10 @@ mine = json.load(open(sys.argv[2]))["drive"]["test"]["trajectory_attention_lock_
 assert abs(mine["mean"] + base["mean"]) < 1e-9 and abs(mine["lo"] + base["hi"]) < 1e-9 and abs(mine["hi"] + base["lo"]) < 1e-9, (mine, base)
 assert (mine["seeds"], mine["starts"]) == (base["seeds"], base["starts"]), (mine, base)
 PY
+# ... and the ablation tables' paired column (scripts/readme_table.py) prints that cell as the report does
+cell=$(python3 "$src/scripts/readme_table.py" paired "$runs/icy_hill_tiny_redrive" test trajectory_attention_lock_expert) || fail "readme_table.py paired failed"
+grep -qF "| test | trajectory attention, lock expert | $cell |" "$runs/icy_hill_tiny_redrive/report.md" \
+  || fail "the ablation tables' paired cell '$cell' is not the report's"
 
 # experiment.lock_networks shared: one lock network on the whole split locks for every planner, here of
 # a type (lock_network_type) that no planner has

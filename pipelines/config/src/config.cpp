@@ -118,6 +118,47 @@ void validate_lock_data_names(const LoadedConfig& lc) {
   }
 }
 
+// what tcva run drives: its worlds, seeds and shares, checked at load rather than hours into a run
+void validate_drives(const LoadedConfig& lc) {
+  const TcvaConfig& c = lc.config;
+  const auto& ex = c.experiment;
+  auto world_named = [&](const std::string& n) {
+    return std::any_of(c.worlds.begin(), c.worlds.end(), [&](const WorldSpec& w) { return w.name == n; });
+  };
+  for (std::size_t k = 0; k < ex.drive_worlds.size(); ++k)
+    if (!world_named(ex.drive_worlds[k]))
+      fail(lc, "experiment.drive_worlds." + std::to_string(k), "'" + ex.drive_worlds[k] + "' is not a world of the run");
+  if (!ex.drive_worlds.empty()) {
+    if (ex.drive_seeds.empty()) fail(lc, "experiment.drive_seeds", "give at least one training seed whose models drive");
+    for (std::size_t k = 0; k < ex.drive_seeds.size(); ++k) {
+      if (std::find(ex.seeds.begin(), ex.seeds.end(), ex.drive_seeds[k]) == ex.seeds.end())
+        fail(lc, "experiment.drive_seeds." + std::to_string(k), fmt::format("seed {} is not one of experiment.seeds", ex.drive_seeds[k]));
+      if (seen_before(ex.drive_seeds, k))
+        fail(lc, "experiment.drive_seeds." + std::to_string(k), fmt::format("seed {} appears twice", ex.drive_seeds[k]));
+    }
+    if (ex.tune && !world_named(c.tune.world)) fail(lc, "tune.world", "'" + c.tune.world + "' is not a world of the run");
+  }
+  for (std::size_t k = 0; k < ex.drive_fractions.size(); ++k)
+    if (std::find(ex.fractions.begin(), ex.fractions.end(), ex.drive_fractions[k]) == ex.fractions.end())
+      fail(lc, "experiment.drive_fractions." + std::to_string(k),
+           fmt::format("{} is not one of experiment.fractions (only trained shares can drive)", ex.drive_fractions[k]));
+  // a drive seed's smaller shares drive too: they must be trained (else the drive fails hours into a run)
+  if (!ex.drive_fractions.empty() && !ex.drive_worlds.empty())
+    for (std::size_t k = 0; k < ex.drive_seeds.size(); ++k)
+      if (std::find(ex.fraction_seeds.begin(), ex.fraction_seeds.end(), ex.drive_seeds[k]) == ex.fraction_seeds.end())
+        fail(lc, "experiment.drive_seeds." + std::to_string(k),
+             fmt::format("seed {} drives at experiment.drive_fractions but is not one of experiment.fraction_seeds "
+                         "(only trained shares can drive)", ex.drive_seeds[k]));
+  for (std::size_t g = 0; g < ex.world_groups.size(); ++g) {
+    if (ex.world_groups[g].worlds.empty()) fail(lc, fmt::format("experiment.world_groups.{}.worlds", g), "a world group needs a world");
+    for (std::size_t k = 0; k < ex.world_groups[g].worlds.size(); ++k) {
+      const std::string& w = ex.world_groups[g].worlds[k];
+      if (std::find(ex.drive_worlds.begin(), ex.drive_worlds.end(), w) == ex.drive_worlds.end())
+        fail(lc, fmt::format("experiment.world_groups.{}.worlds.{}", g, k), "'" + w + "' is not one of experiment.drive_worlds");
+    }
+  }
+}
+
 void validate(const LoadedConfig& lc) {
   const TcvaConfig& c = lc.config;
   if (!safe_name(c.name)) fail(lc, "name", "'" + c.name + "' must be letters, digits, '-' or '_' (it names a folder)");
@@ -167,38 +208,7 @@ void validate(const LoadedConfig& lc) {
     if (!world_named(c.drive.world)) fail(lc, "drive.world", "'" + c.drive.world + "' is not a world of the run");
     validate_lock_data_names(lc);
   }
-  for (std::size_t k = 0; k < ex.drive_worlds.size(); ++k)
-    if (!world_named(ex.drive_worlds[k]))
-      fail(lc, "experiment.drive_worlds." + std::to_string(k), "'" + ex.drive_worlds[k] + "' is not a world of the run");
-  if (!ex.drive_worlds.empty()) {
-    if (ex.drive_seeds.empty()) fail(lc, "experiment.drive_seeds", "give at least one training seed whose models drive");
-    for (std::size_t k = 0; k < ex.drive_seeds.size(); ++k) {
-      if (std::find(ex.seeds.begin(), ex.seeds.end(), ex.drive_seeds[k]) == ex.seeds.end())
-        fail(lc, "experiment.drive_seeds." + std::to_string(k), fmt::format("seed {} is not one of experiment.seeds", ex.drive_seeds[k]));
-      if (seen_before(ex.drive_seeds, k))
-        fail(lc, "experiment.drive_seeds." + std::to_string(k), fmt::format("seed {} appears twice", ex.drive_seeds[k]));
-    }
-    if (ex.tune && !world_named(c.tune.world)) fail(lc, "tune.world", "'" + c.tune.world + "' is not a world of the run");
-  }
-  for (std::size_t k = 0; k < ex.drive_fractions.size(); ++k)
-    if (std::find(ex.fractions.begin(), ex.fractions.end(), ex.drive_fractions[k]) == ex.fractions.end())
-      fail(lc, "experiment.drive_fractions." + std::to_string(k),
-           fmt::format("{} is not one of experiment.fractions (only trained shares can drive)", ex.drive_fractions[k]));
-  // a drive seed's smaller shares drive too: they must be trained (else the drive fails hours into a run)
-  if (!ex.drive_fractions.empty() && !ex.drive_worlds.empty())
-    for (std::size_t k = 0; k < ex.drive_seeds.size(); ++k)
-      if (std::find(ex.fraction_seeds.begin(), ex.fraction_seeds.end(), ex.drive_seeds[k]) == ex.fraction_seeds.end())
-        fail(lc, "experiment.drive_seeds." + std::to_string(k),
-             fmt::format("seed {} drives at experiment.drive_fractions but is not one of experiment.fraction_seeds "
-                         "(only trained shares can drive)", ex.drive_seeds[k]));
-  for (std::size_t g = 0; g < ex.world_groups.size(); ++g) {
-    if (ex.world_groups[g].worlds.empty()) fail(lc, fmt::format("experiment.world_groups.{}.worlds", g), "a world group needs a world");
-    for (std::size_t k = 0; k < ex.world_groups[g].worlds.size(); ++k) {
-      const std::string& w = ex.world_groups[g].worlds[k];
-      if (std::find(ex.drive_worlds.begin(), ex.drive_worlds.end(), w) == ex.drive_worlds.end())
-        fail(lc, fmt::format("experiment.world_groups.{}.worlds.{}", g, k), "'" + w + "' is not one of experiment.drive_worlds");
-    }
-  }
+  validate_drives(lc);
   if (!ex.models_from.empty() && (!safe_name(ex.models_from) || ex.models_from == c.name))
     fail(lc, "experiment.models_from", "'" + ex.models_from + "' must name another run (letters, digits, '-' or '_')");
   if (!ex.friction_sweep.values.empty() && ex.friction_sweep.terrain.empty())
