@@ -16,6 +16,8 @@ and a small headline table into the front page, README.md.
     scripts/readme_table.py all           (every published experiment's tables, then the front page's)
     scripts/readme_table.py verdicts offroad|icy_hill REPORT.md   (prints the front page's verdicts on the test
                                            world(s) that a report's paired tables give, and changes nothing)
+    scripts/readme_table.py paired RUN_DIR WORLD_GROUP DRIVER_KEY   (prints one cell of the ablation tables' paired
+                                           column from a run's results.json, and changes nothing)
 """
 import csv
 import functools
@@ -144,7 +146,7 @@ def lock_cost_runs():
     main = results_dir / "icy_hill"
     out = []
     for run in (results_dir / "ablations/lock_cost/low", main, results_dir / "ablations/lock_cost/high"):
-        if not (run / "config.yaml").exists():
+        if not (run / "config.yaml").exists() or not (main / "config.yaml").exists() or not lock_cost(main):
             out.append((run.name, run))
         elif run == main:
             out.append((f"{lock_cost(run)} (icy_hill)", run))
@@ -188,10 +190,11 @@ def paired_with_main(run, group, model):
     if run == results_dir / "icy_hill":
         return "–"
     p = json.loads((run / "results.json").read_text()).get("drive", {}).get(group, {}).get(model, {}).get("paired_with_base")
-    if not p or p["pairs"] < 2:
+    if not p or p["pairs"] < 2 or p["lo"] is None or p["hi"] is None:  # undefined (one start): null in results.json
         return "–"
     measured = p["lo"] > 0 or p["hi"] < 0
-    return f"{p['mean']:+.1f} [{p['lo']:+.1f}, {p['hi']:+.1f}]" + ("" if measured else " (within noise)")
+    return (f"{p['mean']:+.1f} [{p['lo']:+.1f}, {p['hi']:+.1f}]" + ("" if measured else " (within noise)")
+            + f" ({p['seeds']} seed{'s' if p['seeds'] > 1 else ''})")
 
 
 def lock_cost_table():
@@ -203,7 +206,7 @@ def lock_cost_table():
              "re-driven from the same starts (`experiment.models_from: icy_hill`); route and lock use per episode, mean ± σ "
              "(sample), lock use per class pooled over steps; a model's rows pool the drives of the training seeds that "
              "every run drove (" + "; ".join(f"{label}: {seeds_text(seeds_of[m])}" for m, label in zip(models, labels))
-             + ").", "",
+             + "); the paired column is the run's report's, over the seeds it and icy_hill both drove (counted in the cell).", "",
              "| world | model | lock cost | route [%] | route − icy_hill's, paired by start [95 %] | lock use | locked on dirt | "
              "locked on ice |", "|---|---|---:|---:|---:|---:|---:|---:|"]
     for group, worlds in hill_groups:
@@ -243,7 +246,8 @@ def recipe_table():
     lines = ["The trajectory-attention planner (100 % data) retrained without one ingredient of the recipe, driven from "
              "the same starts as the main run; per episode mean ± σ (sample), train hill and the three test hills pooled, the "
              f"drives of {seeds_text(seeds)} (those every run drove) pooled; terrain accuracy on the test set (fig. 9), "
-             "mean ± σ over those seeds.", "",
+             "mean ± σ over those seeds; the paired column is the run's report's, over the seeds it and icy_hill both "
+             "drove (counted in the cell).", "",
              "| ablation | train route [%] | test route [%] | test route − icy_hill's, paired by start [95 %] | "
              "test rate to goal [m/s] | test lock use | test terrain acc. [%] |",
              "|---|---:|---:|---:|---:|---:|---:|"]
@@ -433,7 +437,8 @@ def ablations_headline():
     runs = [run for _, run in recipe_runs + lock_cost_runs() if run.exists() and not differs_from_main(run)]
     seeds = common_seeds(runs, "trajectory_attention")
     lines = ["The icy hill's trajectory-attention planner (100 % data), percent of the route, per episode mean ± σ "
-             f"(sample), the train hill and the three test hills pooled, the drives of {seeds_text(seeds)} pooled:", "",
+             f"(sample), the train hill and the three test hills pooled, the drives of {seeds_text(seeds)} pooled; the "
+             "paired column is each run's report's, over the seeds it and icy_hill both drove (counted in the cell):", "",
              "| ablation | train route [%] | test route [%] | test route − icy_hill's, paired by start [95 %] |",
              "|---|---:|---:|---:|"]
     for label, run in recipe_runs:

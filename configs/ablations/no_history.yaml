@@ -16,7 +16,7 @@ experiment:
   models: [trajectory_attention]
   fractions: []
   drive_fractions: []
-  model_locks: [policy, off]   # as run before: its planner and the same steering never locking (not the main run's always-locking drives too)
+  model_locks: [policy, off]   # its planner and the same steering never locking (the main run also drives always locking)
   references: []
   overlays: 0
   about: >-

@@ -121,7 +121,9 @@ assert (mine["seeds"], mine["starts"]) == (base["seeds"], base["starts"]), (mine
 PY
 # ... and the ablation tables' paired column (scripts/readme_table.py) prints that cell as the report does
 cell=$(python3 "$src/scripts/readme_table.py" paired "$runs/icy_hill_tiny_redrive" test trajectory_attention_lock_expert) || fail "readme_table.py paired failed"
-grep -qF "| test | trajectory attention, lock expert | $cell |" "$runs/icy_hill_tiny_redrive/report.md" \
+# (the report's interval, then its seed count in parentheses)
+interval=$(sed 's/ ([0-9]* seeds\?)$//' <<< "$cell") seeds=$(sed -n 's/.* (\([0-9]*\) seeds\?)$/\1/p' <<< "$cell")
+grep -qF "| test | trajectory attention, lock expert | $interval | $seeds |" "$runs/icy_hill_tiny_redrive/report.md" \
   || fail "the ablation tables' paired cell '$cell' is not the report's"
 
 # experiment.lock_networks shared: one lock network on the whole split locks for every planner, here of

@@ -143,7 +143,7 @@ void validate_drives(const LoadedConfig& lc) {
       fail(lc, "experiment.drive_fractions." + std::to_string(k),
            fmt::format("{} is not one of experiment.fractions (only trained shares can drive)", ex.drive_fractions[k]));
   // a drive seed's smaller shares drive too: they must be trained (else the drive fails hours into a run)
-  if (!ex.drive_fractions.empty() && !ex.drive_worlds.empty())
+  if (!ex.drive_fractions.empty() && !ex.drive_worlds.empty() && !ex.models.empty())
     for (std::size_t k = 0; k < ex.drive_seeds.size(); ++k)
       if (std::find(ex.fraction_seeds.begin(), ex.fraction_seeds.end(), ex.drive_seeds[k]) == ex.fraction_seeds.end())
         fail(lc, "experiment.drive_seeds." + std::to_string(k),

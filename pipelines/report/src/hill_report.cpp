@@ -497,7 +497,7 @@ void paired_base_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder
       "The mean difference in route with its 95 % bootstrap interval, resampling the training seeds both runs drove and "
       "then the starts. A difference is measured only where the interval excludes 0.",
       ex.compare_with));
-  doc.table({"world", "this run's planner", "minus the base's [95 % interval]", "seeds"}, rows);
+  doc.table({"world", "this run's planner", "minus the base's planner with its own lock [95 % interval]", "seeds"}, rows);
 }
 
 // the lock: does it matter (the reference drivers), and what it does for everyone
