@@ -133,6 +133,11 @@ def episode_rows(run, worlds, model, seeds):
     return rows
 
 
+@functools.cache  # a run's results.json, read once however many cells it fills
+def results_of(run):
+    return json.loads((run / "results.json").read_text())
+
+
 def lock_cost(run):
     """the lock stage's usage cost a run was driven with (its config.yaml's plan.lock_stage lock_usage weight)"""
     import yaml  # python3-yaml (scripts/setup.sh)
@@ -144,14 +149,16 @@ def lock_cost(run):
 def lock_cost_runs():
     """(label, run) of the lock-cost comparison, each labelled with the cost its config.yaml records"""
     main = results_dir / "icy_hill"
+    main_cost = lock_cost(main) if (main / "config.yaml").exists() else None
     out = []
     for run in (results_dir / "ablations/lock_cost/low", main, results_dir / "ablations/lock_cost/high"):
-        if not (run / "config.yaml").exists() or not (main / "config.yaml").exists() or not lock_cost(main):
+        if not (run / "config.yaml").exists() or not main_cost:
             out.append((run.name, run))
         elif run == main:
-            out.append((f"{lock_cost(run)} (icy_hill)", run))
+            out.append((f"{main_cost} (icy_hill)", run))
         else:
-            out.append((f"{lock_cost(run)} (×{lock_cost(run) / lock_cost(main):g})", run))
+            cost = lock_cost(run)
+            out.append((f"{cost} (×{cost / main_cost:g})", run))
     return out
 
 
@@ -189,7 +196,7 @@ def paired_with_main(run, group, model):
     the pairing existed"""
     if run == results_dir / "icy_hill":
         return "–"
-    p = json.loads((run / "results.json").read_text()).get("drive", {}).get(group, {}).get(model, {}).get("paired_with_base")
+    p = results_of(run).get("drive", {}).get(group, {}).get(model, {}).get("paired_with_base")
     if not p or p["pairs"] < 2 or p["lo"] is None or p["hi"] is None:  # undefined (one start): null in results.json
         return "–"
     measured = p["lo"] > 0 or p["hi"] < 0
@@ -262,7 +269,7 @@ def recipe_table():
         for group, worlds in hill_groups:
             rows = episode_rows(run, worlds, "trajectory_attention", seeds)
             cells[group] = {k: [float(r[k]) for r in rows] for k in ("route_percent", "rate_to_goal", "lock_usage")}
-        results = json.loads((run / "results.json").read_text())
+        results = results_of(run)
         acc = [a for k, a in zip(results["seeds"], results["models"]["trajectory_attention"]["test"]["terrain"]["accuracy"])
                if k in seeds]
         lines.append(f"| {label} | {ms(cells['train']['route_percent'])} | {ms(cells['test']['route_percent'])} | "

@@ -118,15 +118,16 @@ void validate_lock_data_names(const LoadedConfig& lc) {
   }
 }
 
+bool has_world(const TcvaConfig& c, const std::string& name) {
+  return std::any_of(c.worlds.begin(), c.worlds.end(), [&](const WorldSpec& w) { return w.name == name; });
+}
+
 // what tcva run drives: its worlds, seeds and shares, checked at load rather than hours into a run
 void validate_drives(const LoadedConfig& lc) {
   const TcvaConfig& c = lc.config;
   const auto& ex = c.experiment;
-  auto world_named = [&](const std::string& n) {
-    return std::any_of(c.worlds.begin(), c.worlds.end(), [&](const WorldSpec& w) { return w.name == n; });
-  };
   for (std::size_t k = 0; k < ex.drive_worlds.size(); ++k)
-    if (!world_named(ex.drive_worlds[k]))
+    if (!has_world(c, ex.drive_worlds[k]))
       fail(lc, "experiment.drive_worlds." + std::to_string(k), "'" + ex.drive_worlds[k] + "' is not a world of the run");
   if (!ex.drive_worlds.empty()) {
     if (ex.drive_seeds.empty()) fail(lc, "experiment.drive_seeds", "give at least one training seed whose models drive");
@@ -136,7 +137,7 @@ void validate_drives(const LoadedConfig& lc) {
       if (seen_before(ex.drive_seeds, k))
         fail(lc, "experiment.drive_seeds." + std::to_string(k), fmt::format("seed {} appears twice", ex.drive_seeds[k]));
     }
-    if (ex.tune && !world_named(c.tune.world)) fail(lc, "tune.world", "'" + c.tune.world + "' is not a world of the run");
+    if (ex.tune && !has_world(c, c.tune.world)) fail(lc, "tune.world", "'" + c.tune.world + "' is not a world of the run");
   }
   for (std::size_t k = 0; k < ex.drive_fractions.size(); ++k)
     if (std::find(ex.fractions.begin(), ex.fractions.end(), ex.drive_fractions[k]) == ex.fractions.end())
@@ -195,17 +196,14 @@ void validate(const LoadedConfig& lc) {
     }
   // what tcva run drives and tunes, checked now rather than after hours of training
   const auto& ex = c.experiment;
-  auto world_named = [&](const std::string& n) {
-    return std::any_of(c.worlds.begin(), c.worlds.end(), [&](const WorldSpec& w) { return w.name == n; });
-  };
   // the worlds the stages read, named now rather than when a stage looks for their data
   if (!c.worlds.empty()) {
-    if (!world_named(c.train.world)) fail(lc, "train.world", "'" + c.train.world + "' is not a world of the run");
-    if (!c.train.test_world.empty() && !world_named(c.train.test_world))
+    if (!has_world(c, c.train.world)) fail(lc, "train.world", "'" + c.train.world + "' is not a world of the run");
+    if (!c.train.test_world.empty() && !has_world(c, c.train.test_world))
       fail(lc, "train.test_world", "'" + c.train.test_world + "' is not a world of the run");
     for (std::size_t k = 0; k < c.collect.worlds.size(); ++k)
-      if (!world_named(c.collect.worlds[k])) fail(lc, "collect.worlds." + std::to_string(k), "'" + c.collect.worlds[k] + "' is not a world of the run");
-    if (!world_named(c.drive.world)) fail(lc, "drive.world", "'" + c.drive.world + "' is not a world of the run");
+      if (!has_world(c, c.collect.worlds[k])) fail(lc, "collect.worlds." + std::to_string(k), "'" + c.collect.worlds[k] + "' is not a world of the run");
+    if (!has_world(c, c.drive.world)) fail(lc, "drive.world", "'" + c.drive.world + "' is not a world of the run");
     validate_lock_data_names(lc);
   }
   validate_drives(lc);

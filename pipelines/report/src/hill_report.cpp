@@ -456,7 +456,7 @@ void paired_lock_table(ReportDocument& doc, const TcvaConfig& c, Episodes& episo
 // the same type, training seed and share in the base run under the base's own
 // lock network. What the ablation's change is worth, with the bootstrap over
 // the seeds both runs drove and the starts (the same episode seeds in both)
-void paired_base_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, Episodes& episodes, nlohmann::json* out) {
+void paired_base_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder& rf, Episodes& episodes, nlohmann::json& out) {
   const ExperimentConfig& ex = c.experiment;
   if (ex.compare_with.empty() || ex.models.empty() || ex.model_locks.empty()) return;
   const RunFolder base(rf.dir.parent_path() / ex.compare_with);
@@ -482,7 +482,7 @@ void paired_base_table(ReportDocument& doc, const TcvaConfig& c, const RunFolder
           const Driver a = model_driver(type, seeds.front(), share, l);
           rows.push_back({row.name, driver_label(a), interval_cell(*p, seeds.size(), row.worlds.size() * per_world),
                           std::to_string(seeds.size())});
-          if (out) (*out)[row.name][pooled_key(a)]["paired_with_base"] = interval_json(*p, seeds.size());
+          out[row.name][pooled_key(a)]["paired_with_base"] = interval_json(*p, seeds.size());
         }
   doc.heading(3, fmt::format("Paired with {}'s planners (route, percentage points)", ex.compare_with));
   if (rows.empty()) {
@@ -673,7 +673,7 @@ void hill_tables(ReportDocument& doc, const TcvaConfig& c, const ExperimentPlan&
     nlohmann::json unused;
     paired_model_table(doc, c, episodes, unused);
     paired_lock_table(doc, c, episodes, unused);
-    paired_base_table(doc, c, rf, episodes, nullptr);
+    paired_base_table(doc, c, rf, episodes, unused);
   } else {
     lock_table(doc, c, run_plan, episodes);
   }
@@ -723,7 +723,7 @@ nlohmann::json hill_section(ReportDocument& doc, const TcvaConfig& c, const Expe
   paired_model_table(doc, c, episodes, out);
   lock_table(doc, c, run_plan, episodes);
   paired_lock_table(doc, c, episodes, out);
-  paired_base_table(doc, c, rf, episodes, &out);
+  paired_base_table(doc, c, rf, episodes, out);
   doc.heading(3, "Lock use and slip per terrain class (pooled steps)");
   std::vector<std::vector<std::string>> terrain_rows;
   for (const auto& row : rows)
